@@ -1,0 +1,27 @@
+# lucent_document: the Document, its commands, and file import/export.
+add_library(lucent_document STATIC
+  document/Document.cpp document/Scene.cpp document/RenderSceneBuilder.cpp document/DefaultScene.cpp document/MeshShapes.cpp
+  commands/CommandIds.cpp commands/RenameNodeCommand.cpp commands/SetTransformCommand.cpp
+  commands/ReparentNodeCommand.cpp commands/DeleteNodeCommand.cpp commands/DuplicateNodeCommand.cpp
+  commands/SetMaterialFactorCommand.cpp
+  io/AtomicFile.cpp io/GltfImporter.cpp io/GltfExporter.cpp io/SceneFileAccess.cpp io/AccessorReader.cpp
+  io/TinyGltfImplementation.cpp)
+target_include_directories(lucent_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lucent_document PUBLIC Qt6::Core Qt6::Gui lucent_renderer glm::glm
+                      PRIVATE lucent_tinygltf lucent_warnings)
+set_target_properties(lucent_document PROPERTIES AUTOMOC ON)
+
+# lucent_app: the main window and the headless subcommands; the executable is a thin main().
+include(${CMAKE_CURRENT_SOURCE_DIR}/MainWindowSources.cmake)
+add_library(lucent_app STATIC
+  cli/CommandLine.cpp cli/RenderCommand.cpp cli/InfoCommand.cpp cli/HeadlessRender.cpp cli/SceneArgument.cpp
+  ${LUCENT_MAINWINDOW_SOURCES})
+target_include_directories(lucent_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lucent_app PUBLIC lucent_document lucent_widgets Qt6::Widgets PRIVATE lucent_warnings)
+set_target_properties(lucent_app PROPERTIES AUTOMOC ON AUTORCC ON)
+
+add_executable(lucent main.cpp)
+target_link_libraries(lucent PRIVATE lucent_app lucent_warnings)
+
+qt_add_translations(lucent TS_FILES ${PROJECT_SOURCE_DIR}/translations/lucent_de.ts
+                    QM_FILES_OUTPUT_VARIABLE LUCENT_QM_FILES)

@@ -1,0 +1,506 @@
+#include "MainWindow.h"
+
+#include "InspectorDock.h"
+#include "OutlinerDock.h"
+#include "RecentFiles.h"
+#include "SceneLoadTask.h"
+#include "Viewport.h"
+#include "commands/DeleteNodeCommand.h"
+#include "commands/DuplicateNodeCommand.h"
+#include "document/DefaultScene.h"
+#include "io/GltfExporter.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTimer>
+#include <QTreeView>
+#include <QUndoView>
+
+namespace lucent {
+
+namespace {
+// Bump when the dock set changes, so an old saved layout is ignored rather than misapplied.
+constexpr int kLayoutVersion = 1;
+const char* const kGeometryKey = "mainWindow/geometry";
+const char* const kStateKey = "mainWindow/state";
+const char* const kDirectoryKey = "mainWindow/lastDirectory";
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_document(new Document(this)), m_viewport(new Viewport(m_document, this))
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    setCentralWidget(m_viewport);
+    setAcceptDrops(true);
+    setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    resize(1280, 800);
+
+    createDocks();
+    createActions();
+    createMenus();
+    createStatusBar();
+
+    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this,
+            [this](bool clean) { setWindowModified(!clean); });
+    connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &Document::sceneReset, this, &MainWindow::updateTitle);
+    connect(m_document, &Document::sceneReset, this, &MainWindow::updateNodeCount);
+    connect(m_document, &Document::structureChanged, this, &MainWindow::updateNodeCount);
+    connect(m_document, &Document::selectionChanged, this, &MainWindow::updateEditActions);
+    connect(m_document, &Document::sceneReset, this, &MainWindow::updateEditActions);
+    // The renderer starts inside initializeGL: report after it returns, not inside it.
+    connect(m_viewport, &Viewport::rendererFailed, this,
+            [this](const QString& message) { reportError(tr("Renderer Error"), message); },
+            Qt::QueuedConnection);
+
+    resetLayout();
+    restoreLayout();
+    m_document->reset(makeDefaultScene(), QString());
+    updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+// ---- construction ----------------------------------------------------------------------------
+
+void MainWindow::createDocks()
+{
+    m_outliner = new OutlinerDock(m_document, this);
+    m_inspector = new InspectorDock(m_document, this);
+    m_undoDock = new QDockWidget(tr("Undo History"), this);
+    m_undoDock->setObjectName(QStringLiteral("undoDock"));
+    m_undoView = new QUndoView(m_document->undoStack(), m_undoDock);
+    m_undoView->setObjectName(QStringLiteral("undoView"));
+    m_undoView->setEmptyLabel(tr("<original>"));
+    m_undoDock->setWidget(m_undoView);
+    // Files dropped on the tree should open, not be refused as foreign node drags.
+    m_outliner->treeView()->viewport()->installEventFilter(this);
+}
+
+void MainWindow::createActions()
+{
+    m_new = new QAction(tr("&New"), this);
+    m_new->setObjectName(QStringLiteral("actionNew"));
+    m_new->setShortcut(QKeySequence::New);
+    m_new->setStatusTip(tr("Start over with the default scene"));
+    connect(m_new, &QAction::triggered, this, &MainWindow::newDocument);
+
+    m_open = new QAction(tr("&Open..."), this);
+    m_open->setObjectName(QStringLiteral("actionOpen"));
+    m_open->setShortcut(QKeySequence::Open);
+    m_open->setStatusTip(tr("Open a glTF scene"));
+    connect(m_open, &QAction::triggered, this, &MainWindow::open);
+
+    m_save = new QAction(tr("&Save"), this);
+    m_save->setObjectName(QStringLiteral("actionSave"));
+    m_save->setShortcut(QKeySequence::Save);
+    connect(m_save, &QAction::triggered, this, &MainWindow::save);
+
+    m_saveAs = new QAction(tr("Save &As..."), this);
+    m_saveAs->setObjectName(QStringLiteral("actionSaveAs"));
+    m_saveAs->setShortcut(QKeySequence::SaveAs);
+    connect(m_saveAs, &QAction::triggered, this, &MainWindow::saveAs);
+
+    m_quit = new QAction(tr("&Quit"), this);
+    m_quit->setObjectName(QStringLiteral("actionQuit"));
+    m_quit->setShortcut(QKeySequence::Quit);
+    m_quit->setMenuRole(QAction::QuitRole);
+    connect(m_quit, &QAction::triggered, this, &QWidget::close);
+
+    QUndoStack* stack = m_document->undoStack();
+    m_undo = stack->createUndoAction(this, tr("&Undo"));
+    m_undo->setObjectName(QStringLiteral("actionUndo"));
+    m_undo->setShortcut(QKeySequence::Undo);
+    m_redo = stack->createRedoAction(this, tr("&Redo"));
+    m_redo->setObjectName(QStringLiteral("actionRedo"));
+    m_redo->setShortcut(QKeySequence::Redo);
+
+    m_delete = new QAction(tr("&Delete"), this);
+    m_delete->setObjectName(QStringLiteral("actionDelete"));
+    m_delete->setShortcut(QKeySequence::Delete);
+    m_delete->setStatusTip(tr("Delete the selected node and its children"));
+    connect(m_delete, &QAction::triggered, this, &MainWindow::deleteSelected);
+
+    m_duplicate = new QAction(tr("D&uplicate"), this);
+    m_duplicate->setObjectName(QStringLiteral("actionDuplicate"));
+    m_duplicate->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    m_duplicate->setStatusTip(tr("Copy the selected node and its children"));
+    connect(m_duplicate, &QAction::triggered, this, &MainWindow::duplicateSelected);
+
+    m_resetLayout = new QAction(tr("&Reset Layout"), this);
+    m_resetLayout->setObjectName(QStringLiteral("actionResetLayout"));
+    connect(m_resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
+
+    // Node actions also in the outliner's context menu.
+    QTreeView* tree = m_outliner->treeView();
+    tree->setContextMenuPolicy(Qt::ActionsContextMenu);
+    tree->addActions({m_duplicate, m_delete});
+}
+
+void MainWindow::createMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(m_new);
+    file->addAction(m_open);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    m_recent = new RecentFiles(m_recentMenu, this);
+    connect(m_recent, &RecentFiles::openRequested, this, &MainWindow::openFile);
+    file->addSeparator();
+    file->addAction(m_save);
+    file->addAction(m_saveAs);
+    file->addSeparator();
+    file->addAction(m_quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(m_undo);
+    edit->addAction(m_redo);
+    edit->addSeparator();
+    edit->addAction(m_duplicate);
+    edit->addAction(m_delete);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* dock : {static_cast<QDockWidget*>(m_outliner),
+                              static_cast<QDockWidget*>(m_inspector), m_undoDock}) {
+        QAction* toggle = dock->toggleViewAction();
+        toggle->setObjectName(QStringLiteral("toggle_") + dock->objectName());
+        view->addAction(toggle);
+    }
+    view->addSeparator();
+    view->addAction(m_resetLayout);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Controls"), this, [this] {
+        QMessageBox::information(
+            this, tr("Viewport Controls"),
+            tr("<p><b>Select:</b> left click. <b>Frame selection:</b> F.</p>"
+               "<p><b>Fly:</b> hold the right mouse button and move the mouse; W/A/S/D move, "
+               "Space rises, C sinks, Shift is faster, the wheel changes the speed.</p>"
+               "<p><b>Orbit:</b> middle drag or Alt + left drag. <b>Dolly:</b> mouse wheel.</p>"
+               "<p><b>Gizmo:</b> W translate, E rotate, R scale; drag a handle.</p>"));
+    });
+    help->addAction(tr("&About Lucent"), this, [this] {
+        QMessageBox::about(this, tr("About Lucent"),
+                           tr("<p><b>Lucent</b> %1</p><p>A glTF 2.0 scene editor.</p>")
+                               .arg(QCoreApplication::applicationVersion()));
+    });
+}
+
+void MainWindow::createStatusBar()
+{
+    auto addLabel = [this](const QString& name) {
+        auto* label = new QLabel(this);
+        label->setObjectName(name);
+        label->setContentsMargins(6, 0, 6, 0);
+        statusBar()->addPermanentWidget(label);
+        return label;
+    };
+    m_frameLabel = addLabel(QStringLiteral("frameTimeLabel"));
+    m_drawCallLabel = addLabel(QStringLiteral("drawCallLabel"));
+    m_triangleLabel = addLabel(QStringLiteral("triangleLabel"));
+    m_nodeLabel = addLabel(QStringLiteral("nodeCountLabel"));
+    connect(m_viewport, &Viewport::frameRendered, this,
+            [this](double ms, int drawCalls, qint64 triangles) {
+                const QLocale locale;
+                m_frameLabel->setText(tr("Frame: %1 ms").arg(locale.toString(ms, 'f', 1)));
+                m_drawCallLabel->setText(tr("Draw calls: %1").arg(locale.toString(drawCalls)));
+                m_triangleLabel->setText(tr("Triangles: %1").arg(locale.toString(triangles)));
+            });
+    updateNodeCount();
+}
+
+// ---- state shown in the window ---------------------------------------------------------------
+
+QString MainWindow::displayName() const
+{
+    const QString path = m_document->filePath();
+    return path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName();
+}
+
+void MainWindow::updateTitle()
+{
+    setWindowTitle(tr("%1[*] - Lucent").arg(displayName()));
+    setWindowModified(m_document->isModified());
+}
+
+void MainWindow::updateEditActions()
+{
+    const bool selected = m_document->scene().node(m_document->selectedNode()) != nullptr;
+    m_delete->setEnabled(selected);
+    m_duplicate->setEnabled(selected);
+}
+
+void MainWindow::updateNodeCount()
+{
+    m_nodeLabel->setText(tr("Nodes: %1").arg(QLocale().toString(qulonglong(m_document->scene().nodes.size()))));
+}
+
+void MainWindow::reportError(const QString& title, const QString& message)
+{
+    m_lastError = message;
+    emit errorReported(message);
+    if (m_interactive)
+        QMessageBox::critical(this, title, message);
+    else
+        statusBar()->showMessage(message, 5000);
+}
+
+// ---- edit ------------------------------------------------------------------------------------
+
+void MainWindow::deleteSelected()
+{
+    const NodeId id = m_document->selectedNode();
+    if (m_document->scene().node(id))
+        m_document->undoStack()->push(new DeleteNodeCommand(m_document, id));
+}
+
+void MainWindow::duplicateSelected()
+{
+    const NodeId id = m_document->selectedNode();
+    if (m_document->scene().node(id))
+        m_document->undoStack()->push(new DuplicateNodeCommand(m_document, id));
+}
+
+// ---- files -----------------------------------------------------------------------------------
+
+bool MainWindow::maybeSave()
+{
+    if (!m_document->isModified() || !m_interactive)
+        return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved Changes"),
+        tr("\"%1\" has been modified.\nDo you want to save your changes?").arg(displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::newDocument()
+{
+    if (m_loading || !maybeSave())
+        return;
+    m_document->reset(makeDefaultScene(), QString());
+}
+
+void MainWindow::open()
+{
+    if (m_loading || !maybeSave())
+        return;
+    QSettings settings;
+    const QString start = settings.value(QLatin1String(kDirectoryKey),
+                                         QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+                              .toString();
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open Scene"), start, tr("glTF scenes (*.gltf *.glb);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue(QLatin1String(kDirectoryKey), QFileInfo(path).absolutePath());
+    loadFile(path);
+}
+
+bool MainWindow::openFile(const QString& path)
+{
+    if (m_loading || !maybeSave())
+        return false;
+    return loadFile(path);
+}
+
+bool MainWindow::loadFile(const QString& path)
+{
+    m_loading = true;
+    std::optional<ImportResult> result = SceneLoadTask::run(this, path);
+    m_loading = false;
+    const QString name = QFileInfo(path).fileName();
+    if (!result) {
+        statusBar()->showMessage(tr("Opening \"%1\" was cancelled.").arg(name), 5000);
+        return false;
+    }
+    if (!result->ok) {
+        // The document is untouched: the import went into its own ImportResult.
+        reportError(tr("Open Failed"), tr("Could not open \"%1\":\n%2")
+                                           .arg(QDir::toNativeSeparators(path),
+                                                QString::fromStdString(result->error)));
+        if (!QFileInfo::exists(path))
+            m_recent->remove(path);
+        return false;
+    }
+    m_document->reset(std::move(result->scene), QFileInfo(path).absoluteFilePath());
+    m_recent->add(path);
+    for (const std::string& warning : result->warnings)
+        qWarning("%s: %s", qPrintable(name), warning.c_str());
+    if (result->warnings.empty())
+        statusBar()->showMessage(tr("Opened \"%1\".").arg(name), 5000);
+    else
+        statusBar()->showMessage(tr("Opened \"%1\" with %n warning(s); the first: %2", nullptr,
+                                    int(result->warnings.size()))
+                                     .arg(name, QString::fromStdString(result->warnings.front())),
+                                 15000);
+    return true;
+}
+
+bool MainWindow::save()
+{
+    if (m_document->filePath().isEmpty())
+        return saveAs();
+    return saveFile(m_document->filePath());
+}
+
+bool MainWindow::saveAs()
+{
+    QString start = m_document->filePath();
+    if (start.isEmpty()) {
+        const QString dir = QSettings().value(QLatin1String(kDirectoryKey),
+                                              QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+                                .toString();
+        start = QDir(dir).filePath(tr("Untitled") + QStringLiteral(".gltf"));
+    }
+    QFileDialog dialog(this, tr("Save Scene As"), start);
+    dialog.setAcceptMode(QFileDialog::AcceptSave);
+    const QString gltf = tr("glTF (*.gltf)"), glb = tr("Binary glTF (*.glb)");
+    dialog.setNameFilters({gltf, glb});
+    const bool isGlb = start.endsWith(QLatin1String(".glb"), Qt::CaseInsensitive);
+    dialog.selectNameFilter(isGlb ? glb : gltf);
+    dialog.setDefaultSuffix(isGlb ? QStringLiteral("glb") : QStringLiteral("gltf"));
+    connect(&dialog, &QFileDialog::filterSelected, &dialog, [&dialog, glb](const QString& filter) {
+        dialog.setDefaultSuffix(filter == glb ? QStringLiteral("glb") : QStringLiteral("gltf"));
+    });
+    if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty())
+        return false;
+    const QString path = dialog.selectedFiles().constFirst();
+    QSettings().setValue(QLatin1String(kDirectoryKey), QFileInfo(path).absolutePath());
+    return saveFile(path);
+}
+
+bool MainWindow::saveFile(const QString& path)
+{
+    const std::string error = GltfExporter::save(m_document->scene(), QFile::encodeName(path).toStdString());
+    if (!error.empty()) {
+        reportError(tr("Save Failed"), tr("Could not save \"%1\":\n%2")
+                                           .arg(QDir::toNativeSeparators(path), QString::fromStdString(error)));
+        return false;
+    }
+    m_document->setFilePath(QFileInfo(path).absoluteFilePath());
+    m_document->markSaved();
+    m_recent->add(path);
+    updateTitle();
+    statusBar()->showMessage(tr("Saved \"%1\".").arg(QFileInfo(path).fileName()), 5000);
+    return true;
+}
+
+// ---- layout ----------------------------------------------------------------------------------
+
+void MainWindow::resetLayout()
+{
+    // Re-adding a dock moves it: this is the layout a first start gets.
+    for (QDockWidget* dock : {static_cast<QDockWidget*>(m_outliner),
+                              static_cast<QDockWidget*>(m_inspector), m_undoDock}) {
+        dock->setFloating(false);
+        dock->show();
+    }
+    addDockWidget(Qt::LeftDockWidgetArea, m_outliner);
+    addDockWidget(Qt::RightDockWidgetArea, m_inspector);
+    addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
+    splitDockWidget(m_inspector, m_undoDock, Qt::Vertical);
+    resizeDocks({m_outliner, m_inspector}, {260, 320}, Qt::Horizontal);
+    resizeDocks({m_inspector, m_undoDock}, {480, 200}, Qt::Vertical);
+}
+
+void MainWindow::saveLayout() const
+{
+    QSettings settings;
+    settings.setValue(QLatin1String(kGeometryKey), saveGeometry());
+    settings.setValue(QLatin1String(kStateKey), saveState(kLayoutVersion));
+}
+
+bool MainWindow::restoreLayout()
+{
+    QSettings settings;
+    const QByteArray geometry = settings.value(QLatin1String(kGeometryKey)).toByteArray();
+    const QByteArray state = settings.value(QLatin1String(kStateKey)).toByteArray();
+    if (!geometry.isEmpty())
+        restoreGeometry(geometry);
+    return !state.isEmpty() && restoreState(state, kLayoutVersion);
+}
+
+// ---- events ----------------------------------------------------------------------------------
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (m_loading || !maybeSave()) {
+        event->ignore();
+        return;
+    }
+    saveLayout();
+    event->accept();
+}
+
+QString MainWindow::sceneFileFromDrop(const QMimeData* mime)
+{
+    if (!mime || !mime->hasUrls())
+        return {};
+    for (const QUrl& url : mime->urls()) {
+        const QString path = url.toLocalFile();
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        if (!path.isEmpty() && (suffix == QLatin1String("gltf") || suffix == QLatin1String("glb")))
+            return path;
+    }
+    return {};
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (!sceneFileFromDrop(event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QString path = sceneFileFromDrop(event->mimeData());
+    if (path.isEmpty())
+        return;
+    event->acceptProposedAction();
+    // Open after the drop has finished: the load runs an event loop of its own, and the drag
+    // source is still waiting for this drop to complete.
+    QTimer::singleShot(0, this, [this, path] { openFile(path); });
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    switch (event->type()) {
+    case QEvent::DragEnter:
+    case QEvent::DragMove: {
+        auto* drag = static_cast<QDragMoveEvent*>(event);
+        if (sceneFileFromDrop(drag->mimeData()).isEmpty())
+            break;
+        drag->acceptProposedAction();
+        return true;
+    }
+    case QEvent::Drop: {
+        auto* drop = static_cast<QDropEvent*>(event);
+        if (sceneFileFromDrop(drop->mimeData()).isEmpty())
+            break;
+        dropEvent(drop);
+        return true;
+    }
+    default:
+        break;
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+} // namespace lucent

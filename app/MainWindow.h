@@ -1,0 +1,121 @@
+#pragma once
+// The editor window: the Viewport in the centre, Outliner / Inspector / Undo History docks,
+// File / Edit / View menus, unsaved-changes prompts, layout persistence and the status bar.
+
+#include "document/Document.h"
+
+#include <QMainWindow>
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QUndoView;
+
+namespace lucent {
+
+class InspectorDock;
+class OutlinerDock;
+class RecentFiles;
+class Viewport;
+
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+public:
+    /// Starts with the built-in default scene and the layout saved by the last session.
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Document* document() const { return m_document; }
+    Viewport* viewport() const { return m_viewport; }
+    OutlinerDock* outlinerDock() const { return m_outliner; }
+    InspectorDock* inspectorDock() const { return m_inspector; }
+    QDockWidget* undoDock() const { return m_undoDock; }
+    RecentFiles* recentFiles() const { return m_recent; }
+    QAction* undoAction() const { return m_undo; }
+    QAction* redoAction() const { return m_redo; }
+    QAction* deleteAction() const { return m_delete; }
+    QAction* duplicateAction() const { return m_duplicate; }
+
+    /// Interactive (the default): errors and questions are message boxes. Non-interactive (tests,
+    /// scripted use): errors are only recorded (lastError(), errorReported()) and the
+    /// unsaved-changes question is answered "Discard".
+    void setInteractive(bool interactive) { m_interactive = interactive; }
+    bool isInteractive() const { return m_interactive; }
+    /// The last error reported to the user; empty when there was none.
+    QString lastError() const { return m_lastError; }
+
+    /// Asks about unsaved changes, then loads `path`. On failure the error is reported and the
+    /// open document stays as it was. Returns whether the file is now open.
+    bool openFile(const QString& path);
+    /// Writes the document to `path` (.gltf or .glb) and makes it the document's file.
+    bool saveFile(const QString& path);
+    /// Geometry and dock layout to QSettings (also done on close).
+    void saveLayout() const;
+    /// Restores what saveLayout() stored; false when nothing was stored.
+    bool restoreLayout();
+
+public slots:
+    void newDocument();
+    void open();
+    bool save();
+    bool saveAs();
+    void resetLayout();
+
+signals:
+    void errorReported(const QString& message);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void createActions();
+    void createMenus();
+    void createDocks();
+    void createStatusBar();
+    bool maybeSave();
+    bool loadFile(const QString& path);
+    void reportError(const QString& title, const QString& message);
+    void updateTitle();
+    void updateEditActions();
+    void updateNodeCount();
+    void deleteSelected();
+    void duplicateSelected();
+    QString displayName() const;
+    /// The first .gltf/.glb among dropped URLs, or empty.
+    static QString sceneFileFromDrop(const QMimeData* mime);
+
+    Document* m_document;
+    Viewport* m_viewport;
+    OutlinerDock* m_outliner = nullptr;
+    InspectorDock* m_inspector = nullptr;
+    QDockWidget* m_undoDock = nullptr;
+    QUndoView* m_undoView = nullptr;
+    RecentFiles* m_recent = nullptr;
+
+    QAction* m_new = nullptr;
+    QAction* m_open = nullptr;
+    QAction* m_save = nullptr;
+    QAction* m_saveAs = nullptr;
+    QAction* m_quit = nullptr;
+    QAction* m_undo = nullptr;
+    QAction* m_redo = nullptr;
+    QAction* m_delete = nullptr;
+    QAction* m_duplicate = nullptr;
+    QAction* m_resetLayout = nullptr;
+    QMenu* m_recentMenu = nullptr;
+
+    QLabel* m_frameLabel = nullptr;
+    QLabel* m_drawCallLabel = nullptr;
+    QLabel* m_triangleLabel = nullptr;
+    QLabel* m_nodeLabel = nullptr;
+
+    bool m_interactive = true;
+    bool m_loading = false;
+    QString m_lastError;
+};
+
+} // namespace lucent

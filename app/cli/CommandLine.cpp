@@ -1,0 +1,41 @@
+#include "CommandLine.h"
+
+#include "InfoCommand.h"
+#include "RenderCommand.h"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace lucent {
+
+namespace {
+void printUsage()
+{
+    std::puts("usage:\n"
+              "  lucent [SCENE]                    open the editor (default scene if none)\n"
+              "  lucent render [SCENE] -o FILE [--width W --height H] [--camera NAME]\n"
+              "                                    render a frame headless (.png sRGB, .exr linear)\n"
+              "  lucent info SCENE [--json]        print what the scene holds\n"
+              "  lucent --help                     this text");
+}
+} // namespace
+
+int runCommandLine(int argc, char** argv)
+{
+    if (argc < 2)
+        return -1;
+    std::vector<std::string> args(argv + 2, argv + argc);
+    if (std::strcmp(argv[1], "render") == 0)
+        return runRenderCommand(args);
+    if (std::strcmp(argv[1], "info") == 0)
+        return runInfoCommand(args);
+    if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+        printUsage();
+        return 0;
+    }
+    return -1;
+}
+
+} // namespace lucent

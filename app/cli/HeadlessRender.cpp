@@ -1,0 +1,45 @@
+#include "HeadlessRender.h"
+
+#include "ImageFile.h"
+#include "Renderer.h"
+#include "ShaderRoot.h"
+#include "context/EglContext.h"
+#include "document/RenderSceneBuilder.h"
+
+#include <QCoreApplication>
+
+#include <filesystem>
+
+namespace lucent {
+
+std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& req)
+{
+    if (req.width <= 0 || req.height <= 0 || req.width > 16384 || req.height > 16384)
+        return "width and height must be between 1 and 16384";
+    try {
+        EglContext context;
+        std::filesystem::path exeDir;
+        if (QCoreApplication::instance())
+            exeDir = QCoreApplication::applicationDirPath().toStdString();
+        Renderer renderer(findShaderRoot(exeDir));
+        RenderScene rs = RenderSceneBuilder::build(scene);
+        renderer.updateScene(rs, RenderChangeAll);
+        RenderCamera camera;
+        if (!RenderSceneBuilder::sceneCamera(scene, req.cameraName, &camera)) {
+            if (!req.cameraName.empty())
+                return "the scene has no camera named \"" + req.cameraName + "\"";
+            camera = RenderSceneBuilder::framingCamera(rs);
+        }
+        renderer.render(camera, req.width, req.height);
+        std::string ext = std::filesystem::path(req.output).extension().string();
+        if (ext == ".exr" || ext == ".EXR")
+            writeLinearImage(req.output, req.width, req.height, renderer.readLinear());
+        else
+            writeDisplayImage(req.output, req.width, req.height, renderer.readDisplay());
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return {};
+}
+
+} // namespace lucent

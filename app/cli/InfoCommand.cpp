@@ -1,0 +1,68 @@
+#include "InfoCommand.h"
+
+#include "SceneArgument.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include <cstdio>
+
+namespace lucent {
+
+QJsonObject sceneInfo(const Scene& scene)
+{
+    QJsonObject o;
+    o["nodes"] = qint64(scene.nodes.size());
+    o["meshes"] = qint64(scene.meshes.size());
+    o["triangles"] = qint64(scene.worldTriangleCount());
+    o["materials"] = qint64(scene.materials.size());
+    o["textures"] = qint64(scene.textures.size());
+    o["cameras"] = qint64(scene.cameras.size());
+    o["lights"] = qint64(scene.lights.size());
+    o["animations"] = scene.animationCount;
+    QJsonArray ext;
+    for (const std::string& e : scene.extensionsUsed)
+        ext.append(QString::fromStdString(e));
+    o["extensionsUsed"] = ext;
+    return o;
+}
+
+int runInfoCommand(const std::vector<std::string>& args)
+{
+    bool json = false;
+    std::string path;
+    for (const std::string& a : args) {
+        if (a == "--json")
+            json = true;
+        else if (!a.empty() && a[0] == '-') {
+            std::fprintf(stderr, "lucent info: unknown option %s\n", a.c_str());
+            return 2;
+        } else if (path.empty())
+            path = a;
+        else {
+            std::fprintf(stderr, "lucent info: more than one scene given\n");
+            return 2;
+        }
+    }
+    if (path.empty()) {
+        std::fprintf(stderr, "lucent info: a SCENE file is required\n");
+        return 2;
+    }
+    Scene scene;
+    if (!loadSceneArgument(path, &scene))
+        return 1;
+    QJsonObject info = sceneInfo(scene);
+    if (json) {
+        std::printf("%s\n", QJsonDocument(info).toJson(QJsonDocument::Compact).constData());
+        return 0;
+    }
+    for (const char* key : {"nodes", "meshes", "triangles", "materials", "textures", "cameras", "lights", "animations"})
+        std::printf("%-12s %lld\n", key, info[key].toVariant().toLongLong());
+    std::printf("%-12s", "extensions");
+    for (const auto& e : info["extensionsUsed"].toArray())
+        std::printf(" %s", e.toString().toUtf8().constData());
+    std::printf("\n");
+    return 0;
+}
+
+} // namespace lucent

@@ -1,0 +1,105 @@
+#include "Document.h"
+
+namespace lucent {
+
+Document::Document(QObject* parent) : QObject(parent) {}
+
+void Document::setFilePath(const QString& path)
+{
+    if (path == m_filePath)
+        return;
+    m_filePath = path;
+    emit filePathChanged(path);
+}
+
+void Document::reset(Scene scene, const QString& filePath)
+{
+    m_undoStack.clear();
+    m_scene = std::move(scene);
+    m_selected = kNoNode;
+    setFilePath(filePath);
+    m_undoStack.setClean();
+    ++m_version;
+    emit sceneReset();
+    emit selectionChanged(kNoNode);
+    emit changed(ChangeAll);
+}
+
+void Document::setSelectedNode(NodeId id)
+{
+    if (id != kNoNode && !m_scene.node(id))
+        id = kNoNode;
+    if (id == m_selected)
+        return;
+    m_selected = id;
+    emit selectionChanged(id);
+}
+
+void Document::touch(ChangeFlags what)
+{
+    if (what & ~ChangeNames)
+        ++m_version;
+    emit changed(what);
+}
+
+void Document::setNodeName(NodeId id, const std::string& name)
+{
+    Node* n = m_scene.node(id);
+    if (!n)
+        return;
+    n->name = name;
+    emit nodeChanged(id, ChangeNames);
+    touch(ChangeNames);
+}
+
+void Document::setNodeTransform(NodeId id, const Transform& t)
+{
+    Node* n = m_scene.node(id);
+    if (!n)
+        return;
+    n->transform = t;
+    emit nodeChanged(id, ChangeTransforms);
+    touch(ChangeTransforms | ChangeLights | ChangeCameras);
+}
+
+NodeSubtree Document::removeSubtree(NodeId id, NodeId* parent, int* index)
+{
+    const Node* n = m_scene.node(id);
+    if (parent)
+        *parent = n ? n->parent : kNoNode;
+    NodeSubtree s = m_scene.removeSubtree(id, index);
+    if (m_selected != kNoNode && !m_scene.node(m_selected)) {
+        m_selected = kNoNode;
+        emit selectionChanged(kNoNode);
+    }
+    emit structureChanged();
+    touch(ChangeStructure | ChangeTransforms | ChangeLights | ChangeCameras);
+    return s;
+}
+
+void Document::insertSubtree(const NodeSubtree& subtree, NodeId parent, int index)
+{
+    m_scene.insertSubtree(subtree, parent, index);
+    emit structureChanged();
+    touch(ChangeStructure | ChangeTransforms | ChangeLights | ChangeCameras);
+}
+
+void Document::moveNode(NodeId id, NodeId newParent, int index, const Transform& newLocal)
+{
+    NodeSubtree s = m_scene.removeSubtree(id, nullptr);
+    s.nodes.front().transform = newLocal;
+    m_scene.insertSubtree(s, newParent, index);
+    emit structureChanged();
+    touch(ChangeStructure | ChangeTransforms | ChangeLights | ChangeCameras);
+}
+
+void Document::setMaterial(int index, const Material& m)
+{
+    if (index < 0 || index >= int(m_scene.materials.size()))
+        return;
+    m_scene.materials[index] = m;
+    emit materialChanged(index);
+    touch(ChangeMaterials);
+}
+
+} // namespace lucent

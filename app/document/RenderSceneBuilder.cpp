@@ -1,0 +1,205 @@
+#include "RenderSceneBuilder.h"
+
+#include "Document.h"
+#include "RenderSettings.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace lucent {
+
+namespace {
+
+shared::GpuMaterial toGpu(const Material& m)
+{
+    shared::GpuMaterial g{};
+    g.baseColorFactor = m.baseColorFactor;
+    g.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
+    g.metallic = m.metallicFactor;
+    g.roughness = m.roughnessFactor;
+    g.normalScale = m.normalScale;
+    g.occlusionStrength = m.occlusionStrength;
+    g.baseColorTexture = m.baseColorTexture.texture;
+    g.metallicRoughnessTexture = m.metallicRoughnessTexture.texture;
+    g.normalTexture = m.normalTexture.texture;
+    g.occlusionTexture = m.occlusionTexture.texture;
+    g.emissiveTexture = m.emissiveTexture.texture;
+    g.alphaMode = m.alphaMode == AlphaMode::Mask ? ALPHA_MASK : m.alphaMode == AlphaMode::Blend ? ALPHA_BLEND : ALPHA_OPAQUE;
+    g.alphaCutoff = m.alphaCutoff;
+    g.doubleSided = m.doubleSided ? 1 : 0;
+    return g;
+}
+
+shared::GpuLight toGpu(const Light& l, const glm::mat4& world, bool castsShadow)
+{
+    shared::GpuLight g{};
+    int type = l.type == Light::Type::Directional ? LIGHT_DIRECTIONAL : l.type == Light::Type::Spot ? LIGHT_SPOT : LIGHT_POINT;
+    g.positionType = glm::vec4(glm::vec3(world[3]), float(type));
+    glm::vec3 dir = glm::normalize(glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f));
+    g.directionRange = glm::vec4(dir, l.range);
+    g.colorIntensity = glm::vec4(l.color * l.intensity, 0.0f);
+    float cosOuter = std::cos(l.outerConeAngle);
+    float cosInner = std::cos(l.innerConeAngle);
+    g.cone = glm::vec4(cosOuter, 1.0f / std::max(cosInner - cosOuter, 1e-4f), castsShadow ? 1.0f : 0.0f, 0.0f);
+    return g;
+}
+
+} // namespace
+
+RenderScene RenderSceneBuilder::build(const Scene& scene)
+{
+    RenderScene rs;
+    // Geometry: every triangle primitive of every mesh, once; instances reference meshes.
+    for (const Mesh& mesh : scene.meshes) {
+        RenderMesh rm;
+        rm.firstPrimitive = std::uint32_t(rs.primitives.size());
+        for (const Primitive& p : mesh.primitives) {
+            if (p.mode != PrimitiveMode::Triangles || p.positions.empty())
+                continue;
+            RenderPrimitive rp;
+            rp.baseVertex = std::int32_t(rs.vertices.size());
+            rp.firstIndex = std::uint32_t(rs.indices.size());
+            rp.material = p.material;
+            rp.boundsMin = glm::vec3(INFINITY);
+            rp.boundsMax = glm::vec3(-INFINITY);
+            for (std::size_t i = 0; i < p.positions.size(); ++i) {
+                RenderVertex v{};
+                v.position = p.positions[i];
+                v.normal = i < p.normals.size() ? p.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
+                v.uv = i < p.texcoords0.size() ? p.texcoords0[i] : glm::vec2(0.0f);
+                v.tangent = i < p.tangents.size() ? p.tangents[i] : glm::vec4(0.0f);
+                rs.vertices.push_back(v);
+                // NaN and Inf vertices stay out of the bounds (they would poison framing).
+                if (std::isfinite(v.position.x) && std::isfinite(v.position.y) && std::isfinite(v.position.z)) {
+                    rp.boundsMin = glm::min(rp.boundsMin, v.position);
+                    rp.boundsMax = glm::max(rp.boundsMax, v.position);
+                }
+            }
+            if (p.indices.empty()) {
+                for (std::size_t i = 0; i < p.positions.size() / 3 * 3; ++i)
+                    rs.indices.push_back(std::uint32_t(i));
+            } else {
+                rs.indices.insert(rs.indices.end(), p.indices.begin(), p.indices.end());
+            }
+            rp.indexCount = std::uint32_t(rs.indices.size()) - rp.firstIndex;
+            rs.primitives.push_back(rp);
+        }
+        rm.primitiveCount = std::uint32_t(rs.primitives.size()) - rm.firstPrimitive;
+        rs.meshes.push_back(rm);
+    }
+    for (const Material& m : scene.materials)
+        rs.materials.push_back(toGpu(m));
+
+    // Textures: sRGB where a material uses them for colour (base colour, emissive).
+    std::vector<bool> srgb(scene.textures.size(), false);
+    for (const Material& m : scene.materials)
+        for (const TextureRef* r : {&m.baseColorTexture, &m.emissiveTexture})
+            if (r->valid() && r->texture < int(srgb.size()))
+                srgb[r->texture] = true;
+    for (std::size_t i = 0; i < scene.textures.size(); ++i) {
+        const Texture& t = scene.textures[i];
+        RenderTexture rt;
+        if (t.image >= 0 && t.image < int(scene.images.size()) && scene.images[t.image].pixels) {
+            const auto& px = scene.images[t.image].pixels;
+            rt.width = px->width;
+            rt.height = px->height;
+            // Alias the document's pixels: no copy, and they outlive the render scene.
+            rt.rgba = std::shared_ptr<const std::vector<std::uint8_t>>(px, &px->rgba);
+            rt.data = px->rgba.data();
+        }
+        rt.srgb = srgb[i];
+        if (t.sampler >= 0 && t.sampler < int(scene.samplers.size())) {
+            const Sampler& s = scene.samplers[t.sampler];
+            rt.wrapS = s.wrapS;
+            rt.wrapT = s.wrapT;
+            if (s.minFilter)
+                rt.minFilter = s.minFilter;
+            if (s.magFilter)
+                rt.magFilter = s.magFilter;
+        }
+        rs.textures.push_back(rt);
+    }
+
+    bool shadowAssigned = false;
+    for (NodeId id : scene.depthFirst()) {
+        const Node& n = *scene.node(id);
+        if (n.mesh < 0 && n.light < 0)
+            continue;
+        glm::mat4 world = scene.worldMatrix(id);
+        if (n.mesh >= 0 && n.mesh < int(rs.meshes.size()))
+            rs.instances.push_back(RenderInstance{world, std::uint32_t(n.mesh), id});
+        if (n.light >= 0 && n.light < int(scene.lights.size())) {
+            const Light& l = scene.lights[n.light];
+            bool shadow = l.type == Light::Type::Directional && !shadowAssigned;
+            shadowAssigned |= shadow;
+            rs.lights.push_back(toGpu(l, world, shadow));
+        }
+    }
+    return rs;
+}
+
+unsigned RenderSceneBuilder::renderChanges(unsigned doc)
+{
+    if (doc == ChangeAll)
+        return RenderChangeAll;
+    unsigned r = 0;
+    if (doc & (ChangeTransforms | ChangeStructure))
+        r |= RenderChangeInstances | RenderChangeLights;
+    if (doc & ChangeMaterials)
+        r |= RenderChangeMaterials;
+    if (doc & ChangeGeometry)
+        r |= RenderChangeGeometry | RenderChangeTextures;
+    if (doc & ChangeLights)
+        r |= RenderChangeLights;
+    return r;
+}
+
+bool RenderSceneBuilder::sceneCamera(const Scene& scene, const std::string& name, RenderCamera* out)
+{
+    for (NodeId id : scene.depthFirst()) {
+        const Node& n = *scene.node(id);
+        if (n.camera < 0 || n.camera >= int(scene.cameras.size()))
+            continue;
+        const Camera& c = scene.cameras[n.camera];
+        if (!name.empty() && n.name != name && c.name != name)
+            continue;
+        glm::mat4 world = scene.worldMatrix(id);
+        // Cameras look down -Z; drop scale from the node so the view stays orthonormal.
+        glm::vec3 pos(world[3]);
+        glm::vec3 fwd = glm::normalize(glm::mat3(world) * glm::vec3(0, 0, -1));
+        glm::vec3 up = glm::normalize(glm::mat3(world) * glm::vec3(0, 1, 0));
+        out->view = glm::lookAt(pos, pos + fwd, up);
+        out->orthographic = c.type == Camera::Type::Orthographic;
+        out->yfov = c.yfov > 0.0f ? c.yfov : 0.8f;
+        out->ymag = c.ymag;
+        out->znear = c.znear > 0.0f ? c.znear : 0.05f;
+        out->zfar = c.zfar;
+        return true;
+    }
+    return false;
+}
+
+RenderCamera RenderSceneBuilder::framingCamera(const RenderScene& rs, float yfov)
+{
+    glm::vec3 lo, hi;
+    rs.worldBounds(lo, hi);
+    if (lo.x > hi.x) {
+        lo = glm::vec3(-1.0f);
+        hi = glm::vec3(1.0f);
+    }
+    glm::vec3 center = 0.5f * (lo + hi);
+    float radius = std::max(0.5f * glm::length(hi - lo), 1e-3f);
+    float dist = radius / std::sin(0.5f * yfov) * 1.05f;
+    // A three-quarter view from the front, slightly above.
+    glm::vec3 dir = glm::normalize(glm::vec3(0.45f, 0.35f, 1.0f));
+    RenderCamera cam;
+    cam.yfov = yfov;
+    cam.view = glm::lookAt(center + dir * dist, center, glm::vec3(0, 1, 0));
+    cam.znear = std::max(dist - radius * 1.5f, dist * 1e-3f);
+    cam.znear = std::min(cam.znear, dist * 0.1f);
+    cam.zfar = dist + radius * 2.0f;
+    return cam;
+}
+
+} // namespace lucent

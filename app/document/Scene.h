@@ -1,0 +1,212 @@
+#pragma once
+// The editable scene: plain data, no Qt, no GL. The Document owns one and every edit goes through
+// a command, so these types stay simple values that compare and copy exactly (undo relies on it).
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lucent {
+
+using NodeId = std::uint64_t;
+constexpr NodeId kNoNode = 0;
+
+/// Local transform as glTF TRS. A glTF `matrix` is decomposed on import.
+struct Transform
+{
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f};
+
+    glm::mat4 matrix() const;
+    bool operator==(const Transform&) const = default;
+};
+
+/// A texture slot of a material: which glTF texture, and which UV set.
+struct TextureRef
+{
+    int texture = -1;
+    int texCoord = 0;
+    bool valid() const { return texture >= 0; }
+    bool operator==(const TextureRef&) const = default;
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+/// glTF metallic-roughness material (plus emissive strength).
+struct Material
+{
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f};
+    TextureRef baseColorTexture;
+    float metallicFactor = 1.0f;
+    float roughnessFactor = 1.0f;
+    TextureRef metallicRoughnessTexture;
+    TextureRef normalTexture;
+    float normalScale = 1.0f;
+    TextureRef occlusionTexture;
+    float occlusionStrength = 1.0f;
+    glm::vec3 emissiveFactor{0.0f};
+    TextureRef emissiveTexture;
+    float emissiveStrength = 1.0f; ///< KHR_materials_emissive_strength
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+    bool operator==(const Material&) const = default;
+};
+
+/// Decoded RGBA8 pixels, shared between copies of the scene (undo snapshots copy scenes cheaply).
+struct ImagePixels
+{
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba; ///< width * height * 4 bytes
+    bool operator==(const ImagePixels&) const = default;
+};
+
+/// A glTF image: the encoded file bytes (written back unchanged on save) and decoded pixels.
+struct Image
+{
+    std::string name;
+    std::string uri;      ///< original relative file name, or empty when embedded
+    std::string mimeType; ///< image/png or image/jpeg
+    std::shared_ptr<const std::vector<std::uint8_t>> encoded;
+    std::shared_ptr<const ImagePixels> pixels; ///< null when the image failed to decode
+    bool operator==(const Image& o) const;
+};
+
+/// glTF sampler; values are the GL enums glTF uses.
+struct Sampler
+{
+    int magFilter = 0; ///< 0 = unset
+    int minFilter = 0;
+    int wrapS = 10497; ///< GL_REPEAT
+    int wrapT = 10497;
+    bool operator==(const Sampler&) const = default;
+};
+
+struct Texture
+{
+    std::string name;
+    int image = -1;
+    int sampler = -1;
+    bool operator==(const Texture&) const = default;
+};
+
+enum class PrimitiveMode { Points = 0, Lines = 1, LineLoop = 2, LineStrip = 3, Triangles = 4, TriangleStrip = 5, TriangleFan = 6 };
+
+/// One draw of a mesh. Triangle strips and fans are converted to lists on import.
+struct Primitive
+{
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;  ///< empty: computed flat on import
+    std::vector<glm::vec2> texcoords0;
+    std::vector<glm::vec4> tangents; ///< xyz tangent, w handedness; may be empty
+    std::vector<std::uint32_t> indices;
+    int material = -1;
+    PrimitiveMode mode = PrimitiveMode::Triangles;
+    std::size_t triangleCount() const;
+    bool operator==(const Primitive&) const = default;
+};
+
+struct Mesh
+{
+    std::string name;
+    std::vector<Primitive> primitives;
+    std::size_t triangleCount() const;
+    bool operator==(const Mesh&) const = default;
+};
+
+struct Camera
+{
+    enum class Type { Perspective, Orthographic };
+    std::string name;
+    Type type = Type::Perspective;
+    float yfov = 0.8f;        ///< radians
+    float aspectRatio = 0.0f; ///< 0 = from the viewport
+    float znear = 0.05f;
+    float zfar = 0.0f;        ///< 0 = infinite
+    float xmag = 1.0f, ymag = 1.0f;
+    bool operator==(const Camera&) const = default;
+};
+
+/// KHR_lights_punctual light. Points down its node's -Z.
+struct Light
+{
+    enum class Type { Directional, Point, Spot };
+    std::string name;
+    Type type = Type::Point;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f; ///< candela (point, spot) or lux (directional)
+    float range = 0.0f;     ///< 0 = infinite
+    float innerConeAngle = 0.0f;
+    float outerConeAngle = 0.7853982f;
+    bool operator==(const Light&) const = default;
+};
+
+struct Node
+{
+    NodeId id = kNoNode;
+    std::string name;
+    Transform transform;
+    int mesh = -1;
+    int camera = -1;
+    int light = -1;
+    NodeId parent = kNoNode;
+    std::vector<NodeId> children;
+    bool operator==(const Node&) const = default;
+};
+
+/// A node and all its descendants, detached from a scene: what Delete removes and Undo restores.
+struct NodeSubtree
+{
+    std::vector<Node> nodes; ///< nodes[0] is the subtree root; parent links inside are kept
+    bool operator==(const NodeSubtree&) const = default;
+};
+
+struct Scene
+{
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;
+    std::vector<Image> images;
+    std::vector<Sampler> samplers;
+    std::vector<Texture> textures;
+    std::vector<Camera> cameras;
+    std::vector<Light> lights;
+    std::map<NodeId, Node> nodes;
+    std::vector<NodeId> roots;
+    NodeId nextNodeId = 1;
+    int animationCount = 0;                   ///< kept for `lucent info`; played from #3 on
+    std::vector<std::string> extensionsUsed;  ///< as read from the file
+
+    /// Content equality; nextNodeId is an allocator counter, not content, and is ignored.
+    bool operator==(const Scene&) const;
+
+    const Node* node(NodeId id) const;
+    Node* node(NodeId id);
+    /// Children list the node sits in: its parent's children or the roots.
+    const std::vector<NodeId>& siblings(NodeId id) const;
+    std::vector<NodeId>& siblings(NodeId id);
+    glm::mat4 worldMatrix(NodeId id) const;
+    bool isAncestor(NodeId ancestor, NodeId node) const;
+    /// Depth-first, parents before children, roots in order.
+    std::vector<NodeId> depthFirst() const;
+
+    NodeSubtree extractSubtree(NodeId root) const;
+    /// Removes a subtree; returns it with the index it had among its siblings.
+    NodeSubtree removeSubtree(NodeId root, int* indexInSiblings = nullptr);
+    /// Inserts a subtree under `parent` (kNoNode = a root) at `index` (-1 = at the end).
+    void insertSubtree(const NodeSubtree& subtree, NodeId parent, int index);
+
+    /// Structural equality that ignores node ids (a saved and reopened file renumbers them).
+    bool equivalent(const Scene& other) const;
+    std::size_t worldTriangleCount() const;
+};
+
+} // namespace lucent

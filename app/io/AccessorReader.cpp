@@ -1,0 +1,144 @@
+#include "AccessorReader.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace lucent {
+
+namespace {
+int componentBytes(int type)
+{
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_INT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    default: return 0;
+    }
+}
+
+float toFloat(const unsigned char* p, int type, bool normalized)
+{
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); return f; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? float(*p) / 255.0f : float(*p);
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        auto v = static_cast<std::int8_t>(*p);
+        return normalized ? std::max(float(v) / 127.0f, -1.0f) : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        std::uint16_t v; std::memcpy(&v, p, 2);
+        return normalized ? float(v) / 65535.0f : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        std::int16_t v; std::memcpy(&v, p, 2);
+        return normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, p, 4); return float(v); }
+    case TINYGLTF_COMPONENT_TYPE_INT: { std::int32_t v; std::memcpy(&v, p, 4); return float(v); }
+    }
+    return 0.0f;
+}
+} // namespace
+
+std::size_t AccessorReader::count(int accessor) const
+{
+    if (accessor < 0 || accessor >= int(m_model.accessors.size()))
+        return 0;
+    return m_model.accessors[accessor].count;
+}
+
+bool AccessorReader::locate(int index, int components, const unsigned char** base, std::size_t* stride,
+                            std::size_t* elementSize, std::string* error) const
+{
+    if (index < 0 || index >= int(m_model.accessors.size())) {
+        *error = "accessor " + std::to_string(index) + " does not exist";
+        return false;
+    }
+    const tinygltf::Accessor& a = m_model.accessors[index];
+    int cb = componentBytes(a.componentType);
+    int nc = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
+    if (cb == 0 || nc <= 0 || (components > 0 && nc != components)) {
+        *error = "accessor " + std::to_string(index) + " has an unexpected type";
+        return false;
+    }
+    *elementSize = std::size_t(cb) * nc;
+    if (a.bufferView < 0) {
+        *base = nullptr; // all zeros (sparse-only accessors are completed in #3)
+        *stride = *elementSize;
+        return true;
+    }
+    if (a.bufferView >= int(m_model.bufferViews.size())) {
+        *error = "accessor " + std::to_string(index) + " names a missing buffer view";
+        return false;
+    }
+    const tinygltf::BufferView& v = m_model.bufferViews[a.bufferView];
+    if (v.buffer < 0 || v.buffer >= int(m_model.buffers.size())) {
+        *error = "buffer view " + std::to_string(a.bufferView) + " names a missing buffer";
+        return false;
+    }
+    const tinygltf::Buffer& b = m_model.buffers[v.buffer];
+    *stride = v.byteStride ? v.byteStride : *elementSize;
+    // Every element must lie inside both the view and the buffer.
+    std::size_t need = a.count == 0 ? 0 : a.byteOffset + (a.count - 1) * *stride + *elementSize;
+    if (v.byteOffset + v.byteLength > b.data.size() || need > v.byteLength) {
+        *error = "accessor " + std::to_string(index) + " reads past the end of its buffer";
+        return false;
+    }
+    *base = b.data.data() + v.byteOffset + a.byteOffset;
+    return true;
+}
+
+bool AccessorReader::readFloats(int index, int components, std::vector<float>* out, std::string* error) const
+{
+    const unsigned char* base = nullptr;
+    std::size_t stride = 0, elementSize = 0;
+    if (!locate(index, components, &base, &stride, &elementSize, error))
+        return false;
+    const tinygltf::Accessor& a = m_model.accessors[index];
+    int cb = componentBytes(a.componentType);
+    out->assign(a.count * std::size_t(components), 0.0f);
+    if (!base)
+        return true;
+    for (std::size_t i = 0; i < a.count; ++i)
+        for (int c = 0; c < components; ++c)
+            (*out)[i * components + c] = toFloat(base + i * stride + std::size_t(c) * cb, a.componentType, a.normalized);
+    return true;
+}
+
+bool AccessorReader::readIndices(int index, std::vector<std::uint32_t>* out, std::string* error) const
+{
+    const unsigned char* base = nullptr;
+    std::size_t stride = 0, elementSize = 0;
+    if (!locate(index, 1, &base, &stride, &elementSize, error))
+        return false;
+    const tinygltf::Accessor& a = m_model.accessors[index];
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+        *error = "index accessor " + std::to_string(index) + " is not unsigned";
+        return false;
+    }
+    out->resize(a.count);
+    for (std::size_t i = 0; i < a.count; ++i) {
+        const unsigned char* p = base ? base + i * stride : nullptr;
+        std::uint32_t v = 0;
+        if (p) {
+            if (elementSize == 1)
+                v = *p;
+            else if (elementSize == 2) {
+                std::uint16_t s; std::memcpy(&s, p, 2); v = s;
+            } else
+                std::memcpy(&v, p, 4);
+        }
+        (*out)[i] = v;
+    }
+    return true;
+}
+
+} // namespace lucent

@@ -1,0 +1,32 @@
+#pragma once
+// Reads glTF accessors into floats or indices with every bound checked, so a malformed file
+// gives an error instead of reading past a buffer.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tinygltf {
+class Model;
+}
+
+namespace lucent {
+
+class AccessorReader
+{
+public:
+    explicit AccessorReader(const tinygltf::Model& model) : m_model(model) {}
+
+    /// Components as float (normalized integers mapped to [0,1] or [-1,1]); `components` is
+    /// the expected count per element (3 for VEC3). Returns false with `error` set on bad data.
+    bool readFloats(int accessor, int components, std::vector<float>* out, std::string* error) const;
+    bool readIndices(int accessor, std::vector<std::uint32_t>* out, std::string* error) const;
+    std::size_t count(int accessor) const;
+
+private:
+    bool locate(int accessor, int components, const unsigned char** base, std::size_t* stride,
+                std::size_t* elementSize, std::string* error) const;
+    const tinygltf::Model& m_model;
+};
+
+} // namespace lucent

@@ -1,0 +1,313 @@
+#include "GltfExporter.h"
+
+#include "AtomicFile.h"
+
+#include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace lucent {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Appends typed arrays to the single binary buffer and records views and accessors.
+class BufferWriter
+{
+public:
+    explicit BufferWriter(tinygltf::Model& m) : m_model(m) { m_model.buffers.resize(1); }
+
+    int addView(const void* data, std::size_t bytes, int target)
+    {
+        auto& buf = m_model.buffers[0].data;
+        buf.resize((buf.size() + 3) & ~std::size_t(3)); // 4-byte alignment for every view
+        tinygltf::BufferView v;
+        v.buffer = 0;
+        v.byteOffset = buf.size();
+        v.byteLength = bytes;
+        v.target = target;
+        const auto* p = static_cast<const unsigned char*>(data);
+        buf.insert(buf.end(), p, p + bytes);
+        m_model.bufferViews.push_back(v);
+        return int(m_model.bufferViews.size()) - 1;
+    }
+
+    template <class Vec>
+    int addFloatAccessor(const std::vector<Vec>& v, int type, bool bounds)
+    {
+        if (v.empty())
+            return -1;
+        tinygltf::Accessor a;
+        a.bufferView = addView(v.data(), v.size() * sizeof(Vec), TINYGLTF_TARGET_ARRAY_BUFFER);
+        a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        a.count = v.size();
+        a.type = type;
+        if (bounds) { // POSITION must carry min and max
+            Vec lo = v[0], hi = v[0];
+            for (const Vec& x : v) {
+                lo = glm::min(lo, x);
+                hi = glm::max(hi, x);
+            }
+            for (int c = 0; c < Vec::length(); ++c) {
+                a.minValues.push_back(lo[c]);
+                a.maxValues.push_back(hi[c]);
+            }
+        }
+        m_model.accessors.push_back(a);
+        return int(m_model.accessors.size()) - 1;
+    }
+
+    int addIndexAccessor(const std::vector<std::uint32_t>& idx)
+    {
+        tinygltf::Accessor a;
+        a.bufferView = addView(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+        a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+        a.count = idx.size();
+        a.type = TINYGLTF_TYPE_SCALAR;
+        m_model.accessors.push_back(a);
+        return int(m_model.accessors.size()) - 1;
+    }
+
+private:
+    tinygltf::Model& m_model;
+};
+
+void setTextureInfo(tinygltf::TextureInfo& t, const TextureRef& r)
+{
+    t.index = r.texture;
+    t.texCoord = r.texCoord;
+}
+
+std::vector<double> toDoubles(const float* p, int n) { return std::vector<double>(p, p + n); }
+
+/// A URI we can write under the output folder: relative, no "..", no scheme.
+bool safeRelativeUri(const std::string& uri)
+{
+    if (uri.empty() || uri.find(':') != std::string::npos || uri.find('\\') != std::string::npos)
+        return false;
+    fs::path p(uri);
+    if (p.is_absolute())
+        return false;
+    for (const auto& part : p)
+        if (part == "..")
+            return false;
+    return true;
+}
+
+} // namespace
+
+std::string GltfExporter::save(const Scene& scene, const std::string& path)
+{
+    const fs::path target(path);
+    const std::string ext = target.extension().string();
+    const bool glb = ext == ".glb" || ext == ".GLB";
+    if (!glb && ext != ".gltf" && ext != ".GLTF")
+        return "cannot save \"" + path + "\": the name must end in .gltf or .glb";
+    const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+
+    tinygltf::Model model;
+    model.asset.version = "2.0";
+    model.asset.generator = "Lucent";
+    BufferWriter writer(model);
+    bool usesEmissiveStrength = false;
+
+    // Images: embedded in .glb; files beside a .gltf (their bytes unchanged).
+    std::vector<std::pair<fs::path, const std::vector<std::uint8_t>*>> imageFiles;
+    for (std::size_t i = 0; i < scene.images.size(); ++i) {
+        const Image& src = scene.images[i];
+        tinygltf::Image img;
+        img.name = src.name;
+        img.mimeType = src.mimeType;
+        if (glb && src.encoded) {
+            img.bufferView = writer.addView(src.encoded->data(), src.encoded->size(), 0);
+        } else if (src.encoded) {
+            std::string uri = src.uri;
+            if (!safeRelativeUri(uri))
+                uri = "image_" + std::to_string(i) + (src.mimeType == "image/jpeg" ? ".jpg" : ".png");
+            img.uri = uri;
+            imageFiles.emplace_back(folder / uri, src.encoded.get());
+        } else {
+            img.uri = src.uri; // a missing texture stays referenced, as it was
+        }
+        model.images.push_back(img);
+    }
+    for (const Sampler& s : scene.samplers) {
+        tinygltf::Sampler t;
+        t.magFilter = s.magFilter ? s.magFilter : -1;
+        t.minFilter = s.minFilter ? s.minFilter : -1;
+        t.wrapS = s.wrapS;
+        t.wrapT = s.wrapT;
+        model.samplers.push_back(t);
+    }
+    for (const Texture& t : scene.textures) {
+        tinygltf::Texture tex;
+        tex.name = t.name;
+        tex.source = t.image;
+        tex.sampler = t.sampler;
+        model.textures.push_back(tex);
+    }
+    for (const Material& m : scene.materials) {
+        tinygltf::Material t;
+        t.name = m.name;
+        t.pbrMetallicRoughness.baseColorFactor = toDoubles(glm::value_ptr(m.baseColorFactor), 4);
+        setTextureInfo(t.pbrMetallicRoughness.baseColorTexture, m.baseColorTexture);
+        t.pbrMetallicRoughness.metallicFactor = m.metallicFactor;
+        t.pbrMetallicRoughness.roughnessFactor = m.roughnessFactor;
+        setTextureInfo(t.pbrMetallicRoughness.metallicRoughnessTexture, m.metallicRoughnessTexture);
+        t.normalTexture.index = m.normalTexture.texture;
+        t.normalTexture.texCoord = m.normalTexture.texCoord;
+        t.normalTexture.scale = m.normalScale;
+        t.occlusionTexture.index = m.occlusionTexture.texture;
+        t.occlusionTexture.texCoord = m.occlusionTexture.texCoord;
+        t.occlusionTexture.strength = m.occlusionStrength;
+        t.emissiveFactor = toDoubles(glm::value_ptr(m.emissiveFactor), 3);
+        setTextureInfo(t.emissiveTexture, m.emissiveTexture);
+        t.alphaMode = m.alphaMode == AlphaMode::Mask ? "MASK" : m.alphaMode == AlphaMode::Blend ? "BLEND" : "OPAQUE";
+        t.alphaCutoff = m.alphaCutoff;
+        t.doubleSided = m.doubleSided;
+        if (m.emissiveStrength != 1.0f) {
+            tinygltf::Value::Object o;
+            o["emissiveStrength"] = tinygltf::Value(double(m.emissiveStrength));
+            t.extensions["KHR_materials_emissive_strength"] = tinygltf::Value(o);
+            usesEmissiveStrength = true;
+        }
+        model.materials.push_back(t);
+    }
+    for (const Mesh& mesh : scene.meshes) {
+        tinygltf::Mesh t;
+        t.name = mesh.name;
+        for (const Primitive& p : mesh.primitives) {
+            tinygltf::Primitive tp;
+            tp.mode = int(p.mode);
+            tp.material = p.material;
+            tp.attributes["POSITION"] = writer.addFloatAccessor(p.positions, TINYGLTF_TYPE_VEC3, true);
+            if (!p.normals.empty())
+                tp.attributes["NORMAL"] = writer.addFloatAccessor(p.normals, TINYGLTF_TYPE_VEC3, false);
+            if (!p.texcoords0.empty())
+                tp.attributes["TEXCOORD_0"] = writer.addFloatAccessor(p.texcoords0, TINYGLTF_TYPE_VEC2, false);
+            if (!p.tangents.empty())
+                tp.attributes["TANGENT"] = writer.addFloatAccessor(p.tangents, TINYGLTF_TYPE_VEC4, false);
+            if (!p.indices.empty())
+                tp.indices = writer.addIndexAccessor(p.indices);
+            if (tp.attributes["POSITION"] < 0)
+                tp.attributes.erase("POSITION");
+            t.primitives.push_back(tp);
+        }
+        model.meshes.push_back(t);
+    }
+    for (const Camera& c : scene.cameras) {
+        tinygltf::Camera t;
+        t.name = c.name;
+        if (c.type == Camera::Type::Orthographic) {
+            t.type = "orthographic";
+            t.orthographic.xmag = c.xmag;
+            t.orthographic.ymag = c.ymag;
+            t.orthographic.znear = c.znear;
+            t.orthographic.zfar = c.zfar;
+        } else {
+            t.type = "perspective";
+            t.perspective.yfov = c.yfov;
+            t.perspective.aspectRatio = c.aspectRatio;
+            t.perspective.znear = c.znear;
+            t.perspective.zfar = c.zfar;
+        }
+        model.cameras.push_back(t);
+    }
+    for (const Light& l : scene.lights) {
+        tinygltf::Light t;
+        t.name = l.name;
+        t.type = l.type == Light::Type::Directional ? "directional" : l.type == Light::Type::Spot ? "spot" : "point";
+        t.color = toDoubles(glm::value_ptr(l.color), 3);
+        t.intensity = l.intensity;
+        t.range = l.range;
+        t.spot.innerConeAngle = l.innerConeAngle;
+        t.spot.outerConeAngle = l.outerConeAngle;
+        model.lights.push_back(t);
+    }
+
+    // Nodes in id order, so a loaded file saves back with the same node order.
+    std::map<NodeId, int> indexOf;
+    for (const auto& [id, n] : scene.nodes)
+        indexOf[id] = int(indexOf.size());
+    for (const auto& [id, n] : scene.nodes) {
+        tinygltf::Node t;
+        t.name = n.name;
+        t.mesh = n.mesh;
+        t.camera = n.camera;
+        const Transform& tr = n.transform;
+        if (tr.translation != glm::vec3(0.0f))
+            t.translation = toDoubles(glm::value_ptr(tr.translation), 3);
+        if (tr.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))
+            t.rotation = {tr.rotation.x, tr.rotation.y, tr.rotation.z, tr.rotation.w};
+        if (tr.scale != glm::vec3(1.0f))
+            t.scale = toDoubles(glm::value_ptr(tr.scale), 3);
+        for (NodeId c : n.children)
+            t.children.push_back(indexOf.at(c));
+        if (n.light >= 0) {
+            tinygltf::Value::Object o;
+            o["light"] = tinygltf::Value(n.light);
+            t.extensions["KHR_lights_punctual"] = tinygltf::Value(o);
+        }
+        model.nodes.push_back(t);
+    }
+    tinygltf::Scene s;
+    for (NodeId r : scene.roots)
+        s.nodes.push_back(indexOf.at(r));
+    model.scenes.push_back(s);
+    model.defaultScene = 0;
+    if (usesEmissiveStrength)
+        model.extensionsUsed.push_back("KHR_materials_emissive_strength");
+    if (model.buffers[0].data.empty())
+        model.buffers.clear();
+
+    tinygltf::TinyGLTF gltf;
+    gltf.SetImageWriter(nullptr, nullptr); // images are written here, bytes unchanged
+    std::ostringstream out;
+    if (!gltf.WriteGltfSceneToStream(&model, out, !glb, glb))
+        return "cannot serialize the scene";
+    std::string text = out.str();
+
+    // Everything is staged first and renamed into place only when all of it was written, the
+    // .gltf last: a failed save leaves the previous files as they were.
+    StagedFiles files;
+    std::string error;
+    if (!glb) {
+        // tinygltf embeds buffers in a stream as base64; point the buffer at a .bin file instead.
+        if (!model.buffers.empty()) {
+            const std::string binName = target.stem().string() + ".bin";
+            const auto& data = model.buffers[0].data;
+            error = files.stage((folder / binName).string(),
+                                std::string_view(reinterpret_cast<const char*>(data.data()), data.size()));
+            if (!error.empty())
+                return error;
+            auto json = nlohmann::json::parse(text);
+            json["buffers"][0]["uri"] = binName;
+            text = json.dump(2);
+        }
+        for (const auto& [file, bytes] : imageFiles) {
+            std::error_code ec;
+            fs::create_directories(file.parent_path(), ec);
+            // Saving beside the original images rewrites them only when they differ.
+            if (fs::exists(file, ec) && fs::file_size(file, ec) == bytes->size()) {
+                std::ifstream in(file, std::ios::binary);
+                std::vector<std::uint8_t> cur(bytes->size());
+                in.read(reinterpret_cast<char*>(cur.data()), std::streamsize(cur.size()));
+                if (in && cur == *bytes)
+                    continue;
+            }
+            error = files.stage(file.string(), std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()));
+            if (!error.empty())
+                return error;
+        }
+    }
+    error = files.stage(path, text);
+    return error.empty() ? files.commit() : error;
+}
+
+} // namespace lucent

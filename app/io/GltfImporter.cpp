@@ -1,0 +1,445 @@
+#include "GltfImporter.h"
+
+#include "AccessorReader.h"
+#include "SceneFileAccess.h"
+
+#include <tiny_gltf.h>
+#include <stb_image.h>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/gtx/matrix_decompose.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+
+namespace lucent {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---- images ----------------------------------------------------------------------------------
+
+/// Collects the encoded bytes and decoded pixels of every image while tinygltf parses.
+struct ImageSink
+{
+    std::map<int, std::shared_ptr<const std::vector<std::uint8_t>>> encoded;
+    std::map<int, std::shared_ptr<const ImagePixels>> pixels;
+    std::vector<std::string> warnings;
+};
+
+bool loadImage(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
+               const unsigned char* bytes, int size, void* user)
+{
+    auto* sink = static_cast<ImageSink*>(user);
+    sink->encoded[index] = std::make_shared<const std::vector<std::uint8_t>>(bytes, bytes + size);
+    int w = 0, h = 0, comp = 0;
+    stbi_uc* data = stbi_load_from_memory(bytes, size, &w, &h, &comp, 4);
+    if (!data) {
+        // A texture that cannot be decoded must not stop the scene from opening.
+        sink->warnings.push_back("image " + std::to_string(index) + " (" + image->name +
+                                 ") cannot be decoded: " + stbi_failure_reason());
+        return true;
+    }
+    auto px = std::make_shared<ImagePixels>();
+    px->width = w;
+    px->height = h;
+    px->rgba.assign(data, data + std::size_t(w) * h * 4);
+    stbi_image_free(data);
+    sink->pixels[index] = std::move(px);
+    return true;
+}
+
+// ---- helpers ---------------------------------------------------------------------------------
+
+TextureRef textureRef(int index, int texCoord, int textureCount, std::vector<std::string>& warnings)
+{
+    if (index < 0)
+        return {};
+    if (index >= textureCount) {
+        warnings.push_back("material names missing texture " + std::to_string(index));
+        return {};
+    }
+    return TextureRef{index, texCoord};
+}
+
+double numberOr(const tinygltf::Value& v, const char* key, double fallback)
+{
+    if (!v.IsObject() || !v.Has(key))
+        return fallback;
+    const tinygltf::Value& x = v.Get(key);
+    return x.IsNumber() ? x.GetNumberAsDouble() : fallback;
+}
+
+glm::vec4 vec4Or(const std::vector<double>& v, glm::vec4 fallback)
+{
+    for (std::size_t i = 0; i < std::min<std::size_t>(4, v.size()); ++i)
+        fallback[int(i)] = float(v[i]);
+    return fallback;
+}
+
+Material convertMaterial(const tinygltf::Material& src, int textureCount, std::vector<std::string>& warnings)
+{
+    Material m;
+    m.name = src.name;
+    const auto& pbr = src.pbrMetallicRoughness;
+    m.baseColorFactor = vec4Or(pbr.baseColorFactor, glm::vec4(1.0f));
+    m.baseColorTexture = textureRef(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, textureCount, warnings);
+    m.metallicFactor = float(pbr.metallicFactor);
+    m.roughnessFactor = float(pbr.roughnessFactor);
+    m.metallicRoughnessTexture = textureRef(pbr.metallicRoughnessTexture.index,
+                                            pbr.metallicRoughnessTexture.texCoord, textureCount, warnings);
+    m.normalTexture = textureRef(src.normalTexture.index, src.normalTexture.texCoord, textureCount, warnings);
+    m.normalScale = float(src.normalTexture.scale);
+    m.occlusionTexture = textureRef(src.occlusionTexture.index, src.occlusionTexture.texCoord, textureCount, warnings);
+    m.occlusionStrength = float(src.occlusionTexture.strength);
+    m.emissiveFactor = glm::vec3(vec4Or(src.emissiveFactor, glm::vec4(0.0f)));
+    m.emissiveTexture = textureRef(src.emissiveTexture.index, src.emissiveTexture.texCoord, textureCount, warnings);
+    m.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+    m.alphaCutoff = float(src.alphaCutoff);
+    m.doubleSided = src.doubleSided;
+    if (auto it = src.extensions.find("KHR_materials_emissive_strength"); it != src.extensions.end())
+        m.emissiveStrength = float(numberOr(it->second, "emissiveStrength", 1.0));
+    // Spec-gloss is converted to the closest metallic-roughness material: diffuse becomes the base
+    // colour of a dielectric, roughness = 1 - glossiness. (#3 converts the textures fully.)
+    if (auto it = src.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != src.extensions.end()) {
+        const tinygltf::Value& sg = it->second;
+        if (sg.Has("diffuseFactor") && sg.Get("diffuseFactor").IsArray()) {
+            const auto& f = sg.Get("diffuseFactor");
+            for (int i = 0; i < 4 && i < int(f.ArrayLen()); ++i)
+                m.baseColorFactor[i] = float(f.Get(i).GetNumberAsDouble());
+        }
+        if (sg.Has("diffuseTexture") && sg.Get("diffuseTexture").IsObject()) {
+            const auto& t = sg.Get("diffuseTexture");
+            m.baseColorTexture = textureRef(int(numberOr(t, "index", -1)), int(numberOr(t, "texCoord", 0)),
+                                            textureCount, warnings);
+        }
+        m.metallicFactor = 0.0f;
+        m.roughnessFactor = float(1.0 - numberOr(sg, "glossinessFactor", 1.0));
+        m.metallicRoughnessTexture = {};
+    }
+    return m;
+}
+
+/// Triangle strips and fans become lists so every later stage sees one topology.
+std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& idx, int mode)
+{
+    std::vector<std::uint32_t> out;
+    if (idx.size() < 3)
+        return out;
+    for (std::size_t i = 2; i < idx.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            if (i % 2 == 0)
+                out.insert(out.end(), {idx[i - 2], idx[i - 1], idx[i]});
+            else
+                out.insert(out.end(), {idx[i - 1], idx[i - 2], idx[i]});
+        } else {
+            out.insert(out.end(), {idx[0], idx[i - 1], idx[i]});
+        }
+    }
+    return out;
+}
+
+/// Area-weighted vertex normals for meshes that come without them.
+std::vector<glm::vec3> computeNormals(const std::vector<glm::vec3>& pos, const std::vector<std::uint32_t>& idx)
+{
+    std::vector<glm::vec3> n(pos.size(), glm::vec3(0.0f));
+    for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
+        glm::vec3 a = pos[idx[i]], b = pos[idx[i + 1]], c = pos[idx[i + 2]];
+        glm::vec3 f = glm::cross(b - a, c - a);
+        if (!std::isfinite(f.x + f.y + f.z))
+            continue;
+        for (int k = 0; k < 3; ++k)
+            n[idx[i + k]] += f;
+    }
+    for (glm::vec3& v : n) {
+        float l = glm::length(v);
+        v = l > 0.0f ? v / l : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+    return n;
+}
+
+template <class Vec>
+std::vector<Vec> toVectors(const std::vector<float>& f)
+{
+    constexpr int n = Vec::length();
+    std::vector<Vec> out(f.size() / n);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        for (int c = 0; c < n; ++c)
+            out[i][c] = f[i * n + c];
+    return out;
+}
+
+bool convertPrimitive(const tinygltf::Primitive& src, const AccessorReader& reader, int materialCount,
+                      Primitive* out, std::string* problem)
+{
+    auto attr = [&](const char* name) {
+        auto it = src.attributes.find(name);
+        return it == src.attributes.end() ? -1 : it->second;
+    };
+    int posAcc = attr("POSITION");
+    if (posAcc < 0) {
+        *problem = "has no POSITION";
+        return false;
+    }
+    std::vector<float> f;
+    if (!reader.readFloats(posAcc, 3, &f, problem))
+        return false;
+    out->positions = toVectors<glm::vec3>(f);
+    const std::size_t vertexCount = out->positions.size();
+    auto readAttr = [&](const char* name, int comps, auto* dst) {
+        int a = attr(name);
+        if (a < 0)
+            return true;
+        if (!reader.readFloats(a, comps, &f, problem))
+            return false;
+        if (f.size() / comps != vertexCount) {
+            *problem = std::string(name) + " count differs from POSITION";
+            return false;
+        }
+        *dst = toVectors<typename std::remove_reference_t<decltype(*dst)>::value_type>(f);
+        return true;
+    };
+    if (!readAttr("NORMAL", 3, &out->normals) || !readAttr("TEXCOORD_0", 2, &out->texcoords0) ||
+        !readAttr("TANGENT", 4, &out->tangents))
+        return false;
+
+    std::vector<std::uint32_t> idx;
+    if (src.indices >= 0) {
+        if (!reader.readIndices(src.indices, &idx, problem))
+            return false;
+    } else {
+        idx.resize(vertexCount);
+        for (std::size_t i = 0; i < vertexCount; ++i)
+            idx[i] = std::uint32_t(i);
+    }
+    for (std::uint32_t i : idx)
+        if (i >= vertexCount) {
+            *problem = "has an index past the vertex count";
+            return false;
+        }
+    int mode = src.mode < 0 ? TINYGLTF_MODE_TRIANGLES : src.mode;
+    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+        idx = toTriangleList(idx, mode);
+        mode = TINYGLTF_MODE_TRIANGLES;
+    }
+    out->mode = PrimitiveMode(std::clamp(mode, 0, 6));
+    if (mode == TINYGLTF_MODE_TRIANGLES)
+        idx.resize(idx.size() / 3 * 3);
+    out->indices = std::move(idx);
+    if (out->mode == PrimitiveMode::Triangles && out->normals.empty())
+        out->normals = computeNormals(out->positions, out->indices);
+    out->material = src.material >= 0 && src.material < materialCount ? src.material : -1;
+    return true;
+}
+
+Transform nodeTransform(const tinygltf::Node& n, std::vector<std::string>& warnings)
+{
+    Transform t;
+    if (n.matrix.size() == 16) {
+        glm::mat4 m;
+        for (int i = 0; i < 16; ++i)
+            glm::value_ptr(m)[i] = float(n.matrix[i]);
+        glm::vec3 skew;
+        glm::vec4 persp;
+        if (!glm::decompose(m, t.scale, t.rotation, t.translation, skew, persp)) {
+            warnings.push_back("node \"" + n.name + "\" has a singular matrix; using identity");
+            return Transform{};
+        }
+        t.rotation = glm::normalize(t.rotation);
+        return t;
+    }
+    if (n.translation.size() == 3)
+        t.translation = glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2]));
+    if (n.rotation.size() == 4) { // glTF stores x, y, z, w
+        t.rotation = glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2]));
+        // Renormalize only what is visibly off: a unit quaternion keeps its exact bits on a round trip.
+        float len = glm::length(t.rotation);
+        if (std::abs(len - 1.0f) > 1e-5f)
+            t.rotation = len > 0.0f ? t.rotation / len : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+    }
+    if (n.scale.size() == 3)
+        t.scale = glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2]));
+    return t;
+}
+
+} // namespace
+
+// ---- GltfImporter::load ----------------------------------------------------------------------
+
+ImportResult GltfImporter::load(const std::string& path)
+{
+    ImportResult result;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+        result.error = "\"" + path + "\" does not exist or is not a file";
+        return result;
+    }
+    std::ifstream in(path, std::ios::binary);
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) {
+        result.error = "cannot read \"" + path + "\"";
+        return result;
+    }
+
+    SceneFileAccess access(fs::path(path).parent_path());
+    ImageSink sink;
+    tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks(access.callbacks());
+    loader.SetImageLoader(loadImage, &sink);
+    tinygltf::Model model;
+    std::string err, warn;
+    const std::string baseDir = fs::absolute(path).parent_path().string();
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir)
+                     : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                                  unsigned(bytes.size()), baseDir);
+    if (!ok) {
+        result.error = "cannot open \"" + fs::path(path).filename().string() + "\": " + (err.empty() ? "not a glTF file" : err);
+        for (const std::string& r : access.refused())
+            result.error += "\nrefused to read \"" + r + "\": outside the scene's folder";
+        return result;
+    }
+    auto& warnings = result.warnings;
+    if (!warn.empty())
+        warnings.push_back(warn);
+    for (const std::string& r : access.refused())
+        warnings.push_back("refused to read \"" + r + "\": outside the scene's folder");
+    warnings.insert(warnings.end(), sink.warnings.begin(), sink.warnings.end());
+
+    Scene& scene = result.scene;
+    // Images, samplers, textures
+    for (std::size_t i = 0; i < model.images.size(); ++i) {
+        const tinygltf::Image& src = model.images[i];
+        Image img;
+        img.name = src.name;
+        img.uri = src.uri.rfind("data:", 0) == 0 ? std::string() : src.uri;
+        img.mimeType = src.mimeType;
+        if (img.mimeType.empty()) {
+            std::string ext = fs::path(src.uri).extension().string();
+            img.mimeType = (ext == ".jpg" || ext == ".jpeg") ? "image/jpeg" : "image/png";
+        }
+        if (auto it = sink.encoded.find(int(i)); it != sink.encoded.end())
+            img.encoded = it->second;
+        if (auto it = sink.pixels.find(int(i)); it != sink.pixels.end())
+            img.pixels = it->second;
+        if (!img.encoded)
+            warnings.push_back("image \"" + (src.uri.empty() ? src.name : src.uri) + "\" is missing");
+        scene.images.push_back(std::move(img));
+    }
+    for (const tinygltf::Sampler& s : model.samplers)
+        scene.samplers.push_back(Sampler{s.magFilter > 0 ? s.magFilter : 0, s.minFilter > 0 ? s.minFilter : 0, s.wrapS, s.wrapT});
+    for (const tinygltf::Texture& t : model.textures) {
+        Texture tex;
+        tex.name = t.name;
+        tex.image = t.source >= 0 && t.source < int(scene.images.size()) ? t.source : -1;
+        tex.sampler = t.sampler >= 0 && t.sampler < int(scene.samplers.size()) ? t.sampler : -1;
+        scene.textures.push_back(tex);
+    }
+    for (const tinygltf::Material& m : model.materials)
+        scene.materials.push_back(convertMaterial(m, int(scene.textures.size()), warnings));
+
+    // Meshes
+    AccessorReader reader(model);
+    for (std::size_t mi = 0; mi < model.meshes.size(); ++mi) {
+        Mesh mesh;
+        mesh.name = model.meshes[mi].name;
+        for (std::size_t pi = 0; pi < model.meshes[mi].primitives.size(); ++pi) {
+            Primitive prim;
+            std::string problem;
+            if (!convertPrimitive(model.meshes[mi].primitives[pi], reader, int(scene.materials.size()), &prim, &problem)) {
+                warnings.push_back("mesh \"" + mesh.name + "\" primitive " + std::to_string(pi) + " skipped: " + problem);
+                continue;
+            }
+            if (prim.mode != PrimitiveMode::Triangles)
+                warnings.push_back("mesh \"" + mesh.name + "\" has point or line primitives: kept, not rendered");
+            mesh.primitives.push_back(std::move(prim));
+        }
+        scene.meshes.push_back(std::move(mesh));
+    }
+
+    // Cameras and lights
+    for (const tinygltf::Camera& c : model.cameras) {
+        Camera cam;
+        cam.name = c.name;
+        if (c.type == "orthographic") {
+            cam.type = Camera::Type::Orthographic;
+            cam.xmag = float(c.orthographic.xmag);
+            cam.ymag = float(c.orthographic.ymag);
+            cam.znear = float(c.orthographic.znear);
+            cam.zfar = float(c.orthographic.zfar);
+        } else {
+            cam.yfov = float(c.perspective.yfov);
+            cam.aspectRatio = float(c.perspective.aspectRatio);
+            cam.znear = float(c.perspective.znear);
+            cam.zfar = float(c.perspective.zfar);
+        }
+        scene.cameras.push_back(cam);
+    }
+    for (const tinygltf::Light& l : model.lights) {
+        Light light;
+        light.name = l.name;
+        light.type = l.type == "directional" ? Light::Type::Directional : l.type == "spot" ? Light::Type::Spot : Light::Type::Point;
+        if (l.color.size() == 3)
+            light.color = glm::vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
+        light.intensity = float(l.intensity);
+        light.range = float(l.range);
+        light.innerConeAngle = float(l.spot.innerConeAngle);
+        light.outerConeAngle = float(l.spot.outerConeAngle);
+        scene.lights.push_back(light);
+    }
+
+    // Nodes of the default scene; ids follow glTF node order so a re-saved file keeps them.
+    std::set<int> visited;
+    std::function<bool(int, NodeId)> addNode = [&](int index, NodeId parent) {
+        if (index < 0 || index >= int(model.nodes.size())) {
+            warnings.push_back("scene names missing node " + std::to_string(index));
+            return true;
+        }
+        if (!visited.insert(index).second) {
+            result.error = "node " + std::to_string(index) + " appears twice in the hierarchy (a cycle or a shared child)";
+            return false;
+        }
+        const tinygltf::Node& src = model.nodes[index];
+        Node n;
+        n.id = NodeId(index) + 1;
+        n.name = src.name.empty() ? "Node " + std::to_string(index) : src.name;
+        n.transform = nodeTransform(src, warnings);
+        n.mesh = src.mesh >= 0 && src.mesh < int(scene.meshes.size()) ? src.mesh : -1;
+        n.camera = src.camera >= 0 && src.camera < int(scene.cameras.size()) ? src.camera : -1;
+        if (auto it = src.extensions.find("KHR_lights_punctual"); it != src.extensions.end()) {
+            int l = int(numberOr(it->second, "light", -1));
+            n.light = l >= 0 && l < int(scene.lights.size()) ? l : -1;
+        }
+        n.parent = parent;
+        scene.nodes[n.id] = n;
+        (parent == kNoNode ? scene.roots : scene.nodes[parent].children).push_back(n.id);
+        for (int c : src.children)
+            if (!addNode(c, n.id))
+                return false;
+        return true;
+    };
+    int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
+    if (sceneIndex < int(model.scenes.size())) {
+        for (int r : model.scenes[sceneIndex].nodes)
+            if (!addNode(r, kNoNode))
+                return result;
+    } else {
+        // No scene list: every node that is nobody's child is a root.
+        std::set<int> children;
+        for (const auto& n : model.nodes)
+            children.insert(n.children.begin(), n.children.end());
+        for (int i = 0; i < int(model.nodes.size()); ++i)
+            if (!children.count(i) && !addNode(i, kNoNode))
+                return result;
+    }
+    scene.nextNodeId = NodeId(model.nodes.size()) + 1;
+    scene.animationCount = int(model.animations.size());
+    scene.extensionsUsed = model.extensionsUsed;
+    result.ok = true;
+    return result;
+}
+
+} // namespace lucent

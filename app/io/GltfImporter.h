@@ -1,0 +1,26 @@
+#pragma once
+// glTF 2.0 (.gltf/.glb) to Scene, through tinygltf with our own file callbacks: no URI may
+// resolve outside the scene's folder. Errors come back as text; nothing throws past here.
+
+#include "document/Scene.h"
+
+#include <string>
+#include <vector>
+
+namespace lucent {
+
+struct ImportResult
+{
+    bool ok = false;
+    Scene scene;
+    std::string error;                 ///< set when !ok
+    std::vector<std::string> warnings; ///< non-fatal: missing textures, skipped primitives
+};
+
+class GltfImporter
+{
+public:
+    static ImportResult load(const std::string& path);
+};
+
+} // namespace lucent

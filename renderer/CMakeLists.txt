@@ -1,0 +1,15 @@
+add_library(lucent_renderer STATIC
+  GlCapabilities.cpp ImageFile.cpp Renderer.cpp ShaderRoot.cpp
+  context/EglContext.cpp
+  gl/Buffer.cpp gl/Framebuffer.cpp gl/GlHandle.cpp gl/Program.cpp gl/ShaderSource.cpp gl/Texture.cpp
+  passes/DrawList.cpp passes/ForwardPass.cpp passes/GpuScene.cpp passes/OverlayPass.cpp
+  passes/ShadowPass.cpp passes/TonemapPass.cpp
+  scene/RenderScene.cpp)
+add_library(lucent::renderer ALIAS lucent_renderer)
+target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scene
+                                                  ${PROJECT_SOURCE_DIR}/shaders/shared)
+target_compile_definitions(lucent_renderer PUBLIC GLM_ENABLE_EXPERIMENTAL
+                           LUCENT_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+target_link_libraries(lucent_renderer PUBLIC lucent_glad glm::glm OpenGL::EGL OpenImageIO::OpenImageIO
+                      PRIVATE lucent_warnings)
+set_target_properties(lucent_renderer PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,30 @@
+#pragma once
+// Which optional GL extensions this context has. Every optional path checks here and has a
+// fallback; the fallback is what CI (Mesa llvmpipe) runs.
+#include <string>
+#include <vector>
+
+namespace lucent {
+
+struct GlCapabilities
+{
+    std::string version, renderer, vendor;
+    bool khrDebug = false;
+    bool bindlessTexture = false;
+    bool shaderSubgroup = false;
+    bool conservativeRaster = false;
+    bool atomicFp16Vector = false;
+    bool viewportLayerArray = false;
+    bool drawParameters = false;
+    bool indirectParameters = false;
+    bool meshShader = false;
+    bool anisotropicFilter = false;
+    float maxAnisotropy = 1.0f;
+
+    /// Reads the current context (glad must be loaded).
+    static GlCapabilities probe();
+    /// "name: yes/no" lines for `lucent info --gpu` and the status bar.
+    std::vector<std::pair<std::string, bool>> list() const;
+};
+
+} // namespace lucent

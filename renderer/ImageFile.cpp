@@ -1,0 +1,72 @@
+#include "ImageFile.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace lucent {
+
+namespace {
+template <class T>
+void writeFlipped(const std::string& path, int width, int height, int channelsIn, int channelsOut,
+                  OIIO::TypeDesc type, const T* data)
+{
+    // Write to a temporary name and rename, so a failed write never leaves a half file.
+    std::string tmp = path + ".partial";
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out)
+        throw std::runtime_error("cannot write " + path + ": unsupported image format");
+    OIIO::ImageSpec spec(width, height, channelsOut, type);
+    if (!out->open(tmp, spec))
+        throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+    // Start at the last GL row with a negative y stride: flips without a copy.
+    const std::size_t row = std::size_t(width) * channelsIn * sizeof(T);
+    const T* last = data + std::size_t(height - 1) * width * channelsIn;
+    bool ok = out->write_image(type, last, channelsIn * sizeof(T), -OIIO::stride_t(row));
+    ok = out->close() && ok;
+    if (!ok) {
+        std::filesystem::remove(tmp);
+        throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+    }
+    std::filesystem::rename(tmp, path);
+}
+} // namespace
+
+void writeDisplayImage(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba)
+{
+    writeFlipped(path, width, height, 4, 4, OIIO::TypeDesc::UINT8, rgba.data());
+}
+
+void writeLinearImage(const std::string& path, int width, int height, const std::vector<float>& rgba)
+{
+    // RGB only: alpha of the HDR target carries no meaning for a radiance image.
+    std::vector<float> rgb(std::size_t(width) * height * 3);
+    for (std::size_t i = 0, n = std::size_t(width) * height; i < n; ++i)
+        for (int c = 0; c < 3; ++c)
+            rgb[i * 3 + c] = rgba[i * 4 + c];
+    writeFlipped(path, width, height, 3, 3, OIIO::TypeDesc::FLOAT, rgb.data());
+}
+
+std::vector<float> readImageRgba(const std::string& path, int* width, int* height)
+{
+    auto in = OIIO::ImageInput::open(path);
+    if (!in)
+        throw std::runtime_error("cannot read " + path + ": " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<float> src(std::size_t(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, src.data()))
+        throw std::runtime_error("cannot read " + path + ": " + in->geterror());
+    std::vector<float> out(std::size_t(spec.width) * spec.height * 4, 1.0f);
+    for (std::size_t i = 0, n = std::size_t(spec.width) * spec.height; i < n; ++i)
+        for (int c = 0; c < std::min(spec.nchannels, 4); ++c)
+            out[i * 4 + c] = src[i * spec.nchannels + c];
+    if (spec.nchannels < 3)
+        for (std::size_t i = 0, n = std::size_t(spec.width) * spec.height; i < n; ++i)
+            out[i * 4 + 1] = out[i * 4 + 2] = out[i * 4];
+    *width = spec.width;
+    *height = spec.height;
+    return out;
+}
+
+} // namespace lucent

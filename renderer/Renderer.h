@@ -1,0 +1,63 @@
+#pragma once
+// Orchestrates the raster passes for one frame: shadow map, forward PBR into HDR, tonemap to the
+// caller's framebuffer, overlays. Needs a current GL 4.5 context with glad loaded; knows nothing
+// of Qt or the Document.
+
+#include "GlCapabilities.h"
+#include "RenderSettings.h"
+#include "gl/Framebuffer.h"
+#include "passes/OverlayPass.h"
+#include "scene/RenderScene.h"
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace lucent {
+
+class GpuScene;
+class ShadowPass;
+class ForwardPass;
+class TonemapPass;
+
+class Renderer
+{
+public:
+    /// Compiles every program; throws gl::ShaderError with file:line messages on failure.
+    explicit Renderer(const std::filesystem::path& shaderRoot);
+    ~Renderer();
+
+    void updateScene(const RenderScene& scene, unsigned changes);
+    const RenderScene& scene() const;
+    RenderSettings& settings() { return m_settings; }
+    const GlCapabilities& capabilities() const { return m_caps; }
+
+    /// Renders the scene into the internal HDR target at width x height.
+    void render(const RenderCamera& camera, int width, int height);
+    /// Tonemaps the last frame into `targetFbo` (0 = default framebuffer) and draws overlays.
+    void present(GLuint targetFbo, int width, int height, std::uint64_t selectedNode = 0,
+                 const std::vector<OverlayVertex>& lines = {});
+
+    /// Linear scene radiance of the last frame, RGBA float, rows bottom-up.
+    std::vector<float> readLinear() const;
+    /// Tonemapped sRGB RGBA8 of the last frame, rows bottom-up.
+    std::vector<std::uint8_t> readDisplay();
+
+    const FrameStats& stats() const { return m_stats; }
+    glm::mat4 viewProj() const { return m_viewProj; }
+
+private:
+    GlCapabilities m_caps;
+    RenderSettings m_settings;
+    std::unique_ptr<GpuScene> m_gpu;
+    std::unique_ptr<ShadowPass> m_shadow;
+    std::unique_ptr<ForwardPass> m_forward;
+    std::unique_ptr<TonemapPass> m_tonemap;
+    std::unique_ptr<OverlayPass> m_overlay;
+    std::unique_ptr<gl::Framebuffer> m_display; ///< RGBA8 target for readDisplay()
+    FrameStats m_stats;
+    glm::mat4 m_viewProj{1.0f};
+    int m_width = 0, m_height = 0;
+};
+
+} // namespace lucent

@@ -1,0 +1,29 @@
+#pragma once
+#include "GlHandle.h"
+
+namespace lucent::gl {
+
+/// Immutable-storage 2D texture (DSA).
+class Texture
+{
+public:
+    /// levels 0 = a full mip chain.
+    void create2D(GLenum internalFormat, int width, int height, int levels = 1);
+    void upload(int level, GLenum format, GLenum type, const void* pixels);
+    void generateMipmaps();
+    void setFilter(GLenum minFilter, GLenum magFilter);
+    void setWrap(GLenum s, GLenum t);
+
+    GLuint id() const { return m_handle.id(); }
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    GLenum format() const { return m_format; }
+    void bind(GLuint unit) const { glBindTextureUnit(unit, m_handle.id()); }
+
+private:
+    GlHandle<deleteTexture> m_handle;
+    int m_width = 0, m_height = 0;
+    GLenum m_format = 0;
+};
+
+} // namespace lucent::gl

@@ -1,0 +1,67 @@
+#include "DrawList.h"
+
+#include <algorithm>
+
+namespace lucent {
+
+int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter& filter,
+              long long* triangles, const glm::vec3* sortFrom)
+{
+    const RenderScene& s = gpu.scene();
+    struct Item { const RenderInstance* inst; const RenderPrimitive* prim; float key; };
+    std::vector<Item> items;
+    for (const RenderInstance& inst : s.instances) {
+        if (filter.onlyNode && inst.node != filter.onlyNode)
+            continue;
+        const RenderMesh& mesh = s.meshes[inst.mesh];
+        for (std::uint32_t p = mesh.firstPrimitive; p < mesh.firstPrimitive + mesh.primitiveCount; ++p) {
+            const RenderPrimitive& prim = s.primitives[p];
+            bool blend = prim.material >= 0 && prim.material < int(s.materials.size()) &&
+                         s.materials[prim.material].alphaMode == ALPHA_BLEND;
+            if ((blend && !filter.blended) || (!blend && !filter.opaque) || prim.indexCount == 0)
+                continue;
+            float key = 0.0f;
+            if (sortFrom) {
+                glm::vec3 c = glm::vec3(inst.world * glm::vec4(0.5f * (prim.boundsMin + prim.boundsMax), 1.0f));
+                key = -glm::distance(c, *sortFrom); // back to front
+            }
+            items.push_back({&inst, &prim, key});
+        }
+    }
+    if (sortFrom)
+        std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.key < b.key; });
+
+    glBindVertexArray(gpu.vertexArray());
+    gpu.materials().bindBase(GL_SHADER_STORAGE_BUFFER, 0);
+    const RenderInstance* lastInst = nullptr;
+    int lastMaterial = -2;
+    for (const Item& it : items) {
+        if (it.inst != lastInst) {
+            program.set("uModel", it.inst->world);
+            // Mirrored transforms flip the winding; keep back-face culling correct for them.
+            glFrontFace(glm::determinant(glm::mat3(it.inst->world)) < 0.0f ? GL_CW : GL_CCW);
+            lastInst = it.inst;
+        }
+        if (it.prim->material != lastMaterial) {
+            program.set("uMaterial", std::max(it.prim->material, 0));
+            if (filter.bindTextures)
+                gpu.bindMaterialTextures(it.prim->material);
+            bool doubleSided = it.prim->material >= 0 && it.prim->material < int(s.materials.size()) &&
+                               s.materials[it.prim->material].doubleSided;
+            if (doubleSided)
+                glDisable(GL_CULL_FACE);
+            else
+                glEnable(GL_CULL_FACE);
+            lastMaterial = it.prim->material;
+        }
+        glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei(it.prim->indexCount), GL_UNSIGNED_INT,
+                                 reinterpret_cast<const void*>(std::uintptr_t(it.prim->firstIndex) * 4),
+                                 it.prim->baseVertex);
+        if (triangles)
+            *triangles += it.prim->indexCount / 3;
+    }
+    glFrontFace(GL_CCW);
+    return int(items.size());
+}
+
+} // namespace lucent

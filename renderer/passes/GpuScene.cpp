@@ -1,0 +1,90 @@
+#include "GpuScene.h"
+
+#include "RenderSettings.h"
+
+#include <algorithm>
+
+namespace lucent {
+
+GpuScene::GpuScene()
+{
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    m_vao = gl::GlHandle<gl::deleteVertexArray>(vao);
+    const struct { GLuint loc; GLint size; GLuint offset; } attribs[] = {
+        {0, 3, offsetof(RenderVertex, position)}, {1, 3, offsetof(RenderVertex, normal)},
+        {2, 2, offsetof(RenderVertex, uv)}, {3, 4, offsetof(RenderVertex, tangent)}};
+    for (const auto& a : attribs) {
+        glEnableVertexArrayAttrib(vao, a.loc);
+        glVertexArrayAttribFormat(vao, a.loc, a.size, GL_FLOAT, GL_FALSE, a.offset);
+        glVertexArrayAttribBinding(vao, a.loc, 0);
+    }
+    const unsigned char white[4] = {255, 255, 255, 255};
+    const unsigned char flat[4] = {128, 128, 255, 255};
+    m_white.create2D(GL_RGBA8, 1, 1, 1);
+    m_white.upload(0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    m_flatNormal.create2D(GL_RGBA8, 1, 1, 1);
+    m_flatNormal.upload(0, GL_RGBA, GL_UNSIGNED_BYTE, flat);
+}
+
+void GpuScene::update(const RenderScene& scene, unsigned changes)
+{
+    m_scene = scene;
+    if (changes & RenderChangeGeometry) {
+        m_vertices.upload(scene.vertices);
+        m_indices.upload(scene.indices);
+        glVertexArrayVertexBuffer(m_vao.id(), 0, m_vertices.id(), 0, sizeof(RenderVertex));
+        glVertexArrayElementBuffer(m_vao.id(), m_indices.id());
+    }
+    if (changes & RenderChangeMaterials) {
+        // An empty table still needs a buffer bound: upload one default material.
+        if (scene.materials.empty())
+            m_materials.upload(std::vector<shared::GpuMaterial>(1));
+        else
+            m_materials.upload(scene.materials);
+    }
+    if (changes & RenderChangeLights)
+        m_lights.upload(scene.lights.empty() ? std::vector<shared::GpuLight>(1) : scene.lights);
+    if (changes & RenderChangeTextures) {
+        m_textures.clear();
+        m_textureBytes = 0;
+        m_textures.resize(scene.textures.size());
+        for (std::size_t i = 0; i < scene.textures.size(); ++i) {
+            const RenderTexture& t = scene.textures[i];
+            if (!t.data || t.width <= 0 || t.height <= 0)
+                continue;
+            gl::Texture& tex = m_textures[i];
+            tex.create2D(t.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, t.width, t.height, 0);
+            tex.upload(0, GL_RGBA, GL_UNSIGNED_BYTE, t.data);
+            tex.generateMipmaps();
+            bool mipmapped = t.minFilter >= GL_NEAREST_MIPMAP_NEAREST && t.minFilter <= GL_LINEAR_MIPMAP_LINEAR;
+            tex.setFilter(mipmapped ? GLenum(t.minFilter) : GL_LINEAR_MIPMAP_LINEAR,
+                          t.magFilter == GL_NEAREST ? GL_NEAREST : GL_LINEAR);
+            tex.setWrap(GLenum(t.wrapS), GLenum(t.wrapT));
+            m_textureBytes += std::size_t(t.width) * t.height * 4 * 4 / 3;
+        }
+    }
+}
+
+void GpuScene::bindMaterialTextures(int material) const
+{
+    auto bindSlot = [&](GLuint unit, int texture, const gl::Texture& fallback) {
+        if (texture >= 0 && texture < int(m_textures.size()) && m_textures[texture].id())
+            m_textures[texture].bind(unit);
+        else
+            fallback.bind(unit);
+    };
+    if (material < 0 || material >= int(m_scene.materials.size())) {
+        for (GLuint u = 0; u < 5; ++u)
+            (u == 2 ? m_flatNormal : m_white).bind(u);
+        return;
+    }
+    const shared::GpuMaterial& m = m_scene.materials[material];
+    bindSlot(0, m.baseColorTexture, m_white);
+    bindSlot(1, m.metallicRoughnessTexture, m_white);
+    bindSlot(2, m.normalTexture, m_flatNormal);
+    bindSlot(3, m.occlusionTexture, m_white);
+    bindSlot(4, m.emissiveTexture, m_white);
+}
+
+} // namespace lucent

@@ -1,0 +1,37 @@
+#pragma once
+// The RenderScene on the GPU: vertex/index buffers, material and light tables, textures.
+// Uploads only what the change flags name.
+
+#include "gl/Buffer.h"
+#include "gl/GlHandle.h"
+#include "gl/Texture.h"
+#include "scene/RenderScene.h"
+
+#include <vector>
+
+namespace lucent {
+
+class GpuScene
+{
+public:
+    GpuScene();
+    void update(const RenderScene& scene, unsigned changes);
+
+    const RenderScene& scene() const { return m_scene; }
+    GLuint vertexArray() const { return m_vao.id(); }
+    const gl::Buffer& materials() const { return m_materials; }
+    const gl::Buffer& lights() const { return m_lights; }
+    /// Binds a primitive's material textures to units 0-4 (neutral textures where unset).
+    void bindMaterialTextures(int material) const;
+    std::size_t textureBytes() const { return m_textureBytes; }
+
+private:
+    RenderScene m_scene; // CPU copy for draw lists, bounds and picking
+    gl::GlHandle<gl::deleteVertexArray> m_vao;
+    gl::Buffer m_vertices, m_indices, m_materials, m_lights;
+    std::vector<gl::Texture> m_textures;
+    gl::Texture m_white, m_flatNormal;
+    std::size_t m_textureBytes = 0;
+};
+
+} // namespace lucent

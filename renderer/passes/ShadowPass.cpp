@@ -1,0 +1,58 @@
+#include "ShadowPass.h"
+
+#include "DrawList.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace lucent {
+
+ShadowPass::ShadowPass(const std::filesystem::path& root)
+    : m_program(gl::Program::graphics(root, "mesh.vert", "shadow.frag"))
+{
+}
+
+int ShadowPass::render(const GpuScene& gpu, int lightIndex, int size)
+{
+    if (m_fb.width() != size) {
+        m_fb.create(size, size, {}, GL_DEPTH_COMPONENT32F);
+        GLuint d = m_fb.depth().id();
+        glTextureParameteri(d, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glTextureParameteri(d, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        glTextureParameteri(d, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(d, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
+    const RenderScene& s = gpu.scene();
+    glm::vec3 lo, hi;
+    s.worldBounds(lo, hi);
+    if (lo.x > hi.x) {
+        lo = glm::vec3(-1.0f);
+        hi = glm::vec3(1.0f);
+    }
+    glm::vec3 center = 0.5f * (lo + hi);
+    float radius = std::max(0.5f * glm::length(hi - lo), 1e-3f);
+    glm::vec3 dir = glm::normalize(glm::vec3(s.lights[lightIndex].directionRange));
+    glm::vec3 up = std::abs(dir.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    glm::mat4 view = glm::lookAt(center - dir * radius * 2.0f, center, up);
+    glm::mat4 proj = glm::ortho(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
+    m_viewProj = proj * view;
+    m_worldTexel = 2.0f * radius / float(size);
+
+    m_fb.bind();
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    // Slope-scaled bias in the rasterizer; the normal offset in the lookup handles the rest.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.5f, 2.0f);
+    m_program.use();
+    m_program.set("uViewProj", m_viewProj);
+    DrawFilter f;
+    f.blended = false;
+    int calls = drawScene(gpu, m_program, f);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    return calls;
+}
+
+} // namespace lucent

@@ -1,0 +1,90 @@
+#pragma once
+// Flat, GPU-ready arrays the renderer draws: no scene graph, no Qt. RenderSceneBuilder (in the
+// document library) produces one from the Document; tests may build one by hand.
+
+#include "GpuTypes.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lucent {
+
+struct RenderVertex
+{
+    glm::vec3 position;
+    glm::vec3 normal;
+    glm::vec2 uv;
+    glm::vec4 tangent; ///< w = handedness; (0,0,0,0) when the mesh has none
+};
+static_assert(sizeof(RenderVertex) == 48);
+
+/// A contiguous range of indices drawn with one material.
+struct RenderPrimitive
+{
+    std::uint32_t firstIndex = 0;
+    std::uint32_t indexCount = 0;
+    std::int32_t baseVertex = 0;
+    std::int32_t material = -1;
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; ///< object space
+};
+
+struct RenderMesh
+{
+    std::uint32_t firstPrimitive = 0;
+    std::uint32_t primitiveCount = 0;
+};
+
+struct RenderInstance
+{
+    glm::mat4 world{1.0f};
+    std::uint32_t mesh = 0;
+    std::uint64_t node = 0; ///< the document node, for picking and selection highlight
+};
+
+struct RenderTexture
+{
+    int width = 0, height = 0;
+    std::shared_ptr<const std::vector<std::uint8_t>> rgba; ///< RGBA8, shared with the document
+    const std::uint8_t* data = nullptr;                     ///< points into rgba
+    bool srgb = false;                                      ///< base colour and emissive are sRGB
+    int wrapS = 0x2901, wrapT = 0x2901;                     ///< GL_REPEAT
+    int minFilter = 0x2703, magFilter = 0x2601;             ///< trilinear / linear
+};
+
+struct RenderCamera
+{
+    glm::mat4 view{1.0f};
+    float yfov = 0.8f;
+    float znear = 0.05f;
+    float zfar = 0.0f; ///< 0: infinite far plane
+    bool orthographic = false;
+    float ymag = 1.0f;
+    glm::vec3 position() const;
+    glm::mat4 projection(float aspect) const;
+};
+
+struct RenderScene
+{
+    std::vector<RenderVertex> vertices;
+    std::vector<std::uint32_t> indices;
+    std::vector<RenderPrimitive> primitives;
+    std::vector<RenderMesh> meshes;
+    std::vector<RenderInstance> instances;
+    std::vector<shared::GpuMaterial> materials;
+    std::vector<RenderTexture> textures;
+    std::vector<shared::GpuLight> lights;
+    /// Sky and ground radiance of a hemisphere environment: the background, and the ambient
+    /// light until VXGI (#6) replaces it. Zero both for a scene lit only by its own lights.
+    glm::vec3 skyAmbient{0.10f, 0.12f, 0.16f};
+    glm::vec3 groundAmbient{0.035f, 0.03f, 0.025f};
+
+    /// World-space bounds of all instances; min > max when empty.
+    void worldBounds(glm::vec3& lo, glm::vec3& hi) const;
+    std::size_t triangleCount() const;
+};
+
+} // namespace lucent

@@ -1,0 +1,91 @@
+#version 450 core
+// Forward PBR shading into the linear HDR target: glTF metallic-roughness with normal,
+// occlusion and emissive maps, punctual lights, a shadowed directional light and ambient.
+#include "material.glsl"
+#include "brdf.glsl"
+#include "lights.glsl"
+#include "shadow.glsl"
+
+in vec3 vWorldPos;
+in vec3 vNormal;
+in vec2 vUv;
+in vec4 vTangent;
+
+uniform vec3 uCameraPos;
+uniform vec3 uSkyAmbient;
+uniform vec3 uGroundAmbient;
+
+layout(location = 0) out vec4 outColor;
+
+vec3 shadingNormal(GpuMaterial m, vec3 geomN)
+{
+    if (m.normalTexture < 0)
+        return geomN;
+    vec3 t = texture(uNormalTex, vUv).xyz * 2.0 - 1.0;
+    t.xy *= m.normalScale;
+    vec3 T, B;
+    if (dot(vTangent.xyz, vTangent.xyz) > 1e-12) {
+        T = normalize(vTangent.xyz - geomN * dot(geomN, vTangent.xyz));
+        B = cross(geomN, T) * (vTangent.w < 0.0 ? -1.0 : 1.0);
+    } else {
+        // No tangents in the file: derive the frame from screen-space derivatives.
+        vec3 dp1 = dFdx(vWorldPos), dp2 = dFdy(vWorldPos);
+        vec2 du1 = dFdx(vUv), du2 = dFdy(vUv);
+        vec3 dp2perp = cross(dp2, geomN), dp1perp = cross(geomN, dp1);
+        T = dp2perp * du1.x + dp1perp * du2.x;
+        B = dp2perp * du1.y + dp1perp * du2.y;
+        float invmax = inversesqrt(max(max(dot(T, T), dot(B, B)), 1e-20));
+        T *= invmax;
+        B *= invmax;
+    }
+    return normalize(mat3(T, B, geomN) * t);
+}
+
+void main()
+{
+    GpuMaterial m = currentMaterial();
+    vec4 albedo = baseColor(m, vUv);
+    if (m.alphaMode == ALPHA_MASK && albedo.a < m.alphaCutoff)
+        discard;
+
+    vec3 V = normalize(uCameraPos - vWorldPos);
+    vec3 geomN = normalize(vNormal);
+    if (m.doubleSided != 0 && !gl_FrontFacing)
+        geomN = -geomN;
+    vec3 N = shadingNormal(m, geomN);
+
+    float metallic = m.metallic, roughness = m.roughness;
+    if (m.metallicRoughnessTexture >= 0) {
+        vec4 mr = texture(uMetallicRoughnessTex, vUv);
+        roughness *= mr.g;
+        metallic *= mr.b;
+    }
+    roughness = clamp(roughness, 0.03, 1.0);
+    metallic = clamp(metallic, 0.0, 1.0);
+    float ao = 1.0;
+    if (m.occlusionTexture >= 0)
+        ao = 1.0 + m.occlusionStrength * (texture(uOcclusionTex, vUv).r - 1.0);
+
+    vec3 color = vec3(0.0);
+    for (int i = 0; i < uLightCount; ++i) {
+        vec3 L;
+        vec3 radiance = incidentLight(lights[i], vWorldPos, L);
+        if (i == uShadowLight)
+            radiance *= directionalShadow(vWorldPos, geomN, L);
+        color += evaluateBrdf(N, V, L, albedo.rgb, metallic, roughness) * radiance;
+    }
+    // A sky/ground hemisphere stands in for indirect light until VXGI replaces this term:
+    // diffuse sees it along N, the specular lobe along the reflected view ray.
+    vec3 f0 = mix(vec3(0.04), albedo.rgb, metallic);
+    vec3 R = reflect(-V, N);
+    vec3 ambientDiffuse = mix(uGroundAmbient, uSkyAmbient, N.y * 0.5 + 0.5);
+    vec3 ambientSpecular = mix(uGroundAmbient, uSkyAmbient, smoothstep(-0.2, 0.2, R.y));
+    color += (ambientDiffuse * albedo.rgb * (1.0 - metallic) * (1.0 - f0) + ambientSpecular * f0) * ao;
+
+    vec3 emissive = m.emissive.rgb;
+    if (m.emissiveTexture >= 0)
+        emissive *= texture(uEmissiveTex, vUv).rgb;
+    color += emissive;
+
+    outColor = vec4(color, m.alphaMode == ALPHA_BLEND ? albedo.a : 1.0);
+}

@@ -1,0 +1,26 @@
+#version 450 core
+// Shared vertex stage of the forward, shadow and highlight passes.
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+layout(location = 3) in vec4 inTangent;
+
+uniform mat4 uModel;
+uniform mat4 uViewProj;
+
+out vec3 vWorldPos;
+out vec3 vNormal;
+out vec2 vUv;
+out vec4 vTangent;
+
+void main()
+{
+    vec4 world = uModel * vec4(inPosition, 1.0);
+    // Inverse-transpose keeps normals perpendicular under non-uniform scale.
+    mat3 normalMatrix = transpose(inverse(mat3(uModel)));
+    vWorldPos = world.xyz;
+    vNormal = normalMatrix * inNormal;
+    vUv = inUv;
+    vTangent = vec4(mat3(uModel) * inTangent.xyz, inTangent.w);
+    gl_Position = uViewProj * world;
+}

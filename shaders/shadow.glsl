@@ -1,0 +1,21 @@
+// Directional shadow map lookup with 3x3 PCF on a hardware comparison sampler.
+layout(binding = 5) uniform sampler2DShadow uShadowMap;
+uniform mat4 uShadowViewProj;
+uniform int uShadowLight; // index of the light that casts the map, -1 = none
+uniform float uShadowWorldTexel; // world units per shadow texel: scales the normal offset
+
+float directionalShadow(vec3 worldPos, vec3 N, vec3 L)
+{
+    // Normal offset against acne; scaled with the grazing angle.
+    float texel = 1.0 / float(textureSize(uShadowMap, 0).x);
+    float slope = clamp(1.0 - dot(N, L), 0.0, 1.0);
+    vec4 p = uShadowViewProj * vec4(worldPos + N * (0.75 + 2.0 * slope) * uShadowWorldTexel, 1.0);
+    vec3 uvz = p.xyz / p.w * 0.5 + 0.5;
+    if (uvz.x < 0.0 || uvz.x > 1.0 || uvz.y < 0.0 || uvz.y > 1.0 || uvz.z > 1.0)
+        return 1.0;
+    float sum = 0.0;
+    for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x)
+            sum += texture(uShadowMap, vec3(uvz.xy + vec2(x, y) * texel, uvz.z - 0.0005));
+    return sum / 9.0;
+}

@@ -1,0 +1,47 @@
+// std430 structs shared by the C++ upload code and the shaders. Sizes and offsets are
+// static_assert-ed in renderer/scene/GpuTypesCheck.cpp: change both sides together.
+#ifndef LUCENT_GPU_TYPES_H
+#define LUCENT_GPU_TYPES_H
+#include "Prelude.h"
+
+SHARED_BEGIN
+
+#define LIGHT_DIRECTIONAL 0
+#define LIGHT_POINT 1
+#define LIGHT_SPOT 2
+
+#define ALPHA_OPAQUE 0
+#define ALPHA_MASK 1
+#define ALPHA_BLEND 2
+
+/// One material, 96 bytes. Texture fields are slots into the renderer's texture table, -1 = none.
+struct GpuMaterial
+{
+    vec4 baseColorFactor;
+    vec4 emissive;        // rgb = emissiveFactor * emissiveStrength, a unused
+    float metallic;
+    float roughness;
+    float normalScale;
+    float occlusionStrength;
+    int baseColorTexture;
+    int metallicRoughnessTexture;
+    int normalTexture;
+    int occlusionTexture;
+    int emissiveTexture;
+    int alphaMode;
+    float alphaCutoff;
+    int doubleSided;
+    vec4 pad0;
+};
+
+/// One punctual light in world space, 64 bytes.
+struct GpuLight
+{
+    vec4 positionType;    // xyz position, w = LIGHT_*
+    vec4 directionRange;  // xyz direction the light points along, w = range (0: infinite)
+    vec4 colorIntensity;  // rgb colour * intensity, a unused
+    vec4 cone;            // x = cos outer, y = 1 / max(cos inner - cos outer, 1e-4), z = casts shadow
+};
+
+SHARED_END
+#endif

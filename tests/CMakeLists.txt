@@ -1,0 +1,28 @@
+# Qt Test programs, one per area, mirroring the source tree. Renderer tests run on headless EGL
+# (no X); widget tests run under Xvfb (see tests/widgets).
+set(LUCENT_SCENES_DIR "${PROJECT_SOURCE_DIR}/../shared/scenes" CACHE PATH "Shared glTF test scenes")
+
+function(lucent_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE lucent_document Qt6::Test lucent_warnings)
+  target_compile_definitions(${name} PRIVATE
+    LUCENT_SCENES_DIR="${LUCENT_SCENES_DIR}"
+    LUCENT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    LUCENT_BINARY="$<TARGET_FILE:lucent>")
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+endfunction()
+
+lucent_test(test_commands document/CommandsTest.cpp)
+lucent_test(test_gltf_roundtrip io/GltfRoundTripTest.cpp io/GltfWriterForTests.cpp)
+lucent_test(test_hostile_files io/HostileFilesTest.cpp io/GltfWriterForTests.cpp)
+lucent_test(test_cli cli/CliTest.cpp)
+add_dependencies(test_cli lucent)
+lucent_test(test_renderer renderer/RendererTest.cpp)
+target_link_libraries(test_renderer PRIVATE lucent_app)
+lucent_test(test_shaders renderer/ShaderSourceTest.cpp)
+target_link_libraries(test_shaders PRIVATE Qt6::Core)
+target_compile_definitions(test_shaders PRIVATE LUCENT_GLSLANG="${GLSLANG_VALIDATOR}")
+
+add_subdirectory(widgets)

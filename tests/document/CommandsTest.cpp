@@ -1,0 +1,294 @@
+// Every command must undo to the exact previous document state and redo to the exact next one;
+// long random edit sessions must end where a replay of their effective commands ends.
+#include "commands/CommandIds.h"
+#include "commands/DeleteNodeCommand.h"
+#include "commands/DuplicateNodeCommand.h"
+#include "commands/RenameNodeCommand.h"
+#include "commands/ReparentNodeCommand.h"
+#include "commands/SetMaterialFactorCommand.h"
+#include "commands/SetTransformCommand.h"
+#include "document/DefaultScene.h"
+#include "document/Document.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include <random>
+
+using namespace lucent;
+
+namespace {
+
+NodeId findNode(const Scene& s, const std::string& name)
+{
+    for (const auto& [id, n] : s.nodes)
+        if (n.name == name)
+            return id;
+    return kNoNode;
+}
+
+Transform someTransform(float k)
+{
+    Transform t;
+    t.translation = glm::vec3(k, -2.0f * k, 0.5f);
+    t.rotation = glm::normalize(glm::quat(1.0f, 0.1f * k, 0.2f, 0.0f));
+    t.scale = glm::vec3(1.0f + 0.1f * k);
+    return t;
+}
+
+/// One recorded edit in terms a replay can repeat.
+struct Op
+{
+    enum Kind { Rename, Move, Reparent, Delete, Duplicate, Material } kind;
+    NodeId node = 0, other = 0;
+    int index = 0;
+    float value = 0.0f;
+    std::string name;
+};
+
+} // namespace
+
+class CommandsTest : public QObject
+{
+    Q_OBJECT
+
+    void checkRedoUndoRedo(Document& doc, QUndoCommand* cmd)
+    {
+        const Scene before = doc.scene();
+        doc.undoStack()->push(cmd); // push runs redo()
+        const Scene after = doc.scene();
+        QVERIFY2(!(after == before), "the command changed nothing");
+        doc.undoStack()->undo();
+        QVERIFY2(doc.scene() == before, "undo did not restore the previous state exactly");
+        doc.undoStack()->redo();
+        QVERIFY2(doc.scene() == after, "redo did not restore the edited state exactly");
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene() == before);
+    }
+
+private slots:
+    void renameUndoRedo()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        checkRedoUndoRedo(doc, new RenameNodeCommand(&doc, findNode(doc.scene(), "Blue box"), "Cube"));
+    }
+
+    void setTransformUndoRedo()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        checkRedoUndoRedo(doc, new SetTransformCommand(&doc, findNode(doc.scene(), "Gold sphere"), someTransform(3)));
+    }
+
+    void reparentUndoRedoKeepsWorldTransform()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        NodeId sphere = findNode(doc.scene(), "Gold sphere");
+        NodeId room = findNode(doc.scene(), "Room");
+        // Move the room so the reparented child must change its local transform.
+        doc.undoStack()->push(new SetTransformCommand(&doc, room, someTransform(2)));
+        glm::mat4 worldBefore = doc.scene().worldMatrix(sphere);
+        checkRedoUndoRedo(doc, new ReparentNodeCommand(&doc, sphere, room, 0));
+        doc.undoStack()->redo();
+        QCOMPARE(doc.scene().node(sphere)->parent, room);
+        QCOMPARE(doc.scene().node(room)->children.front(), sphere);
+        glm::mat4 worldAfter = doc.scene().worldMatrix(sphere);
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                QVERIFY2(std::abs(worldBefore[c][r] - worldAfter[c][r]) < 1e-4f, "world transform moved");
+    }
+
+    void reparentIntoOwnDescendantIsRefused()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        NodeId props = findNode(doc.scene(), "Props");
+        NodeId sphere = findNode(doc.scene(), "Gold sphere");
+        const Scene before = doc.scene();
+        auto* cmd = new ReparentNodeCommand(&doc, props, sphere);
+        QVERIFY(!cmd->isValid());
+        doc.undoStack()->push(cmd);
+        QVERIFY(doc.scene() == before);
+        QCOMPARE(doc.undoStack()->count(), 0);
+    }
+
+    void deleteUndoRedoRestoresSubtreeAndPosition()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        NodeId props = findNode(doc.scene(), "Props");
+        doc.setSelectedNode(props);
+        checkRedoUndoRedo(doc, new DeleteNodeCommand(&doc, props));
+        QCOMPARE(doc.selectedNode(), props); // selection comes back with the node
+        doc.undoStack()->redo();
+        QCOMPARE(findNode(doc.scene(), "Gold sphere"), kNoNode);
+        QCOMPARE(doc.selectedNode(), kNoNode);
+    }
+
+    void duplicateUndoRedoSharesMeshes()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        NodeId props = findNode(doc.scene(), "Props");
+        std::size_t tris = doc.scene().worldTriangleCount();
+        std::size_t meshes = doc.scene().meshes.size();
+        checkRedoUndoRedo(doc, new DuplicateNodeCommand(&doc, props));
+        doc.undoStack()->redo();
+        QCOMPARE(doc.scene().meshes.size(), meshes);
+        QVERIFY(doc.scene().worldTriangleCount() > tris);
+        QVERIFY(findNode(doc.scene(), "Props (copy)") != kNoNode);
+    }
+
+    void materialFactorUndoRedo()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        checkRedoUndoRedo(doc, new SetMaterialFactorCommand(&doc, 4, MaterialFactor::Roughness, glm::vec4(0.9f)));
+        checkRedoUndoRedo(doc, new SetMaterialFactorCommand(&doc, 1, MaterialFactor::BaseColor, glm::vec4(0.1f, 0.2f, 0.3f, 1.0f)));
+    }
+
+    void dragMergesIntoOneStep()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        NodeId box = findNode(doc.scene(), "Blue box");
+        const Transform original = doc.scene().node(box)->transform;
+        int drag = nextInteractionId();
+        for (int i = 1; i <= 50; ++i)
+            doc.undoStack()->push(new SetTransformCommand(&doc, box, someTransform(float(i) * 0.1f), drag));
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QVERIFY(doc.scene().node(box)->transform == someTransform(5.0f));
+        // A second drag is its own step.
+        int drag2 = nextInteractionId();
+        doc.undoStack()->push(new SetTransformCommand(&doc, box, someTransform(7), drag2));
+        doc.undoStack()->push(new SetTransformCommand(&doc, box, someTransform(8), drag2));
+        QCOMPARE(doc.undoStack()->count(), 2);
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene().node(box)->transform == someTransform(5.0f));
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene().node(box)->transform == original);
+        // Slider drags on a material merge the same way.
+        int slide = nextInteractionId();
+        for (int i = 0; i < 10; ++i)
+            doc.undoStack()->push(new SetMaterialFactorCommand(&doc, 4, MaterialFactor::Metallic, glm::vec4(0.1f * i), slide));
+        QCOMPARE(doc.undoStack()->index(), 1);
+    }
+
+    void modifiedFlagFollowsUndo()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        QVERIFY(!doc.isModified());
+        QSignalSpy spy(&doc, &Document::changed);
+        doc.undoStack()->push(new RenameNodeCommand(&doc, findNode(doc.scene(), "Lamp"), "Bulb"));
+        QVERIFY(doc.isModified());
+        QVERIFY(spy.count() >= 1);
+        doc.undoStack()->undo();
+        QVERIFY(!doc.isModified());
+    }
+
+    void randomSessionMatchesReplay()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        const Scene initial = doc.scene();
+        std::mt19937 rng(12345);
+        std::vector<Op> effective; // the ops on the stack below its index
+        auto pickNode = [&](const Scene& s) {
+            std::vector<NodeId> ids;
+            for (const auto& [id, n] : s.nodes)
+                ids.push_back(id);
+            return ids.empty() ? kNoNode : ids[rng() % ids.size()];
+        };
+        auto apply = [](Document& d, const Op& op) -> QUndoCommand* {
+            switch (op.kind) {
+            case Op::Rename: return new RenameNodeCommand(&d, op.node, op.name);
+            case Op::Move: return new SetTransformCommand(&d, op.node, someTransform(op.value));
+            case Op::Reparent: return new ReparentNodeCommand(&d, op.node, op.other, op.index);
+            case Op::Delete: return new DeleteNodeCommand(&d, op.node);
+            case Op::Duplicate: return new DuplicateNodeCommand(&d, op.node);
+            case Op::Material: return new SetMaterialFactorCommand(&d, op.index, MaterialFactor::Roughness, glm::vec4(op.value));
+            }
+            return nullptr;
+        };
+        int steps = 0;
+        for (int i = 0; i < 3000; ++i) {
+            int r = int(rng() % 10);
+            QUndoStack* stack = doc.undoStack();
+            if (r < 2 && stack->canUndo()) {
+                stack->undo();
+                continue;
+            }
+            if (r == 2 && stack->canRedo()) {
+                stack->redo();
+                continue;
+            }
+            NodeId n = pickNode(doc.scene());
+            if (n == kNoNode)
+                break;
+            Op op{Op::Kind(rng() % 6)};
+            op.node = n;
+            op.value = float(rng() % 1000) * 0.01f;
+            op.name = "n" + std::to_string(i);
+            op.index = int(rng() % 3);
+            if (op.kind == Op::Reparent)
+                op.other = (rng() % 4 == 0) ? kNoNode : pickNode(doc.scene());
+            if (op.kind == Op::Material)
+                op.index = int(rng() % doc.scene().materials.size());
+            if (op.kind == Op::Delete && doc.scene().nodes.size() < 6)
+                op.kind = Op::Duplicate;
+            if (op.kind == Op::Duplicate && doc.scene().nodes.size() > 80)
+                op.kind = Op::Delete;
+            QUndoCommand* cmd = apply(doc, op);
+            if (cmd->isObsolete()) {
+                delete cmd;
+                continue;
+            }
+            // The ops that stay effective are those below the stack's index.
+            effective.resize(std::size_t(stack->index()));
+            stack->push(cmd);
+            effective.push_back(op);
+            ++steps;
+        }
+        QVERIFY(steps > 1000);
+        effective.resize(std::size_t(doc.undoStack()->index()));
+        const Scene final = doc.scene();
+
+        // Replay the effective ops on a fresh document. Duplicates made new ids in both runs;
+        // map the session's ids to the replay's through the nodes each duplicate created.
+        Document replay;
+        replay.reset(makeDefaultScene(), {});
+        std::map<NodeId, NodeId> idMap;
+        auto mapId = [&](NodeId id) { auto it = idMap.find(id); return it == idMap.end() ? id : it->second; };
+        for (std::size_t k = 0; k < effective.size(); ++k) {
+            Op op = effective[k];
+            op.node = mapId(op.node);
+            op.other = mapId(op.other);
+            QUndoCommand* cmd = apply(replay, op);
+            QVERIFY(!cmd->isObsolete());
+            replay.undoStack()->push(cmd);
+            auto* session = dynamic_cast<const DuplicateNodeCommand*>(doc.undoStack()->command(int(k)));
+            auto* replayed = dynamic_cast<const DuplicateNodeCommand*>(cmd);
+            QCOMPARE(bool(session), bool(replayed));
+            if (session) {
+                QCOMPARE(session->copy().nodes.size(), replayed->copy().nodes.size());
+                for (std::size_t j = 0; j < session->copy().nodes.size(); ++j)
+                    idMap[session->copy().nodes[j].id] = replayed->copy().nodes[j].id;
+            }
+        }
+        QVERIFY2(replay.scene().equivalent(final), "replaying the effective commands gives another scene");
+
+        // Undo everything: back to the start exactly; redo everything: the end exactly.
+        while (doc.undoStack()->canUndo())
+            doc.undoStack()->undo();
+        QVERIFY(doc.scene() == initial);
+        while (doc.undoStack()->canRedo())
+            doc.undoStack()->redo();
+        QVERIFY(doc.scene() == final);
+    }
+};
+
+QTEST_GUILESS_MAIN(CommandsTest)
+#include "CommandsTest.moc"

@@ -1,0 +1,76 @@
+// JSON for the io tests, kept out of the Qt Test sources (moc cannot read raw string literals).
+#include "GltfWriterForTests.h"
+
+GltfBlob triangleBlob()
+{
+    GltfBlob b;
+    b.append(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    return b;
+}
+
+std::string triangleGltf(const std::string& bufferUri, int byteLength, const std::string& imageUri,
+                         const std::string& extraAccessor)
+{
+    std::string images = imageUri.empty() ? "" :
+        R"(,"images":[{"uri":")" + imageUri + R"("}],"textures":[{"source":0}],
+           "materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}])";
+    return R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0})" + std::string(imageUri.empty() ? "" : R"(,"material":0)") + R"(}]}],
+      "buffers":[{"byteLength":)" + std::to_string(byteLength) + R"(,"uri":")" + bufferUri + R"("}],
+      "bufferViews":[{"buffer":0,"byteLength":36}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]})" +
+           extraAccessor + "]" + images + "}";
+}
+
+std::string badIndexGltf(GltfBlob b)
+{
+    b.append(std::vector<std::uint16_t>{0, 1, 7, 0});
+    std::string json = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
+      "buffers":[{"byteLength":44,"uri":")" + b.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+                   {"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})";
+    return json;
+}
+
+std::string layoutsGltf()
+{
+    GltfBlob blob;
+    std::vector<float> interleaved = {0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 1, 1, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1};
+    std::size_t vOff = blob.append(interleaved);
+    std::vector<std::uint16_t> uv = {0, 0, 65535, 0, 65535, 65535, 0, 65535};
+    std::size_t uvOff = blob.append(uv);
+    std::vector<std::uint8_t> i8 = {0, 1, 2, 0, 2, 3};
+    std::size_t i8Off = blob.append(i8);
+    std::vector<std::uint16_t> i16 = {0, 1, 2, 0, 2, 3};
+    std::size_t i16Off = blob.append(i16);
+    std::vector<std::uint32_t> i32 = {0, 1, 2, 0, 2, 3};
+    std::size_t i32Off = blob.append(i32);
+    std::vector<std::uint16_t> strip = {0, 1, 3, 2};
+    std::size_t stripOff = blob.append(strip);
+    std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+      "nodes":[{"name":"parent","matrix":[2,0,0,0, 0,2,0,0, 0,0,2,0, 1,2,3,1],"mesh":0,"children":[1]},
+               {"name":"child","translation":[0,1,0],"mesh":1}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2},"indices":3},
+                               {"attributes":{"POSITION":0},"indices":4},
+                               {"attributes":{"POSITION":0},"indices":5}]},
+                {"primitives":[{"attributes":{"POSITION":0},"indices":6,"mode":5},
+                               {"attributes":{"POSITION":0},"indices":6,"mode":6},
+                               {"attributes":{"POSITION":0}}]}],
+      "buffers":[{"byteLength":)" + std::to_string(blob.bin.size()) + R"(,"uri":")" + blob.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteOffset":)" + std::to_string(vOff) + R"(,"byteLength":96,"byteStride":24},
+                     {"buffer":0,"byteOffset":)" + std::to_string(uvOff) + R"(,"byteLength":16},
+                     {"buffer":0,"byteOffset":)" + std::to_string(i8Off) + R"(,"byteLength":6},
+                     {"buffer":0,"byteOffset":)" + std::to_string(i16Off) + R"(,"byteLength":12},
+                     {"buffer":0,"byteOffset":)" + std::to_string(i32Off) + R"(,"byteLength":24},
+                     {"buffer":0,"byteOffset":)" + std::to_string(stripOff) + R"(,"byteLength":8}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+                   {"bufferView":0,"byteOffset":12,"componentType":5126,"count":4,"type":"VEC3"},
+                   {"bufferView":1,"componentType":5123,"normalized":true,"count":4,"type":"VEC2"},
+                   {"bufferView":2,"componentType":5121,"count":6,"type":"SCALAR"},
+                   {"bufferView":3,"componentType":5123,"count":6,"type":"SCALAR"},
+                   {"bufferView":4,"componentType":5125,"count":6,"type":"SCALAR"},
+                   {"bufferView":5,"componentType":5123,"count":4,"type":"SCALAR"}]})";
+    return json;
+}

@@ -1,0 +1,51 @@
+#pragma once
+// Builds small glTF files by hand for the io tests: raw JSON plus a binary buffer, so a test
+// can produce exactly the layout (strides, component types, broken offsets) it wants to check.
+#include <QByteArray>
+#include <QFile>
+#include <QString>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+struct GltfBlob
+{
+    std::vector<unsigned char> bin;
+
+    template <class T>
+    std::size_t append(const std::vector<T>& v)
+    {
+        while (bin.size() % 4)
+            bin.push_back(0);
+        std::size_t offset = bin.size();
+        const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+        bin.insert(bin.end(), p, p + v.size() * sizeof(T));
+        return offset;
+    }
+
+    std::string dataUri() const
+    {
+        QByteArray b(reinterpret_cast<const char*>(bin.data()), int(bin.size()));
+        return "data:application/octet-stream;base64," + b.toBase64().toStdString();
+    }
+};
+
+/// A one-triangle glTF whose buffer is `bufferUri` and whose image (if any) is `imageUri`.
+std::string triangleGltf(const std::string& bufferUri, int byteLength, const std::string& imageUri = {},
+                         const std::string& extraAccessor = {});
+/// The 36 bytes of one triangle's positions.
+GltfBlob triangleBlob();
+/// A triangle whose index buffer points past the vertices.
+std::string badIndexGltf(GltfBlob b);
+/// A quad in u8/u16/u32 indices, a strided view, normalized UVs, a strip, a fan, a non-indexed
+/// list, a matrix node and a child.
+std::string layoutsGltf();
+
+inline bool writeText(const QString& path, const std::string& text)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        return false;
+    return f.write(text.data(), qint64(text.size())) == qint64(text.size());
+}

@@ -1,0 +1,288 @@
+// The raster path on a headless EGL context (Mesa llvmpipe in CI): physically meaningful
+// radiance for known set-ups, shadows, the default scene against its reference image, and
+// readable shader errors.
+#include "ImageFile.h"
+#include "Renderer.h"
+#include "ShaderRoot.h"
+#include "cli/HeadlessRender.h"
+#include "context/EglContext.h"
+#include "document/DefaultScene.h"
+#include "document/MeshShapes.h"
+#include "document/RenderSceneBuilder.h"
+
+#include <QDir>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <fstream>
+#include <memory>
+
+using namespace lucent;
+
+namespace {
+
+/// A 4 x 4 grey (albedo 0.5, roughness 1) floor at y = 0 and optional extras.
+Scene floorScene()
+{
+    Scene s;
+    Material grey;
+    grey.name = "grey";
+    grey.baseColorFactor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+    grey.metallicFactor = 0.0f;
+    grey.roughnessFactor = 1.0f;
+    s.materials.push_back(grey);
+    Primitive floor = shapes::plane({4.0f, 4.0f});
+    floor.material = 0;
+    s.meshes.push_back(Mesh{"floor", {floor}});
+    Node n;
+    n.id = s.nextNodeId++;
+    n.name = "floor";
+    n.mesh = 0;
+    s.nodes[n.id] = n;
+    s.roots.push_back(n.id);
+    return s;
+}
+
+NodeId addNode(Scene& s, const char* name, glm::vec3 t, glm::quat r = glm::quat(1, 0, 0, 0))
+{
+    Node n;
+    n.id = s.nextNodeId++;
+    n.name = name;
+    n.transform.translation = t;
+    n.transform.rotation = r;
+    s.nodes[n.id] = n;
+    s.roots.push_back(n.id);
+    return n.id;
+}
+
+/// Orthographic camera 5 units above the origin looking down, covering [-2, 2] in x and z.
+RenderCamera topCamera()
+{
+    RenderCamera c;
+    c.orthographic = true;
+    c.ymag = 2.0f;
+    c.znear = 0.1f;
+    c.zfar = 10.0f;
+    c.view = glm::lookAt(glm::vec3(0, 5, 0), glm::vec3(0), glm::vec3(0, 0, -1));
+    return c;
+}
+
+} // namespace
+
+class RendererTest : public QObject
+{
+    Q_OBJECT
+    std::unique_ptr<EglContext> m_context;
+    std::unique_ptr<Renderer> m_renderer;
+
+    static constexpr int kSize = 81;
+
+    /// Linear radiance at world point (x, 0, z) of the last top-camera frame.
+    float radianceAt(const std::vector<float>& img, float x, float z, glm::vec3* worldOut = nullptr)
+    {
+        int ix = int((x + 2.0f) / 4.0f * kSize);
+        int iy = int((z + 2.0f) / 4.0f * kSize); // image up (row kSize-1) is -z
+        iy = kSize - 1 - iy;
+        if (worldOut)
+            *worldOut = glm::vec3((ix + 0.5f) / kSize * 4.0f - 2.0f, 0.0f, 2.0f - (iy + 0.5f) / kSize * 4.0f);
+        return img[(std::size_t(iy) * kSize + ix) * 4 + 1];
+    }
+
+    std::vector<float> renderTop(const Scene& s)
+    {
+        RenderScene rs = RenderSceneBuilder::build(s);
+        rs.skyAmbient = rs.groundAmbient = glm::vec3(0.0f);
+        m_renderer->updateScene(rs, RenderChangeAll);
+        m_renderer->render(topCamera(), kSize, kSize);
+        return m_renderer->readLinear();
+    }
+
+private slots:
+    void initTestCase()
+    {
+        try {
+            m_context = std::make_unique<EglContext>();
+            m_renderer = std::make_unique<Renderer>(findShaderRoot());
+        } catch (const std::exception& e) {
+            QFAIL(e.what());
+        }
+        qInfo("GL: %s", m_context->description().c_str());
+    }
+
+    void pointLightGivesInverseSquareLambertRadiance()
+    {
+        // 1 cd point light 1 m above a 0.5-albedo floor: L = 0.5 / pi * cos(theta) / d^2.
+        Scene s = floorScene();
+        s.lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 1.0f});
+        s.nodes[addNode(s, "bulb", {0, 1, 0})].light = 0;
+        std::vector<float> img = renderTop(s);
+        for (glm::vec2 p : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, -1.5f), glm::vec2(1.2f, 1.2f)}) {
+            glm::vec3 w;
+            float got = radianceAt(img, p.x, p.y, &w);
+            float d = glm::length(glm::vec3(0, 1, 0) - w);
+            float expected = 0.5f / 3.14159265f * (1.0f / d) / (d * d);
+            qInfo("at (%.2f, %.2f): %.5f, Lambert %.5f", w.x, w.z, got, expected);
+            // GGX adds a little specular and Fresnel takes a little diffuse: within 5%.
+            QVERIFY2(std::abs(got - expected) < 0.05f * expected, qPrintable(QString("radiance %1 vs %2").arg(got).arg(expected)));
+        }
+    }
+
+    void directionalLightShadows()
+    {
+        // A box floating 1 m up; a sun at 45 degrees casts its shadow 1 m towards +x.
+        Scene s = floorScene();
+        Primitive box = shapes::box(glm::vec3(0.5f));
+        box.material = 0;
+        s.meshes.push_back(Mesh{"box", {box}});
+        s.nodes[addNode(s, "box", {0, 1, 0})].mesh = 1;
+        s.lights.push_back(Light{"sun", Light::Type::Directional, glm::vec3(1.0f), 3.14159265f});
+        glm::vec3 dir = glm::normalize(glm::vec3(1, -1, 0));
+        s.nodes[addNode(s, "sun", {0, 5, 0}, glm::quatLookAtRH(dir, glm::vec3(0, 0, 1)))].light = 0;
+        std::vector<float> img = renderTop(s);
+        float lit = radianceAt(img, -1.0f, 0.0f);
+        float shadowed = radianceAt(img, 1.0f, 0.0f);
+        qInfo("lit %.4f, shadowed %.4f", lit, shadowed);
+        // E = pi * cos 45; L = 0.5 / pi * E = 0.354 (plus a little GGX).
+        QVERIFY(std::abs(lit - 0.3536f) < 0.05f * 0.3536f);
+        QVERIFY(shadowed < 0.05f * lit);
+        m_renderer->settings().shadows = false;
+        img = renderTop(s);
+        m_renderer->settings().shadows = true;
+        QVERIFY(radianceAt(img, 1.0f, 0.0f) > 0.9f * lit);
+    }
+
+    void emissiveIsAddedUnlit()
+    {
+        Scene s = floorScene();
+        s.materials[0].emissiveFactor = glm::vec3(1.0f, 0.5f, 0.25f);
+        s.materials[0].emissiveStrength = 4.0f;
+        std::vector<float> img = renderTop(s);
+        std::size_t c = (std::size_t(kSize / 2) * kSize + kSize / 2) * 4;
+        QVERIFY(std::abs(img[c] - 4.0f) < 0.01f);
+        QVERIFY(std::abs(img[c + 1] - 2.0f) < 0.01f);
+        QVERIFY(std::abs(img[c + 2] - 1.0f) < 0.01f);
+    }
+
+    void defaultSceneMatchesReference()
+    {
+        Scene s = makeDefaultScene();
+        RenderScene rs = RenderSceneBuilder::build(s);
+        m_renderer->updateScene(rs, RenderChangeAll);
+        RenderCamera cam;
+        QVERIFY(RenderSceneBuilder::sceneCamera(s, {}, &cam));
+        const int w = 320, h = 180;
+        m_renderer->render(cam, w, h);
+        std::vector<float> linear = m_renderer->readLinear();
+        for (float v : linear)
+            QVERIFY2(std::isfinite(v), "NaN or Inf in the default scene's radiance");
+        std::vector<std::uint8_t> px = m_renderer->readDisplay();
+
+        const QString refPath = QStringLiteral(LUCENT_TEST_DATA_DIR "/default_scene_320x180.png");
+        if (qEnvironmentVariableIsSet("LUCENT_UPDATE_REFERENCES")) {
+            writeDisplayImage(refPath.toStdString(), w, h, px);
+            QSKIP("reference image rewritten");
+        }
+        int rw = 0, rh = 0;
+        std::vector<float> ref;
+        try {
+            ref = readImageRgba(refPath.toStdString(), &rw, &rh);
+        } catch (const std::exception& e) {
+            QFAIL(e.what());
+        }
+        QCOMPARE(rw, w);
+        QCOMPARE(rh, h);
+        // Tolerance: mean absolute error under 1.5/255 and at most 0.5% of pixels off by more
+        // than 10/255 (rasterization and JIT differences between Mesa versions and GPUs).
+        double sum = 0.0;
+        int bad = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                float worst = 0.0f;
+                for (int c = 0; c < 3; ++c) {
+                    float a = px[(std::size_t(h - 1 - y) * w + x) * 4 + c] / 255.0f;
+                    float b = ref[(std::size_t(y) * w + x) * 4 + c];
+                    sum += std::abs(a - b);
+                    worst = std::max(worst, std::abs(a - b));
+                }
+                bad += worst > 10.0f / 255.0f;
+            }
+        double mae = sum / (double(w) * h * 3);
+        qInfo("mean abs error %.5f (%.2f/255), pixels over 10/255: %d", mae, mae * 255, bad);
+        if (mae >= 1.5 / 255.0 || bad > w * h / 200) {
+            QTemporaryDir keep;
+            keep.setAutoRemove(false);
+            writeDisplayImage(keep.filePath("default_scene_actual.png").toStdString(), w, h, px);
+            qWarning("actual image kept at %s", qPrintable(keep.filePath("default_scene_actual.png")));
+        }
+        QVERIFY(mae < 1.5 / 255.0);
+        QVERIFY(bad <= w * h / 200);
+    }
+
+    void defaultSceneTexturedFloorHasContrast()
+    {
+        // The checker texture is visible: the floor has light and dark squares.
+        Scene s = makeDefaultScene();
+        RenderScene rs = RenderSceneBuilder::build(s);
+        rs.skyAmbient = rs.groundAmbient = glm::vec3(0.2f);
+        m_renderer->updateScene(rs, RenderChangeAll);
+        m_renderer->settings().shadows = false;
+        m_renderer->render(topCamera(), kSize, kSize);
+        m_renderer->settings().shadows = true;
+        std::vector<float> img = m_renderer->readLinear();
+        float lo = 1e9f, hi = 0.0f;
+        for (float x = -1.9f; x < 1.9f; x += 0.1f) {
+            float v = radianceAt(img, x, 1.9f);
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        QVERIFY2(hi > lo * 1.3f, "no checker contrast on the floor");
+    }
+
+    void shaderErrorNamesFileAndLine()
+    {
+        QTemporaryDir dir;
+        std::ofstream(QDir(dir.path()).filePath("ok.vert").toStdString())
+            << "#version 450 core\nvoid main() { gl_Position = vec4(0.0); }\n";
+        std::ofstream(QDir(dir.path()).filePath("broken.frag").toStdString())
+            << "#version 450 core\n#include \"helpers.glsl\"\nout vec4 c;\nvoid main() { c = vec4(helper()); }\n";
+        std::ofstream(QDir(dir.path()).filePath("helpers.glsl").toStdString())
+            << "// helpers\nfloat helper()\n{ return undefinedThing; }\n";
+        try {
+            gl::Program::graphics(dir.path().toStdString(), "ok.vert", "broken.frag");
+            QFAIL("a broken shader compiled");
+        } catch (const gl::ShaderError& e) {
+            qInfo("%s", e.what());
+            QVERIFY2(std::string(e.what()).find("helpers.glsl:3") != std::string::npos, e.what());
+        }
+    }
+
+    void headlessRenderWritesExrWithLinearRadiance()
+    {
+        QTemporaryDir dir;
+        Scene s = floorScene();
+        s.materials[0].emissiveFactor = glm::vec3(2.0f);
+        s.cameras.push_back(Camera{"top"});
+        NodeId cam = addNode(s, "top", {0, 3, 0}, glm::quatLookAtRH(glm::vec3(0, -1, 0), glm::vec3(0, 0, -1)));
+        s.nodes[cam].camera = 0;
+        m_renderer.reset();
+        m_context.reset(); // the headless path makes its own context
+        HeadlessRenderRequest req;
+        req.width = 32;
+        req.height = 32;
+        req.output = dir.filePath("f.exr").toStdString();
+        std::string err = renderSceneToFile(s, req);
+        QVERIFY2(err.empty(), err.c_str());
+        int w = 0, h = 0;
+        std::vector<float> img = readImageRgba(req.output, &w, &h);
+        QCOMPARE(w, 32);
+        // Emission 2 with exposure 1 and no tonemapping: the EXR holds 2.0 plus a little ambient
+        // (a tonemapped value could not exceed 1).
+        float v = img[(16 * 32 + 16) * 4];
+        QVERIFY2(v > 2.0f && v < 2.1f, qPrintable(QString::number(v)));
+    }
+};
+
+QTEST_GUILESS_MAIN(RendererTest)
+#include "RendererTest.moc"

@@ -1,0 +1,1 @@
+# Widget tests (owned by the editor UI work).

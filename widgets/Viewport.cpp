@@ -1,0 +1,365 @@
+#include "Viewport.h"
+
+#include "Aabb.h"
+#include "Picker.h"
+#include "Renderer.h"
+#include "ShaderRoot.h"
+#include "document/RenderSceneBuilder.h"
+
+#include <QCoreApplication>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include <algorithm>
+
+namespace lucent {
+
+Viewport::Viewport(Document* document, QWidget* parent)
+    : QOpenGLWidget(parent), m_document(document), m_gizmo(document)
+{
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true); // hover highlight of the gizmo handles
+    m_pendingChanges = RenderChangeAll;
+    m_flyTimer.setInterval(16);
+    connect(&m_flyTimer, &QTimer::timeout, this, &Viewport::flyTick);
+    connect(document, &Document::changed, this, &Viewport::onDocumentChanged);
+    connect(document, &Document::sceneReset, this, &Viewport::onSceneReset);
+    connect(document, &Document::selectionChanged, this, [this] { update(); });
+}
+
+Viewport::~Viewport()
+{
+    // The base class destroys the context after this object is gone: no slot may run then.
+    if (context())
+        disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGl);
+    releaseGl();
+}
+
+// ---- document -> render scene ---------------------------------------------------------------
+
+void Viewport::onDocumentChanged(ChangeFlags what)
+{
+    unsigned changes = RenderSceneBuilder::renderChanges(what);
+    if (changes == 0)
+        return; // a rename: nothing to draw differently
+    m_pendingChanges |= changes;
+    m_cpuScene.reset();
+    update();
+}
+
+void Viewport::onSceneReset()
+{
+    if (m_drag == DragMode::Gizmo)
+        m_gizmo.endDrag();
+    m_cameraNeedsReset = true;
+    update();
+}
+
+void Viewport::uploadPending()
+{
+    if (!m_renderer || m_pendingChanges == 0)
+        return;
+    m_renderer->updateScene(RenderSceneBuilder::build(m_document->scene()), m_pendingChanges);
+    m_pendingChanges = 0;
+}
+
+const RenderScene& Viewport::renderScene()
+{
+    if (m_renderer) {
+        if (m_pendingChanges) {
+            // Outside paintGL the widget's context is not current; the upload needs it.
+            bool mustBind = QOpenGLContext::currentContext() != context();
+            if (mustBind)
+                makeCurrent();
+            uploadPending();
+            if (mustBind)
+                doneCurrent();
+        }
+        return m_renderer->scene();
+    }
+    if (!m_cpuScene)
+        m_cpuScene = RenderSceneBuilder::build(m_document->scene());
+    return *m_cpuScene;
+}
+
+// ---- camera ----------------------------------------------------------------------------------
+
+void Viewport::ensureCamera()
+{
+    if (!m_cameraNeedsReset)
+        return;
+    m_cameraNeedsReset = false;
+    const RenderScene& rs = renderScene();
+    RenderCamera camera;
+    if (!RenderSceneBuilder::sceneCamera(m_document->scene(), std::string(), &camera))
+        camera = RenderSceneBuilder::framingCamera(rs);
+    Aabb bounds = Aabb::ofScene(rs);
+    m_camera.setCamera(camera, bounds.valid() ? bounds.radius() : 1.0f);
+}
+
+CameraController& Viewport::cameraController()
+{
+    ensureCamera();
+    return m_camera;
+}
+
+ScreenProjection Viewport::projection()
+{
+    ensureCamera();
+    float aspect = float(std::max(width(), 1)) / float(std::max(height(), 1));
+    return ScreenProjection(m_camera.view(), m_camera.camera().projection(aspect), QSizeF(size()));
+}
+
+std::unordered_set<std::uint64_t> Viewport::selectedSubtree() const
+{
+    std::unordered_set<std::uint64_t> ids;
+    const Scene& scene = m_document->scene();
+    if (!scene.node(m_document->selectedNode()))
+        return ids;
+    for (const Node& n : scene.extractSubtree(m_document->selectedNode()).nodes)
+        ids.insert(n.id);
+    return ids;
+}
+
+glm::vec3 Viewport::orbitPivot()
+{
+    NodeId selected = m_document->selectedNode();
+    if (!m_document->scene().node(selected))
+        return m_camera.focusPoint();
+    Aabb box = Aabb::ofNodes(renderScene(), selectedSubtree());
+    return box.valid() ? box.center() : glm::vec3(m_document->scene().worldMatrix(selected)[3]);
+}
+
+void Viewport::frameSelection()
+{
+    ensureCamera();
+    const Scene& scene = m_document->scene();
+    NodeId selected = m_document->selectedNode();
+    Aabb box = scene.node(selected) ? Aabb::ofNodes(renderScene(), selectedSubtree())
+                                    : Aabb::ofScene(renderScene());
+    if (box.valid()) {
+        m_camera.frame(box.center(), box.radius());
+    } else if (scene.node(selected)) {
+        // A light, camera or empty: frame a unit sphere around where it is.
+        m_camera.frame(glm::vec3(scene.worldMatrix(selected)[3]), 1.0f);
+    } else {
+        return;
+    }
+    update();
+}
+
+// ---- picking ---------------------------------------------------------------------------------
+
+NodeId Viewport::pickAt(QPointF pixel)
+{
+    PickHit hit = Picker::pick(renderScene(), projection().ray(pixel));
+    m_document->setSelectedNode(hit.node);
+    return hit.node;
+}
+
+// ---- GL --------------------------------------------------------------------------------------
+
+void Viewport::initializeGL()
+{
+    m_rendererError.clear();
+    auto load = [](void* ctx, const char* name) {
+        return reinterpret_cast<GLADapiproc>(static_cast<QOpenGLContext*>(ctx)->getProcAddress(name));
+    };
+    if (!gladLoadGLUserPtr(load, QOpenGLContext::currentContext())) {
+        m_rendererError = tr("Could not load the OpenGL 4.5 functions.");
+        emit rendererFailed(m_rendererError);
+        return;
+    }
+    // A floating or re-parented widget gets a new context: free the old one's resources first.
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGl,
+            Qt::UniqueConnection);
+    try {
+        auto exeDir = std::filesystem::path(QCoreApplication::applicationDirPath().toStdString());
+        m_renderer = std::make_unique<Renderer>(findShaderRoot(exeDir));
+    } catch (const std::exception& e) {
+        m_rendererError = tr("The renderer could not start: %1").arg(QString::fromUtf8(e.what()));
+        emit rendererFailed(m_rendererError);
+        return;
+    }
+    m_pendingChanges = RenderChangeAll;
+    m_cpuScene.reset(); // the renderer holds the CPU copy from now on
+    uploadPending();
+}
+
+void Viewport::releaseGl()
+{
+    if (!m_renderer)
+        return;
+    makeCurrent();
+    m_renderer.reset();
+    m_pendingChanges = RenderChangeAll; // a new context starts from scratch
+    doneCurrent();
+}
+
+void Viewport::paintGL()
+{
+    QElapsedTimer timer;
+    timer.start();
+    if (!m_renderer) {
+        glClearColor(0.25f, 0.1f, 0.1f, 1.0f); // visibly not a scene: the error is reported
+        glClear(GL_COLOR_BUFFER_BIT);
+        return;
+    }
+    uploadPending();
+    ensureCamera();
+    const qreal dpr = devicePixelRatioF();
+    const int w = std::max(1, int(width() * dpr)), h = std::max(1, int(height() * dpr));
+    m_renderer->render(m_camera.camera(), w, h);
+    std::vector<OverlayVertex> lines = m_gizmo.lines(projection());
+    m_renderer->present(defaultFramebufferObject(), w, h, m_document->selectedNode(), lines);
+    // Leave no program or vertex array bound for Qt's own compositing of the widget.
+    glBindVertexArray(0);
+    glUseProgram(0);
+    const FrameStats& stats = m_renderer->stats();
+    emit frameRendered(double(timer.nsecsElapsed()) / 1e6, stats.drawCalls, qint64(stats.triangles));
+}
+
+// ---- input -----------------------------------------------------------------------------------
+
+void Viewport::mousePressEvent(QMouseEvent* event)
+{
+    if (m_drag != DragMode::None)
+        return; // a second button during a drag changes nothing
+    ensureCamera();
+    m_lastMouse = event->position();
+    const bool alt = event->modifiers() & Qt::AltModifier;
+    if (event->button() == Qt::RightButton) {
+        m_drag = DragMode::Fly;
+        m_camera.releaseAll();
+        m_camera.setFast(event->modifiers() & Qt::ShiftModifier);
+        m_flyClock.start();
+        m_flyTimer.start();
+    } else if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && alt)) {
+        m_drag = DragMode::Orbit;
+        m_camera.beginOrbit(orbitPivot());
+    } else if (event->button() == Qt::LeftButton) {
+        if (m_gizmo.beginDrag(projection(), event->position()))
+            m_drag = DragMode::Gizmo;
+        else
+            pickAt(event->position());
+        update();
+    }
+    event->accept();
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event)
+{
+    const QPointF pos = event->position();
+    const QPointF delta = pos - m_lastMouse;
+    m_lastMouse = pos;
+    switch (m_drag) {
+    case DragMode::Fly:
+        m_camera.look(float(delta.x()), float(delta.y()));
+        update();
+        break;
+    case DragMode::Orbit:
+        m_camera.orbit(float(delta.x()), float(delta.y()));
+        update();
+        break;
+    case DragMode::Gizmo:
+        m_gizmo.drag(projection(), pos);
+        break; // the document change repaints
+    case DragMode::None:
+        if (m_gizmo.setHoveredAxis(m_gizmo.hitTest(projection(), pos)))
+            update();
+        break;
+    }
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event)
+{
+    const bool ends = (m_drag == DragMode::Fly && event->button() == Qt::RightButton) ||
+                      (m_drag == DragMode::Orbit &&
+                       (event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton)) ||
+                      (m_drag == DragMode::Gizmo && event->button() == Qt::LeftButton);
+    if (ends)
+        stopDrag();
+}
+
+void Viewport::stopDrag()
+{
+    if (m_drag == DragMode::Gizmo)
+        m_gizmo.endDrag();
+    m_drag = DragMode::None;
+    m_flyTimer.stop();
+    m_camera.releaseAll();
+    update();
+}
+
+void Viewport::wheelEvent(QWheelEvent* event)
+{
+    ensureCamera();
+    const float steps = float(event->angleDelta().y()) / 120.0f;
+    if (m_drag == DragMode::Fly)
+        m_camera.scaleMoveSpeed(std::pow(1.2f, steps)); // as in fly-camera games
+    else
+        m_camera.dolly(steps);
+    update();
+    event->accept();
+}
+
+bool Viewport::handleFlyKey(QKeyEvent* event, bool pressed)
+{
+    if (event->key() == Qt::Key_Shift) {
+        m_camera.setFast(pressed);
+        return true;
+    }
+    CameraController::Direction d;
+    switch (event->key()) {
+    case Qt::Key_W: d = CameraController::Forward; break;
+    case Qt::Key_S: d = CameraController::Backward; break;
+    case Qt::Key_A: d = CameraController::Left; break;
+    case Qt::Key_D: d = CameraController::Right; break;
+    case Qt::Key_Space: d = CameraController::Up; break;
+    case Qt::Key_C: d = CameraController::Down; break;
+    default: return false;
+    }
+    if (!event->isAutoRepeat())
+        m_camera.setHeld(d, pressed);
+    return true;
+}
+
+void Viewport::keyPressEvent(QKeyEvent* event)
+{
+    if (m_drag == DragMode::Fly && handleFlyKey(event, true))
+        return;
+    switch (event->key()) {
+    case Qt::Key_W: m_gizmo.setMode(Gizmo::Mode::Translate); break;
+    case Qt::Key_E: m_gizmo.setMode(Gizmo::Mode::Rotate); break;
+    case Qt::Key_R: m_gizmo.setMode(Gizmo::Mode::Scale); break;
+    case Qt::Key_F: frameSelection(); break;
+    default: QOpenGLWidget::keyPressEvent(event); return;
+    }
+    update();
+}
+
+void Viewport::keyReleaseEvent(QKeyEvent* event)
+{
+    if (m_drag == DragMode::Fly && handleFlyKey(event, false))
+        return;
+    QOpenGLWidget::keyReleaseEvent(event);
+}
+
+void Viewport::focusOutEvent(QFocusEvent* event)
+{
+    // Keys released while another widget has focus never arrive here: stop everything.
+    if (m_drag != DragMode::None)
+        stopDrag();
+    QOpenGLWidget::focusOutEvent(event);
+}
+
+void Viewport::flyTick()
+{
+    float seconds = std::min(float(m_flyClock.restart()) / 1000.0f, 0.1f);
+    if (m_camera.advance(seconds))
+        update();
+}
+
+} // namespace lucent

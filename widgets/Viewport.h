@@ -1,0 +1,98 @@
+#pragma once
+// The 3D view: a QOpenGLWidget hosting the Renderer. It mirrors the Document into a RenderScene
+// (rebuilt lazily after Document::changed, uploaded with only the changed parts), drives the
+// camera, the gizmo and click picking, and reports frame statistics.
+
+// glad must come before any Qt GL header (QOpenGLWidget pulls in qopengl.h).
+#include <glad/gl.h>
+
+#include "CameraController.h"
+#include "Gizmo.h"
+#include "ScreenProjection.h"
+#include "document/Document.h"
+
+#include <QElapsedTimer>
+#include <QOpenGLWidget>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+#include <unordered_set>
+
+namespace lucent {
+
+class Renderer;
+
+class Viewport : public QOpenGLWidget
+{
+    Q_OBJECT
+public:
+    explicit Viewport(Document* document, QWidget* parent = nullptr);
+    ~Viewport() override;
+
+    Document* document() const { return m_document; }
+    CameraController& cameraController();
+    Gizmo& gizmo() { return m_gizmo; }
+    /// World <-> widget pixel mapping of the current camera.
+    ScreenProjection projection();
+    /// The scene as the renderer sees it (its CPU copy; built here when GL is not up yet).
+    const RenderScene& renderScene();
+    /// Null until initializeGL ran, or when the renderer failed to start (see rendererError()).
+    Renderer* renderer() const { return m_renderer.get(); }
+    QString rendererError() const { return m_rendererError; }
+
+    /// Selects what is under a widget pixel (nothing hit: clears the selection).
+    NodeId pickAt(QPointF pixel);
+    /// Frames the selection, or the whole scene when nothing is selected.
+    void frameSelection();
+
+    QSize sizeHint() const override { return {960, 640}; }
+
+signals:
+    /// After each frame: CPU milliseconds of the frame, draw calls, triangles drawn.
+    void frameRendered(double milliseconds, int drawCalls, qint64 triangles);
+    /// The renderer could not start (shader compile error, missing GL 4.5).
+    void rendererFailed(const QString& message);
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+    void focusOutEvent(QFocusEvent* event) override;
+
+private:
+    enum class DragMode { None, Fly, Orbit, Gizmo };
+
+    void onDocumentChanged(ChangeFlags what);
+    void onSceneReset();
+    void releaseGl();
+    /// Uploads pending changes; the context must be current.
+    void uploadPending();
+    void ensureCamera();
+    void stopDrag();
+    bool handleFlyKey(QKeyEvent* event, bool pressed);
+    void flyTick();
+    glm::vec3 orbitPivot();
+    std::unordered_set<std::uint64_t> selectedSubtree() const;
+
+    Document* m_document;
+    std::unique_ptr<Renderer> m_renderer;
+    QString m_rendererError;
+    unsigned m_pendingChanges = 0;      ///< RenderChange bits not yet uploaded
+    std::optional<RenderScene> m_cpuScene; ///< only while there is no renderer
+    bool m_cameraNeedsReset = true;
+
+    CameraController m_camera;
+    Gizmo m_gizmo;
+    DragMode m_drag = DragMode::None;
+    QPointF m_lastMouse;
+    QTimer m_flyTimer;
+    QElapsedTimer m_flyClock;
+};
+
+} // namespace lucent
