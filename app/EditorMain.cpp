@@ -29,7 +29,8 @@ int runEditor(int argc, char** argv, const QString& fileToOpen)
                           QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         app.installTranslator(&qtTranslator);
     QTranslator translator;
-    if (translator.load(locale, QStringLiteral("lucent"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+    if (translator.load(locale, QStringLiteral("lucent"), QStringLiteral("_"),
+                        QStringLiteral(":/i18n")))
         app.installTranslator(&translator);
 
     MainWindow window;

@@ -42,7 +42,8 @@ const char* const kDirectoryKey = "mainWindow/lastDirectory";
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), m_document(new Document(this)), m_viewport(new Viewport(m_document, this))
+    : QMainWindow(parent), m_document(new Document(this)),
+      m_viewport(new Viewport(m_document, this))
 {
     setObjectName(QStringLiteral("mainWindow"));
     setCentralWidget(m_viewport);
@@ -64,9 +65,10 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_document, &Document::selectionChanged, this, &MainWindow::updateEditActions);
     connect(m_document, &Document::sceneReset, this, &MainWindow::updateEditActions);
     // The renderer starts inside initializeGL: report after it returns, not inside it.
-    connect(m_viewport, &Viewport::rendererFailed, this,
-            [this](const QString& message) { reportError(tr("Renderer Error"), message); },
-            Qt::QueuedConnection);
+    connect(
+        m_viewport, &Viewport::rendererFailed, this,
+        [this](const QString& message) { reportError(tr("Renderer Error"), message); },
+        Qt::QueuedConnection);
 
     resetLayout();
     restoreLayout();
@@ -246,7 +248,8 @@ void MainWindow::updateEditActions()
 
 void MainWindow::updateNodeCount()
 {
-    m_nodeLabel->setText(tr("Nodes: %1").arg(QLocale().toString(qulonglong(m_document->scene().nodes.size()))));
+    m_nodeLabel->setText(
+        tr("Nodes: %1").arg(QLocale().toString(qulonglong(m_document->scene().nodes.size()))));
 }
 
 void MainWindow::reportError(const QString& title, const QString& message)
@@ -302,9 +305,11 @@ void MainWindow::open()
     if (m_loading || !maybeSave())
         return;
     QSettings settings;
-    const QString start = settings.value(QLatin1String(kDirectoryKey),
-                                         QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
-                              .toString();
+    const QString start =
+        settings
+            .value(QLatin1String(kDirectoryKey),
+                   QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+            .toString();
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Open Scene"), start, tr("glTF scenes (*.gltf *.glb);;All files (*)"));
     if (path.isEmpty())
@@ -346,9 +351,10 @@ bool MainWindow::loadFile(const QString& path)
     if (result->warnings.empty())
         statusBar()->showMessage(tr("Opened \"%1\".").arg(name), 5000);
     else
-        statusBar()->showMessage(tr("Opened \"%1\" with %n warning(s); the first: %2", nullptr,
-                                    int(result->warnings.size()))
-                                     .arg(name, QString::fromStdString(result->warnings.front())),
+        statusBar()->showMessage(tr("Opened \"%1\" (warnings: %2). The first: %3")
+                                     .arg(name)
+                                     .arg(result->warnings.size())
+                                     .arg(QString::fromStdString(result->warnings.front())),
                                  15000);
     return true;
 }
@@ -364,9 +370,11 @@ bool MainWindow::saveAs()
 {
     QString start = m_document->filePath();
     if (start.isEmpty()) {
-        const QString dir = QSettings().value(QLatin1String(kDirectoryKey),
-                                              QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
-                                .toString();
+        const QString dir =
+            QSettings()
+                .value(QLatin1String(kDirectoryKey),
+                       QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+                .toString();
         start = QDir(dir).filePath(tr("Untitled") + QStringLiteral(".gltf"));
     }
     QFileDialog dialog(this, tr("Save Scene As"), start);
@@ -388,10 +396,12 @@ bool MainWindow::saveAs()
 
 bool MainWindow::saveFile(const QString& path)
 {
-    const std::string error = GltfExporter::save(m_document->scene(), QFile::encodeName(path).toStdString());
+    const std::string error =
+        GltfExporter::save(m_document->scene(), QFile::encodeName(path).toStdString());
     if (!error.empty()) {
-        reportError(tr("Save Failed"), tr("Could not save \"%1\":\n%2")
-                                           .arg(QDir::toNativeSeparators(path), QString::fromStdString(error)));
+        reportError(tr("Save Failed"),
+                    tr("Could not save \"%1\":\n%2")
+                        .arg(QDir::toNativeSeparators(path), QString::fromStdString(error)));
         return false;
     }
     m_document->setFilePath(QFileInfo(path).absoluteFilePath());
@@ -416,7 +426,7 @@ void MainWindow::resetLayout()
     addDockWidget(Qt::RightDockWidgetArea, m_inspector);
     addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
     splitDockWidget(m_inspector, m_undoDock, Qt::Vertical);
-    resizeDocks({m_outliner, m_inspector}, {260, 320}, Qt::Horizontal);
+    resizeDocks({m_outliner, m_inspector}, {260, 360}, Qt::Horizontal);
     resizeDocks({m_inspector, m_undoDock}, {480, 200}, Qt::Vertical);
 }
 

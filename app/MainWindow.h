@@ -9,6 +9,7 @@
 class QAction;
 class QDockWidget;
 class QLabel;
+class QMimeData;
 class QUndoView;
 
 namespace lucent {

@@ -46,7 +46,10 @@ void RecentFiles::remove(const QString& path)
     store(list);
 }
 
-void RecentFiles::clear() { store({}); }
+void RecentFiles::clear()
+{
+    store({});
+}
 
 void RecentFiles::populate()
 {

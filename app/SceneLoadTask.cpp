@@ -29,18 +29,20 @@ std::optional<ImportResult> SceneLoadTask::run(QWidget* parent, const QString& p
     const std::string file = QFile::encodeName(path).toStdString();
     QThreadPool::globalInstance()->start([state, file] {
         state->result = GltfImporter::load(file);
-        QMetaObject::invokeMethod(qApp, [state] {
-            state->done = true;
-            if (state->loop)
-                state->loop->quit();
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            qApp,
+            [state] {
+                state->done = true;
+                if (state->loop)
+                    state->loop->quit();
+            },
+            Qt::QueuedConnection);
     });
 
     QEventLoop loop;
     state->loop = &loop;
-    QProgressDialog progress(tr("Opening \"%1\"...")
-                                 .arg(QFileInfo(path).fileName()),
-                             tr("Cancel"), 0, 0, parent);
+    QProgressDialog progress(tr("Opening \"%1\"...").arg(QFileInfo(path).fileName()), tr("Cancel"),
+                             0, 0, parent);
     progress.setWindowTitle(tr("Opening Scene"));
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(400); // quick loads finish before it would flash up

@@ -20,7 +20,7 @@ Renderer::Renderer(const std::filesystem::path& root)
 
 Renderer::~Renderer() = default;
 
-void Renderer::updateScene(const RenderScene& scene, unsigned changes) { m_gpu->update(scene, changes); }
+void Renderer::updateScene(RenderScene scene, unsigned changes) { m_gpu->update(std::move(scene), changes); }
 
 const RenderScene& Renderer::scene() const { return m_gpu->scene(); }
 

@@ -27,7 +27,8 @@ public:
     explicit Renderer(const std::filesystem::path& shaderRoot);
     ~Renderer();
 
-    void updateScene(const RenderScene& scene, unsigned changes);
+    /// Takes the scene by value: pass a temporary (or std::move) and nothing is copied.
+    void updateScene(RenderScene scene, unsigned changes);
     const RenderScene& scene() const;
     RenderSettings& settings() { return m_settings; }
     const GlCapabilities& capabilities() const { return m_caps; }

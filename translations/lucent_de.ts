@@ -6,32 +6,32 @@
     <message>
         <location filename="../app/commands/DeleteNodeCommand.cpp" line="+13"/>
         <source>Delete &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ löschen</translation>
     </message>
     <message>
         <location filename="../app/commands/DuplicateNodeCommand.cpp" line="+34"/>
         <source>Duplicate &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ duplizieren</translation>
     </message>
     <message>
         <location filename="../app/commands/RenameNodeCommand.cpp" line="+12"/>
         <source>Rename &quot;%1&quot; to &quot;%2&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ in „%2“ umbenennen</translation>
     </message>
     <message>
         <location filename="../app/commands/ReparentNodeCommand.cpp" line="+51"/>
         <source>Reparent &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ umhängen</translation>
     </message>
     <message>
         <location filename="../app/commands/SetMaterialFactorCommand.cpp" line="+20"/>
         <source>Edit material &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Material „%1“ bearbeiten</translation>
     </message>
     <message>
         <location filename="../app/commands/SetTransformCommand.cpp" line="+15"/>
         <source>Transform &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ transformieren</translation>
     </message>
 </context>
 <context>
@@ -39,17 +39,17 @@
     <message>
         <location filename="../app/SceneLoadTask.cpp" line="+41"/>
         <source>Opening &quot;%1&quot;...</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ wird geöffnet …</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Opening Scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Szene wird geöffnet</translation>
     </message>
 </context>
 <context>
@@ -57,50 +57,47 @@
     <message>
         <location filename="../widgets/InspectorDock.cpp" line="+17"/>
         <source>Inspector</source>
-        <translation type="unfinished"></translation>
+        <translation>Eigenschaften</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Select a node in the viewport or the outliner.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie einen Knoten in der Ansicht oder in der Szenenübersicht aus.</translation>
     </message>
     <message>
         <location line="+12"/>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Name</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Contents</source>
-        <translation type="unfinished"></translation>
+        <translation>Inhalt</translation>
     </message>
     <message>
         <location line="+59"/>
         <source>Mesh &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Mesh „%1“</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Light</source>
-        <translation type="unfinished"></translation>
+        <translation>Licht</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera</translation>
     </message>
-    <message numerus="yes">
+    <message>
         <location line="+2"/>
-        <source>%n child(ren)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
+        <source>Children: %1</source>
+        <translation>Kinder: %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Empty</source>
-        <translation type="unfinished"></translation>
+        <translation>Leer</translation>
     </message>
 </context>
 <context>
@@ -108,254 +105,254 @@
     <message>
         <location filename="../app/MainWindow.cpp" line="+68"/>
         <source>Renderer Error</source>
-        <translation type="unfinished"></translation>
+        <translation>Renderer-Fehler</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>Undo History</source>
-        <translation type="unfinished"></translation>
+        <translation>Verlauf</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>&lt;original&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;Original&gt;</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>&amp;New</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Neu</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Start over with the default scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit der Standardszene neu beginnen</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Open...</source>
-        <translation type="unfinished"></translation>
+        <translation>Ö&amp;ffnen …</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Open a glTF scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine glTF-Szene öffnen</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Speichern</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Save &amp;As...</source>
-        <translation type="unfinished"></translation>
+        <translation>Speichern &amp;unter …</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rückgängig:</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Wiederholen:</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>&amp;Delete</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Löschen</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Delete the selected node and its children</source>
-        <translation type="unfinished"></translation>
+        <translation>Den ausgewählten Knoten samt Kindern löschen</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>D&amp;uplicate</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Duplizieren</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Copy the selected node and its children</source>
-        <translation type="unfinished"></translation>
+        <translation>Den ausgewählten Knoten samt Kindern kopieren</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Reset Layout</source>
-        <translation type="unfinished"></translation>
+        <translation>Layout &amp;zurücksetzen</translation>
     </message>
     <message>
         <location line="+12"/>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Datei</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ansicht</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Hilfe</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;Controls</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Steuerung</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Viewport Controls</source>
-        <translation type="unfinished"></translation>
+        <translation>Steuerung der Ansicht</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&lt;p&gt;&lt;b&gt;Select:&lt;/b&gt; left click. &lt;b&gt;Frame selection:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fly:&lt;/b&gt; hold the right mouse button and move the mouse; W/A/S/D move, Space rises, C sinks, Shift is faster, the wheel changes the speed.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Orbit:&lt;/b&gt; middle drag or Alt + left drag. &lt;b&gt;Dolly:&lt;/b&gt; mouse wheel.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W translate, E rotate, R scale; drag a handle.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;Auswählen:&lt;/b&gt; Linksklick. &lt;b&gt;Auswahl einpassen:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fliegen:&lt;/b&gt; rechte Maustaste gedrückt halten und die Maus bewegen; W/A/S/D bewegen, Leertaste steigt, C sinkt, Umschalt ist schneller, das Mausrad ändert das Tempo.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Umkreisen:&lt;/b&gt; mit der mittleren Maustaste oder Alt + linker Maustaste ziehen. &lt;b&gt;Heranfahren:&lt;/b&gt; Mausrad.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W verschieben, E drehen, R skalieren; einen Griff ziehen.&lt;/p&gt;</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>&amp;About Lucent</source>
-        <translation type="unfinished"></translation>
+        <translation>Ü&amp;ber Lucent</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>About Lucent</source>
-        <translation type="unfinished"></translation>
+        <translation>Über Lucent</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&lt;p&gt;&lt;b&gt;Lucent&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;A glTF 2.0 scene editor.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;Lucent&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Ein Szeneneditor für glTF 2.0.&lt;/p&gt;</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>Frame: %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild: %1 ms</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Draw calls: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Draw-Calls: %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Triangles: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Dreiecke: %1</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+139"/>
+        <location line="+140"/>
         <source>Untitled</source>
-        <translation type="unfinished"></translation>
+        <translation>Unbenannt</translation>
     </message>
     <message>
-        <location line="-134"/>
+        <location line="-135"/>
         <source>%1[*] - Lucent</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] – Lucent</translation>
     </message>
     <message>
         <location line="+13"/>
         <source>Nodes: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Knoten: %1</translation>
     </message>
     <message>
         <location line="+36"/>
         <source>Unsaved Changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&quot;%1&quot; has been modified.
 Do you want to save your changes?</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ wurde geändert.
+Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+23"/>
         <source>Open Scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Szene öffnen</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>glTF scenes (*.gltf *.glb);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>glTF-Szenen (*.gltf *.glb);;Alle Dateien (*)</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>Opening &quot;%1&quot; was cancelled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Öffnen von „%1“ wurde abgebrochen.</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Open Failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Öffnen fehlgeschlagen</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Could not open &quot;%1&quot;:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ konnte nicht geöffnet werden:
+%2</translation>
     </message>
     <message>
         <location line="+12"/>
         <source>Opened &quot;%1&quot;.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <location line="+2"/>
-        <source>Opened &quot;%1&quot; with %n warning(s); the first: %2</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
+        <translation>„%1“ geöffnet.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+2"/>
+        <source>Opened &quot;%1&quot; (warnings: %2). The first: %3</source>
+        <translation>„%1“ geöffnet (Warnungen: %2). Die erste: %3</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>Save Scene As</source>
-        <translation type="unfinished"></translation>
+        <translation>Szene speichern unter</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>glTF (*.gltf)</source>
-        <translation type="unfinished"></translation>
+        <translation>glTF (*.gltf)</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Binary glTF (*.glb)</source>
-        <translation type="unfinished"></translation>
+        <translation>Binäres glTF (*.glb)</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>Save Failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Could not save &quot;%1&quot;:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ konnte nicht gespeichert werden:
+%2</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Saved &quot;%1&quot;.</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ gespeichert.</translation>
     </message>
 </context>
 <context>
@@ -363,47 +360,47 @@ Do you want to save your changes?</source>
     <message>
         <location filename="../widgets/MaterialPanel.cpp" line="+26"/>
         <source>Material</source>
-        <translation type="unfinished"></translation>
+        <translation>Material</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Name</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Base Colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Grundfarbe</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Base colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Grundfarbe</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Alpha</source>
-        <translation type="unfinished"></translation>
+        <translation>Alpha</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Metallic</source>
-        <translation type="unfinished"></translation>
+        <translation>Metallisch</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Roughness</source>
-        <translation type="unfinished"></translation>
+        <translation>Rauheit</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Emissive strength</source>
-        <translation type="unfinished"></translation>
+        <translation>Leuchtstärke</translation>
     </message>
     <message>
         <location line="+56"/>
         <source>(unnamed)</source>
-        <translation type="unfinished"></translation>
+        <translation>(unbenannt)</translation>
     </message>
 </context>
 <context>
@@ -411,61 +408,60 @@ Do you want to save your changes?</source>
     <message>
         <location filename="../widgets/OutlinerDock.cpp" line="+11"/>
         <source>Outliner</source>
-        <translation type="unfinished"></translation>
+        <translation>Szenenübersicht</translation>
     </message>
 </context>
 <context>
     <name>lucent::OutlinerModel</name>
     <message>
-        <location filename="../widgets/OutlinerModel.cpp" line="+204"/>
+        <location filename="../widgets/OutlinerModel.cpp" line="+248"/>
         <source>(unnamed)</source>
-        <translation type="unfinished"></translation>
+        <translation>(unbenannt)</translation>
     </message>
-    <message numerus="yes">
+    <message>
         <location line="+16"/>
-        <source>Mesh (%n triangle(s))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
+        <source>Triangles: %1</source>
+        <translation>Dreiecke: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Mesh</source>
+        <translation>Mesh</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Light</source>
-        <translation type="unfinished"></translation>
+        <translation>Licht</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Empty</source>
-        <translation type="unfinished"></translation>
+        <translation>Leer</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Group</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppe</translation>
     </message>
     <message>
         <location line="+30"/>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Name</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Type</source>
-        <translation type="unfinished"></translation>
+        <translation>Typ</translation>
     </message>
-    <message numerus="yes">
+    <message>
         <location line="+66"/>
-        <source>Move %n node(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
+        <source>Move nodes</source>
+        <translation>Knoten verschieben</translation>
     </message>
 </context>
 <context>
@@ -473,12 +469,12 @@ Do you want to save your changes?</source>
     <message>
         <location filename="../app/RecentFiles.cpp" line="+65"/>
         <source>No Recent Files</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine zuletzt geöffneten Dateien</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>&amp;Clear Menu</source>
-        <translation type="unfinished"></translation>
+        <translation>Menü &amp;leeren</translation>
     </message>
 </context>
 <context>
@@ -486,22 +482,22 @@ Do you want to save your changes?</source>
     <message>
         <location filename="../widgets/TransformPanel.cpp" line="+24"/>
         <source>Transform</source>
-        <translation type="unfinished"></translation>
+        <translation>Transformation</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Translation</source>
-        <translation type="unfinished"></translation>
+        <translation>Position</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rotation (°)</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehung (°)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Scale</source>
-        <translation type="unfinished"></translation>
+        <translation>Skalierung</translation>
     </message>
 </context>
 <context>
@@ -509,12 +505,12 @@ Do you want to save your changes?</source>
     <message>
         <location filename="../widgets/Viewport.cpp" line="+171"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>The renderer could not start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Renderer konnte nicht starten: %1</translation>
     </message>
 </context>
 </TS>

@@ -12,7 +12,8 @@ namespace {
 void extendByInstance(Aabb& box, const RenderScene& scene, const RenderInstance& inst)
 {
     const RenderMesh& mesh = scene.meshes[inst.mesh];
-    for (std::uint32_t p = mesh.firstPrimitive; p < mesh.firstPrimitive + mesh.primitiveCount; ++p) {
+    for (std::uint32_t p = mesh.firstPrimitive; p < mesh.firstPrimitive + mesh.primitiveCount;
+         ++p) {
         const RenderPrimitive& prim = scene.primitives[p];
         if (prim.boundsMin.x > prim.boundsMax.x)
             continue;

@@ -52,8 +52,14 @@ glm::mat4 CameraController::view() const
     return glm::inverse(world);
 }
 
-glm::vec3 CameraController::forward() const { return orientation() * glm::vec3(0, 0, -1); }
-glm::vec3 CameraController::right() const { return orientation() * glm::vec3(1, 0, 0); }
+glm::vec3 CameraController::forward() const
+{
+    return orientation() * glm::vec3(0, 0, -1);
+}
+glm::vec3 CameraController::right() const
+{
+    return orientation() * glm::vec3(1, 0, 0);
+}
 
 void CameraController::look(float dx, float dy)
 {
@@ -112,12 +118,18 @@ bool CameraController::advance(float seconds)
 {
     glm::vec3 move(0.0f);
     const glm::vec3 f = forward(), r = right(), up(0, 1, 0);
-    if (m_held[Forward]) move += f;
-    if (m_held[Backward]) move -= f;
-    if (m_held[Right]) move += r;
-    if (m_held[Left]) move -= r;
-    if (m_held[Up]) move += up;
-    if (m_held[Down]) move -= up;
+    if (m_held[Forward])
+        move += f;
+    if (m_held[Backward])
+        move -= f;
+    if (m_held[Right])
+        move += r;
+    if (m_held[Left])
+        move -= r;
+    if (m_held[Up])
+        move += up;
+    if (m_held[Down])
+        move -= up;
     if (glm::dot(move, move) < 1e-12f || seconds <= 0.0f)
         return false;
     m_position += glm::normalize(move) * m_speed * (m_fast ? kFastFactor : 1.0f) * seconds;

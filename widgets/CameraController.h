@@ -66,7 +66,7 @@ private:
     float m_speed = 2.0f; ///< world units per second
     std::array<bool, DirectionCount> m_held{};
     bool m_fast = false;
-    RenderCamera m_lens;  ///< projection parameters; its view is ignored
+    RenderCamera m_lens; ///< projection parameters; its view is ignored
 };
 
 } // namespace lucent

@@ -3,6 +3,8 @@
 #include "commands/CommandIds.h"
 #include "commands/SetTransformCommand.h"
 
+#include <QLineF>
+
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
@@ -14,7 +16,8 @@ namespace {
 
 constexpr float kPickPixels = 8.0f;
 constexpr int kRingSegments = 64;
-const glm::vec4 kAxisColors[3] = {{0.92f, 0.25f, 0.25f, 1.0f}, {0.35f, 0.85f, 0.3f, 1.0f}, {0.3f, 0.5f, 1.0f, 1.0f}};
+const glm::vec4 kAxisColors[3] = {
+    {0.92f, 0.25f, 0.25f, 1.0f}, {0.35f, 0.85f, 0.3f, 1.0f}, {0.3f, 0.5f, 1.0f, 1.0f}};
 const glm::vec4 kHighlight{1.0f, 0.85f, 0.15f, 1.0f};
 
 glm::vec3 anyPerpendicular(const glm::vec3& v)
@@ -42,7 +45,8 @@ glm::quat rotationOf(const glm::mat4& m)
     return glm::normalize(glm::quat_cast(r));
 }
 
-void addLine(std::vector<OverlayVertex>& out, const glm::vec3& a, const glm::vec3& b, const glm::vec4& c)
+void addLine(std::vector<OverlayVertex>& out, const glm::vec3& a, const glm::vec3& b,
+             const glm::vec4& c)
 {
     out.push_back({a, c});
     out.push_back({b, c});
@@ -133,7 +137,8 @@ int Gizmo::hitTest(const ScreenProjection& view, QPointF pixel) const
     return best;
 }
 
-bool Gizmo::axisParameter(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis, float* s) const
+bool Gizmo::axisParameter(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis,
+                          float* s) const
 {
     // Closest point on the axis line to the mouse ray.
     glm::vec3 w0 = origin - ray.origin;
@@ -147,7 +152,8 @@ bool Gizmo::axisParameter(const Ray& ray, const glm::vec3& origin, const glm::ve
     return std::isfinite(*s);
 }
 
-bool Gizmo::ringAngle(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis, float* angle) const
+bool Gizmo::ringAngle(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis,
+                      float* angle) const
 {
     float facing = glm::dot(ray.direction, axis);
     if (std::abs(facing) < 1e-4f)
@@ -183,6 +189,8 @@ bool Gizmo::beginDrag(const ScreenProjection& view, QPointF pixel)
     m_startParameter = start;
     m_lastAngle = start;
     m_accumulatedAngle = 0.0f;
+    m_pressPixel = pixel;
+    m_moved = false;
     return true;
 }
 
@@ -221,6 +229,11 @@ void Gizmo::drag(const ScreenProjection& view, QPointF pixel)
         endDrag(); // deleted under the drag (an undo, a shortcut)
         return;
     }
+    if (!m_moved) {
+        if (QLineF(m_pressPixel, pixel).length() < kDeadZone)
+            return;
+        m_moved = true;
+    }
     Ray ray = view.ray(pixel);
     const glm::vec3 axis = m_startFrame.axes[m_dragAxis];
     float amount = 0.0f;
@@ -241,7 +254,8 @@ void Gizmo::drag(const ScreenProjection& view, QPointF pixel)
     const Node* node = m_document->scene().node(m_dragNode);
     if (node->transform == t)
         return;
-    m_document->undoStack()->push(new SetTransformCommand(m_document, m_dragNode, t, m_interaction));
+    m_document->undoStack()->push(
+        new SetTransformCommand(m_document, m_dragNode, t, m_interaction));
 }
 
 void Gizmo::endDrag()
@@ -283,7 +297,8 @@ std::vector<OverlayVertex> Gizmo::lines(const ScreenProjection& view) const
             // Scale: a small cube at the end of the shaft.
             float h = f.length * 0.05f;
             auto corner = [&](int c) {
-                return tip + a * ((c & 1) ? h : -h) + p * ((c & 2) ? h : -h) + q * ((c & 4) ? h : -h);
+                return tip + a * ((c & 1) ? h : -h) + p * ((c & 2) ? h : -h) +
+                       q * ((c & 4) ? h : -h);
             };
             for (int c = 0; c < 8; ++c)
                 for (int bit = 1; bit < 8; bit <<= 1)

@@ -45,6 +45,8 @@ public:
 
     /// Handle length in pixels.
     static constexpr float kScreenSize = 110.0f;
+    /// Pixels the mouse must travel before a press becomes a drag.
+    static constexpr float kDeadZone = 3.0f;
 
 private:
     struct Frame
@@ -56,8 +58,10 @@ private:
     Frame frame(const ScreenProjection& view) const;
     /// Points along the handle of one axis: the shaft for translate/scale, the ring for rotate.
     std::vector<glm::vec3> handlePolyline(const Frame& f, int axis) const;
-    bool axisParameter(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis, float* s) const;
-    bool ringAngle(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis, float* angle) const;
+    bool axisParameter(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis,
+                       float* s) const;
+    bool ringAngle(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis,
+                   float* angle) const;
     Transform draggedTransform(float amount) const;
 
     Document* m_document;
@@ -74,6 +78,8 @@ private:
     float m_startParameter = 0.0f; ///< axis parameter or ring angle at the press
     float m_lastAngle = 0.0f;
     float m_accumulatedAngle = 0.0f; ///< unwrapped, so a drag can turn past 180 degrees
+    QPointF m_pressPixel;
+    bool m_moved = false; ///< left the dead zone around the press: a click never edits
 };
 
 } // namespace lucent

@@ -47,8 +47,10 @@ InspectorDock::InspectorDock(Document* document, QWidget* parent)
 
     connect(m_name, &QLineEdit::editingFinished, this, &InspectorDock::commitName);
     connect(document, &Document::selectionChanged, this, &InspectorDock::showNode);
-    connect(document, &Document::sceneReset, this, [this] { showNode(m_document->selectedNode()); });
-    connect(document, &Document::structureChanged, this, [this] { showNode(m_document->selectedNode()); });
+    connect(document, &Document::sceneReset, this,
+            [this] { showNode(m_document->selectedNode()); });
+    connect(document, &Document::structureChanged, this,
+            [this] { showNode(m_document->selectedNode()); });
     connect(document, &Document::nodeChanged, this, [this](NodeId id, ChangeFlags what) {
         if (id != m_node)
             return;
@@ -96,7 +98,7 @@ void InspectorDock::showNode(NodeId id)
     if (n->camera >= 0)
         parts << tr("Camera");
     if (!n->children.empty())
-        parts << tr("%n child(ren)", nullptr, int(n->children.size()));
+        parts << tr("Children: %1").arg(n->children.size());
     m_kind->setText(parts.isEmpty() ? tr("Empty") : parts.join(QStringLiteral(", ")));
 }
 

@@ -43,8 +43,10 @@ MaterialPanel::MaterialPanel(Document* document, QWidget* parent)
     });
 
     m_alpha = addFactor(tr("Alpha"), QStringLiteral("alpha"), MaterialFactor::BaseColor, 1.0, 0.05);
-    m_metallic = addFactor(tr("Metallic"), QStringLiteral("metallic"), MaterialFactor::Metallic, 1.0, 0.05);
-    m_roughness = addFactor(tr("Roughness"), QStringLiteral("roughness"), MaterialFactor::Roughness, 1.0, 0.05);
+    m_metallic =
+        addFactor(tr("Metallic"), QStringLiteral("metallic"), MaterialFactor::Metallic, 1.0, 0.05);
+    m_roughness = addFactor(tr("Roughness"), QStringLiteral("roughness"), MaterialFactor::Roughness,
+                            1.0, 0.05);
     m_emissiveStrength = addFactor(tr("Emissive strength"), QStringLiteral("emissiveStrength"),
                                    MaterialFactor::EmissiveStrength, 1e4, 0.5);
     setVisible(false);
@@ -103,7 +105,8 @@ void MaterialPanel::refresh()
         return;
     m_name->setText(m->name.empty() ? tr("(unnamed)") : QString::fromStdString(m->name));
     const glm::vec4& c = m->baseColorFactor;
-    m_baseColor->setColor(QColor::fromRgbF(linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b)));
+    m_baseColor->setColor(
+        QColor::fromRgbF(linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b)));
     m_alpha->setValueQuietly(c.a);
     m_metallic->setValueQuietly(m->metallicFactor);
     m_roughness->setValueQuietly(m->roughnessFactor);

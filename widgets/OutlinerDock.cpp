@@ -33,11 +33,25 @@ OutlinerDock::OutlinerDock(Document* document, QWidget* parent)
         m_view->expandToDepth(0);
         selectInView(m_document->selectedNode());
     });
+    connect(m_model, &QAbstractItemModel::rowsAboutToBeRemoved, this,
+            &OutlinerDock::beginStructureChange);
+    connect(m_model, &QAbstractItemModel::rowsRemoved, this, &OutlinerDock::endStructureChange);
+    connect(m_model, &QAbstractItemModel::rowsAboutToBeMoved, this,
+            &OutlinerDock::beginStructureChange);
+    connect(m_model, &QAbstractItemModel::rowsMoved, this, &OutlinerDock::endStructureChange);
     m_view->expandToDepth(0);
+}
+
+void OutlinerDock::endStructureChange()
+{
+    m_structureChanging = false;
+    selectInView(m_document->selectedNode());
 }
 
 void OutlinerDock::onViewSelectionChanged()
 {
+    if (m_structureChanging)
+        return;
     const QModelIndexList rows = m_view->selectionModel()->selectedRows();
     m_document->setSelectedNode(rows.isEmpty() ? kNoNode : m_model->nodeAt(rows.front()));
 }
@@ -47,12 +61,13 @@ void OutlinerDock::selectInView(NodeId id)
     QModelIndex index = m_model->indexOf(id);
     QItemSelectionModel* selection = m_view->selectionModel();
     if (!index.isValid()) {
-        selection->clearSelection();
+        selection->clear(); // the current item too, or the view re-selects it on removal
         return;
     }
     if (selection->isRowSelected(index.row(), index.parent()))
         return;
-    selection->setCurrentIndex(index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    selection->setCurrentIndex(index,
+                               QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     m_view->scrollTo(index);
 }
 

@@ -24,10 +24,15 @@ public:
 private:
     void selectInView(NodeId id);
     void onViewSelectionChanged();
+    void beginStructureChange() { m_structureChanging = true; }
+    void endStructureChange();
 
     Document* m_document;
     OutlinerModel* m_model;
     QTreeView* m_view;
+    /// While rows are removed or moved the view picks a neighbour as its new current item;
+    /// the Document, not the view, decides the selection then.
+    bool m_structureChanging = false;
 };
 
 } // namespace lucent

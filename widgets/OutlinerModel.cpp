@@ -6,6 +6,7 @@
 #include <QDataStream>
 #include <QFont>
 #include <QIODevice>
+#include <QLocale>
 #include <QMimeData>
 
 #include <algorithm>
@@ -103,6 +104,8 @@ void OutlinerModel::sync()
 
     // 2. Parents in depth-first order of the new tree: every parent is in its final place by
     //    the time its children are placed, so a move never goes under its own descendant.
+    //    Afterwards each parent's list is exactly the scene's: its wanted children in order,
+    //    and whatever else was there has moved to its own new parent.
     bool ok = placeChildren(kNoNode, scene.roots);
     for (NodeId id : scene.depthFirst())
         if (ok)
@@ -115,39 +118,81 @@ void OutlinerModel::sync()
     }
 }
 
+namespace {
+/// Indices into `rows` of one longest strictly increasing subsequence (patience sorting).
+std::vector<bool> longestIncreasing(const std::vector<int>& rows)
+{
+    std::vector<int> tails, tailIndex, previous(rows.size(), -1);
+    for (int i = 0; i < int(rows.size()); ++i) {
+        if (rows[i] < 0)
+            continue; // not among the parent's current children
+        int k = int(std::lower_bound(tails.begin(), tails.end(), rows[i]) - tails.begin());
+        if (k == int(tails.size())) {
+            tails.push_back(rows[i]);
+            tailIndex.push_back(i);
+        } else {
+            tails[k] = rows[i];
+            tailIndex[k] = i;
+        }
+        previous[i] = k > 0 ? tailIndex[k - 1] : -1;
+    }
+    std::vector<bool> keep(rows.size(), false);
+    for (int i = tailIndex.empty() ? -1 : tailIndex.back(); i >= 0; i = previous[i])
+        keep[i] = true;
+    return keep;
+}
+} // namespace
+
 bool OutlinerModel::placeChildren(NodeId parent, const std::vector<NodeId>& wanted)
 {
+    // The children already here in the right relative order (a longest increasing run of their
+    // rows) stay; every other wanted child is moved or inserted right after its predecessor.
+    // Children that belong elsewhere now may sit in between: they leave when their new parent
+    // is placed. One move or insert per changed child, never more.
+    std::vector<int> rows(wanted.size(), -1);
+    for (int i = 0; i < int(wanted.size()); ++i) {
+        auto it = m_entries.find(wanted[i]);
+        if (it != m_entries.end() && it->second.parent == parent)
+            rows[i] = it->second.row;
+    }
+    const std::vector<bool> keep = longestIncreasing(rows);
+    int previousRow = -1;
     for (int i = 0; i < int(wanted.size()); ++i) {
         const NodeId child = wanted[i];
-        const std::vector<NodeId>& current = mirrorChildren(parent);
-        if (i < int(current.size()) && current[i] == child)
-            continue;
         auto it = m_entries.find(child);
-        if (it != m_entries.end()) {
-            // Everything before i already matches, so a move within the same parent comes from
-            // a later row and the destination is simply i.
-            const NodeId from = it->second.parent;
-            const int row = it->second.row;
-            if (!beginMoveRows(indexOf(from), row, row, indexOf(parent), i))
-                return false;
-            std::vector<NodeId>& source = mirrorChildren(from);
-            source.erase(source.begin() + row);
+        if (keep[i]) {
+            previousRow = it->second.row;
+            continue;
+        }
+        const QModelIndex parentIndex = indexOf(parent);
+        if (it == m_entries.end()) {
+            beginInsertRows(parentIndex, previousRow + 1, previousRow + 1);
             std::vector<NodeId>& target = mirrorChildren(parent);
-            target.insert(target.begin() + std::min<int>(i, int(target.size())), child);
-            m_entries[child].parent = parent;
-            renumber(from);
-            renumber(parent);
-            endMoveRows();
-        } else {
-            beginInsertRows(indexOf(parent), i, i);
-            std::vector<NodeId>& target = mirrorChildren(parent);
-            target.insert(target.begin() + std::min<int>(i, int(target.size())), child);
-            m_entries[child] = Entry{parent, i, {}};
+            target.insert(target.begin() + previousRow + 1, child);
+            m_entries[child] = Entry{parent, previousRow + 1, {}};
             renumber(parent);
             endInsertRows();
+            ++previousRow;
+            continue;
         }
+        const NodeId from = it->second.parent;
+        const int row = it->second.row;
+        // Qt counts the destination in the list before the move.
+        if (!beginMoveRows(indexOf(from), row, row, parentIndex, previousRow + 1))
+            return false;
+        std::vector<NodeId>& source = mirrorChildren(from);
+        source.erase(source.begin() + row);
+        const int finalRow =
+            (from == parent && row < previousRow + 1) ? previousRow : previousRow + 1;
+        std::vector<NodeId>& target = mirrorChildren(parent);
+        target.insert(target.begin() + finalRow, child);
+        m_entries[child].parent = parent;
+        renumber(from);
+        renumber(parent);
+        endMoveRows();
+        previousRow = finalRow;
     }
-    return mirrorChildren(parent).size() >= wanted.size();
+    return true;
 }
 
 // ---- QAbstractItemModel ----------------------------------------------------------------------
@@ -190,7 +235,10 @@ int OutlinerModel::rowCount(const QModelIndex& parent) const
     return it == m_entries.end() ? 0 : int(it->second.children.size());
 }
 
-int OutlinerModel::columnCount(const QModelIndex&) const { return ColumnCount; }
+int OutlinerModel::columnCount(const QModelIndex&) const
+{
+    return ColumnCount;
+}
 
 QVariant OutlinerModel::data(const QModelIndex& index, int role) const
 {
@@ -215,9 +263,13 @@ QVariant OutlinerModel::data(const QModelIndex& index, int role) const
             return {};
         }
     }
+    const bool hasMesh = n->mesh >= 0 && n->mesh < int(scene.meshes.size());
+    if (index.column() == KindColumn && role == Qt::ToolTipRole && hasMesh)
+        return tr("Triangles: %1")
+            .arg(QLocale().toString(qulonglong(scene.meshes[n->mesh].triangleCount())));
     if (index.column() == KindColumn && role == Qt::DisplayRole) {
-        if (n->mesh >= 0 && n->mesh < int(scene.meshes.size()))
-            return tr("Mesh (%n triangle(s))", nullptr, int(scene.meshes[n->mesh].triangleCount()));
+        if (hasMesh)
+            return tr("Mesh");
         if (n->light >= 0)
             return tr("Light");
         if (n->camera >= 0)
@@ -242,7 +294,8 @@ Qt::ItemFlags OutlinerModel::flags(const QModelIndex& index) const
 {
     if (!index.isValid())
         return Qt::ItemIsDropEnabled; // dropping on empty space makes a root
-    Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled | Qt::ItemIsDropEnabled;
+    Qt::ItemFlags f =
+        Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled | Qt::ItemIsDropEnabled;
     if (index.column() == NameColumn)
         f |= Qt::ItemIsEditable;
     return f;
@@ -257,7 +310,10 @@ QVariant OutlinerModel::headerData(int section, Qt::Orientation orientation, int
 
 // ---- drag and drop ---------------------------------------------------------------------------
 
-QStringList OutlinerModel::mimeTypes() const { return {kMimeType}; }
+QStringList OutlinerModel::mimeTypes() const
+{
+    return {kMimeType};
+}
 
 QMimeData* OutlinerModel::mimeData(const QModelIndexList& indexes) const
 {
@@ -318,7 +374,7 @@ bool OutlinerModel::dropMimeData(const QMimeData* data, Qt::DropAction action, i
     const NodeId target = nodeAt(parent);
     QUndoStack* stack = m_document->undoStack();
     if (ids.size() > 1)
-        stack->beginMacro(tr("Move %n node(s)", nullptr, int(ids.size())));
+        stack->beginMacro(tr("Move nodes"));
     int insertAt = row; // -1: dropped onto the parent itself, append
     for (NodeId id : ids) {
         const Scene& scene = m_document->scene();
@@ -335,7 +391,8 @@ bool OutlinerModel::dropMimeData(const QMimeData* data, Qt::DropAction action, i
             stack->push(command);
             if (insertAt >= 0) {
                 const auto& siblings = m_document->scene().siblings(id);
-                insertAt = int(std::find(siblings.begin(), siblings.end(), id) - siblings.begin()) + 1;
+                insertAt =
+                    int(std::find(siblings.begin(), siblings.end(), id) - siblings.begin()) + 1;
             }
         } else {
             delete command;

@@ -62,7 +62,8 @@ PickHit Picker::pick(const RenderScene& scene, const Ray& ray)
                 safeDir[k] = 1e-20f;
         glm::vec3 invDir = 1.0f / safeDir;
         const RenderMesh& mesh = scene.meshes[inst.mesh];
-        for (std::uint32_t p = mesh.firstPrimitive; p < mesh.firstPrimitive + mesh.primitiveCount; ++p) {
+        for (std::uint32_t p = mesh.firstPrimitive; p < mesh.firstPrimitive + mesh.primitiveCount;
+             ++p) {
             const RenderPrimitive& prim = scene.primitives[p];
             if (!hitsBox(o, invDir, prim.boundsMin, prim.boundsMax, best.distance))
                 continue;
@@ -75,8 +76,8 @@ PickHit Picker::pick(const RenderScene& scene, const Ray& ray)
                 const std::int64_t n = std::int64_t(scene.vertices.size());
                 if (ia < 0 || ib < 0 || ic < 0 || ia >= n || ib >= n || ic >= n)
                     continue;
-                float t = hitTriangle(o, d, scene.vertices[ia].position, scene.vertices[ib].position,
-                                      scene.vertices[ic].position);
+                float t = hitTriangle(o, d, scene.vertices[ia].position,
+                                      scene.vertices[ib].position, scene.vertices[ic].position);
                 if (t > 0.0f && t < best.distance) {
                     best.distance = t;
                     best.node = inst.node;

@@ -11,7 +11,10 @@ ScreenProjection::ScreenProjection(const glm::mat4& view, const glm::mat4& proje
 {
 }
 
-glm::vec3 ScreenProjection::cameraPosition() const { return glm::vec3(glm::inverse(m_view)[3]); }
+glm::vec3 ScreenProjection::cameraPosition() const
+{
+    return glm::vec3(glm::inverse(m_view)[3]);
+}
 
 bool ScreenProjection::project(const glm::vec3& world, QPointF* pixel) const
 {

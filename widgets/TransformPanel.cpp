@@ -11,7 +11,10 @@
 namespace lucent {
 
 namespace {
-glm::quat fromEulerDegrees(const glm::vec3& degrees) { return glm::quat(glm::radians(degrees)); }
+glm::quat fromEulerDegrees(const glm::vec3& degrees)
+{
+    return glm::quat(glm::radians(degrees));
+}
 
 bool sameRotation(const glm::quat& a, const glm::quat& b)
 {
@@ -45,7 +48,8 @@ void TransformPanel::setNode(NodeId id)
         m_rotation->endSession();
         m_scale->endSession();
         const Node* n = m_document->scene().node(id);
-        m_eulerDegrees = n ? glm::degrees(glm::eulerAngles(n->transform.rotation)) : glm::vec3(0.0f);
+        m_eulerDegrees =
+            n ? glm::degrees(glm::eulerAngles(n->transform.rotation)) : glm::vec3(0.0f);
     }
     m_node = id;
     refresh();
@@ -72,12 +76,16 @@ void TransformPanel::onEdited(Part part, int component, double value, int intera
         return;
     Transform t = n->transform;
     switch (part) {
-    case Part::Translation: t.translation[component] = float(value); break;
+    case Part::Translation:
+        t.translation[component] = float(value);
+        break;
     case Part::Rotation:
         m_eulerDegrees[component] = float(value);
         t.rotation = glm::normalize(fromEulerDegrees(m_eulerDegrees));
         break;
-    case Part::Scale: t.scale[component] = float(value); break;
+    case Part::Scale:
+        t.scale[component] = float(value);
+        break;
     }
     if (t == n->transform)
         return;

@@ -165,7 +165,8 @@ void Viewport::initializeGL()
 {
     m_rendererError.clear();
     auto load = [](void* ctx, const char* name) {
-        return reinterpret_cast<GLADapiproc>(static_cast<QOpenGLContext*>(ctx)->getProcAddress(name));
+        return reinterpret_cast<GLADapiproc>(
+            static_cast<QOpenGLContext*>(ctx)->getProcAddress(name));
     };
     if (!gladLoadGLUserPtr(load, QOpenGLContext::currentContext())) {
         m_rendererError = tr("Could not load the OpenGL 4.5 functions.");
@@ -218,7 +219,8 @@ void Viewport::paintGL()
     glBindVertexArray(0);
     glUseProgram(0);
     const FrameStats& stats = m_renderer->stats();
-    emit frameRendered(double(timer.nsecsElapsed()) / 1e6, stats.drawCalls, qint64(stats.triangles));
+    emit frameRendered(double(timer.nsecsElapsed()) / 1e6, stats.drawCalls,
+                       qint64(stats.triangles));
 }
 
 // ---- input -----------------------------------------------------------------------------------
@@ -276,8 +278,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
 void Viewport::mouseReleaseEvent(QMouseEvent* event)
 {
     const bool ends = (m_drag == DragMode::Fly && event->button() == Qt::RightButton) ||
-                      (m_drag == DragMode::Orbit &&
-                       (event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton)) ||
+                      (m_drag == DragMode::Orbit && (event->button() == Qt::MiddleButton ||
+                                                     event->button() == Qt::LeftButton)) ||
                       (m_drag == DragMode::Gizmo && event->button() == Qt::LeftButton);
     if (ends)
         stopDrag();
@@ -313,13 +315,26 @@ bool Viewport::handleFlyKey(QKeyEvent* event, bool pressed)
     }
     CameraController::Direction d;
     switch (event->key()) {
-    case Qt::Key_W: d = CameraController::Forward; break;
-    case Qt::Key_S: d = CameraController::Backward; break;
-    case Qt::Key_A: d = CameraController::Left; break;
-    case Qt::Key_D: d = CameraController::Right; break;
-    case Qt::Key_Space: d = CameraController::Up; break;
-    case Qt::Key_C: d = CameraController::Down; break;
-    default: return false;
+    case Qt::Key_W:
+        d = CameraController::Forward;
+        break;
+    case Qt::Key_S:
+        d = CameraController::Backward;
+        break;
+    case Qt::Key_A:
+        d = CameraController::Left;
+        break;
+    case Qt::Key_D:
+        d = CameraController::Right;
+        break;
+    case Qt::Key_Space:
+        d = CameraController::Up;
+        break;
+    case Qt::Key_C:
+        d = CameraController::Down;
+        break;
+    default:
+        return false;
     }
     if (!event->isAutoRepeat())
         m_camera.setHeld(d, pressed);
@@ -331,11 +346,21 @@ void Viewport::keyPressEvent(QKeyEvent* event)
     if (m_drag == DragMode::Fly && handleFlyKey(event, true))
         return;
     switch (event->key()) {
-    case Qt::Key_W: m_gizmo.setMode(Gizmo::Mode::Translate); break;
-    case Qt::Key_E: m_gizmo.setMode(Gizmo::Mode::Rotate); break;
-    case Qt::Key_R: m_gizmo.setMode(Gizmo::Mode::Scale); break;
-    case Qt::Key_F: frameSelection(); break;
-    default: QOpenGLWidget::keyPressEvent(event); return;
+    case Qt::Key_W:
+        m_gizmo.setMode(Gizmo::Mode::Translate);
+        break;
+    case Qt::Key_E:
+        m_gizmo.setMode(Gizmo::Mode::Rotate);
+        break;
+    case Qt::Key_R:
+        m_gizmo.setMode(Gizmo::Mode::Scale);
+        break;
+    case Qt::Key_F:
+        frameSelection();
+        break;
+    default:
+        QOpenGLWidget::keyPressEvent(event);
+        return;
     }
     update();
 }

@@ -83,7 +83,7 @@ private:
     Document* m_document;
     std::unique_ptr<Renderer> m_renderer;
     QString m_rendererError;
-    unsigned m_pendingChanges = 0;      ///< RenderChange bits not yet uploaded
+    unsigned m_pendingChanges = 0;         ///< RenderChange bits not yet uploaded
     std::optional<RenderScene> m_cpuScene; ///< only while there is no renderer
     bool m_cameraNeedsReset = true;
 

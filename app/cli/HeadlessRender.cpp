@@ -22,13 +22,12 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         if (QCoreApplication::instance())
             exeDir = QCoreApplication::applicationDirPath().toStdString();
         Renderer renderer(findShaderRoot(exeDir));
-        RenderScene rs = RenderSceneBuilder::build(scene);
-        renderer.updateScene(rs, RenderChangeAll);
+        renderer.updateScene(RenderSceneBuilder::build(scene), RenderChangeAll);
         RenderCamera camera;
         if (!RenderSceneBuilder::sceneCamera(scene, req.cameraName, &camera)) {
             if (!req.cameraName.empty())
                 return "the scene has no camera named \"" + req.cameraName + "\"";
-            camera = RenderSceneBuilder::framingCamera(rs);
+            camera = RenderSceneBuilder::framingCamera(renderer.scene());
         }
         renderer.render(camera, req.width, req.height);
         std::string ext = std::filesystem::path(req.output).extension().string();

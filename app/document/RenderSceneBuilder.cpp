@@ -136,6 +136,16 @@ RenderScene RenderSceneBuilder::build(const Scene& scene)
             rs.lights.push_back(toGpu(l, world, shadow));
         }
     }
+    if (rs.lights.empty()) {
+        // A scene without lights would show only the ambient sky: light it the way a viewer
+        // does, with a shadowed sun from above and behind the default view. Not part of the
+        // document, never saved.
+        Light sun{"Default sun", Light::Type::Directional, glm::vec3(1.0f, 0.97f, 0.92f), 3.0f};
+        glm::vec3 dir = glm::normalize(glm::vec3(-0.35f, -1.0f, -0.45f));
+        glm::mat4 world = glm::inverse(glm::lookAt(glm::vec3(0.0f), dir, glm::vec3(0, 0, 1)));
+        rs.lights.push_back(toGpu(sun, world, true));
+        rs.defaultLight = true;
+    }
     return rs;
 }
 

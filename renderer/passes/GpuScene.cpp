@@ -27,9 +27,10 @@ GpuScene::GpuScene()
     m_flatNormal.upload(0, GL_RGBA, GL_UNSIGNED_BYTE, flat);
 }
 
-void GpuScene::update(const RenderScene& scene, unsigned changes)
+void GpuScene::update(RenderScene newScene, unsigned changes)
 {
-    m_scene = scene;
+    m_scene = std::move(newScene);
+    const RenderScene& scene = m_scene;
     if (changes & RenderChangeGeometry) {
         m_vertices.upload(scene.vertices);
         m_indices.upload(scene.indices);

@@ -15,7 +15,7 @@ class GpuScene
 {
 public:
     GpuScene();
-    void update(const RenderScene& scene, unsigned changes);
+    void update(RenderScene scene, unsigned changes);
 
     const RenderScene& scene() const { return m_scene; }
     GLuint vertexArray() const { return m_vao.id(); }

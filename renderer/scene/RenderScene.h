@@ -81,6 +81,8 @@ struct RenderScene
     /// light until VXGI (#6) replaces it. Zero both for a scene lit only by its own lights.
     glm::vec3 skyAmbient{0.10f, 0.12f, 0.16f};
     glm::vec3 groundAmbient{0.035f, 0.03f, 0.025f};
+    /// True when the scene has no lights of its own and lights[0] is the builder's default sun.
+    bool defaultLight = false;
 
     /// World-space bounds of all instances; min > max when empty.
     void worldBounds(glm::vec3& lo, glm::vec3& hi) const;

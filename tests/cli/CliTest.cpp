@@ -1,5 +1,6 @@
 // The headless subcommands as a user runs them: exit codes, JSON keys and known counts.
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>

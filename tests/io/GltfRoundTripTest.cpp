@@ -1,7 +1,7 @@
 // load -> save -> load gives the same document, for real scenes and generated files, in both
 // .gltf and .glb; counts match known values; saves are atomic.
 #include "GltfWriterForTests.h"
-#include "cli/InfoCommand.h"
+#include "document/SceneInfo.h"
 #include "document/DefaultScene.h"
 #include "io/GltfExporter.h"
 #include "io/GltfImporter.h"

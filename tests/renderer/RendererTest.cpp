@@ -57,6 +57,13 @@ NodeId addNode(Scene& s, const char* name, glm::vec3 t, glm::quat r = glm::quat(
     return n.id;
 }
 
+/// A scene with a light of its own gets no default sun: a black light keeps it unlit.
+void addBlackLight(Scene& s)
+{
+    s.lights.push_back(Light{"black", Light::Type::Point, glm::vec3(0.0f), 0.0f});
+    s.nodes[addNode(s, "black", {0, 1, 0})].light = int(s.lights.size()) - 1;
+}
+
 /// Orthographic camera 5 units above the origin looking down, covering [-2, 2] in x and z.
 RenderCamera topCamera()
 {
@@ -153,11 +160,31 @@ private slots:
         QVERIFY(radianceAt(img, 1.0f, 0.0f) > 0.9f * lit);
     }
 
+    void sceneWithoutLightsGetsADefaultSun()
+    {
+        Scene s = floorScene();
+        RenderScene rs = RenderSceneBuilder::build(s);
+        QVERIFY(rs.defaultLight);
+        QCOMPARE(rs.lights.size(), std::size_t(1));
+        QCOMPARE(int(rs.lights[0].positionType.w), LIGHT_DIRECTIONAL);
+        QVERIFY(rs.lights[0].directionRange.y < -0.5f); // shines down
+        std::vector<float> img = renderTop(s);
+        QVERIFY(radianceAt(img, 0.0f, 0.0f) > 0.3f); // 3 lux on albedo 0.5: about 0.4
+        // A scene with a light of its own keeps just that light.
+        s.lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 1.0f});
+        s.nodes[addNode(s, "bulb", {0, 1, 0})].light = 0;
+        rs = RenderSceneBuilder::build(s);
+        QVERIFY(!rs.defaultLight);
+        QCOMPARE(rs.lights.size(), std::size_t(1));
+        QCOMPARE(int(rs.lights[0].positionType.w), LIGHT_POINT);
+    }
+
     void emissiveIsAddedUnlit()
     {
         Scene s = floorScene();
         s.materials[0].emissiveFactor = glm::vec3(1.0f, 0.5f, 0.25f);
         s.materials[0].emissiveStrength = 4.0f;
+        addBlackLight(s);
         std::vector<float> img = renderTop(s);
         std::size_t c = (std::size_t(kSize / 2) * kSize + kSize / 2) * 4;
         QVERIFY(std::abs(img[c] - 4.0f) < 0.01f);
@@ -263,6 +290,7 @@ private slots:
         QTemporaryDir dir;
         Scene s = floorScene();
         s.materials[0].emissiveFactor = glm::vec3(2.0f);
+        addBlackLight(s);
         s.cameras.push_back(Camera{"top"});
         NodeId cam = addNode(s, "top", {0, 3, 0}, glm::quatLookAtRH(glm::vec3(0, -1, 0), glm::vec3(0, 0, -1)));
         s.nodes[cam].camera = 0;

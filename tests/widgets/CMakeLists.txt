@@ -1,1 +1,32 @@
-# Widget tests (owned by the editor UI work).
+# Widget tests (owned by the editor UI work). Tests that create a Viewport need GL: they run under
+# Xvfb on the xcb platform (the offscreen platform crashes QOpenGLWidget). The rest run on the
+# offscreen platform and need no display.
+function(lucent_widget_test name)
+  cmake_parse_arguments(arg "GL" "" "" ${ARGN})
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE lucent_app Qt6::Test lucent_warnings)
+  target_compile_definitions(${name} PRIVATE LUCENT_SCENES_DIR="${LUCENT_SCENES_DIR}")
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  if(arg_GL AND XVFB_RUN)
+    add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:${name}>)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  elseif(arg_GL)
+    message(STATUS "xvfb-run not found: ${name} needs an X display to run")
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS widgets)
+endfunction()
+
+lucent_widget_test(test_widgets_camera CameraControllerTest.cpp)
+lucent_widget_test(test_widgets_picker PickerTest.cpp)
+lucent_widget_test(test_widgets_gizmo GizmoTest.cpp)
+lucent_widget_test(test_widgets_outliner OutlinerModelTest.cpp)
+lucent_widget_test(test_widgets_inspector InspectorTest.cpp)
+lucent_widget_test(test_widgets_mainwindow MainWindowTest.cpp GL)
+add_executable(screenshot_tool ScreenshotTool.cpp)
+target_link_libraries(screenshot_tool PRIVATE lucent_app Qt6::Test)
+set_target_properties(screenshot_tool PROPERTIES AUTOMOC ON)

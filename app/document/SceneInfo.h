@@ -1,0 +1,10 @@
+#pragma once
+#include "Scene.h"
+
+#include <QJsonObject>
+
+namespace lucent {
+/// The figures `lucent info --json` prints: nodes, meshes, triangles (world space), materials,
+/// textures, cameras, lights, animations, extensionsUsed.
+QJsonObject sceneInfo(const Scene& scene);
+} // namespace lucent

@@ -1,0 +1,389 @@
+// The whole editor window on a real GL context (Xvfb + llvmpipe): docks and layout
+// persistence, undo through the Edit menu's actions, file errors that leave the document alone,
+// saving and reopening, drops, picking and a gizmo drag driven by mouse events.
+#include "MainWindow.h"
+#include "InspectorDock.h"
+#include "OutlinerDock.h"
+#include "OutlinerModel.h"
+#include "RecentFiles.h"
+#include "SessionSpinBox.h"
+#include "SurfaceFormat.h"
+#include "TestScenes.h"
+#include "Viewport.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QFile>
+#include <QLabel>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QOpenGLContext>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QTreeView>
+#include <QUndoView>
+#include <QUrl>
+
+#include <memory>
+
+using namespace lucent;
+
+class MainWindowTest : public QObject
+{
+    Q_OBJECT
+private:
+    std::unique_ptr<MainWindow> m_window;
+    QTemporaryDir m_dir;
+
+    Document* doc() const { return m_window->document(); }
+    NodeId node(const char* name) const { return test::findNode(doc()->scene(), name); }
+
+    std::unique_ptr<MainWindow> showWindow()
+    {
+        auto w = std::make_unique<MainWindow>();
+        w->setInteractive(false);
+        w->show();
+        if (!QTest::qWaitForWindowExposed(w.get()))
+            qWarning("window not exposed");
+        return w;
+    }
+    QString writeFile(const QString& name, const QByteArray& bytes)
+    {
+        QFile f(m_dir.filePath(name));
+        if (!f.open(QIODevice::WriteOnly))
+            return {};
+        f.write(bytes);
+        return f.fileName();
+    }
+    SessionSpinBox* spin(const char* name) const
+    {
+        return m_window->inspectorDock()->findChild<SessionSpinBox*>(name);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        // Settings go to a throw-away test location, never the user's.
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("LucentTests"));
+        QCoreApplication::setApplicationName(QStringLiteral("test_widgets_mainwindow"));
+        QVERIFY(m_dir.isValid());
+    }
+    void init()
+    {
+        QSettings().clear();
+        m_window = showWindow();
+    }
+    void cleanup() { m_window.reset(); }
+
+    void opensWithEveryDockAndRenders()
+    {
+        for (const char* name : {"outlinerDock", "inspectorDock", "undoDock"}) {
+            auto* dock = m_window->findChild<QDockWidget*>(name);
+            QVERIFY2(dock, name);
+            QVERIFY2(dock->isVisible(), name);
+            QVERIFY(m_window->findChild<QAction*>(QStringLiteral("toggle_") + name));
+        }
+        QVERIFY(m_window->undoDock()->findChild<QUndoView*>());
+        QCOMPARE(m_window->centralWidget(), static_cast<QWidget*>(m_window->viewport()));
+        QSignalSpy frames(m_window->viewport(), &Viewport::frameRendered);
+        m_window->viewport()->update();
+        QVERIFY(frames.wait(20000));
+        QVERIFY2(m_window->viewport()->renderer(),
+                 qPrintable(m_window->viewport()->rendererError()));
+        QVERIFY(frames.last().at(1).toInt() > 0);      // draw calls
+        QVERIFY(frames.last().at(2).toLongLong() > 0); // triangles
+        QVERIFY(!m_window->findChild<QLabel*>("triangleLabel")->text().isEmpty());
+        QVERIFY(m_window->findChild<QLabel*>("nodeCountLabel")
+                    ->text()
+                    .contains(QString::number(doc()->scene().nodes.size())));
+        QCOMPARE(m_window->windowTitle(), QStringLiteral("Untitled[*] - Lucent"));
+    }
+
+    void layoutRoundTrips()
+    {
+        m_window->inspectorDock()->hide();
+        m_window->saveLayout();
+        auto second = showWindow();
+        QVERIFY(!second->inspectorDock()->isVisible());
+        QVERIFY(second->outlinerDock()->isVisible());
+        QVERIFY(second->undoDock()->isVisible());
+        // Closing saves too.
+        second->undoDock()->hide();
+        QVERIFY(second->close());
+        second.reset();
+        auto third = showWindow();
+        QVERIFY(!third->undoDock()->isVisible());
+        QVERIFY(!third->inspectorDock()->isVisible());
+        // Reset Layout brings every dock back.
+        third->findChild<QAction*>("actionResetLayout")->trigger();
+        QVERIFY(third->inspectorDock()->isVisible());
+        QVERIFY(third->undoDock()->isVisible());
+        QVERIFY(!third->inspectorDock()->isFloating());
+    }
+
+    void undoActionUndoesInspectorEdit()
+    {
+        const NodeId box = node("Blue box");
+        doc()->setSelectedNode(box);
+        const Transform before = doc()->scene().node(box)->transform;
+        SessionSpinBox* x = spin("translationX");
+        QVERIFY(x);
+        x->setValue(-2.5);
+        emit x->editingFinished();
+        QCOMPARE(doc()->scene().node(box)->transform.translation.x, -2.5f);
+        QVERIFY(m_window->isWindowModified());
+        QAction* undo = m_window->undoAction();
+        QVERIFY(undo->isEnabled());
+        undo->trigger();
+        QVERIFY(doc()->scene().node(box)->transform == before);
+        QVERIFY(std::abs(x->value() - before.translation.x) < 1e-4);
+        QVERIFY(!m_window->isWindowModified());
+    }
+
+    void malformedFileReportsAndKeepsDocument()
+    {
+        const QString garbage = writeFile(QStringLiteral("garbage.gltf"),
+                                          QByteArray("{ this is not json \x01\x02", 22));
+        // An edit first, so "unchanged" covers the undo history too.
+        SessionSpinBox* y = nullptr;
+        doc()->setSelectedNode(node("Gold sphere"));
+        y = spin("translationY");
+        y->setValue(2.0);
+        emit y->editingFinished();
+        const Scene before = doc()->scene();
+        const quint64 version = doc()->version();
+        const int steps = doc()->undoStack()->count();
+        QSignalSpy errors(m_window.get(), &MainWindow::errorReported);
+
+        QVERIFY(!m_window->openFile(garbage));
+        QCOMPARE(errors.count(), 1);
+        QVERIFY(m_window->lastError().contains(QStringLiteral("garbage.gltf")));
+        QVERIFY(doc()->scene() == before);
+        QCOMPARE(doc()->version(), version);
+        QCOMPARE(doc()->undoStack()->count(), steps);
+        QVERIFY(doc()->filePath().isEmpty());
+        QVERIFY(!m_window->openFile(m_dir.filePath(QStringLiteral("missing.glb"))));
+        QCOMPARE(errors.count(), 2);
+        QVERIFY(doc()->scene() == before);
+    }
+
+    void malformedFileShowsMessageBox()
+    {
+        const QString garbage = writeFile(QStringLiteral("broken.glb"), QByteArray(64, '\x7f'));
+        m_window->setInteractive(true);
+        const Scene before = doc()->scene();
+        QString shown;
+        // The box is modal: close it from a timer once it is up.
+        QTimer closer;
+        connect(&closer, &QTimer::timeout, this, [&] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+                shown = box->text();
+                box->accept();
+            }
+        });
+        closer.start(50);
+        QVERIFY(!m_window->openFile(garbage));
+        closer.stop();
+        QVERIFY2(shown.contains(QStringLiteral("broken.glb")), qPrintable(shown));
+        QVERIFY(doc()->scene() == before);
+        m_window->setInteractive(false);
+    }
+
+    void renameMoveUndoTwiceRestores()
+    {
+        const Scene original = doc()->scene();
+        const NodeId pillar = node("Marble pillar");
+        OutlinerModel* model = m_window->outlinerDock()->model();
+        QVERIFY(model->setData(model->indexOf(pillar), QStringLiteral("Column")));
+        QCOMPARE(doc()->scene().node(pillar)->name, std::string("Column"));
+        doc()->setSelectedNode(pillar);
+        SessionSpinBox* z = spin("translationZ");
+        z->setValue(1.25);
+        emit z->editingFinished();
+        QCOMPARE(doc()->scene().node(pillar)->transform.translation.z, 1.25f);
+        QCOMPARE(doc()->undoStack()->count(), 2);
+        m_window->undoAction()->trigger();
+        m_window->undoAction()->trigger();
+        QVERIFY(doc()->scene() == original);
+        QVERIFY(!m_window->undoAction()->isEnabled());
+        m_window->redoAction()->trigger();
+        QCOMPARE(doc()->scene().node(pillar)->name, std::string("Column"));
+    }
+
+    void deleteAndDuplicateActions()
+    {
+        QVERIFY(!m_window->deleteAction()->isEnabled()); // nothing selected
+        const std::size_t count = doc()->scene().nodes.size();
+        doc()->setSelectedNode(node("Props"));
+        QVERIFY(m_window->duplicateAction()->isEnabled());
+        m_window->duplicateAction()->trigger();
+        QCOMPARE(doc()->scene().nodes.size(), count + 5);
+        QCOMPARE(doc()->selectedNode(), node("Props (copy)")); // the copy is selected
+        m_window->deleteAction()->trigger();
+        QCOMPARE(doc()->scene().nodes.size(), count);
+        QCOMPARE(doc()->selectedNode(), kNoNode);
+        QVERIFY(!m_window->deleteAction()->isEnabled());
+    }
+
+    void clickPicksNode()
+    {
+        Viewport* vp = m_window->viewport();
+        const NodeId sphere = node("Gold sphere");
+        QPointF px;
+        QVERIFY(vp->projection().project(glm::vec3(doc()->scene().worldMatrix(sphere)[3]), &px));
+        QVERIFY(vp->rect().contains(px.toPoint()));
+        QTest::mouseClick(vp, Qt::LeftButton, {}, px.toPoint());
+        QCOMPARE(doc()->selectedNode(), sphere);
+        // The outliner follows.
+        QTreeView* tree = m_window->outlinerDock()->treeView();
+        QCOMPARE(m_window->outlinerDock()->model()->nodeAt(tree->currentIndex()), sphere);
+        // Empty space (the sky above the room) clears the selection.
+        QTest::mouseClick(vp, Qt::LeftButton, {}, QPoint(vp->width() / 2, 2));
+        QCOMPARE(doc()->selectedNode(), kNoNode);
+    }
+
+    void gizmoDragWithMouseIsOneUndoStep()
+    {
+        Viewport* vp = m_window->viewport();
+        const NodeId box = node("Blue box");
+        doc()->setSelectedNode(box);
+        QTest::keyClick(vp, Qt::Key_W); // translate mode
+        QCOMPARE(vp->gizmo().mode(), Gizmo::Mode::Translate);
+        const ScreenProjection view = vp->projection();
+        const glm::vec3 origin = glm::vec3(doc()->scene().worldMatrix(box)[3]);
+        const float L = view.worldPerPixel(origin) * Gizmo::kScreenSize;
+        QPointF start, end;
+        QVERIFY(view.project(origin + glm::vec3(L * 0.7f, 0, 0), &start));
+        QVERIFY(view.project(origin + glm::vec3(L * 0.7f + 0.8f, 0, 0), &end));
+        const int steps = doc()->undoStack()->count();
+        QTest::mousePress(vp, Qt::LeftButton, {}, start.toPoint());
+        QVERIFY(vp->gizmo().isDragging());
+        for (int i = 1; i <= 10; ++i)
+            QTest::mouseMove(vp, (start + (end - start) * (i / 10.0)).toPoint());
+        QTest::mouseRelease(vp, Qt::LeftButton, {}, end.toPoint());
+        QVERIFY(!vp->gizmo().isDragging());
+        QCOMPARE(doc()->undoStack()->count(), steps + 1);
+        QCOMPARE(doc()->selectedNode(), box); // a drag does not pick
+        const glm::vec3 moved = glm::vec3(doc()->scene().worldMatrix(box)[3]) - origin;
+        QVERIFY2(std::abs(moved.x - 0.8f) < 0.05f && std::abs(moved.y) < 1e-4f &&
+                     std::abs(moved.z) < 1e-4f,
+                 qPrintable(QString("%1 %2 %3").arg(moved.x).arg(moved.y).arg(moved.z)));
+        m_window->undoAction()->trigger();
+        QVERIFY(glm::length(glm::vec3(doc()->scene().worldMatrix(box)[3]) - origin) < 1e-5f);
+    }
+
+    void saveAndReopen()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("saved.gltf"));
+        doc()->setSelectedNode(node("Blue box"));
+        spin("scaleY")->setValue(2.0);
+        emit spin("scaleY")->editingFinished();
+        QVERIFY(m_window->isWindowModified());
+        const Scene edited = doc()->scene();
+        QVERIFY2(m_window->saveFile(path), qPrintable(m_window->lastError()));
+        QVERIFY(QFile::exists(path));
+        QVERIFY(!doc()->isModified());
+        QVERIFY(!m_window->isWindowModified());
+        QCOMPARE(m_window->windowTitle(), QStringLiteral("saved.gltf[*] - Lucent"));
+        QCOMPARE(m_window->recentFiles()->files().value(0), QFileInfo(path).absoluteFilePath());
+
+        m_window->newDocument();
+        QVERIFY(doc()->filePath().isEmpty());
+        QVERIFY(m_window->openFile(path));
+        QCOMPARE(doc()->filePath(), QFileInfo(path).absoluteFilePath());
+        QVERIFY(doc()->scene().equivalent(edited));
+        // Saving somewhere unwritable reports and keeps the file name.
+        QVERIFY(!m_window->saveFile(QStringLiteral("/nonexistent-dir/x.gltf")));
+        QCOMPARE(doc()->filePath(), QFileInfo(path).absoluteFilePath());
+    }
+
+    void dropOpensSceneFile()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("dropped.glb"));
+        QVERIFY(m_window->saveFile(path));
+        m_window->newDocument();
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(path)});
+        const QPointF at(m_window->width() / 2.0, m_window->height() / 2.0);
+        QDragEnterEvent enter(at.toPoint(), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(m_window.get(), &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(m_window.get(), &drop);
+        QTRY_COMPARE(doc()->filePath(), QFileInfo(path).absoluteFilePath());
+
+        QMimeData text;
+        text.setUrls({QUrl::fromLocalFile(m_dir.filePath(QStringLiteral("notes.txt")))});
+        QDragEnterEvent refused(at.toPoint(), Qt::CopyAction, &text, Qt::LeftButton,
+                                Qt::NoModifier);
+        refused.ignore();
+        QApplication::sendEvent(m_window.get(), &refused);
+        QVERIFY(!refused.isAccepted());
+    }
+
+    void viewportSurvivesNewContext()
+    {
+        // Moving the GL widget to another window destroys its context: the renderer must be
+        // released with it and rebuilt in the new one.
+        Viewport* vp = m_window->viewport();
+        QSignalSpy frames(vp, &Viewport::frameRendered);
+        vp->update();
+        QVERIFY(frames.wait(20000));
+        QVERIFY(vp->context());
+        QSignalSpy contextGone(vp->context(), &QOpenGLContext::aboutToBeDestroyed);
+        QWidget* taken = m_window->takeCentralWidget();
+        QCOMPARE(taken, static_cast<QWidget*>(vp));
+        QWidget holder;
+        holder.resize(400, 300);
+        vp->setParent(&holder);
+        vp->resize(400, 300);
+        holder.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&holder));
+        frames.clear();
+        vp->update();
+        QVERIFY(frames.wait(20000));
+        QCOMPARE(contextGone.count(), 1);
+        QVERIFY2(vp->renderer(), qPrintable(vp->rendererError()));
+        QVERIFY(frames.last().at(2).toLongLong() > 0);
+        m_window->setCentralWidget(vp);
+        frames.clear();
+        vp->update();
+        QVERIFY(frames.wait(20000));
+        QVERIFY(vp->renderer());
+    }
+
+    void opensSharedScene()
+    {
+        const QString path = QStringLiteral(LUCENT_SCENES_DIR "/flight-helmet/FlightHelmet.gltf");
+        if (!QFile::exists(path))
+            QSKIP("shared scenes not present");
+        QVERIFY2(m_window->openFile(path), qPrintable(m_window->lastError()));
+        QCOMPARE(m_window->windowTitle(), QStringLiteral("FlightHelmet.gltf[*] - Lucent"));
+        QSignalSpy frames(m_window->viewport(), &Viewport::frameRendered);
+        m_window->viewport()->update();
+        QVERIFY(frames.wait(30000));
+        QVERIFY(frames.last().at(2).toLongLong() > 90000);
+        // F frames the whole scene with nothing selected: the helmet fills the view.
+        QTest::keyClick(m_window->viewport(), Qt::Key_F);
+        const NodeId picked = m_window->viewport()->pickAt(
+            QPointF(m_window->viewport()->width() / 2.0, m_window->viewport()->height() / 2.0));
+        QVERIFY(picked != kNoNode);
+    }
+};
+
+int main(int argc, char** argv)
+{
+    // As the editor does: the GL format before the application object.
+    lucent::setDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    MainWindowTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "MainWindowTest.moc"
