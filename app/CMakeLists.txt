@@ -23,5 +23,6 @@ set_target_properties(lucent_app PROPERTIES AUTOMOC ON AUTORCC ON)
 add_executable(lucent main.cpp)
 target_link_libraries(lucent PRIVATE lucent_app lucent_warnings)
 
-qt_add_translations(lucent TS_FILES ${PROJECT_SOURCE_DIR}/translations/lucent_de.ts
-                    QM_FILES_OUTPUT_VARIABLE LUCENT_QM_FILES)
+# Compiled and embedded as :/i18n/lucent_<lang>.qm (in lucent_app, so the tests see them too);
+# EditorMain installs the one for the user's locale.
+qt_add_translations(lucent_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/lucent_de.ts)

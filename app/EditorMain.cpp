@@ -19,6 +19,7 @@ int runEditor(int argc, char** argv, const QString& fileToOpen)
     QCoreApplication::setOrganizationName(QStringLiteral("Lucent"));
     QCoreApplication::setApplicationName(QStringLiteral("Lucent"));
     QGuiApplication::setApplicationDisplayName(QStringLiteral("Lucent"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(LUCENT_VERSION));
 
     // Our strings (compiled into the executable by qt_add_translations) and Qt's own (the
     // standard buttons of message boxes and file dialogs), both for the user's UI language.

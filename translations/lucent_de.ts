@@ -9,7 +9,12 @@
         <translation>„%1“ löschen</translation>
     </message>
     <message>
-        <location filename="../app/commands/DuplicateNodeCommand.cpp" line="+34"/>
+        <location filename="../app/commands/DuplicateNodeCommand.cpp" line="+31"/>
+        <source>%1 (copy)</source>
+        <translation>%1 (Kopie)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Duplicate &quot;%1&quot;</source>
         <translation>„%1“ duplizieren</translation>
     </message>
@@ -37,17 +42,17 @@
 <context>
     <name>SceneLoadTask</name>
     <message>
-        <location filename="../app/SceneLoadTask.cpp" line="+41"/>
+        <location filename="../app/SceneLoadTask.cpp" line="+44"/>
         <source>Opening &quot;%1&quot;...</source>
         <translation>„%1“ wird geöffnet …</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Opening Scene</source>
         <translation>Szene wird geöffnet</translation>
     </message>
@@ -75,7 +80,7 @@
         <translation>Inhalt</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+61"/>
         <source>Mesh &quot;%1&quot;</source>
         <translation>Mesh „%1“</translation>
     </message>
@@ -103,7 +108,7 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+68"/>
+        <location filename="../app/MainWindow.cpp" line="+70"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
@@ -259,17 +264,17 @@
     </message>
     <message>
         <location line="+10"/>
-        <location line="+140"/>
+        <location line="+145"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location line="-135"/>
+        <location line="-140"/>
         <source>%1[*] - Lucent</source>
         <translation>%1[*] – Lucent</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Nodes: %1</source>
         <translation>Knoten: %1</translation>
     </message>
@@ -286,7 +291,7 @@ Do you want to save your changes?</source>
 Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+25"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
@@ -323,7 +328,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>„%1“ geöffnet (Warnungen: %2). Die erste: %3</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source>Save Scene As</source>
         <translation>Szene speichern unter</translation>
     </message>
@@ -338,12 +343,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Binäres glTF (*.glb)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Save Failed</source>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Could not save &quot;%1&quot;:
 %2</source>
         <translation>„%1“ konnte nicht gespeichert werden:
@@ -358,7 +363,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::MaterialPanel</name>
     <message>
-        <location filename="../widgets/MaterialPanel.cpp" line="+26"/>
+        <location filename="../widgets/MaterialPanel.cpp" line="+27"/>
         <source>Material</source>
         <translation>Material</translation>
     </message>
@@ -383,7 +388,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Alpha</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Metallic</source>
         <translation>Metallisch</translation>
     </message>
@@ -393,7 +398,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Rauheit</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Emissive strength</source>
         <translation>Leuchtstärke</translation>
     </message>
@@ -414,7 +419,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::OutlinerModel</name>
     <message>
-        <location filename="../widgets/OutlinerModel.cpp" line="+248"/>
+        <location filename="../widgets/OutlinerModel.cpp" line="+252"/>
         <source>(unnamed)</source>
         <translation>(unbenannt)</translation>
     </message>
@@ -424,7 +429,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Mesh</source>
         <translation>Mesh</translation>
     </message>
@@ -449,7 +454,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Gruppe</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>Name</source>
         <translation>Name</translation>
     </message>
@@ -459,7 +464,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Typ</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+69"/>
         <source>Move nodes</source>
         <translation>Knoten verschieben</translation>
     </message>
@@ -467,7 +472,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::RecentFiles</name>
     <message>
-        <location filename="../app/RecentFiles.cpp" line="+65"/>
+        <location filename="../app/RecentFiles.cpp" line="+68"/>
         <source>No Recent Files</source>
         <translation>Keine zuletzt geöffneten Dateien</translation>
     </message>
@@ -480,7 +485,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::TransformPanel</name>
     <message>
-        <location filename="../widgets/TransformPanel.cpp" line="+24"/>
+        <location filename="../widgets/TransformPanel.cpp" line="+27"/>
         <source>Transform</source>
         <translation>Transformation</translation>
     </message>
@@ -503,7 +508,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+171"/>
+        <location filename="../widgets/Viewport.cpp" line="+174"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>

@@ -11,19 +11,7 @@ void Aabb::extend(const glm::vec3& p)
 namespace {
 void extendByInstance(Aabb& box, const RenderScene& scene, const RenderInstance& inst)
 {
-    const RenderMesh& mesh = scene.meshes[inst.mesh];
-    for (std::uint32_t p = mesh.firstPrimitive; p < mesh.firstPrimitive + mesh.primitiveCount;
-         ++p) {
-        const RenderPrimitive& prim = scene.primitives[p];
-        if (prim.boundsMin.x > prim.boundsMax.x)
-            continue;
-        for (int c = 0; c < 8; ++c) {
-            glm::vec3 corner((c & 1) ? prim.boundsMax.x : prim.boundsMin.x,
-                             (c & 2) ? prim.boundsMax.y : prim.boundsMin.y,
-                             (c & 4) ? prim.boundsMax.z : prim.boundsMin.z);
-            box.extend(glm::vec3(inst.world * glm::vec4(corner, 1.0f)));
-        }
-    }
+    scene.extendByInstance(inst, box.lo, box.hi);
 }
 } // namespace
 

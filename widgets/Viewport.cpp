@@ -13,6 +13,8 @@
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 
 namespace lucent {
 
@@ -345,6 +347,11 @@ void Viewport::keyPressEvent(QKeyEvent* event)
 {
     if (m_drag == DragMode::Fly && handleFlyKey(event, true))
         return;
+    // Plain keys only: Ctrl+E and friends belong to shortcuts.
+    if (event->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier)) {
+        QOpenGLWidget::keyPressEvent(event);
+        return;
+    }
     switch (event->key()) {
     case Qt::Key_W:
         m_gizmo.setMode(Gizmo::Mode::Translate);

@@ -27,7 +27,8 @@ DuplicateNodeCommand::DuplicateNodeCommand(Document* doc, NodeId id, QUndoComman
         for (NodeId& child : c.children)
             child = remap[child];
     }
-    m_copy.nodes.front().name += " (copy)";
+    m_copy.nodes.front().name =
+        QCoreApplication::translate("Commands", "%1 (copy)").arg(QString::fromStdString(n->name)).toStdString();
     m_parent = n->parent;
     const auto& sib = s.siblings(id);
     m_index = int(std::find(sib.begin(), sib.end(), id) - sib.begin()) + 1;

@@ -192,14 +192,9 @@ bool RenderSceneBuilder::sceneCamera(const Scene& scene, const std::string& name
 
 RenderCamera RenderSceneBuilder::framingCamera(const RenderScene& rs, float yfov)
 {
-    glm::vec3 lo, hi;
-    rs.worldBounds(lo, hi);
-    if (lo.x > hi.x) {
-        lo = glm::vec3(-1.0f);
-        hi = glm::vec3(1.0f);
-    }
-    glm::vec3 center = 0.5f * (lo + hi);
-    float radius = std::max(0.5f * glm::length(hi - lo), 1e-3f);
+    glm::vec3 center;
+    float radius;
+    rs.boundingSphere(center, radius);
     float dist = radius / std::sin(0.5f * yfov) * 1.05f;
     // A three-quarter view from the front, slightly above.
     glm::vec3 dir = glm::normalize(glm::vec3(0.45f, 0.35f, 1.0f));

@@ -22,14 +22,9 @@ int ShadowPass::render(const GpuScene& gpu, int lightIndex, int size)
         glTextureParameteri(d, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     }
     const RenderScene& s = gpu.scene();
-    glm::vec3 lo, hi;
-    s.worldBounds(lo, hi);
-    if (lo.x > hi.x) {
-        lo = glm::vec3(-1.0f);
-        hi = glm::vec3(1.0f);
-    }
-    glm::vec3 center = 0.5f * (lo + hi);
-    float radius = std::max(0.5f * glm::length(hi - lo), 1e-3f);
+    glm::vec3 center;
+    float radius;
+    s.boundingSphere(center, radius);
     glm::vec3 dir = glm::normalize(glm::vec3(s.lights[lightIndex].directionRange));
     glm::vec3 up = std::abs(dir.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
     glm::mat4 view = glm::lookAt(center - dir * radius * 2.0f, center, up);

@@ -25,26 +25,45 @@ glm::mat4 RenderCamera::projection(float aspect) const
     return glm::perspective(yfov, aspect, znear, zfar);
 }
 
+void RenderScene::extendByInstance(const RenderInstance& inst, glm::vec3& lo, glm::vec3& hi) const
+{
+    if (inst.mesh >= meshes.size())
+        return;
+    const RenderMesh& m = meshes[inst.mesh];
+    for (std::uint32_t p = m.firstPrimitive; p < m.firstPrimitive + m.primitiveCount; ++p) {
+        const RenderPrimitive& prim = primitives[p];
+        if (prim.boundsMin.x > prim.boundsMax.x)
+            continue;
+        for (int c = 0; c < 8; ++c) {
+            glm::vec3 corner((c & 1) ? prim.boundsMax.x : prim.boundsMin.x,
+                             (c & 2) ? prim.boundsMax.y : prim.boundsMin.y,
+                             (c & 4) ? prim.boundsMax.z : prim.boundsMin.z);
+            glm::vec3 w = glm::vec3(inst.world * glm::vec4(corner, 1.0f));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+    }
+}
+
 void RenderScene::worldBounds(glm::vec3& lo, glm::vec3& hi) const
 {
     lo = glm::vec3(std::numeric_limits<float>::max());
     hi = -lo;
-    for (const RenderInstance& inst : instances) {
-        const RenderMesh& m = meshes[inst.mesh];
-        for (std::uint32_t p = m.firstPrimitive; p < m.firstPrimitive + m.primitiveCount; ++p) {
-            const RenderPrimitive& prim = primitives[p];
-            if (prim.boundsMin.x > prim.boundsMax.x)
-                continue;
-            for (int c = 0; c < 8; ++c) {
-                glm::vec3 corner((c & 1) ? prim.boundsMax.x : prim.boundsMin.x,
-                                 (c & 2) ? prim.boundsMax.y : prim.boundsMin.y,
-                                 (c & 4) ? prim.boundsMax.z : prim.boundsMin.z);
-                glm::vec3 w = glm::vec3(inst.world * glm::vec4(corner, 1.0f));
-                lo = glm::min(lo, w);
-                hi = glm::max(hi, w);
-            }
-        }
+    for (const RenderInstance& inst : instances)
+        extendByInstance(inst, lo, hi);
+}
+
+void RenderScene::boundingSphere(glm::vec3& center, float& radius) const
+{
+    glm::vec3 lo, hi;
+    worldBounds(lo, hi);
+    if (lo.x > hi.x) {
+        center = glm::vec3(0.0f);
+        radius = 1.0f;
+        return;
     }
+    center = 0.5f * (lo + hi);
+    radius = std::max(0.5f * glm::length(hi - lo), 1e-3f);
 }
 
 std::size_t RenderScene::triangleCount() const

@@ -86,6 +86,10 @@ struct RenderScene
 
     /// World-space bounds of all instances; min > max when empty.
     void worldBounds(glm::vec3& lo, glm::vec3& hi) const;
+    /// Grows lo/hi by one instance's world-space box (its primitives' boxes, transformed).
+    void extendByInstance(const RenderInstance& instance, glm::vec3& lo, glm::vec3& hi) const;
+    /// Sphere around worldBounds; a unit sphere at the origin for an empty scene.
+    void boundingSphere(glm::vec3& center, float& radius) const;
     std::size_t triangleCount() const;
 };
 

@@ -5,6 +5,7 @@
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
 #include "OutlinerModel.h"
+#include "Picker.h"
 #include "RecentFiles.h"
 #include "SessionSpinBox.h"
 #include "SurfaceFormat.h"
@@ -243,8 +244,16 @@ private slots:
         // The outliner follows.
         QTreeView* tree = m_window->outlinerDock()->treeView();
         QCOMPARE(m_window->outlinerDock()->model()->nodeAt(tree->currentIndex()), sphere);
-        // Empty space (the sky above the room) clears the selection.
-        QTest::mouseClick(vp, Qt::LeftButton, {}, QPoint(vp->width() / 2, 2));
+        // Empty space clears the selection: find a pixel whose ray hits nothing.
+        QPoint empty(-1, -1);
+        const ScreenProjection view = vp->projection();
+        for (int y = 1; y < vp->height() && empty.x() < 0; y += 16)
+            for (int x = 1; x < vp->width() && empty.x() < 0; x += 16)
+                if (!Picker::pick(vp->renderScene(), view.ray(QPointF(x, y))).hit())
+                    empty = QPoint(x, y);
+        if (empty.x() < 0)
+            QSKIP("the scene covers the whole view");
+        QTest::mouseClick(vp, Qt::LeftButton, {}, empty);
         QCOMPARE(doc()->selectedNode(), kNoNode);
     }
 

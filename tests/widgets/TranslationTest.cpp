@@ -1,0 +1,26 @@
+// The German translation is embedded in the application and complete for the command texts the
+// undo history shows.
+#include <QCoreApplication>
+#include <QTest>
+#include <QTranslator>
+
+class TranslationTest : public QObject
+{
+    Q_OBJECT
+private slots:
+    void germanIsEmbeddedAndLoads()
+    {
+        QTranslator translator;
+        QVERIFY2(translator.load(QLocale(QLocale::German), QStringLiteral("lucent"), QStringLiteral("_"),
+                                 QStringLiteral(":/i18n")),
+                 "lucent_de.qm is not embedded under :/i18n");
+        QCoreApplication::installTranslator(&translator);
+        QCOMPARE(QCoreApplication::translate("Commands", "Delete \"%1\""), QString::fromUtf8("„%1“ löschen"));
+        QCOMPARE(QCoreApplication::translate("Commands", "%1 (copy)"), QStringLiteral("%1 (Kopie)"));
+        QCoreApplication::removeTranslator(&translator);
+        QCOMPARE(QCoreApplication::translate("Commands", "%1 (copy)"), QStringLiteral("%1 (copy)"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TranslationTest)
+#include "TranslationTest.moc"
