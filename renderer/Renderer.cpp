@@ -22,6 +22,11 @@ Renderer::~Renderer() = default;
 
 void Renderer::updateScene(RenderScene scene, unsigned changes) { m_gpu->update(std::move(scene), changes); }
 
+void Renderer::editScene(const std::function<void(RenderScene&)>& edit, unsigned changes)
+{
+    m_gpu->edit(edit, changes);
+}
+
 const RenderScene& Renderer::scene() const { return m_gpu->scene(); }
 
 void Renderer::render(const RenderCamera& camera, int width, int height)

@@ -10,6 +10,7 @@
 #include "scene/RenderScene.h"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -29,6 +30,9 @@ public:
 
     /// Takes the scene by value: pass a temporary (or std::move) and nothing is copied.
     void updateScene(RenderScene scene, unsigned changes);
+    /// Calls `edit(RenderScene&)` on the renderer's copy, then uploads what `changes` names:
+    /// an edit that touches only instances or materials copies no geometry.
+    void editScene(const std::function<void(RenderScene&)>& edit, unsigned changes);
     const RenderScene& scene() const;
     RenderSettings& settings() { return m_settings; }
     const GlCapabilities& capabilities() const { return m_caps; }

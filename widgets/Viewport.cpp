@@ -63,7 +63,9 @@ void Viewport::uploadPending()
 {
     if (!m_renderer || m_pendingChanges == 0)
         return;
-    m_renderer->updateScene(RenderSceneBuilder::build(m_document->scene()), m_pendingChanges);
+    const Scene& scene = m_document->scene();
+    m_renderer->editScene([&](RenderScene& rs) { RenderSceneBuilder::refresh(scene, rs, m_pendingChanges); },
+                          m_pendingChanges);
     m_pendingChanges = 0;
 }
 

@@ -50,7 +50,29 @@ shared::GpuLight toGpu(const Light& l, const glm::mat4& world, bool castsShadow)
 RenderScene RenderSceneBuilder::build(const Scene& scene)
 {
     RenderScene rs;
-    // Geometry: every triangle primitive of every mesh, once; instances reference meshes.
+    refresh(scene, rs, RenderChangeAll);
+    return rs;
+}
+
+void RenderSceneBuilder::refresh(const Scene& scene, RenderScene& rs, unsigned changes)
+{
+    if (changes & RenderChangeGeometry)
+        buildGeometry(scene, rs);
+    if (changes & RenderChangeMaterials)
+        buildMaterials(scene, rs);
+    if (changes & RenderChangeTextures)
+        buildTextures(scene, rs);
+    if (changes & (RenderChangeInstances | RenderChangeLights))
+        buildInstancesAndLights(scene, rs);
+}
+
+void RenderSceneBuilder::buildGeometry(const Scene& scene, RenderScene& rs)
+{
+    rs.vertices.clear();
+    rs.indices.clear();
+    rs.primitives.clear();
+    rs.meshes.clear();
+    // Every triangle primitive of every mesh, once; instances reference meshes.
     for (const Mesh& mesh : scene.meshes) {
         RenderMesh rm;
         rm.firstPrimitive = std::uint32_t(rs.primitives.size());
@@ -88,10 +110,19 @@ RenderScene RenderSceneBuilder::build(const Scene& scene)
         rm.primitiveCount = std::uint32_t(rs.primitives.size()) - rm.firstPrimitive;
         rs.meshes.push_back(rm);
     }
+}
+
+void RenderSceneBuilder::buildMaterials(const Scene& scene, RenderScene& rs)
+{
+    rs.materials.clear();
     for (const Material& m : scene.materials)
         rs.materials.push_back(toGpu(m));
+}
 
-    // Textures: sRGB where a material uses them for colour (base colour, emissive).
+void RenderSceneBuilder::buildTextures(const Scene& scene, RenderScene& rs)
+{
+    rs.textures.clear();
+    // sRGB where a material uses a texture for colour (base colour, emissive).
     std::vector<bool> srgb(scene.textures.size(), false);
     for (const Material& m : scene.materials)
         for (const TextureRef* r : {&m.baseColorTexture, &m.emissiveTexture})
@@ -120,7 +151,13 @@ RenderScene RenderSceneBuilder::build(const Scene& scene)
         }
         rs.textures.push_back(rt);
     }
+}
 
+void RenderSceneBuilder::buildInstancesAndLights(const Scene& scene, RenderScene& rs)
+{
+    rs.instances.clear();
+    rs.lights.clear();
+    rs.defaultLight = false;
     bool shadowAssigned = false;
     for (NodeId id : scene.depthFirst()) {
         const Node& n = *scene.node(id);
@@ -146,7 +183,6 @@ RenderScene RenderSceneBuilder::build(const Scene& scene)
         rs.lights.push_back(toGpu(sun, world, true));
         rs.defaultLight = true;
     }
-    return rs;
 }
 
 unsigned RenderSceneBuilder::renderChanges(unsigned doc)
@@ -159,7 +195,7 @@ unsigned RenderSceneBuilder::renderChanges(unsigned doc)
     if (doc & ChangeMaterials)
         r |= RenderChangeMaterials;
     if (doc & ChangeGeometry)
-        r |= RenderChangeGeometry | RenderChangeTextures;
+        r |= RenderChangeAll; // new meshes renumber primitives: everything follows
     if (doc & ChangeLights)
         r |= RenderChangeLights;
     return r;

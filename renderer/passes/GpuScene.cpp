@@ -30,6 +30,11 @@ GpuScene::GpuScene()
 void GpuScene::update(RenderScene newScene, unsigned changes)
 {
     m_scene = std::move(newScene);
+    upload(changes);
+}
+
+void GpuScene::upload(unsigned changes)
+{
     const RenderScene& scene = m_scene;
     if (changes & RenderChangeGeometry) {
         m_vertices.upload(scene.vertices);

@@ -16,6 +16,13 @@ class GpuScene
 public:
     GpuScene();
     void update(RenderScene scene, unsigned changes);
+    /// Lets the caller change the CPU copy in place, then uploads what `changes` names.
+    template <class Edit>
+    void edit(Edit&& editFn, unsigned changes)
+    {
+        editFn(m_scene);
+        upload(changes);
+    }
 
     const RenderScene& scene() const { return m_scene; }
     GLuint vertexArray() const { return m_vao.id(); }
@@ -26,6 +33,8 @@ public:
     std::size_t textureBytes() const { return m_textureBytes; }
 
 private:
+    void upload(unsigned changes);
+
     RenderScene m_scene; // CPU copy for draw lists, bounds and picking
     gl::GlHandle<gl::deleteVertexArray> m_vao;
     gl::Buffer m_vertices, m_indices, m_materials, m_lights;

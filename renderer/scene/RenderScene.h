@@ -13,6 +13,16 @@
 
 namespace lucent {
 
+/// Which parts of a RenderScene changed since the last upload (RenderSceneBuilder fills it).
+enum RenderChange : unsigned {
+    RenderChangeGeometry = 1u << 0,
+    RenderChangeInstances = 1u << 1,
+    RenderChangeMaterials = 1u << 2,
+    RenderChangeTextures = 1u << 3,
+    RenderChangeLights = 1u << 4,
+    RenderChangeAll = 0xffu,
+};
+
 struct RenderVertex
 {
     glm::vec3 position;
