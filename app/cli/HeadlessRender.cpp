@@ -6,8 +6,6 @@
 #include "context/EglContext.h"
 #include "document/RenderSceneBuilder.h"
 
-#include <QCoreApplication>
-
 #include <filesystem>
 
 namespace lucent {
@@ -18,10 +16,7 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         return "width and height must be between 1 and 16384";
     try {
         EglContext context;
-        std::filesystem::path exeDir;
-        if (QCoreApplication::instance())
-            exeDir = QCoreApplication::applicationDirPath().toStdString();
-        Renderer renderer(findShaderRoot(exeDir));
+        Renderer renderer(findShaderRoot());
         renderer.updateScene(RenderSceneBuilder::build(scene), RenderChangeAll);
         RenderCamera camera;
         if (!RenderSceneBuilder::sceneCamera(scene, req.cameraName, &camera)) {
