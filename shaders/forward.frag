@@ -8,7 +8,6 @@
 
 in vec3 vWorldPos;
 in vec3 vNormal;
-in vec2 vUv;
 in vec4 vTangent;
 
 uniform vec3 uCameraPos;
@@ -21,7 +20,8 @@ vec3 shadingNormal(GpuMaterial m, vec3 geomN)
 {
     if (m.normalTexture < 0)
         return geomN;
-    vec3 t = texture(uNormalTex, vUv).xyz * 2.0 - 1.0;
+    vec2 uv = slotUv(m, TEXTURE_SLOT_NORMAL);
+    vec3 t = texture(uNormalTex, uv).xyz * 2.0 - 1.0;
     t.xy *= m.normalScale;
     vec3 T, B;
     if (dot(vTangent.xyz, vTangent.xyz) > 1e-12) {
@@ -30,7 +30,7 @@ vec3 shadingNormal(GpuMaterial m, vec3 geomN)
     } else {
         // No tangents in the file: derive the frame from screen-space derivatives.
         vec3 dp1 = dFdx(vWorldPos), dp2 = dFdy(vWorldPos);
-        vec2 du1 = dFdx(vUv), du2 = dFdy(vUv);
+        vec2 du1 = dFdx(uv), du2 = dFdy(uv);
         vec3 dp2perp = cross(dp2, geomN), dp1perp = cross(geomN, dp1);
         T = dp2perp * du1.x + dp1perp * du2.x;
         B = dp2perp * du1.y + dp1perp * du2.y;
@@ -44,7 +44,7 @@ vec3 shadingNormal(GpuMaterial m, vec3 geomN)
 void main()
 {
     GpuMaterial m = currentMaterial();
-    vec4 albedo = baseColor(m, vUv);
+    vec4 albedo = baseColor(m);
     if (m.alphaMode == ALPHA_MASK && albedo.a < m.alphaCutoff)
         discard;
 
@@ -56,7 +56,7 @@ void main()
 
     float metallic = m.metallic, roughness = m.roughness;
     if (m.metallicRoughnessTexture >= 0) {
-        vec4 mr = texture(uMetallicRoughnessTex, vUv);
+        vec4 mr = texture(uMetallicRoughnessTex, slotUv(m, TEXTURE_SLOT_METALLIC_ROUGHNESS));
         roughness *= mr.g;
         metallic *= mr.b;
     }
@@ -64,7 +64,7 @@ void main()
     metallic = clamp(metallic, 0.0, 1.0);
     float ao = 1.0;
     if (m.occlusionTexture >= 0)
-        ao = 1.0 + m.occlusionStrength * (texture(uOcclusionTex, vUv).r - 1.0);
+        ao = 1.0 + m.occlusionStrength * (texture(uOcclusionTex, slotUv(m, TEXTURE_SLOT_OCCLUSION)).r - 1.0);
 
     vec3 color = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
@@ -84,7 +84,7 @@ void main()
 
     vec3 emissive = m.emissive.rgb;
     if (m.emissiveTexture >= 0)
-        emissive *= texture(uEmissiveTex, vUv).rgb;
+        emissive *= texture(uEmissiveTex, slotUv(m, TEXTURE_SLOT_EMISSIVE)).rgb;
     color += emissive;
 
     outColor = vec4(color, m.alphaMode == ALPHA_BLEND ? albedo.a : 1.0);

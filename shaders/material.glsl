@@ -11,15 +11,28 @@ layout(binding = 2) uniform sampler2D uNormalTex;
 layout(binding = 3) uniform sampler2D uOcclusionTex;
 layout(binding = 4) uniform sampler2D uEmissiveTex;
 
+// Interpolated vertex attributes every material lookup needs (written by mesh.vert).
+in vec2 vUv;
+in vec2 vUv1;
+in vec4 vColor;
+
 GpuMaterial currentMaterial()
 {
     return materials[uMaterial];
 }
 
-vec4 baseColor(GpuMaterial m, vec2 uv)
+/// The UV a texture slot samples: its UV set, then its KHR_texture_transform.
+vec2 slotUv(GpuMaterial m, int slot)
 {
-    vec4 c = m.baseColorFactor;
+    vec3 uv = vec3(((m.uvSets >> slot) & 1) != 0 ? vUv1 : vUv, 1.0);
+    return vec2(dot(m.uvTransform[slot * 2].xyz, uv), dot(m.uvTransform[slot * 2 + 1].xyz, uv));
+}
+
+/// Base colour: factor x texture (sRGB, sampled as linear) x COLOR_0.
+vec4 baseColor(GpuMaterial m)
+{
+    vec4 c = m.baseColorFactor * vColor;
     if (m.baseColorTexture >= 0)
-        c *= texture(uBaseColorTex, uv); // sRGB texture: sampled as linear
+        c *= texture(uBaseColorTex, slotUv(m, TEXTURE_SLOT_BASE_COLOR));
     return c;
 }

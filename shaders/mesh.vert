@@ -4,6 +4,8 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
+layout(location = 4) in vec2 inUv1;
+layout(location = 5) in vec4 inColor;
 
 uniform mat4 uModel;
 uniform mat4 uViewProj;
@@ -12,6 +14,8 @@ out vec3 vWorldPos;
 out vec3 vNormal;
 out vec2 vUv;
 out vec4 vTangent;
+out vec2 vUv1;
+out vec4 vColor;
 
 void main()
 {
@@ -21,6 +25,8 @@ void main()
     vWorldPos = world.xyz;
     vNormal = normalMatrix * inNormal;
     vUv = inUv;
+    vUv1 = inUv1;
+    vColor = inColor;
     vTangent = vec4(mat3(uModel) * inTangent.xyz, inTangent.w);
     gl_Position = uViewProj * world;
 }

@@ -1,10 +1,9 @@
 #version 450 core
 // Depth-only shadow pass; masked materials cut their holes here too.
 #include "material.glsl"
-in vec2 vUv;
 void main()
 {
     GpuMaterial m = currentMaterial();
-    if (m.alphaMode == ALPHA_MASK && baseColor(m, vUv).a < m.alphaCutoff)
+    if (m.alphaMode == ALPHA_MASK && baseColor(m).a < m.alphaCutoff)
         discard;
 }

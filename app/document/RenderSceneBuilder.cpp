@@ -28,6 +28,16 @@ shared::GpuMaterial toGpu(const Material& m)
     g.alphaMode = m.alphaMode == AlphaMode::Mask ? ALPHA_MASK : m.alphaMode == AlphaMode::Blend ? ALPHA_BLEND : ALPHA_OPAQUE;
     g.alphaCutoff = m.alphaCutoff;
     g.doubleSided = m.doubleSided ? 1 : 0;
+    const TextureRef* refs[TEXTURE_SLOT_COUNT] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
+                                                    &m.occlusionTexture, &m.emissiveTexture};
+    for (int i = 0; i < TEXTURE_SLOT_COUNT; ++i) {
+        if (refs[i]->uvSet() == 1)
+            g.uvSets |= 1 << i;
+        glm::mat3 t = refs[i]->transform ? refs[i]->transform->matrix() : glm::mat3(1.0f);
+        // Rows of the affine part: uv' = (row0 . (u, v, 1), row1 . (u, v, 1)).
+        g.uvTransform[i * 2] = glm::vec4(t[0][0], t[1][0], t[2][0], 0.0f);
+        g.uvTransform[i * 2 + 1] = glm::vec4(t[0][1], t[1][1], t[2][1], 0.0f);
+    }
     return g;
 }
 
@@ -91,6 +101,8 @@ void RenderSceneBuilder::buildGeometry(const Scene& scene, RenderScene& rs)
                 v.normal = i < p.normals.size() ? p.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
                 v.uv = i < p.texcoords0.size() ? p.texcoords0[i] : glm::vec2(0.0f);
                 v.tangent = i < p.tangents.size() ? p.tangents[i] : glm::vec4(0.0f);
+                v.uv1 = i < p.texcoords1.size() ? p.texcoords1[i] : v.uv;
+                v.color = i < p.colors0.size() ? p.colors0[i] : glm::vec4(1.0f);
                 rs.vertices.push_back(v);
                 // NaN and Inf vertices stay out of the bounds (they would poison framing).
                 if (std::isfinite(v.position.x) && std::isfinite(v.position.y) && std::isfinite(v.position.z)) {

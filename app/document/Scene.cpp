@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <utility>
@@ -14,6 +15,16 @@ glm::mat4 Transform::matrix() const
     glm::mat4 m = glm::translate(glm::mat4(1.0f), translation);
     m = m * glm::mat4_cast(rotation);
     return glm::scale(m, scale);
+}
+
+glm::mat3 TextureTransform::matrix() const
+{
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    // Column-major, as the extension's reference GLSL writes it: each glm::vec3 is one column.
+    glm::mat3 t(glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(offset, 1));
+    glm::mat3 r(glm::vec3(c, s, 0), glm::vec3(-s, c, 0), glm::vec3(0, 0, 1));
+    glm::mat3 sc(glm::vec3(scale.x, 0, 0), glm::vec3(0, scale.y, 0), glm::vec3(0, 0, 1));
+    return t * r * sc;
 }
 
 bool Image::operator==(const Image& o) const

@@ -28,12 +28,28 @@ struct Transform
     bool operator==(const Transform&) const = default;
 };
 
-/// A texture slot of a material: which glTF texture, and which UV set.
+/// KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv, optionally on another
+/// UV set than the slot's own texCoord.
+struct TextureTransform
+{
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f; ///< radians, counter-clockwise in UV space
+    glm::vec2 scale{1.0f};
+    int texCoord = -1;     ///< -1: keep TextureRef::texCoord
+    /// Columns of the 3x3 matrix as in the extension's reference: x, y and translation.
+    glm::mat3 matrix() const;
+    bool operator==(const TextureTransform&) const = default;
+};
+
+/// A texture slot of a material: which glTF texture, which UV set, and its transform.
 struct TextureRef
 {
     int texture = -1;
     int texCoord = 0;
+    std::optional<TextureTransform> transform; ///< present when the file had KHR_texture_transform
     bool valid() const { return texture >= 0; }
+    /// The UV set actually sampled (the transform may override texCoord).
+    int uvSet() const { return transform && transform->texCoord >= 0 ? transform->texCoord : texCoord; }
     bool operator==(const TextureRef&) const = default;
 };
 
@@ -107,6 +123,8 @@ struct Primitive
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;  ///< empty: computed flat on import
     std::vector<glm::vec2> texcoords0;
+    std::vector<glm::vec2> texcoords1;
+    std::vector<glm::vec4> colors0;  ///< COLOR_0 as linear RGBA (RGB files get alpha 1)
     std::vector<glm::vec4> tangents; ///< xyz tangent, w handedness; may be empty
     std::vector<std::uint32_t> indices;
     int material = -1;

@@ -53,6 +53,13 @@ std::size_t AccessorReader::count(int accessor) const
     return m_model.accessors[accessor].count;
 }
 
+int AccessorReader::componentCount(int accessor) const
+{
+    if (accessor < 0 || accessor >= int(m_model.accessors.size()))
+        return 0;
+    return std::max(tinygltf::GetNumComponentsInType(std::uint32_t(m_model.accessors[accessor].type)), 0);
+}
+
 bool AccessorReader::locate(int index, int components, const unsigned char** base, std::size_t* stride,
                             std::size_t* elementSize, std::string* error) const
 {
@@ -94,6 +101,62 @@ bool AccessorReader::locate(int index, int components, const unsigned char** bas
     return true;
 }
 
+bool AccessorReader::locateSparse(int index, std::vector<std::uint32_t>* indices, const unsigned char** values,
+                                  std::string* error) const
+{
+    const tinygltf::Accessor& a = m_model.accessors[index];
+    const auto& sp = a.sparse;
+    const std::string name = "sparse accessor " + std::to_string(index);
+    auto view = [&](int v, std::size_t offset, std::size_t bytes, const unsigned char** out) {
+        if (v < 0 || v >= int(m_model.bufferViews.size())) {
+            *error = name + " names a missing buffer view";
+            return false;
+        }
+        const tinygltf::BufferView& bv = m_model.bufferViews[v];
+        if (bv.buffer < 0 || bv.buffer >= int(m_model.buffers.size()) ||
+            bv.byteOffset + bv.byteLength > m_model.buffers[bv.buffer].data.size() || offset + bytes > bv.byteLength) {
+            *error = name + " reads past the end of its buffer";
+            return false;
+        }
+        *out = m_model.buffers[bv.buffer].data.data() + bv.byteOffset + offset;
+        return true;
+    };
+    if (sp.count < 0 || std::size_t(sp.count) > a.count) {
+        *error = name + " has more entries than elements";
+        return false;
+    }
+    const std::size_t n = std::size_t(sp.count);
+    const int ib = componentBytes(sp.indices.componentType);
+    if (ib == 0 || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+        sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+        *error = name + " has indices that are not unsigned integers";
+        return false;
+    }
+    const unsigned char* ip = nullptr;
+    if (!view(sp.indices.bufferView, std::size_t(sp.indices.byteOffset), n * std::size_t(ib), &ip))
+        return false;
+    const std::size_t elementSize = std::size_t(componentBytes(a.componentType)) *
+                                    std::size_t(tinygltf::GetNumComponentsInType(std::uint32_t(a.type)));
+    if (!view(sp.values.bufferView, std::size_t(sp.values.byteOffset), n * elementSize, values))
+        return false;
+    indices->resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t v = 0;
+        if (ib == 1)
+            v = ip[i];
+        else if (ib == 2) {
+            std::uint16_t s; std::memcpy(&s, ip + i * 2, 2); v = s;
+        } else
+            std::memcpy(&v, ip + i * 4, 4);
+        if (v >= a.count) {
+            *error = name + " replaces element " + std::to_string(v) + " of " + std::to_string(a.count);
+            return false;
+        }
+        (*indices)[i] = v;
+    }
+    return true;
+}
+
 bool AccessorReader::readFloats(int index, int components, std::vector<float>* out, std::string* error) const
 {
     const unsigned char* base = nullptr;
@@ -103,11 +166,20 @@ bool AccessorReader::readFloats(int index, int components, std::vector<float>* o
     const tinygltf::Accessor& a = m_model.accessors[index];
     int cb = componentBytes(a.componentType);
     out->assign(a.count * std::size_t(components), 0.0f);
-    if (!base)
-        return true;
-    for (std::size_t i = 0; i < a.count; ++i)
-        for (int c = 0; c < components; ++c)
-            (*out)[i * components + c] = toFloat(base + i * stride + std::size_t(c) * cb, a.componentType, a.normalized);
+    if (base)
+        for (std::size_t i = 0; i < a.count; ++i)
+            for (int c = 0; c < components; ++c)
+                (*out)[i * components + c] = toFloat(base + i * stride + std::size_t(c) * cb, a.componentType, a.normalized);
+    if (a.sparse.isSparse) {
+        std::vector<std::uint32_t> targets;
+        const unsigned char* values = nullptr;
+        if (!locateSparse(index, &targets, &values, error))
+            return false;
+        for (std::size_t i = 0; i < targets.size(); ++i)
+            for (int c = 0; c < components; ++c)
+                (*out)[targets[i] * components + c] =
+                    toFloat(values + i * elementSize + std::size_t(c) * cb, a.componentType, a.normalized);
+    }
     return true;
 }
 
@@ -124,19 +196,27 @@ bool AccessorReader::readIndices(int index, std::vector<std::uint32_t>* out, std
         *error = "index accessor " + std::to_string(index) + " is not unsigned";
         return false;
     }
-    out->resize(a.count);
-    for (std::size_t i = 0; i < a.count; ++i) {
-        const unsigned char* p = base ? base + i * stride : nullptr;
+    auto read = [&](const unsigned char* p) {
         std::uint32_t v = 0;
-        if (p) {
-            if (elementSize == 1)
-                v = *p;
-            else if (elementSize == 2) {
-                std::uint16_t s; std::memcpy(&s, p, 2); v = s;
-            } else
-                std::memcpy(&v, p, 4);
-        }
-        (*out)[i] = v;
+        if (elementSize == 1)
+            v = *p;
+        else if (elementSize == 2) {
+            std::uint16_t s; std::memcpy(&s, p, 2); v = s;
+        } else
+            std::memcpy(&v, p, 4);
+        return v;
+    };
+    out->assign(a.count, 0u);
+    if (base)
+        for (std::size_t i = 0; i < a.count; ++i)
+            (*out)[i] = read(base + i * stride);
+    if (a.sparse.isSparse) {
+        std::vector<std::uint32_t> targets;
+        const unsigned char* values = nullptr;
+        if (!locateSparse(index, &targets, &values, error))
+            return false;
+        for (std::size_t i = 0; i < targets.size(); ++i)
+            (*out)[targets[i]] = read(values + i * elementSize);
     }
     return true;
 }

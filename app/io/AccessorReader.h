@@ -22,8 +22,13 @@ public:
     bool readFloats(int accessor, int components, std::vector<float>* out, std::string* error) const;
     bool readIndices(int accessor, std::vector<std::uint32_t>* out, std::string* error) const;
     std::size_t count(int accessor) const;
+    /// Components per element (3 for VEC3), 0 for a missing accessor.
+    int componentCount(int accessor) const;
 
 private:
+    /// Reads a sparse accessor's indices and value pointer, bounds-checked.
+    bool locateSparse(int accessor, std::vector<std::uint32_t>* indices, const unsigned char** values,
+                      std::string* error) const;
     bool locate(int accessor, int components, const unsigned char** base, std::size_t* stride,
                 std::size_t* elementSize, std::string* error) const;
     const tinygltf::Model& m_model;

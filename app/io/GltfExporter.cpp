@@ -78,10 +78,23 @@ private:
     tinygltf::Model& m_model;
 };
 
-void setTextureInfo(tinygltf::TextureInfo& t, const TextureRef& r)
+/// Fills any of tinygltf's three textureInfo kinds; returns true when KHR_texture_transform was written.
+template <class Info>
+bool setTextureInfo(Info& t, const TextureRef& r)
 {
     t.index = r.texture;
     t.texCoord = r.texCoord;
+    if (!r.valid() || !r.transform)
+        return false;
+    const TextureTransform& x = *r.transform;
+    tinygltf::Value::Object o;
+    o["offset"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(double(x.offset.x)), tinygltf::Value(double(x.offset.y))});
+    o["rotation"] = tinygltf::Value(double(x.rotation));
+    o["scale"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(double(x.scale.x)), tinygltf::Value(double(x.scale.y))});
+    if (x.texCoord >= 0)
+        o["texCoord"] = tinygltf::Value(x.texCoord);
+    t.extensions["KHR_texture_transform"] = tinygltf::Value(o);
+    return true;
 }
 
 std::vector<double> toDoubles(const float* p, int n) { return std::vector<double>(p, p + n); }
@@ -116,6 +129,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
     model.asset.generator = "Lucent";
     BufferWriter writer(model);
     bool usesEmissiveStrength = false;
+    bool usesTextureTransform = false;
 
     // Images: embedded in .glb; files beside a .gltf (their bytes unchanged).
     std::vector<std::pair<fs::path, const std::vector<std::uint8_t>*>> imageFiles;
@@ -156,18 +170,16 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         tinygltf::Material t;
         t.name = m.name;
         t.pbrMetallicRoughness.baseColorFactor = toDoubles(glm::value_ptr(m.baseColorFactor), 4);
-        setTextureInfo(t.pbrMetallicRoughness.baseColorTexture, m.baseColorTexture);
+        usesTextureTransform |= setTextureInfo(t.pbrMetallicRoughness.baseColorTexture, m.baseColorTexture);
         t.pbrMetallicRoughness.metallicFactor = m.metallicFactor;
         t.pbrMetallicRoughness.roughnessFactor = m.roughnessFactor;
-        setTextureInfo(t.pbrMetallicRoughness.metallicRoughnessTexture, m.metallicRoughnessTexture);
-        t.normalTexture.index = m.normalTexture.texture;
-        t.normalTexture.texCoord = m.normalTexture.texCoord;
+        usesTextureTransform |= setTextureInfo(t.pbrMetallicRoughness.metallicRoughnessTexture, m.metallicRoughnessTexture);
+        usesTextureTransform |= setTextureInfo(t.normalTexture, m.normalTexture);
         t.normalTexture.scale = m.normalScale;
-        t.occlusionTexture.index = m.occlusionTexture.texture;
-        t.occlusionTexture.texCoord = m.occlusionTexture.texCoord;
+        usesTextureTransform |= setTextureInfo(t.occlusionTexture, m.occlusionTexture);
         t.occlusionTexture.strength = m.occlusionStrength;
         t.emissiveFactor = toDoubles(glm::value_ptr(m.emissiveFactor), 3);
-        setTextureInfo(t.emissiveTexture, m.emissiveTexture);
+        usesTextureTransform |= setTextureInfo(t.emissiveTexture, m.emissiveTexture);
         t.alphaMode = m.alphaMode == AlphaMode::Mask ? "MASK" : m.alphaMode == AlphaMode::Blend ? "BLEND" : "OPAQUE";
         t.alphaCutoff = m.alphaCutoff;
         t.doubleSided = m.doubleSided;
@@ -191,6 +203,10 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
                 tp.attributes["NORMAL"] = writer.addFloatAccessor(p.normals, TINYGLTF_TYPE_VEC3, false);
             if (!p.texcoords0.empty())
                 tp.attributes["TEXCOORD_0"] = writer.addFloatAccessor(p.texcoords0, TINYGLTF_TYPE_VEC2, false);
+            if (!p.texcoords1.empty())
+                tp.attributes["TEXCOORD_1"] = writer.addFloatAccessor(p.texcoords1, TINYGLTF_TYPE_VEC2, false);
+            if (!p.colors0.empty())
+                tp.attributes["COLOR_0"] = writer.addFloatAccessor(p.colors0, TINYGLTF_TYPE_VEC4, false);
             if (!p.tangents.empty())
                 tp.attributes["TANGENT"] = writer.addFloatAccessor(p.tangents, TINYGLTF_TYPE_VEC4, false);
             if (!p.indices.empty())
@@ -263,6 +279,8 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
     model.defaultScene = 0;
     if (usesEmissiveStrength)
         model.extensionsUsed.push_back("KHR_materials_emissive_strength");
+    if (usesTextureTransform)
+        model.extensionsUsed.push_back("KHR_texture_transform");
     if (model.buffers[0].data.empty())
         model.buffers.clear();
 

@@ -54,7 +54,24 @@ bool loadImage(tinygltf::Image* image, const int index, std::string*, std::strin
 
 // ---- helpers ---------------------------------------------------------------------------------
 
-TextureRef textureRef(int index, int texCoord, int textureCount, std::vector<std::string>& warnings)
+double numberOr(const tinygltf::Value& v, const char* key, double fallback)
+{
+    if (!v.IsObject() || !v.Has(key))
+        return fallback;
+    const tinygltf::Value& x = v.Get(key);
+    return x.IsNumber() ? x.GetNumberAsDouble() : fallback;
+}
+
+glm::vec2 vec2Or(const tinygltf::Value& v, const char* key, glm::vec2 fallback)
+{
+    if (!v.IsObject() || !v.Has(key) || !v.Get(key).IsArray() || v.Get(key).ArrayLen() < 2)
+        return fallback;
+    const tinygltf::Value& a = v.Get(key);
+    return glm::vec2(float(a.Get(0).GetNumberAsDouble()), float(a.Get(1).GetNumberAsDouble()));
+}
+
+TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions, int textureCount,
+                      std::vector<std::string>& warnings)
 {
     if (index < 0)
         return {};
@@ -62,15 +79,18 @@ TextureRef textureRef(int index, int texCoord, int textureCount, std::vector<std
         warnings.push_back("material names missing texture " + std::to_string(index));
         return {};
     }
-    return TextureRef{index, texCoord};
-}
-
-double numberOr(const tinygltf::Value& v, const char* key, double fallback)
-{
-    if (!v.IsObject() || !v.Has(key))
-        return fallback;
-    const tinygltf::Value& x = v.Get(key);
-    return x.IsNumber() ? x.GetNumberAsDouble() : fallback;
+    TextureRef ref{index, std::clamp(texCoord, 0, 1)};
+    if (texCoord > 1)
+        warnings.push_back("TEXCOORD_" + std::to_string(texCoord) + " is not supported: TEXCOORD_1 used");
+    if (auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
+        TextureTransform t;
+        t.offset = vec2Or(it->second, "offset", t.offset);
+        t.rotation = float(numberOr(it->second, "rotation", 0.0));
+        t.scale = vec2Or(it->second, "scale", t.scale);
+        t.texCoord = std::clamp(int(numberOr(it->second, "texCoord", -1)), -1, 1);
+        ref.transform = t;
+    }
+    return ref;
 }
 
 glm::vec4 vec4Or(const std::vector<double>& v, glm::vec4 fallback)
@@ -86,17 +106,19 @@ Material convertMaterial(const tinygltf::Material& src, int textureCount, std::v
     m.name = src.name;
     const auto& pbr = src.pbrMetallicRoughness;
     m.baseColorFactor = vec4Or(pbr.baseColorFactor, glm::vec4(1.0f));
-    m.baseColorTexture = textureRef(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, textureCount, warnings);
+    auto ref = [&](const auto& info) {
+        return textureRef(info.index, info.texCoord, info.extensions, textureCount, warnings);
+    };
+    m.baseColorTexture = ref(pbr.baseColorTexture);
     m.metallicFactor = float(pbr.metallicFactor);
     m.roughnessFactor = float(pbr.roughnessFactor);
-    m.metallicRoughnessTexture = textureRef(pbr.metallicRoughnessTexture.index,
-                                            pbr.metallicRoughnessTexture.texCoord, textureCount, warnings);
-    m.normalTexture = textureRef(src.normalTexture.index, src.normalTexture.texCoord, textureCount, warnings);
+    m.metallicRoughnessTexture = ref(pbr.metallicRoughnessTexture);
+    m.normalTexture = ref(src.normalTexture);
     m.normalScale = float(src.normalTexture.scale);
-    m.occlusionTexture = textureRef(src.occlusionTexture.index, src.occlusionTexture.texCoord, textureCount, warnings);
+    m.occlusionTexture = ref(src.occlusionTexture);
     m.occlusionStrength = float(src.occlusionTexture.strength);
     m.emissiveFactor = glm::vec3(vec4Or(src.emissiveFactor, glm::vec4(0.0f)));
-    m.emissiveTexture = textureRef(src.emissiveTexture.index, src.emissiveTexture.texCoord, textureCount, warnings);
+    m.emissiveTexture = ref(src.emissiveTexture);
     m.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
     m.alphaCutoff = float(src.alphaCutoff);
     m.doubleSided = src.doubleSided;
@@ -113,7 +135,11 @@ Material convertMaterial(const tinygltf::Material& src, int textureCount, std::v
         }
         if (sg.Has("diffuseTexture") && sg.Get("diffuseTexture").IsObject()) {
             const auto& t = sg.Get("diffuseTexture");
-            m.baseColorTexture = textureRef(int(numberOr(t, "index", -1)), int(numberOr(t, "texCoord", 0)),
+            tinygltf::ExtensionMap ext;
+            if (t.Has("extensions") && t.Get("extensions").IsObject())
+                for (const std::string& key : t.Get("extensions").Keys())
+                    ext[key] = t.Get("extensions").Get(key);
+            m.baseColorTexture = textureRef(int(numberOr(t, "index", -1)), int(numberOr(t, "texCoord", 0)), ext,
                                             textureCount, warnings);
         }
         m.metallicFactor = 0.0f;
@@ -203,8 +229,25 @@ bool convertPrimitive(const tinygltf::Primitive& src, const AccessorReader& read
         return true;
     };
     if (!readAttr("NORMAL", 3, &out->normals) || !readAttr("TEXCOORD_0", 2, &out->texcoords0) ||
-        !readAttr("TANGENT", 4, &out->tangents))
+        !readAttr("TEXCOORD_1", 2, &out->texcoords1) || !readAttr("TANGENT", 4, &out->tangents))
         return false;
+    // COLOR_0 is RGB or RGBA; RGB gets alpha 1.
+    if (int c = attr("COLOR_0"); c >= 0) {
+        int n = reader.componentCount(c);
+        if (n != 3 && n != 4) {
+            *problem = "COLOR_0 is neither VEC3 nor VEC4";
+            return false;
+        }
+        if (!reader.readFloats(c, n, &f, problem))
+            return false;
+        if (f.size() / std::size_t(n) != vertexCount) {
+            *problem = "COLOR_0 count differs from POSITION";
+            return false;
+        }
+        out->colors0.resize(vertexCount);
+        for (std::size_t i = 0; i < vertexCount; ++i)
+            out->colors0[i] = glm::vec4(f[i * n], f[i * n + 1], f[i * n + 2], n == 4 ? f[i * n + 3] : 1.0f);
+    }
 
     std::vector<std::uint32_t> idx;
     if (src.indices >= 0) {
@@ -269,6 +312,16 @@ Transform nodeTransform(const tinygltf::Node& n, std::vector<std::string>& warni
 
 // ---- GltfImporter::load ----------------------------------------------------------------------
 
+const std::vector<std::string>& GltfImporter::supportedExtensions()
+{
+    static const std::vector<std::string> list = {
+        "KHR_lights_punctual",       "KHR_materials_emissive_strength", "KHR_texture_transform",
+        "KHR_mesh_quantization",     "KHR_draco_mesh_compression",
+        "KHR_materials_pbrSpecularGlossiness", // converted to metallic-roughness on import
+    };
+    return list;
+}
+
 ImportResult GltfImporter::load(const std::string& path)
 {
     ImportResult result;
@@ -303,6 +356,18 @@ ImportResult GltfImporter::load(const std::string& path)
         return result;
     }
     auto& warnings = result.warnings;
+    // A required extension we cannot interpret would give a wrong scene: refuse it. An optional
+    // one is ignored with a warning the UI and `lucent info` show.
+    const auto& supported = supportedExtensions();
+    for (const std::string& ext : model.extensionsRequired)
+        if (std::find(supported.begin(), supported.end(), ext) == supported.end()) {
+            result.error = "cannot open \"" + fs::path(path).filename().string() + "\": it requires the extension " +
+                           ext + ", which Lucent does not support";
+            return result;
+        }
+    for (const std::string& ext : model.extensionsUsed)
+        if (std::find(supported.begin(), supported.end(), ext) == supported.end())
+            warnings.push_back("extension " + ext + " is not supported: ignored");
     if (!warn.empty())
         warnings.push_back(warn);
     for (const std::string& r : access.refused())

@@ -21,6 +21,8 @@ class GltfImporter
 {
 public:
     static ImportResult load(const std::string& path);
+    /// Extensions the importer interprets; a file requiring any other is refused.
+    static const std::vector<std::string>& supportedExtensions();
 };
 
 } // namespace lucent

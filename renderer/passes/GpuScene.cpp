@@ -13,7 +13,8 @@ GpuScene::GpuScene()
     m_vao = gl::GlHandle<gl::deleteVertexArray>(vao);
     const struct { GLuint loc; GLint size; GLuint offset; } attribs[] = {
         {0, 3, offsetof(RenderVertex, position)}, {1, 3, offsetof(RenderVertex, normal)},
-        {2, 2, offsetof(RenderVertex, uv)}, {3, 4, offsetof(RenderVertex, tangent)}};
+        {2, 2, offsetof(RenderVertex, uv)}, {3, 4, offsetof(RenderVertex, tangent)},
+        {4, 2, offsetof(RenderVertex, uv1)}, {5, 4, offsetof(RenderVertex, color)}};
     for (const auto& a : attribs) {
         glEnableVertexArrayAttrib(vao, a.loc);
         glVertexArrayAttribFormat(vao, a.loc, a.size, GL_FLOAT, GL_FALSE, a.offset);

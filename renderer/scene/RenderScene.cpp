@@ -6,9 +6,11 @@
 
 namespace lucent {
 
-static_assert(sizeof(shared::GpuMaterial) == 96, "GpuMaterial must match std430 layout");
+static_assert(sizeof(shared::GpuMaterial) == 256, "GpuMaterial must match std430 layout");
 static_assert(offsetof(shared::GpuMaterial, metallic) == 32);
 static_assert(offsetof(shared::GpuMaterial, doubleSided) == 76);
+static_assert(offsetof(shared::GpuMaterial, uvSets) == 80);
+static_assert(offsetof(shared::GpuMaterial, uvTransform) == 96);
 static_assert(sizeof(shared::GpuLight) == 64, "GpuLight must match std430 layout");
 static_assert(offsetof(shared::GpuLight, cone) == 48);
 

@@ -29,8 +29,10 @@ struct RenderVertex
     glm::vec3 normal;
     glm::vec2 uv;
     glm::vec4 tangent; ///< w = handedness; (0,0,0,0) when the mesh has none
+    glm::vec2 uv1;     ///< TEXCOORD_1
+    glm::vec4 color;   ///< COLOR_0, linear; white when the mesh has none
 };
-static_assert(sizeof(RenderVertex) == 48);
+static_assert(sizeof(RenderVertex) == 72);
 
 /// A contiguous range of indices drawn with one material.
 struct RenderPrimitive

@@ -14,7 +14,14 @@ SHARED_BEGIN
 #define ALPHA_MASK 1
 #define ALPHA_BLEND 2
 
-/// One material, 96 bytes. Texture fields are slots into the renderer's texture table, -1 = none.
+#define TEXTURE_SLOT_BASE_COLOR 0
+#define TEXTURE_SLOT_METALLIC_ROUGHNESS 1
+#define TEXTURE_SLOT_NORMAL 2
+#define TEXTURE_SLOT_OCCLUSION 3
+#define TEXTURE_SLOT_EMISSIVE 4
+#define TEXTURE_SLOT_COUNT 5
+
+/// One material, 256 bytes. Texture fields are slots into the renderer's texture table, -1 = none.
 struct GpuMaterial
 {
     vec4 baseColorFactor;
@@ -31,7 +38,12 @@ struct GpuMaterial
     int alphaMode;
     float alphaCutoff;
     int doubleSided;
-    vec4 pad0;
+    int uvSets;   // bit i set: texture slot i samples TEXCOORD_1, else TEXCOORD_0
+    int pad0;
+    int pad1;
+    int pad2;
+    // KHR_texture_transform per slot: rows of the 2x3 affine map, uv' = (dot(r0.xyz, uv1), dot(r1.xyz, uv1))
+    vec4 uvTransform[TEXTURE_SLOT_COUNT * 2];
 };
 
 /// One punctual light in world space, 64 bytes.

@@ -74,3 +74,60 @@ std::string layoutsGltf()
                    {"bufferView":5,"componentType":5123,"count":4,"type":"SCALAR"}]})";
     return json;
 }
+
+std::string sparseGltf()
+{
+    GltfBlob b;
+    std::size_t base = b.append(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    std::size_t idx = b.append(std::vector<std::uint16_t>{2, 0});
+    std::size_t val = b.append(std::vector<float>{5, 5, 5});
+    std::size_t idx2 = b.append(std::vector<std::uint8_t>{1, 0, 0, 0});
+    std::size_t val2 = b.append(std::vector<float>{1, 2, 3});
+    auto n = [](std::size_t v) { return std::to_string(v); };
+    return R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0}},{"attributes":{"POSITION":1}}]}],
+      "buffers":[{"byteLength":)" + n(b.bin.size()) + R"(,"uri":")" + b.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteOffset":)" + n(base) + R"(,"byteLength":36},
+                     {"buffer":0,"byteOffset":)" + n(idx) + R"(,"byteLength":2},
+                     {"buffer":0,"byteOffset":)" + n(val) + R"(,"byteLength":12},
+                     {"buffer":0,"byteOffset":)" + n(idx2) + R"(,"byteLength":1},
+                     {"buffer":0,"byteOffset":)" + n(val2) + R"(,"byteLength":12}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[5,5,5],
+                    "sparse":{"count":1,"indices":{"bufferView":1,"componentType":5123},"values":{"bufferView":2}}},
+                   {"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,2,3],
+                    "sparse":{"count":1,"indices":{"bufferView":3,"componentType":5121},"values":{"bufferView":4}}}]})";
+}
+
+std::string extensionsGltf(const std::string& used, const std::string& required)
+{
+    GltfBlob b = triangleBlob();
+    return R"({"asset":{"version":"2.0"},"extensionsUsed":[)" + used + R"(],"extensionsRequired":[)" + required +
+           R"(],"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+      "buffers":[{"byteLength":36,"uri":")" + b.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteLength":36}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})";
+}
+
+std::string texturedAttributesGltf(const std::string& pngDataUri)
+{
+    GltfBlob b;
+    std::size_t pos = b.append(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    std::size_t uv1 = b.append(std::vector<float>{0, 0, 1, 0, 0, 1});
+    std::size_t col = b.append(std::vector<std::uint8_t>{255, 0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0}); // RGB u8, padded to 4
+    auto n = [](std::size_t v) { return std::to_string(v); };
+    return R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_texture_transform"],
+      "scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+      "images":[{"uri":")" + pngDataUri + R"("}],"textures":[{"source":0}],
+      "materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"texCoord":0,
+          "extensions":{"KHR_texture_transform":{"offset":[0.5,0.25],"rotation":0.3,"scale":[2,3],"texCoord":1}}}},
+        "emissiveTexture":{"index":0,"texCoord":1}}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_1":1,"COLOR_0":2},"material":0}]}],
+      "buffers":[{"byteLength":)" + n(b.bin.size()) + R"(,"uri":")" + b.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteOffset":)" + n(pos) + R"(,"byteLength":36},
+                     {"buffer":0,"byteOffset":)" + n(uv1) + R"(,"byteLength":24},
+                     {"buffer":0,"byteOffset":)" + n(col) + R"(,"byteLength":12,"byteStride":4}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+                   {"bufferView":1,"componentType":5126,"count":3,"type":"VEC2"},
+                   {"bufferView":2,"componentType":5121,"normalized":true,"count":3,"type":"VEC3"}]})";
+}

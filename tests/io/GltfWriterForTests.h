@@ -42,6 +42,13 @@ std::string badIndexGltf(GltfBlob b);
 /// list, a matrix node and a child.
 std::string layoutsGltf();
 
+/// Two triangles with sparse positions: one over a base view, one over zeros (no view).
+std::string sparseGltf();
+/// A triangle with the given extensionsUsed / extensionsRequired lists (JSON string lists).
+std::string extensionsGltf(const std::string& used, const std::string& required);
+/// A triangle with TEXCOORD_1, RGB u8 COLOR_0 and a base colour texture with KHR_texture_transform.
+std::string texturedAttributesGltf(const std::string& pngDataUri);
+
 inline bool writeText(const QString& path, const std::string& text)
 {
     QFile f(path);

@@ -179,6 +179,56 @@ private slots:
         QCOMPARE(int(rs.lights[0].positionType.w), LIGHT_POINT);
     }
 
+    void vertexColorMultipliesBaseColor()
+    {
+        Scene s = floorScene();
+        Primitive& floor = s.meshes[0].primitives[0];
+        floor.colors0.assign(floor.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+        std::vector<float> img = renderTop(s); // lit by the default sun
+        std::size_t c = (std::size_t(kSize / 2) * kSize + kSize / 2) * 4;
+        QVERIFY2(img[c] > 0.2f, qPrintable(QString::number(img[c])));
+        // Green and blue keep only the uncoloured dielectric specular (F0 = 0.04).
+        QVERIFY(img[c + 1] < 0.05f * img[c]);
+        QVERIFY(img[c + 2] < 0.05f * img[c]);
+    }
+
+    void textureTransformMovesTheLookup()
+    {
+        // A 2x1 texture, black | white, as emission across the floor (u = 0 at x = -2, 1 at x = 2).
+        Scene s = floorScene();
+        addBlackLight(s);
+        auto px = std::make_shared<ImagePixels>();
+        px->width = 2;
+        px->height = 1;
+        px->rgba = {0, 0, 0, 255, 255, 255, 255, 255};
+        Image img;
+        img.pixels = px;
+        s.images.push_back(img);
+        s.samplers.push_back(Sampler{0x2600, 0x2600, 10497, 10497}); // nearest, repeat
+        s.textures.push_back(Texture{"bw", 0, 0});
+        s.materials[0].emissiveFactor = glm::vec3(1.0f);
+        s.materials[0].emissiveTexture = TextureRef{0, 0};
+        std::vector<float> plain = renderTop(s);
+        QVERIFY(radianceAt(plain, -1.0f, 0.0f) < 0.01f);
+        QVERIFY(std::abs(radianceAt(plain, 1.0f, 0.0f) - 1.0f) < 0.01f);
+        // Offset by half a texture: the halves swap.
+        TextureTransform t;
+        t.offset = glm::vec2(0.5f, 0.0f);
+        s.materials[0].emissiveTexture.transform = t;
+        std::vector<float> shifted = renderTop(s);
+        QVERIFY(std::abs(radianceAt(shifted, -1.0f, 0.0f) - 1.0f) < 0.01f);
+        QVERIFY(radianceAt(shifted, 1.0f, 0.0f) < 0.01f);
+        // TEXCOORD_1 mirrored in u: the halves swap as well.
+        s.materials[0].emissiveTexture.transform.reset();
+        s.materials[0].emissiveTexture.texCoord = 1;
+        Primitive& floor = s.meshes[0].primitives[0];
+        for (const glm::vec2& uv : floor.texcoords0)
+            floor.texcoords1.push_back(glm::vec2(1.0f - uv.x, uv.y));
+        std::vector<float> mirrored = renderTop(s);
+        QVERIFY(std::abs(radianceAt(mirrored, -1.0f, 0.0f) - 1.0f) < 0.01f);
+        QVERIFY(radianceAt(mirrored, 1.0f, 0.0f) < 0.01f);
+    }
+
     void emissiveIsAddedUnlit()
     {
         Scene s = floorScene();

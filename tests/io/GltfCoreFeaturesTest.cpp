@@ -1,0 +1,140 @@
+// glTF core features beyond the first slice: sparse accessors, TEXCOORD_1, COLOR_0,
+// KHR_texture_transform, and the required/optional extension policy; each survives a save.
+#include "GltfWriterForTests.h"
+#include "io/GltfExporter.h"
+#include "io/GltfImporter.h"
+
+#include <QBuffer>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace lucent;
+
+namespace {
+std::string pngDataUri()
+{
+    QImage img(2, 1, QImage::Format_RGBA8888);
+    img.setPixelColor(0, 0, Qt::black);
+    img.setPixelColor(1, 0, Qt::white);
+    QByteArray bytes;
+    QBuffer buf(&bytes);
+    buf.open(QIODevice::WriteOnly);
+    img.save(&buf, "PNG");
+    return "data:image/png;base64," + bytes.toBase64().toStdString();
+}
+
+ImportResult loadText(const QTemporaryDir& dir, const std::string& json)
+{
+    QString p = dir.filePath("t.gltf");
+    writeText(p, json);
+    return GltfImporter::load(p.toStdString());
+}
+
+bool warned(const ImportResult& r, const char* text)
+{
+    for (const std::string& w : r.warnings)
+        if (w.find(text) != std::string::npos)
+            return true;
+    return false;
+}
+} // namespace
+
+class GltfCoreFeaturesTest : public QObject
+{
+    Q_OBJECT
+private slots:
+    void sparseAccessorsReplaceElements()
+    {
+        QTemporaryDir dir;
+        ImportResult r = loadText(dir, sparseGltf());
+        QVERIFY2(r.ok, r.error.c_str());
+        const auto& over = r.scene.meshes[0].primitives[0].positions;
+        QCOMPARE(over[0], glm::vec3(0, 0, 0));
+        QCOMPARE(over[1], glm::vec3(1, 0, 0));
+        QCOMPARE(over[2], glm::vec3(5, 5, 5)); // replaced
+        const auto& zeros = r.scene.meshes[0].primitives[1].positions;
+        QCOMPARE(zeros[0], glm::vec3(0));
+        QCOMPARE(zeros[1], glm::vec3(1, 2, 3));
+        QCOMPARE(zeros[2], glm::vec3(0));
+        // Saved densely, read back the same.
+        std::string err = GltfExporter::save(r.scene, dir.filePath("out.glb").toStdString());
+        QVERIFY2(err.empty(), err.c_str());
+        ImportResult again = GltfImporter::load(dir.filePath("out.glb").toStdString());
+        QVERIFY(again.ok && again.scene.equivalent(r.scene));
+    }
+
+    void sparseIndexPastTheEndIsSkipped()
+    {
+        QTemporaryDir dir;
+        std::string json = sparseGltf();
+        // Point the first sparse accessor's index view at the u8 index "1"... then claim 4 entries.
+        const std::string from = "\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":1";
+        json.replace(json.find(from), from.size(), "\"sparse\":{\"count\":4,\"indices\":{\"bufferView\":1");
+        ImportResult r = loadText(dir, json);
+        if (r.ok) {
+            QVERIFY(warned(r, "sparse accessor"));
+            QCOMPARE(r.scene.meshes[0].primitives.size(), std::size_t(1)); // the broken one is skipped
+        } else {
+            QVERIFY(!r.error.empty());
+        }
+    }
+
+    void unsupportedRequiredExtensionIsAnError()
+    {
+        QTemporaryDir dir;
+        ImportResult r = loadText(dir, extensionsGltf("\"EXT_made_up\"", "\"EXT_made_up\""));
+        QVERIFY(!r.ok);
+        QVERIFY2(r.error.find("EXT_made_up") != std::string::npos, r.error.c_str());
+    }
+
+    void unsupportedOptionalExtensionIsAWarning()
+    {
+        QTemporaryDir dir;
+        ImportResult r = loadText(dir, extensionsGltf("\"EXT_made_up\",\"KHR_texture_transform\"", ""));
+        QVERIFY2(r.ok, r.error.c_str());
+        QVERIFY(warned(r, "EXT_made_up"));
+        QVERIFY(!warned(r, "KHR_texture_transform"));
+        // A supported required extension opens.
+        r = loadText(dir, extensionsGltf("\"KHR_mesh_quantization\"", "\"KHR_mesh_quantization\""));
+        QVERIFY2(r.ok, r.error.c_str());
+    }
+
+    void texCoord1ColorAndTextureTransform()
+    {
+        QTemporaryDir dir;
+        ImportResult r = loadText(dir, texturedAttributesGltf(pngDataUri()));
+        QVERIFY2(r.ok, r.error.c_str());
+        const Primitive& p = r.scene.meshes[0].primitives[0];
+        QCOMPARE(p.texcoords1.size(), std::size_t(3));
+        QCOMPARE(p.texcoords1[1], glm::vec2(1, 0));
+        QCOMPARE(p.colors0.size(), std::size_t(3));
+        QCOMPARE(p.colors0[0], glm::vec4(1, 0, 0, 1)); // RGB u8 normalized, alpha 1
+        QCOMPARE(p.colors0[2], glm::vec4(0, 0, 1, 1));
+        const Material& m = r.scene.materials[0];
+        QVERIFY(m.baseColorTexture.transform.has_value());
+        const TextureTransform& t = *m.baseColorTexture.transform;
+        QCOMPARE(t.offset, glm::vec2(0.5f, 0.25f));
+        QCOMPARE(t.scale, glm::vec2(2.0f, 3.0f));
+        QCOMPARE(t.rotation, 0.3f);
+        QCOMPARE(m.baseColorTexture.uvSet(), 1); // the transform's texCoord overrides
+        QCOMPARE(m.emissiveTexture.uvSet(), 1);
+        QVERIFY(!m.emissiveTexture.transform);
+        // The matrix follows the extension's reference: T * R * S.
+        glm::vec3 uv = t.matrix() * glm::vec3(1.0f, 0.0f, 1.0f);
+        QVERIFY(std::abs(uv.x - (0.5f + 2.0f * std::cos(0.3f))) < 1e-5f);
+        QVERIFY(std::abs(uv.y - (0.25f + 2.0f * std::sin(0.3f))) < 1e-5f);
+        for (const char* name : {"out.gltf", "out.glb"}) {
+            std::string err = GltfExporter::save(r.scene, dir.filePath(name).toStdString());
+            QVERIFY2(err.empty(), err.c_str());
+            ImportResult again = GltfImporter::load(dir.filePath(name).toStdString());
+            QVERIFY2(again.ok, again.error.c_str());
+            QVERIFY2(again.scene.equivalent(r.scene), name);
+            QVERIFY(std::find(again.scene.extensionsUsed.begin(), again.scene.extensionsUsed.end(),
+                              "KHR_texture_transform") != again.scene.extensionsUsed.end());
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(GltfCoreFeaturesTest)
+#include "GltfCoreFeaturesTest.moc"
