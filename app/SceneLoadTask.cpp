@@ -28,7 +28,7 @@ std::optional<ImportResult> SceneLoadTask::run(QWidget* parent, const QString& p
     auto state = std::make_shared<LoadState>();
     const std::string file = QFile::encodeName(path).toStdString();
     QThreadPool::globalInstance()->start([state, file] {
-        state->result = GltfImporter::load(file);
+        state->result = SceneImporter::load(file);
         QMetaObject::invokeMethod(
             qApp,
             [state] {

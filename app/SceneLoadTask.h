@@ -4,7 +4,7 @@
 // result; the worker finishes in the global thread pool, which the application waits for on
 // exit.
 
-#include "io/GltfImporter.h"
+#include "io/SceneImporter.h"
 
 #include <QCoreApplication>
 #include <QString>

@@ -12,6 +12,7 @@ find_package(glm REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(assimp 5 REQUIRED)
 
 # OpenImageIO's exported target names /usr/include/opencv4, which Debian does not ship.
 find_package(OpenImageIO REQUIRED)

@@ -12,7 +12,7 @@ PACKAGES=(
   libassimp-dev zlib1g-dev libembree-dev libdraco-dev libmeshoptimizer-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   python3-glad glslang-tools libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libgles-dev
-  xvfb xauth x11-utils imagemagick
+  xvfb xauth x11-utils imagemagick assimp-testmodels
   fonts-dejavu-core
 )
 

@@ -1,7 +1,7 @@
 #include "SceneArgument.h"
 
 #include "document/DefaultScene.h"
-#include "io/GltfImporter.h"
+#include "io/SceneImporter.h"
 
 #include <charconv>
 #include <cstdio>
@@ -14,7 +14,7 @@ bool loadSceneArgument(const std::string& path, Scene* out)
         *out = makeDefaultScene();
         return true;
     }
-    ImportResult r = GltfImporter::load(path);
+    ImportResult r = SceneImporter::load(path);
     for (const std::string& w : r.warnings)
         std::fprintf(stderr, "lucent: warning: %s\n", w.c_str());
     if (!r.ok) {

@@ -2,7 +2,7 @@
 
 #include "MeshShapes.h"
 
-#include <stb_image_write.h>
+#include "io/ImageDecoder.h"
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -26,19 +26,11 @@ Image checkerImage()
             p[2] = std::uint8_t(v * 0.9f);
             p[3] = 255;
         }
-    auto encoded = std::make_shared<std::vector<std::uint8_t>>();
-    stbi_write_png_to_func(
-        [](void* ctx, void* data, int size) {
-            auto* out = static_cast<std::vector<std::uint8_t>*>(ctx);
-            auto* b = static_cast<std::uint8_t*>(data);
-            out->insert(out->end(), b, b + size);
-        },
-        encoded.get(), 256, 256, 4, px->rgba.data(), 256 * 4);
     Image img;
     img.name = "checker";
     img.uri = "checker.png";
     img.mimeType = "image/png";
-    img.encoded = encoded;
+    img.encoded = encodePng(*px);
     img.pixels = px;
     return img;
 }

@@ -1,6 +1,7 @@
 #include "GltfExporter.h"
 
 #include "AtomicFile.h"
+#include "ImageDecoder.h"
 
 #include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
@@ -132,9 +133,14 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
     bool usesTextureTransform = false;
 
     // Images: embedded in .glb; files beside a .gltf (their bytes unchanged).
-    std::vector<std::pair<fs::path, const std::vector<std::uint8_t>*>> imageFiles;
+    std::vector<std::pair<fs::path, std::shared_ptr<const std::vector<std::uint8_t>>>> imageFiles;
     for (std::size_t i = 0; i < scene.images.size(); ++i) {
-        const Image& src = scene.images[i];
+        Image src = scene.images[i];
+        if (!src.encoded && src.pixels) {
+            // Pixels without a file (converted from another format): written as PNG.
+            src.encoded = encodePng(*src.pixels);
+            src.mimeType = "image/png";
+        }
         tinygltf::Image img;
         img.name = src.name;
         img.mimeType = src.mimeType;
@@ -145,7 +151,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
             if (!safeRelativeUri(uri))
                 uri = "image_" + std::to_string(i) + (src.mimeType == "image/jpeg" ? ".jpg" : ".png");
             img.uri = uri;
-            imageFiles.emplace_back(folder / uri, src.encoded.get());
+            imageFiles.emplace_back(folder / uri, src.encoded);
         } else {
             img.uri = src.uri; // a missing texture stays referenced, as it was
         }

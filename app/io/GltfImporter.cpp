@@ -1,10 +1,10 @@
 #include "GltfImporter.h"
 
 #include "AccessorReader.h"
+#include "ImageDecoder.h"
 #include "SceneFileAccess.h"
 
 #include <tiny_gltf.h>
-#include <stb_image.h>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
@@ -35,19 +35,13 @@ bool loadImage(tinygltf::Image* image, const int index, std::string*, std::strin
 {
     auto* sink = static_cast<ImageSink*>(user);
     sink->encoded[index] = std::make_shared<const std::vector<std::uint8_t>>(bytes, bytes + size);
-    int w = 0, h = 0, comp = 0;
-    stbi_uc* data = stbi_load_from_memory(bytes, size, &w, &h, &comp, 4);
-    if (!data) {
+    std::string error;
+    auto px = decodeImage(bytes, std::size_t(std::max(size, 0)), &error);
+    if (!px) {
         // A texture that cannot be decoded must not stop the scene from opening.
-        sink->warnings.push_back("image " + std::to_string(index) + " (" + image->name +
-                                 ") cannot be decoded: " + stbi_failure_reason());
+        sink->warnings.push_back("image " + std::to_string(index) + " (" + image->name + ") cannot be decoded: " + error);
         return true;
     }
-    auto px = std::make_shared<ImagePixels>();
-    px->width = w;
-    px->height = h;
-    px->rgba.assign(data, data + std::size_t(w) * h * 4);
-    stbi_image_free(data);
     sink->pixels[index] = std::move(px);
     return true;
 }

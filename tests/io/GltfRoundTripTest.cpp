@@ -16,25 +16,6 @@
 using namespace lucent;
 
 namespace {
-/// Names the first part of two scenes that differs, so a failing round trip says what broke.
-std::string firstDifference(const Scene& a, const Scene& b)
-{
-    auto cmp = [](const auto& x, const auto& y, const char* what) -> std::string {
-        if (x.size() != y.size())
-            return std::string(what) + " count";
-        for (std::size_t i = 0; i < x.size(); ++i)
-            if (!(x[i] == y[i]))
-                return std::string(what) + " " + std::to_string(i);
-        return {};
-    };
-    for (std::string d : {cmp(a.meshes, b.meshes, "mesh"), cmp(a.materials, b.materials, "material"),
-                          cmp(a.samplers, b.samplers, "sampler"), cmp(a.textures, b.textures, "texture"),
-                          cmp(a.cameras, b.cameras, "camera"), cmp(a.lights, b.lights, "light")})
-        if (!d.empty())
-            return d;
-    return "images or nodes";
-}
-
 QString scenePath(const char* rel) { return QStringLiteral(LUCENT_SCENES_DIR "/") + rel; }
 
 void roundTrip(const Scene& original, const QString& outPath)

@@ -1,6 +1,8 @@
 // JSON for the io tests, kept out of the Qt Test sources (moc cannot read raw string literals).
 #include "GltfWriterForTests.h"
 
+#include <algorithm>
+
 GltfBlob triangleBlob()
 {
     GltfBlob b;
@@ -131,3 +133,39 @@ std::string texturedAttributesGltf(const std::string& pngDataUri)
                    {"bufferView":1,"componentType":5126,"count":3,"type":"VEC2"},
                    {"bufferView":2,"componentType":5121,"normalized":true,"count":3,"type":"VEC3"}]})";
 }
+
+std::string firstDifference(const lucent::Scene& a, const lucent::Scene& b)
+{
+    auto cmp = [](const auto& x, const auto& y, const char* what) -> std::string {
+        if (x.size() != y.size())
+            return std::string(what) + " count";
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if (!(x[i] == y[i]))
+                return std::string(what) + " " + std::to_string(i);
+        return {};
+    };
+    for (std::string d : {cmp(a.meshes, b.meshes, "mesh"), cmp(a.materials, b.materials, "material"),
+                          cmp(a.samplers, b.samplers, "sampler"), cmp(a.textures, b.textures, "texture"),
+                          cmp(a.cameras, b.cameras, "camera"), cmp(a.lights, b.lights, "light")})
+        if (!d.empty())
+            return d;
+    for (std::size_t i = 0; i < std::min(a.images.size(), b.images.size()); ++i) {
+        lucent::Image x = a.images[i], y = b.images[i];
+        x.uri = y.uri = {};
+        if (!(x == y))
+            return "image " + std::to_string(i);
+    }
+    // Nodes in depth-first order, ids aside.
+    auto da = a.depthFirst(), db = b.depthFirst();
+    if (da.size() != db.size())
+        return "node count";
+    for (std::size_t i = 0; i < da.size(); ++i) {
+        const lucent::Node& x = *a.node(da[i]);
+        const lucent::Node& y = *b.node(db[i]);
+        if (x.name != y.name || !(x.transform == y.transform) || x.mesh != y.mesh || x.camera != y.camera ||
+            x.light != y.light)
+            return "node \"" + x.name + "\"";
+    }
+    return "node structure";
+}
+

@@ -1,6 +1,8 @@
 #pragma once
 // Builds small glTF files by hand for the io tests: raw JSON plus a binary buffer, so a test
 // can produce exactly the layout (strides, component types, broken offsets) it wants to check.
+#include "document/Scene.h"
+
 #include <QByteArray>
 #include <QFile>
 #include <QString>
@@ -48,6 +50,9 @@ std::string sparseGltf();
 std::string extensionsGltf(const std::string& used, const std::string& required);
 /// A triangle with TEXCOORD_1, RGB u8 COLOR_0 and a base colour texture with KHR_texture_transform.
 std::string texturedAttributesGltf(const std::string& pngDataUri);
+
+/// Names the first part of two scenes that differs, so a failing round trip says what broke.
+std::string firstDifference(const lucent::Scene& a, const lucent::Scene& b);
 
 inline bool writeText(const QString& path, const std::string& text)
 {

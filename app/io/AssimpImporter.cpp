@@ -1,0 +1,324 @@
+#include "AssimpImporter.h"
+
+#include "ConfinedIOSystem.h"
+#include "ImageDecoder.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/gtx/matrix_decompose.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+
+namespace lucent {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Converts one aiScene; owns the texture cache so each file is decoded once.
+class Converter
+{
+public:
+    Converter(const aiScene& ai, const fs::path& folder, ConfinedIOSystem& io, ImportResult& out)
+        : m_ai(ai), m_folder(folder), m_io(io), m_out(out), m_scene(out.scene)
+    {
+    }
+
+    void run()
+    {
+        for (unsigned i = 0; i < m_ai.mNumMaterials; ++i)
+            m_scene.materials.push_back(convertMaterial(*m_ai.mMaterials[i]));
+        for (unsigned i = 0; i < m_ai.mNumMeshes; ++i)
+            m_meshPrimitives.push_back(convertMesh(*m_ai.mMeshes[i]));
+        for (unsigned i = 0; i < m_ai.mNumLights; ++i)
+            m_lightsByNode[m_ai.mLights[i]->mName.C_Str()] = convertLight(*m_ai.mLights[i]);
+        for (unsigned i = 0; i < m_ai.mNumCameras; ++i)
+            m_camerasByNode[m_ai.mCameras[i]->mName.C_Str()] = convertCamera(*m_ai.mCameras[i]);
+        if (m_ai.mRootNode)
+            addNode(*m_ai.mRootNode, kNoNode);
+    }
+
+private:
+    // ---- materials and textures --------------------------------------------------------------
+
+    int texture(const aiMaterial& m, aiTextureType type)
+    {
+        aiString path;
+        if (m.GetTexture(type, 0, &path) != AI_SUCCESS || path.length == 0)
+            return -1;
+        std::string key = path.C_Str();
+        if (auto it = m_textureByPath.find(key); it != m_textureByPath.end())
+            return it->second;
+        Image img;
+        std::vector<std::uint8_t> bytes;
+        if (const aiTexture* embedded = m_ai.GetEmbeddedTexture(path.C_Str())) {
+            if (embedded->mHeight != 0) {
+                m_out.warnings.push_back("embedded uncompressed texture " + key + " skipped");
+                return -1;
+            }
+            const auto* p = reinterpret_cast<const std::uint8_t*>(embedded->pcData);
+            bytes.assign(p, p + embedded->mWidth);
+            img.name = embedded->mFilename.C_Str();
+        } else {
+            std::string rel = key;
+            std::replace(rel.begin(), rel.end(), '\\', '/');
+            fs::path file = m_folder / rel;
+            if (!m_io.Exists(file.string().c_str())) {
+                m_out.warnings.push_back("texture \"" + key + "\" is missing or outside the scene's folder");
+                m_textureByPath[key] = -1;
+                return -1;
+            }
+            std::ifstream in(file, std::ios::binary);
+            bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+            img.uri = rel;
+            img.name = file.stem().string();
+        }
+        std::string error;
+        img.pixels = decodeImage(bytes.data(), bytes.size(), &error);
+        if (!img.pixels)
+            m_out.warnings.push_back("texture \"" + key + "\" cannot be decoded: " + error);
+        bool jpeg = bytes.size() > 2 && bytes[0] == 0xFF && bytes[1] == 0xD8;
+        bool png = bytes.size() > 4 && bytes[0] == 0x89 && bytes[1] == 'P';
+        if (!jpeg && !png && img.pixels) {
+            // glTF allows PNG and JPEG only: other formats (TGA, BMP, ...) are re-encoded as PNG.
+            m_out.warnings.push_back("texture \"" + key + "\" is not PNG or JPEG: it will be saved as PNG");
+            img.uri = fs::path(img.uri).replace_extension(".png").string();
+            img.mimeType = "image/png";
+            img.encoded = encodePng(*img.pixels);
+        } else {
+            img.mimeType = jpeg ? "image/jpeg" : "image/png";
+            img.encoded = std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes));
+        }
+        m_scene.images.push_back(std::move(img));
+        m_scene.textures.push_back(Texture{key, int(m_scene.images.size()) - 1, -1});
+        int index = int(m_scene.textures.size()) - 1;
+        m_textureByPath[key] = index;
+        return index;
+    }
+
+    Material convertMaterial(const aiMaterial& src)
+    {
+        Material m;
+        aiString name;
+        if (src.Get(AI_MATKEY_NAME, name) == AI_SUCCESS)
+            m.name = name.C_Str();
+        aiColor4D c;
+        if (src.Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS || src.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+            m.baseColorFactor = glm::vec4(c.r, c.g, c.b, 1.0f);
+        float opacity = 1.0f;
+        if (src.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && opacity < 1.0f) {
+            m.baseColorFactor.a = opacity;
+            m.alphaMode = AlphaMode::Blend;
+        }
+        float metallic = 0.0f, roughness = 0.0f, shininess = 0.0f;
+        m.metallicFactor = src.Get(AI_MATKEY_METALLIC_FACTOR, metallic) == AI_SUCCESS ? metallic : 0.0f;
+        if (src.Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness) == AI_SUCCESS)
+            m.roughnessFactor = roughness;
+        else if (src.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && shininess > 0.0f)
+            // Phong exponent to GGX roughness: alpha^2 = 2 / (n + 2), roughness = sqrt(alpha).
+            m.roughnessFactor = std::clamp(std::pow(2.0f / (shininess + 2.0f), 0.25f), 0.0f, 1.0f);
+        else
+            m.roughnessFactor = 0.8f;
+        aiColor3D e;
+        if (src.Get(AI_MATKEY_COLOR_EMISSIVE, e) == AI_SUCCESS)
+            m.emissiveFactor = glm::vec3(e.r, e.g, e.b);
+        int twoSided = 0;
+        if (src.Get(AI_MATKEY_TWOSIDED, twoSided) == AI_SUCCESS)
+            m.doubleSided = twoSided != 0;
+        int base = texture(src, aiTextureType_BASE_COLOR);
+        if (base < 0)
+            base = texture(src, aiTextureType_DIFFUSE);
+        m.baseColorTexture = TextureRef{base, 0};
+        if (base >= 0 && m.baseColorFactor == glm::vec4(0, 0, 0, 1))
+            m.baseColorFactor = glm::vec4(1.0f); // a black diffuse with a texture means "use the texture"
+        int normal = texture(src, aiTextureType_NORMALS);
+        m.normalTexture = TextureRef{normal, 0};
+        m.emissiveTexture = TextureRef{texture(src, aiTextureType_EMISSIVE), 0};
+        if (m.emissiveTexture.valid() && m.emissiveFactor == glm::vec3(0.0f))
+            m.emissiveFactor = glm::vec3(1.0f);
+        return m;
+    }
+
+    // ---- meshes, lights, cameras -------------------------------------------------------------
+
+    Primitive convertMesh(const aiMesh& src)
+    {
+        Primitive p;
+        p.positions.resize(src.mNumVertices);
+        for (unsigned i = 0; i < src.mNumVertices; ++i)
+            p.positions[i] = glm::vec3(src.mVertices[i].x, src.mVertices[i].y, src.mVertices[i].z);
+        if (src.HasNormals()) {
+            p.normals.resize(src.mNumVertices);
+            for (unsigned i = 0; i < src.mNumVertices; ++i)
+                p.normals[i] = glm::vec3(src.mNormals[i].x, src.mNormals[i].y, src.mNormals[i].z);
+        }
+        for (int set = 0; set < 2; ++set) {
+            if (!src.HasTextureCoords(unsigned(set)))
+                continue;
+            auto& uv = set == 0 ? p.texcoords0 : p.texcoords1;
+            uv.resize(src.mNumVertices);
+            for (unsigned i = 0; i < src.mNumVertices; ++i)
+                uv[i] = glm::vec2(src.mTextureCoords[set][i].x, src.mTextureCoords[set][i].y);
+        }
+        if (src.HasVertexColors(0)) {
+            p.colors0.resize(src.mNumVertices);
+            for (unsigned i = 0; i < src.mNumVertices; ++i) {
+                const aiColor4D& c = src.mColors[0][i];
+                p.colors0[i] = glm::vec4(c.r, c.g, c.b, c.a);
+            }
+        }
+        const bool triangles = src.mPrimitiveTypes & aiPrimitiveType_TRIANGLE;
+        p.mode = triangles ? PrimitiveMode::Triangles
+                 : (src.mPrimitiveTypes & aiPrimitiveType_LINE) ? PrimitiveMode::Lines : PrimitiveMode::Points;
+        const unsigned corners = triangles ? 3 : p.mode == PrimitiveMode::Lines ? 2 : 1;
+        for (unsigned f = 0; f < src.mNumFaces; ++f) {
+            const aiFace& face = src.mFaces[f];
+            if (face.mNumIndices != corners)
+                continue; // SortByPType leaves one kind per mesh; stray faces are dropped
+            for (unsigned k = 0; k < corners; ++k)
+                p.indices.push_back(face.mIndices[k]);
+        }
+        if (!triangles)
+            m_out.warnings.push_back("mesh \"" + std::string(src.mName.C_Str()) + "\" has point or line primitives: kept, not rendered");
+        p.material = int(src.mMaterialIndex) < int(m_scene.materials.size()) ? int(src.mMaterialIndex) : -1;
+        return p;
+    }
+
+    int convertLight(const aiLight& src)
+    {
+        Light l;
+        l.name = src.mName.C_Str();
+        l.type = src.mType == aiLightSource_DIRECTIONAL ? Light::Type::Directional
+                 : src.mType == aiLightSource_SPOT        ? Light::Type::Spot
+                                                          : Light::Type::Point;
+        glm::vec3 c(src.mColorDiffuse.r, src.mColorDiffuse.g, src.mColorDiffuse.b);
+        float peak = std::max({c.r, c.g, c.b});
+        l.intensity = peak > 0.0f ? peak : 1.0f;
+        l.color = peak > 0.0f ? c / peak : glm::vec3(1.0f);
+        if (l.type == Light::Type::Spot) {
+            // Assimp stores full cone angles; glTF wants half angles, outer within (0, pi/2].
+            l.outerConeAngle = std::clamp(0.5f * src.mAngleOuterCone, 1e-3f, 1.5707963f);
+            l.innerConeAngle = std::clamp(0.5f * src.mAngleInnerCone, 0.0f, l.outerConeAngle);
+        }
+        m_scene.lights.push_back(l);
+        return int(m_scene.lights.size()) - 1;
+    }
+
+    int convertCamera(const aiCamera& src)
+    {
+        Camera c;
+        c.name = src.mName.C_Str();
+        float aspect = src.mAspect > 0.0f ? src.mAspect : 1.0f;
+        c.yfov = 2.0f * std::atan(std::tan(0.5f * src.mHorizontalFOV) / aspect);
+        c.aspectRatio = src.mAspect;
+        c.znear = src.mClipPlaneNear > 0.0f ? src.mClipPlaneNear : 0.05f;
+        c.zfar = src.mClipPlaneFar;
+        m_scene.cameras.push_back(c);
+        return int(m_scene.cameras.size()) - 1;
+    }
+
+    // ---- nodes -------------------------------------------------------------------------------
+
+    /// glTF nodes carry one mesh: a node with several Assimp meshes gets one Mesh of several
+    /// primitives, shared by every node with the same list.
+    int meshFor(const aiNode& n)
+    {
+        std::vector<unsigned> list(n.mMeshes, n.mMeshes + n.mNumMeshes);
+        if (list.empty())
+            return -1;
+        if (auto it = m_meshByList.find(list); it != m_meshByList.end())
+            return it->second;
+        Mesh mesh;
+        mesh.name = n.mNumMeshes == 1 ? m_ai.mMeshes[list[0]]->mName.C_Str() : n.mName.C_Str();
+        for (unsigned i : list)
+            if (i < m_meshPrimitives.size())
+                mesh.primitives.push_back(m_meshPrimitives[i]);
+        m_scene.meshes.push_back(std::move(mesh));
+        int index = int(m_scene.meshes.size()) - 1;
+        m_meshByList[list] = index;
+        return index;
+    }
+
+    void addNode(const aiNode& src, NodeId parent)
+    {
+        Node n;
+        n.id = m_scene.nextNodeId++;
+        n.name = src.mName.length ? src.mName.C_Str() : "Node " + std::to_string(n.id);
+        glm::mat4 m = glm::transpose(glm::make_mat4(&src.mTransformation.a1)); // aiMatrix4x4 is row-major
+        glm::vec3 skew;
+        glm::vec4 persp;
+        if (!glm::decompose(m, n.transform.scale, n.transform.rotation, n.transform.translation, skew, persp)) {
+            m_out.warnings.push_back("node \"" + n.name + "\" has a singular transform; using identity");
+            n.transform = Transform{};
+        }
+        n.transform.rotation = glm::normalize(n.transform.rotation);
+        n.mesh = meshFor(src);
+        if (auto it = m_lightsByNode.find(src.mName.C_Str()); it != m_lightsByNode.end())
+            n.light = it->second;
+        if (auto it = m_camerasByNode.find(src.mName.C_Str()); it != m_camerasByNode.end())
+            n.camera = it->second;
+        n.parent = parent;
+        m_scene.nodes[n.id] = n;
+        (parent == kNoNode ? m_scene.roots : m_scene.nodes[parent].children).push_back(n.id);
+        for (unsigned i = 0; i < src.mNumChildren; ++i)
+            addNode(*src.mChildren[i], n.id);
+    }
+
+    const aiScene& m_ai;
+    fs::path m_folder;
+    ConfinedIOSystem& m_io;
+    ImportResult& m_out;
+    Scene& m_scene;
+    std::vector<Primitive> m_meshPrimitives;
+    std::map<std::vector<unsigned>, int> m_meshByList;
+    std::map<std::string, int> m_textureByPath;
+    std::map<std::string, int> m_lightsByNode, m_camerasByNode;
+};
+
+} // namespace
+
+bool AssimpImporter::canRead(const std::string& path)
+{
+    Assimp::Importer importer;
+    return importer.IsExtensionSupported(fs::path(path).extension().string());
+}
+
+ImportResult AssimpImporter::load(const std::string& path)
+{
+    ImportResult result;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+        result.error = "\"" + path + "\" does not exist or is not a file";
+        return result;
+    }
+    const fs::path folder = fs::absolute(path).parent_path();
+    Assimp::Importer importer;
+    auto* io = new ConfinedIOSystem(folder, fs::absolute(path).string()); // the importer owns it
+    importer.SetIOHandler(io);
+    // glTF's conventions: triangles, UV origin top left, one primitive kind per mesh.
+    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
+                           aiProcess_SortByPType | aiProcess_FlipUVs | aiProcess_ValidateDataStructure |
+                           aiProcess_FindInvalidData;
+    const aiScene* ai = importer.ReadFile(fs::absolute(path).string(), flags);
+    if (!ai || !ai->mRootNode || (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+        result.error = "cannot open \"" + fs::path(path).filename().string() + "\": " + importer.GetErrorString();
+        for (const std::string& r : io->refused())
+            result.error += "\nrefused to read \"" + r + "\": outside the scene's folder";
+        return result;
+    }
+    Converter(*ai, folder, *io, result).run();
+    for (const std::string& r : io->refused())
+        result.warnings.push_back("refused to read \"" + r + "\": outside the scene's folder");
+    result.scene.animationCount = int(ai->mNumAnimations);
+    result.ok = true;
+    return result;
+}
+
+} // namespace lucent
