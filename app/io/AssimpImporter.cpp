@@ -2,6 +2,7 @@
 
 #include "ConfinedIOSystem.h"
 #include "ImageDecoder.h"
+#include "TangentGenerator.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
@@ -314,6 +315,10 @@ ImportResult AssimpImporter::load(const std::string& path)
         return result;
     }
     Converter(*ai, folder, *io, result).run();
+    for (Mesh& m : result.scene.meshes)
+        for (Primitive& p : m.primitives)
+            if (p.tangents.empty() && p.material >= 0 && result.scene.materials[p.material].normalTexture.valid())
+                TangentGenerator::generate(p);
     for (const std::string& r : io->refused())
         result.warnings.push_back("refused to read \"" + r + "\": outside the scene's folder");
     result.scene.animationCount = int(ai->mNumAnimations);

@@ -3,6 +3,7 @@
 #include "AccessorReader.h"
 #include "ImageDecoder.h"
 #include "SceneFileAccess.h"
+#include "TangentGenerator.h"
 
 #include <tiny_gltf.h>
 
@@ -414,6 +415,9 @@ ImportResult GltfImporter::load(const std::string& path)
             }
             if (prim.mode != PrimitiveMode::Triangles)
                 warnings.push_back("mesh \"" + mesh.name + "\" has point or line primitives: kept, not rendered");
+            // A normal map needs tangents: generate them the way the map was most likely baked.
+            if (prim.tangents.empty() && prim.material >= 0 && scene.materials[prim.material].normalTexture.valid())
+                TangentGenerator::generate(prim);
             mesh.primitives.push_back(std::move(prim));
         }
         scene.meshes.push_back(std::move(mesh));
