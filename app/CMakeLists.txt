@@ -1,6 +1,6 @@
 # lucent_document: the Document, its commands, and file import/export.
 add_library(lucent_document STATIC
-  document/Document.cpp document/Scene.cpp document/RenderSceneBuilder.cpp document/DefaultScene.cpp document/MeshShapes.cpp document/SceneInfo.cpp
+  document/Document.cpp document/Scene.cpp document/RenderSceneBuilder.cpp document/DefaultScene.cpp document/MeshShapes.cpp document/SceneInfo.cpp document/AnimationEvaluator.cpp
   commands/CommandIds.cpp commands/RenameNodeCommand.cpp commands/SetTransformCommand.cpp
   commands/ReparentNodeCommand.cpp commands/DeleteNodeCommand.cpp commands/DuplicateNodeCommand.cpp
   commands/SetMaterialFactorCommand.cpp

@@ -16,6 +16,7 @@ endfunction()
 
 lucent_test(test_commands document/CommandsTest.cpp)
 lucent_test(test_render_scene_builder document/RenderSceneBuilderTest.cpp)
+lucent_test(test_animation document/AnimationEvaluatorTest.cpp)
 lucent_test(test_gltf_roundtrip io/GltfRoundTripTest.cpp io/GltfWriterForTests.cpp)
 lucent_test(test_hostile_files io/HostileFilesTest.cpp io/GltfWriterForTests.cpp)
 lucent_test(test_gltf_core_features io/GltfCoreFeaturesTest.cpp io/GltfWriterForTests.cpp)

@@ -16,7 +16,9 @@ void printUsage()
     std::puts("usage:\n"
               "  lucent [SCENE]                    open the editor (default scene if none)\n"
               "  lucent render [SCENE] -o FILE [--width W --height H] [--camera NAME]\n"
-              "                                    render a frame headless (.png sRGB, .exr linear)\n"
+              "                 [--animation N] [--time SECONDS]\n"
+              "                                    render a frame headless (.png sRGB, .exr linear),\n"
+              "                                    posed by animation N at a time\n"
               "  lucent info SCENE [--json]        print what the scene holds\n"
               "  lucent --help                     this text");
 }

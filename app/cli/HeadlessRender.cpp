@@ -17,7 +17,14 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
     try {
         EglContext context;
         Renderer renderer(findShaderRoot());
-        renderer.updateScene(RenderSceneBuilder::build(scene), RenderChangeAll);
+        Pose pose;
+        if (req.animation >= 0) {
+            if (req.animation >= int(scene.animations.size()))
+                return "the scene has no animation " + std::to_string(req.animation) + " (it has " +
+                       std::to_string(scene.animations.size()) + ")";
+            pose = AnimationEvaluator::evaluate(scene, scene.animations[req.animation], req.time);
+        }
+        renderer.updateScene(RenderSceneBuilder::build(scene, &pose), RenderChangeAll);
         RenderCamera camera;
         if (!RenderSceneBuilder::sceneCamera(scene, req.cameraName, &camera)) {
             if (!req.cameraName.empty())

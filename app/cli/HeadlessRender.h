@@ -14,6 +14,8 @@ struct HeadlessRenderRequest
     int height = 720;
     std::string cameraName; ///< empty: the scene's first camera, else a framing of the bounds
     std::string output;     ///< .exr: linear radiance; anything else: tonemapped sRGB
+    int animation = -1;     ///< index of the animation to pose the scene with, -1: none
+    float time = 0.0f;      ///< seconds into that animation
 };
 
 /// Returns an empty string on success, else the error.

@@ -4,7 +4,9 @@
 #include "SceneArgument.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace lucent {
 
@@ -32,6 +34,24 @@ int runRenderCommand(const std::vector<std::string>& args)
                 std::fprintf(stderr, "lucent render: %s needs a positive integer\n", a.c_str());
                 return 2;
             }
+        } else if (a == "--animation") {
+            const std::string* v = value("--animation");
+            int n = 0;
+            if (!v || !(parsePositive(*v, &n) || *v == "0")) {
+                std::fprintf(stderr, "lucent render: --animation needs an animation index\n");
+                return 2;
+            }
+            req.animation = *v == "0" ? 0 : n;
+        } else if (a == "--time") {
+            const std::string* v = value("--time");
+            char* end = nullptr;
+            req.time = v ? std::strtof(v->c_str(), &end) : 0.0f;
+            if (!v || end == v->c_str() || *end != '\0' || !std::isfinite(req.time)) {
+                std::fprintf(stderr, "lucent render: --time needs seconds\n");
+                return 2;
+            }
+            if (req.animation < 0)
+                req.animation = 0;
         } else if (a == "--camera") {
             const std::string* v = value("--camera");
             if (!v)

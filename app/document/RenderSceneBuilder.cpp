@@ -5,7 +5,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace lucent {
 
@@ -55,72 +57,162 @@ shared::GpuLight toGpu(const Light& l, const glm::mat4& world, bool castsShadow)
     return g;
 }
 
+/// Morph weights in effect for a node: the pose's, else the node's, else its mesh's.
+std::vector<float> morphWeights(const Scene& scene, const Node& n, const Pose* pose)
+{
+    if (pose)
+        if (auto it = pose->weights.find(n.id); it != pose->weights.end())
+            return it->second;
+    if (!n.weights.empty())
+        return n.weights;
+    return n.mesh >= 0 && n.mesh < int(scene.meshes.size()) ? scene.meshes[n.mesh].weights : std::vector<float>{};
+}
+
+/// World matrices of every node under an optional pose.
+std::unordered_map<NodeId, glm::mat4> worldMatrices(const Scene& scene, const Pose* pose)
+{
+    std::unordered_map<NodeId, glm::mat4> world;
+    for (NodeId id : scene.depthFirst()) { // parents come first
+        const Node& n = *scene.node(id);
+        const Transform* t = &n.transform;
+        if (pose)
+            if (auto it = pose->transforms.find(id); it != pose->transforms.end())
+                t = &it->second;
+        glm::mat4 local = t->matrix();
+        world[id] = n.parent == kNoNode ? local : world[n.parent] * local;
+    }
+    return world;
+}
+
+/// Appends a mesh's triangle primitives to the flat arrays, deformed when joints (skinning
+/// matrices, world space) or morph weights are given.
+RenderMesh appendMesh(RenderScene& rs, const Mesh& mesh, const std::vector<glm::mat4>* joints,
+                      const std::vector<float>* weights)
+{
+    RenderMesh rm;
+    rm.firstPrimitive = std::uint32_t(rs.primitives.size());
+    for (const Primitive& p : mesh.primitives) {
+        if (p.mode != PrimitiveMode::Triangles || p.positions.empty())
+            continue;
+        RenderPrimitive rp;
+        rp.baseVertex = std::int32_t(rs.vertices.size());
+        rp.firstIndex = std::uint32_t(rs.indices.size());
+        rp.material = p.material;
+        rp.boundsMin = glm::vec3(INFINITY);
+        rp.boundsMax = glm::vec3(-INFINITY);
+        const bool skinned = joints && p.joints0.size() == p.positions.size() && p.weights0.size() == p.positions.size();
+        for (std::size_t i = 0; i < p.positions.size(); ++i) {
+            RenderVertex v{};
+            v.position = p.positions[i];
+            v.normal = i < p.normals.size() ? p.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
+            v.uv = i < p.texcoords0.size() ? p.texcoords0[i] : glm::vec2(0.0f);
+            v.tangent = i < p.tangents.size() ? p.tangents[i] : glm::vec4(0.0f);
+            v.uv1 = i < p.texcoords1.size() ? p.texcoords1[i] : v.uv;
+            v.color = i < p.colors0.size() ? p.colors0[i] : glm::vec4(1.0f);
+            if (weights)
+                for (std::size_t k = 0; k < p.targets.size() && k < weights->size(); ++k) {
+                    const MorphTarget& t = p.targets[k];
+                    if (i < t.positions.size())
+                        v.position += (*weights)[k] * t.positions[i];
+                    if (i < t.normals.size())
+                        v.normal += (*weights)[k] * t.normals[i];
+                }
+            if (skinned) {
+                glm::mat4 m(0.0f);
+                for (int c = 0; c < 4; ++c)
+                    if (p.weights0[i][c] != 0.0f && p.joints0[i][c] < joints->size())
+                        m += p.weights0[i][c] * (*joints)[p.joints0[i][c]];
+                v.position = glm::vec3(m * glm::vec4(v.position, 1.0f));
+                v.normal = glm::mat3(m) * v.normal;
+                v.tangent = glm::vec4(glm::mat3(m) * glm::vec3(v.tangent), v.tangent.w);
+            }
+            if (weights || skinned) {
+                float l = glm::length(v.normal);
+                v.normal = l > 0.0f ? v.normal / l : glm::vec3(0.0f, 0.0f, 1.0f);
+            }
+            rs.vertices.push_back(v);
+            // NaN and Inf vertices stay out of the bounds (they would poison framing).
+            if (std::isfinite(v.position.x) && std::isfinite(v.position.y) && std::isfinite(v.position.z)) {
+                rp.boundsMin = glm::min(rp.boundsMin, v.position);
+                rp.boundsMax = glm::max(rp.boundsMax, v.position);
+            }
+        }
+        if (p.indices.empty()) {
+            for (std::size_t i = 0; i < p.positions.size() / 3 * 3; ++i)
+                rs.indices.push_back(std::uint32_t(i));
+        } else {
+            rs.indices.insert(rs.indices.end(), p.indices.begin(), p.indices.end());
+        }
+        rp.indexCount = std::uint32_t(rs.indices.size()) - rp.firstIndex;
+        rs.primitives.push_back(rp);
+    }
+    rm.primitiveCount = std::uint32_t(rs.primitives.size()) - rm.firstPrimitive;
+    return rm;
+}
+
 } // namespace
 
-RenderScene RenderSceneBuilder::build(const Scene& scene)
+RenderScene RenderSceneBuilder::build(const Scene& scene, const Pose* pose)
 {
     RenderScene rs;
-    refresh(scene, rs, RenderChangeAll);
+    refresh(scene, rs, RenderChangeAll, pose);
     return rs;
 }
 
-void RenderSceneBuilder::refresh(const Scene& scene, RenderScene& rs, unsigned changes)
+void RenderSceneBuilder::refresh(const Scene& scene, RenderScene& rs, unsigned changes, const Pose* pose)
 {
     if (changes & RenderChangeGeometry)
-        buildGeometry(scene, rs);
+        buildGeometry(scene, rs, pose);
     if (changes & RenderChangeMaterials)
         buildMaterials(scene, rs);
     if (changes & RenderChangeTextures)
         buildTextures(scene, rs);
     if (changes & (RenderChangeInstances | RenderChangeLights))
-        buildInstancesAndLights(scene, rs);
+        buildInstancesAndLights(scene, rs, pose);
 }
 
-void RenderSceneBuilder::buildGeometry(const Scene& scene, RenderScene& rs)
+bool RenderSceneBuilder::deforms(const Scene& scene)
+{
+    if (!scene.skins.empty())
+        return true;
+    for (const Mesh& m : scene.meshes)
+        for (const Primitive& p : m.primitives)
+            if (!p.targets.empty())
+                return true;
+    return false;
+}
+
+void RenderSceneBuilder::buildGeometry(const Scene& scene, RenderScene& rs, const Pose* pose)
 {
     rs.vertices.clear();
     rs.indices.clear();
     rs.primitives.clear();
     rs.meshes.clear();
+    rs.nodeMeshes.clear();
     // Every triangle primitive of every mesh, once; instances reference meshes.
-    for (const Mesh& mesh : scene.meshes) {
-        RenderMesh rm;
-        rm.firstPrimitive = std::uint32_t(rs.primitives.size());
-        for (const Primitive& p : mesh.primitives) {
-            if (p.mode != PrimitiveMode::Triangles || p.positions.empty())
-                continue;
-            RenderPrimitive rp;
-            rp.baseVertex = std::int32_t(rs.vertices.size());
-            rp.firstIndex = std::uint32_t(rs.indices.size());
-            rp.material = p.material;
-            rp.boundsMin = glm::vec3(INFINITY);
-            rp.boundsMax = glm::vec3(-INFINITY);
-            for (std::size_t i = 0; i < p.positions.size(); ++i) {
-                RenderVertex v{};
-                v.position = p.positions[i];
-                v.normal = i < p.normals.size() ? p.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
-                v.uv = i < p.texcoords0.size() ? p.texcoords0[i] : glm::vec2(0.0f);
-                v.tangent = i < p.tangents.size() ? p.tangents[i] : glm::vec4(0.0f);
-                v.uv1 = i < p.texcoords1.size() ? p.texcoords1[i] : v.uv;
-                v.color = i < p.colors0.size() ? p.colors0[i] : glm::vec4(1.0f);
-                rs.vertices.push_back(v);
-                // NaN and Inf vertices stay out of the bounds (they would poison framing).
-                if (std::isfinite(v.position.x) && std::isfinite(v.position.y) && std::isfinite(v.position.z)) {
-                    rp.boundsMin = glm::min(rp.boundsMin, v.position);
-                    rp.boundsMax = glm::max(rp.boundsMax, v.position);
-                }
+    for (const Mesh& mesh : scene.meshes)
+        rs.meshes.push_back(appendMesh(rs, mesh, nullptr, nullptr));
+    // Skinned and morphed nodes get their own deformed copy (skinned: in world space).
+    const auto world = worldMatrices(scene, pose);
+    for (const auto& [id, n] : scene.nodes) {
+        if (n.mesh < 0 || n.mesh >= int(scene.meshes.size()))
+            continue;
+        const Skin* skin = n.skin >= 0 && n.skin < int(scene.skins.size()) && !scene.skins[n.skin].joints.empty()
+                               ? &scene.skins[n.skin] : nullptr;
+        std::vector<float> weights = morphWeights(scene, n, pose);
+        bool morphed = std::any_of(weights.begin(), weights.end(), [](float w) { return w != 0.0f; });
+        if (!skin && !morphed)
+            continue;
+        std::vector<glm::mat4> joints;
+        if (skin)
+            for (std::size_t j = 0; j < skin->joints.size(); ++j) {
+                auto it = world.find(skin->joints[j]);
+                // A deleted joint keeps its bind pose.
+                joints.push_back(it == world.end() ? glm::inverse(skin->inverseBindMatrices[j])
+                                                   : it->second * skin->inverseBindMatrices[j]);
             }
-            if (p.indices.empty()) {
-                for (std::size_t i = 0; i < p.positions.size() / 3 * 3; ++i)
-                    rs.indices.push_back(std::uint32_t(i));
-            } else {
-                rs.indices.insert(rs.indices.end(), p.indices.begin(), p.indices.end());
-            }
-            rp.indexCount = std::uint32_t(rs.indices.size()) - rp.firstIndex;
-            rs.primitives.push_back(rp);
-        }
-        rm.primitiveCount = std::uint32_t(rs.primitives.size()) - rm.firstPrimitive;
-        rs.meshes.push_back(rm);
+        rs.nodeMeshes[id] = std::uint32_t(rs.meshes.size());
+        rs.meshes.push_back(appendMesh(rs, scene.meshes[n.mesh], skin ? &joints : nullptr, morphed ? &weights : nullptr));
     }
 }
 
@@ -165,19 +257,25 @@ void RenderSceneBuilder::buildTextures(const Scene& scene, RenderScene& rs)
     }
 }
 
-void RenderSceneBuilder::buildInstancesAndLights(const Scene& scene, RenderScene& rs)
+void RenderSceneBuilder::buildInstancesAndLights(const Scene& scene, RenderScene& rs, const Pose* pose)
 {
     rs.instances.clear();
     rs.lights.clear();
     rs.defaultLight = false;
     bool shadowAssigned = false;
+    const auto worlds = worldMatrices(scene, pose);
     for (NodeId id : scene.depthFirst()) {
         const Node& n = *scene.node(id);
         if (n.mesh < 0 && n.light < 0)
             continue;
-        glm::mat4 world = scene.worldMatrix(id);
-        if (n.mesh >= 0 && n.mesh < int(rs.meshes.size()))
+        glm::mat4 world = worlds.at(id);
+        if (auto it = rs.nodeMeshes.find(id); it != rs.nodeMeshes.end()) {
+            // A skinned copy is already in world space (glTF ignores the skinned node's own transform).
+            bool skinned = n.skin >= 0 && n.skin < int(scene.skins.size()) && !scene.skins[n.skin].joints.empty();
+            rs.instances.push_back(RenderInstance{skinned ? glm::mat4(1.0f) : world, it->second, id});
+        } else if (n.mesh >= 0 && n.mesh < int(scene.meshes.size())) {
             rs.instances.push_back(RenderInstance{world, std::uint32_t(n.mesh), id});
+        }
         if (n.light >= 0 && n.light < int(scene.lights.size())) {
             const Light& l = scene.lights[n.light];
             bool shadow = l.type == Light::Type::Directional && !shadowAssigned;

@@ -2,6 +2,7 @@
 // Turns the Document's scene graph into the renderer's flat RenderScene, and says which parts
 // changed since the last build so the renderer re-uploads only those.
 
+#include "AnimationEvaluator.h"
 #include "Scene.h"
 #include "scene/RenderScene.h"
 
@@ -10,11 +11,14 @@ namespace lucent {
 class RenderSceneBuilder
 {
 public:
-    /// Full build.
-    static RenderScene build(const Scene& scene);
+    /// Full build; `pose` (an animation frame) overrides node transforms and morph weights.
+    static RenderScene build(const Scene& scene, const Pose* pose = nullptr);
     /// Rebuilds only the parts of `rs` that `renderChanges` names (RenderChange bits), so a
-    /// transform drag re-flattens instances and lights, not the geometry.
-    static void refresh(const Scene& scene, RenderScene& rs, unsigned renderChanges);
+    /// transform drag re-flattens instances and lights, not the geometry. A new pose of a
+    /// skinned or morphed scene is a geometry change (the deformation runs on the CPU).
+    static void refresh(const Scene& scene, RenderScene& rs, unsigned renderChanges, const Pose* pose = nullptr);
+    /// True when poses deform vertices (skins or morph targets), not only move nodes.
+    static bool deforms(const Scene& scene);
     /// Maps the Document's ChangeFlags to RenderChange bits.
     static unsigned renderChanges(unsigned documentChanges);
     /// The camera a render uses when none is chosen: the scene's first camera node (by
@@ -23,10 +27,10 @@ public:
     static RenderCamera framingCamera(const RenderScene& rs, float yfov = 0.8f);
 
 private:
-    static void buildGeometry(const Scene& scene, RenderScene& rs);
+    static void buildGeometry(const Scene& scene, RenderScene& rs, const Pose* pose);
     static void buildMaterials(const Scene& scene, RenderScene& rs);
     static void buildTextures(const Scene& scene, RenderScene& rs);
-    static void buildInstancesAndLights(const Scene& scene, RenderScene& rs);
+    static void buildInstancesAndLights(const Scene& scene, RenderScene& rs, const Pose* pose);
 };
 
 } // namespace lucent

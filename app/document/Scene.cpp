@@ -10,6 +10,15 @@
 
 namespace lucent {
 
+float Animation::duration() const
+{
+    float d = 0.0f;
+    for (const AnimationSampler& s : samplers)
+        if (!s.times.empty())
+            d = std::max(d, s.times.back());
+    return d;
+}
+
 glm::mat4 Transform::matrix() const
 {
     glm::mat4 m = glm::translate(glm::mat4(1.0f), translation);
@@ -60,7 +69,7 @@ bool Scene::operator==(const Scene& o) const
     return meshes == o.meshes && materials == o.materials && images == o.images &&
            samplers == o.samplers && textures == o.textures && cameras == o.cameras &&
            lights == o.lights && nodes == o.nodes && roots == o.roots &&
-           animationCount == o.animationCount && extensionsUsed == o.extensionsUsed;
+           skins == o.skins && animations == o.animations && extensionsUsed == o.extensionsUsed;
 }
 
 const Node* Scene::node(NodeId id) const
@@ -177,12 +186,16 @@ bool Scene::equivalent(const Scene& o) const
           samplers == o.samplers && textures == o.textures && cameras == o.cameras &&
           lights == o.lights && nodes.size() == o.nodes.size() && roots.size() == o.roots.size()))
         return false;
+    // Walk both trees in step, pairing node ids; skins and animations compare through the pairing.
+    std::map<NodeId, NodeId> pair;
     std::function<bool(NodeId, NodeId)> same = [&](NodeId a, NodeId b) {
         const Node& x = *node(a);
         const Node& y = *o.node(b);
-        if (x.name != y.name || !(x.transform == y.transform) || x.mesh != y.mesh ||
-            x.camera != y.camera || x.light != y.light || x.children.size() != y.children.size())
+        if (x.name != y.name || !(x.transform == y.transform) || x.mesh != y.mesh || x.skin != y.skin ||
+            x.weights != y.weights || x.camera != y.camera || x.light != y.light ||
+            x.children.size() != y.children.size())
             return false;
+        pair[a] = b;
         for (std::size_t i = 0; i < x.children.size(); ++i)
             if (!same(x.children[i], y.children[i]))
                 return false;
@@ -191,6 +204,26 @@ bool Scene::equivalent(const Scene& o) const
     for (std::size_t i = 0; i < roots.size(); ++i)
         if (!same(roots[i], o.roots[i]))
             return false;
+    auto mapped = [&](NodeId id) {
+        auto it = pair.find(id);
+        return it == pair.end() ? kNoNode : it->second;
+    };
+    if (skins.size() != o.skins.size() || animations.size() != o.animations.size())
+        return false;
+    for (std::size_t i = 0; i < skins.size(); ++i) {
+        Skin s = skins[i];
+        for (NodeId& j : s.joints)
+            j = mapped(j);
+        if (!(s == o.skins[i]))
+            return false;
+    }
+    for (std::size_t i = 0; i < animations.size(); ++i) {
+        Animation a = animations[i];
+        for (AnimationChannel& c : a.channels)
+            c.node = mapped(c.node);
+        if (!(a == o.animations[i]))
+            return false;
+    }
     return true;
 }
 

@@ -117,6 +117,14 @@ struct Texture
 
 enum class PrimitiveMode { Points = 0, Lines = 1, LineLoop = 2, LineStrip = 3, Triangles = 4, TriangleStrip = 5, TriangleFan = 6 };
 
+/// Morph target displacements (empty vectors: the attribute is not displaced).
+struct MorphTarget
+{
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    bool operator==(const MorphTarget&) const = default;
+};
+
 /// One draw of a mesh. Triangle strips and fans are converted to lists on import.
 struct Primitive
 {
@@ -126,6 +134,9 @@ struct Primitive
     std::vector<glm::vec2> texcoords1;
     std::vector<glm::vec4> colors0;  ///< COLOR_0 as linear RGBA (RGB files get alpha 1)
     std::vector<glm::vec4> tangents; ///< xyz tangent, w handedness; may be empty
+    std::vector<glm::uvec4> joints0;  ///< JOINTS_0: indices into the node's Skin::joints
+    std::vector<glm::vec4> weights0;  ///< WEIGHTS_0
+    std::vector<MorphTarget> targets;
     std::vector<std::uint32_t> indices;
     int material = -1;
     PrimitiveMode mode = PrimitiveMode::Triangles;
@@ -137,6 +148,7 @@ struct Mesh
 {
     std::string name;
     std::vector<Primitive> primitives;
+    std::vector<float> weights; ///< default morph weights, one per target
     std::size_t triangleCount() const;
     bool operator==(const Mesh&) const = default;
 };
@@ -168,12 +180,55 @@ struct Light
     bool operator==(const Light&) const = default;
 };
 
+/// A glTF skin: the joint nodes and their inverse bind matrices.
+struct Skin
+{
+    std::string name;
+    std::vector<NodeId> joints;
+    std::vector<glm::mat4> inverseBindMatrices; ///< one per joint (identity when the file has none)
+    bool operator==(const Skin&) const = default;
+};
+
+enum class AnimationPath { Translation, Rotation, Scale, Weights };
+enum class Interpolation { Step, Linear, CubicSpline };
+
+/// Key times and values; `values` holds `components` floats per key (three times that for
+/// CUBICSPLINE: in-tangent, value, out-tangent).
+struct AnimationSampler
+{
+    std::vector<float> times;
+    std::vector<float> values;
+    int components = 3;
+    Interpolation interpolation = Interpolation::Linear;
+    bool operator==(const AnimationSampler&) const = default;
+};
+
+struct AnimationChannel
+{
+    int sampler = -1;
+    NodeId node = kNoNode;
+    AnimationPath path = AnimationPath::Translation;
+    bool operator==(const AnimationChannel&) const = default;
+};
+
+struct Animation
+{
+    std::string name;
+    std::vector<AnimationSampler> samplers;
+    std::vector<AnimationChannel> channels;
+    /// The last key time of any sampler.
+    float duration() const;
+    bool operator==(const Animation&) const = default;
+};
+
 struct Node
 {
     NodeId id = kNoNode;
     std::string name;
     Transform transform;
     int mesh = -1;
+    int skin = -1;
+    std::vector<float> weights; ///< morph weights overriding the mesh's, empty = use the mesh's
     int camera = -1;
     int light = -1;
     NodeId parent = kNoNode;
@@ -200,7 +255,8 @@ struct Scene
     std::map<NodeId, Node> nodes;
     std::vector<NodeId> roots;
     NodeId nextNodeId = 1;
-    int animationCount = 0;                   ///< kept for `lucent info`; played from #3 on
+    std::vector<Skin> skins;
+    std::vector<Animation> animations;
     std::vector<std::string> extensionsUsed;  ///< as read from the file
 
     /// Content equality; nextNodeId is an allocator counter, not content, and is ignored.

@@ -14,7 +14,7 @@ QJsonObject sceneInfo(const Scene& scene)
     o["textures"] = qint64(scene.textures.size());
     o["cameras"] = qint64(scene.cameras.size());
     o["lights"] = qint64(scene.lights.size());
-    o["animations"] = scene.animationCount;
+    o["animations"] = qint64(scene.animations.size());
     QJsonArray ext;
     for (const std::string& e : scene.extensionsUsed)
         ext.append(QString::fromStdString(e));

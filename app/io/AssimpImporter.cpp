@@ -321,7 +321,8 @@ ImportResult AssimpImporter::load(const std::string& path)
                 TangentGenerator::generate(p);
     for (const std::string& r : io->refused())
         result.warnings.push_back("refused to read \"" + r + "\": outside the scene's folder");
-    result.scene.animationCount = int(ai->mNumAnimations);
+    if (ai->mNumAnimations > 0)
+        result.warnings.push_back("animations in non-glTF files are not imported yet");
     result.ok = true;
     return result;
 }

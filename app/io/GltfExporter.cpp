@@ -8,6 +8,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -60,6 +61,41 @@ public:
                 a.maxValues.push_back(hi[c]);
             }
         }
+        m_model.accessors.push_back(a);
+        return int(m_model.accessors.size()) - 1;
+    }
+
+    /// A float accessor of `count` elements of `type`, with min/max when asked (animation input).
+    int addRawFloats(const std::vector<float>& v, std::size_t count, int type, bool bounds)
+    {
+        if (v.empty())
+            return -1;
+        tinygltf::Accessor a;
+        a.bufferView = addView(v.data(), v.size() * sizeof(float), 0);
+        a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        a.count = count;
+        a.type = type;
+        if (bounds) {
+            auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+            a.minValues = {*lo};
+            a.maxValues = {*hi};
+        }
+        m_model.accessors.push_back(a);
+        return int(m_model.accessors.size()) - 1;
+    }
+
+    /// JOINTS_0 must be unsigned byte or short.
+    int addJoints(const std::vector<glm::uvec4>& j)
+    {
+        std::vector<std::uint16_t> packed;
+        for (const glm::uvec4& v : j)
+            for (int c = 0; c < 4; ++c)
+                packed.push_back(std::uint16_t(std::min<unsigned>(v[c], 65535u)));
+        tinygltf::Accessor a;
+        a.bufferView = addView(packed.data(), packed.size() * 2, TINYGLTF_TARGET_ARRAY_BUFFER);
+        a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+        a.count = j.size();
+        a.type = TINYGLTF_TYPE_VEC4;
         m_model.accessors.push_back(a);
         return int(m_model.accessors.size()) - 1;
     }
@@ -215,12 +251,25 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
                 tp.attributes["COLOR_0"] = writer.addFloatAccessor(p.colors0, TINYGLTF_TYPE_VEC4, false);
             if (!p.tangents.empty())
                 tp.attributes["TANGENT"] = writer.addFloatAccessor(p.tangents, TINYGLTF_TYPE_VEC4, false);
+            if (!p.joints0.empty() && p.weights0.size() == p.joints0.size()) {
+                tp.attributes["JOINTS_0"] = writer.addJoints(p.joints0);
+                tp.attributes["WEIGHTS_0"] = writer.addFloatAccessor(p.weights0, TINYGLTF_TYPE_VEC4, false);
+            }
+            for (const MorphTarget& target : p.targets) {
+                std::map<std::string, int> t;
+                if (!target.positions.empty())
+                    t["POSITION"] = writer.addFloatAccessor(target.positions, TINYGLTF_TYPE_VEC3, true);
+                if (!target.normals.empty())
+                    t["NORMAL"] = writer.addFloatAccessor(target.normals, TINYGLTF_TYPE_VEC3, false);
+                tp.targets.push_back(t);
+            }
             if (!p.indices.empty())
                 tp.indices = writer.addIndexAccessor(p.indices);
             if (tp.attributes["POSITION"] < 0)
                 tp.attributes.erase("POSITION");
             t.primitives.push_back(tp);
         }
+        t.weights.assign(mesh.weights.begin(), mesh.weights.end());
         model.meshes.push_back(t);
     }
     for (const Camera& c : scene.cameras) {
@@ -262,6 +311,8 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         t.name = n.name;
         t.mesh = n.mesh;
         t.camera = n.camera;
+        t.skin = n.skin;
+        t.weights.assign(n.weights.begin(), n.weights.end());
         const Transform& tr = n.transform;
         if (tr.translation != glm::vec3(0.0f))
             t.translation = toDoubles(glm::value_ptr(tr.translation), 3);
@@ -278,6 +329,58 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         }
         model.nodes.push_back(t);
     }
+    // Joints and animated nodes the user has deleted since: those skins and channels are dropped.
+    auto nodeIndex = [&](NodeId id) {
+        auto it = indexOf.find(id);
+        return it == indexOf.end() ? -1 : it->second;
+    };
+    std::vector<int> skinIndex(scene.skins.size(), -1); // -1: dropped
+    for (std::size_t si = 0; si < scene.skins.size(); ++si) {
+        const Skin& skin = scene.skins[si];
+        tinygltf::Skin t;
+        t.name = skin.name;
+        for (NodeId j : skin.joints)
+            t.joints.push_back(nodeIndex(j));
+        if (t.joints.empty() || std::find(t.joints.begin(), t.joints.end(), -1) != t.joints.end())
+            continue;
+        std::vector<float> m;
+        for (const glm::mat4& x : skin.inverseBindMatrices)
+            m.insert(m.end(), glm::value_ptr(x), glm::value_ptr(x) + 16);
+        t.inverseBindMatrices = writer.addRawFloats(m, skin.inverseBindMatrices.size(), TINYGLTF_TYPE_MAT4, false);
+        skinIndex[si] = int(model.skins.size());
+        model.skins.push_back(t);
+    }
+    for (const Animation& anim : scene.animations) {
+        tinygltf::Animation t;
+        t.name = anim.name;
+        for (const AnimationSampler& as : anim.samplers) {
+            tinygltf::AnimationSampler ts;
+            ts.interpolation = as.interpolation == Interpolation::Step          ? "STEP"
+                               : as.interpolation == Interpolation::CubicSpline ? "CUBICSPLINE"
+                                                                                : "LINEAR";
+            ts.input = writer.addRawFloats(as.times, as.times.size(), TINYGLTF_TYPE_SCALAR, true);
+            // Weights outputs are SCALAR (one per target per key); T/R/S outputs VEC3/VEC4.
+            const int type = as.components == 3 ? TINYGLTF_TYPE_VEC3 : as.components == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_SCALAR;
+            const std::size_t perElement = type == TINYGLTF_TYPE_SCALAR ? 1 : std::size_t(as.components);
+            ts.output = writer.addRawFloats(as.values, as.values.size() / perElement, type, false);
+            t.samplers.push_back(ts);
+        }
+        for (const AnimationChannel& c : anim.channels) {
+            tinygltf::AnimationChannel tc;
+            tc.sampler = c.sampler;
+            tc.target_node = nodeIndex(c.node);
+            if (tc.target_node < 0)
+                continue;
+            tc.target_path = c.path == AnimationPath::Rotation ? "rotation" : c.path == AnimationPath::Scale ? "scale"
+                             : c.path == AnimationPath::Weights ? "weights" : "translation";
+            t.channels.push_back(tc);
+        }
+        model.animations.push_back(t);
+    }
+    for (tinygltf::Node& n : model.nodes)
+        if (n.skin >= 0)
+            n.skin = n.skin < int(skinIndex.size()) ? skinIndex[n.skin] : -1;
+
     tinygltf::Scene s;
     for (NodeId r : scene.roots)
         s.nodes.push_back(indexOf.at(r));

@@ -244,6 +244,39 @@ bool convertPrimitive(const tinygltf::Primitive& src, const AccessorReader& read
             out->colors0[i] = glm::vec4(f[i * n], f[i * n + 1], f[i * n + 2], n == 4 ? f[i * n + 3] : 1.0f);
     }
 
+    int joints = attr("JOINTS_0"), weights = attr("WEIGHTS_0");
+    if (joints >= 0 && weights >= 0) {
+        std::vector<float> w;
+        if (!reader.readFloats(joints, 4, &f, problem) || !reader.readFloats(weights, 4, &w, problem))
+            return false;
+        if (f.size() / 4 != vertexCount || w.size() / 4 != vertexCount) {
+            *problem = "JOINTS_0 or WEIGHTS_0 count differs from POSITION";
+            return false;
+        }
+        out->joints0.resize(vertexCount);
+        out->weights0.resize(vertexCount);
+        for (std::size_t i = 0; i < vertexCount; ++i) {
+            out->joints0[i] = glm::uvec4(f[i * 4], f[i * 4 + 1], f[i * 4 + 2], f[i * 4 + 3]);
+            out->weights0[i] = glm::vec4(w[i * 4], w[i * 4 + 1], w[i * 4 + 2], w[i * 4 + 3]);
+        }
+    }
+    for (const auto& target : src.targets) {
+        MorphTarget t;
+        for (const auto& [name, dst] : {std::pair{"POSITION", &t.positions}, std::pair{"NORMAL", &t.normals}}) {
+            auto it = target.find(name);
+            if (it == target.end())
+                continue;
+            if (!reader.readFloats(it->second, 3, &f, problem))
+                return false;
+            if (f.size() / 3 != vertexCount) {
+                *problem = std::string("morph target ") + name + " count differs from POSITION";
+                return false;
+            }
+            *dst = toVectors<glm::vec3>(f);
+        }
+        out->targets.push_back(std::move(t));
+    }
+
     std::vector<std::uint32_t> idx;
     if (src.indices >= 0) {
         if (!reader.readIndices(src.indices, &idx, problem))
@@ -420,6 +453,8 @@ ImportResult GltfImporter::load(const std::string& path)
                 TangentGenerator::generate(prim);
             mesh.primitives.push_back(std::move(prim));
         }
+        for (double w : model.meshes[mi].weights)
+            mesh.weights.push_back(float(w));
         scene.meshes.push_back(std::move(mesh));
     }
 
@@ -472,6 +507,9 @@ ImportResult GltfImporter::load(const std::string& path)
         n.transform = nodeTransform(src, warnings);
         n.mesh = src.mesh >= 0 && src.mesh < int(scene.meshes.size()) ? src.mesh : -1;
         n.camera = src.camera >= 0 && src.camera < int(scene.cameras.size()) ? src.camera : -1;
+        n.skin = src.skin >= 0 && src.skin < int(model.skins.size()) ? src.skin : -1;
+        for (double w : src.weights)
+            n.weights.push_back(float(w));
         if (auto it = src.extensions.find("KHR_lights_punctual"); it != src.extensions.end()) {
             int l = int(numberOr(it->second, "light", -1));
             n.light = l >= 0 && l < int(scene.lights.size()) ? l : -1;
@@ -499,7 +537,79 @@ ImportResult GltfImporter::load(const std::string& path)
                 return result;
     }
     scene.nextNodeId = NodeId(model.nodes.size()) + 1;
-    scene.animationCount = int(model.animations.size());
+    auto nodeId = [&](int index) { return visited.count(index) ? NodeId(index) + 1 : kNoNode; };
+
+    // Skins: joints must be nodes of the scene; a skin that names others is dropped.
+    for (std::size_t si = 0; si < model.skins.size(); ++si) {
+        const tinygltf::Skin& src = model.skins[si];
+        Skin skin;
+        skin.name = src.name;
+        bool ok = true;
+        for (int j : src.joints) {
+            ok &= nodeId(j) != kNoNode;
+            skin.joints.push_back(nodeId(j));
+        }
+        std::vector<float> m;
+        std::string problem;
+        if (src.inverseBindMatrices >= 0) {
+            if (!reader.readFloats(src.inverseBindMatrices, 16, &m, &problem) || m.size() != skin.joints.size() * 16) {
+                warnings.push_back("skin \"" + src.name + "\" has bad inverse bind matrices: " + problem);
+                ok = false;
+            }
+        }
+        for (std::size_t j = 0; j < skin.joints.size(); ++j)
+            skin.inverseBindMatrices.push_back(m.empty() ? glm::mat4(1.0f) : glm::make_mat4(&m[j * 16]));
+        if (!ok) {
+            warnings.push_back("skin \"" + src.name + "\" is not usable: its nodes are not skinned");
+            skin.joints.clear();
+            skin.inverseBindMatrices.clear();
+        }
+        scene.skins.push_back(std::move(skin));
+    }
+    for (auto& [id, n] : scene.nodes)
+        if (n.skin >= 0 && scene.skins[n.skin].joints.empty())
+            n.skin = -1;
+
+    // Animations: channels on nodes outside the scene are skipped.
+    for (const tinygltf::Animation& src : model.animations) {
+        Animation anim;
+        anim.name = src.name;
+        for (const tinygltf::AnimationSampler& ss : src.samplers) {
+            AnimationSampler as;
+            as.interpolation = ss.interpolation == "STEP"          ? Interpolation::Step
+                               : ss.interpolation == "CUBICSPLINE" ? Interpolation::CubicSpline
+                                                                   : Interpolation::Linear;
+            std::string problem;
+            if (!reader.readFloats(ss.input, 1, &as.times, &problem) ||
+                !reader.readFloats(ss.output, reader.componentCount(ss.output), &as.values, &problem)) {
+                warnings.push_back("animation \"" + src.name + "\" has a bad sampler: " + problem);
+                as.times.clear();
+                as.values.clear();
+            }
+            as.components = std::max(reader.componentCount(ss.output), 1);
+            anim.samplers.push_back(std::move(as));
+        }
+        for (const tinygltf::AnimationChannel& ch : src.channels) {
+            AnimationChannel c;
+            c.sampler = ch.sampler >= 0 && ch.sampler < int(anim.samplers.size()) ? ch.sampler : -1;
+            c.node = nodeId(ch.target_node);
+            const std::string& p = ch.target_path;
+            c.path = p == "rotation" ? AnimationPath::Rotation : p == "scale" ? AnimationPath::Scale
+                     : p == "weights" ? AnimationPath::Weights : AnimationPath::Translation;
+            if (c.sampler < 0 || c.node == kNoNode || (p != "translation" && p != "rotation" && p != "scale" && p != "weights")) {
+                warnings.push_back("animation \"" + src.name + "\" channel skipped (bad target or sampler)");
+                continue;
+            }
+            // Weights samplers are SCALAR accessors with one value per target per key.
+            if (c.path == AnimationPath::Weights) {
+                AnimationSampler& as = anim.samplers[c.sampler];
+                const std::size_t perKey = as.times.empty() ? 0 : as.values.size() / as.times.size();
+                as.components = int(as.interpolation == Interpolation::CubicSpline ? perKey / 3 : perKey);
+            }
+            anim.channels.push_back(c);
+        }
+        scene.animations.push_back(std::move(anim));
+    }
     scene.extensionsUsed = model.extensionsUsed;
     result.ok = true;
     return result;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace lucent {
@@ -85,6 +86,9 @@ struct RenderScene
     std::vector<std::uint32_t> indices;
     std::vector<RenderPrimitive> primitives;
     std::vector<RenderMesh> meshes;
+    /// Meshes made for one node (skinned or morphed on the CPU), by node: instances of those
+    /// nodes draw them instead of the shared mesh.
+    std::unordered_map<std::uint64_t, std::uint32_t> nodeMeshes;
     std::vector<RenderInstance> instances;
     std::vector<shared::GpuMaterial> materials;
     std::vector<RenderTexture> textures;

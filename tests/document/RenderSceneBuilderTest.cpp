@@ -2,6 +2,7 @@
 // RenderScene's figures match the document's.
 #include "commands/SetMaterialFactorCommand.h"
 #include "commands/SetTransformCommand.h"
+#include "document/AnimationEvaluator.h"
 #include "document/DefaultScene.h"
 #include "document/Document.h"
 #include "document/RenderSceneBuilder.h"
@@ -69,6 +70,81 @@ private slots:
         QVERIFY(sameBytes(rs.materials, full.materials));
         QVERIFY(sameBytes(rs.vertices, full.vertices));
         QVERIFY(sameBytes(rs.indices, full.indices));
+    }
+
+    void skinningFollowsTheJoints()
+    {
+        // One triangle bound half to a fixed root joint and fully to a joint that an animation
+        // turns 90 degrees about Z.
+        Scene s;
+        Primitive p;
+        p.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+        p.normals.assign(3, glm::vec3(0, 0, 1));
+        p.indices = {0, 1, 2};
+        p.joints0 = {glm::uvec4(0), glm::uvec4(1, 0, 0, 0), glm::uvec4(0, 1, 0, 0)};
+        p.weights0 = {glm::vec4(1, 0, 0, 0), glm::vec4(1, 0, 0, 0), glm::vec4(0.5f, 0.5f, 0, 0)};
+        s.meshes.push_back(Mesh{"m", {p}});
+        auto add = [&](const char* name, NodeId parent) {
+            Node n;
+            n.id = s.nextNodeId++;
+            n.name = name;
+            n.parent = parent;
+            s.nodes[n.id] = n;
+            (parent ? s.nodes[parent].children : s.roots).push_back(n.id);
+            return n.id;
+        };
+        NodeId root = add("root", kNoNode), bone = add("bone", root), skinned = add("skinned", kNoNode);
+        s.nodes[skinned].mesh = 0;
+        s.nodes[skinned].skin = 0;
+        s.nodes[skinned].transform.translation = glm::vec3(100, 0, 0); // ignored for skinned meshes
+        s.skins.push_back(Skin{"skin", {root, bone}, {glm::mat4(1.0f), glm::mat4(1.0f)}});
+        Animation turn;
+        glm::quat q = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1));
+        turn.samplers.push_back(AnimationSampler{{0.0f}, {q.x, q.y, q.z, q.w}, 4, Interpolation::Linear});
+        turn.channels.push_back(AnimationChannel{0, bone, AnimationPath::Rotation});
+        s.animations.push_back(turn);
+
+        RenderScene rest = RenderSceneBuilder::build(s);
+        QCOMPARE(rest.instances.size(), std::size_t(1));
+        QCOMPARE(rest.instances[0].world, glm::mat4(1.0f));
+        const RenderMesh& restMesh = rest.meshes[rest.instances[0].mesh];
+        const RenderPrimitive& rp = rest.primitives[restMesh.firstPrimitive];
+        QCOMPARE(rest.vertices[rp.baseVertex + 1].position, glm::vec3(1, 0, 0)); // bind pose
+
+        Pose pose = AnimationEvaluator::evaluate(s, s.animations[0], 0.0f);
+        RenderScene posed = RenderSceneBuilder::build(s, &pose);
+        const RenderPrimitive& pp = posed.primitives[posed.meshes[posed.instances[0].mesh].firstPrimitive];
+        auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 1e-5f; };
+        QVERIFY(near(posed.vertices[pp.baseVertex + 0].position, glm::vec3(0, 0, 0)));
+        QVERIFY(near(posed.vertices[pp.baseVertex + 1].position, glm::vec3(0, 1, 0)));     // turned by the bone
+        QVERIFY(near(posed.vertices[pp.baseVertex + 2].position, glm::vec3(-0.5f, 0.5f, 0))); // half of each
+        QVERIFY(RenderSceneBuilder::deforms(s));
+    }
+
+    void morphTargetsBlendByWeight()
+    {
+        Scene s;
+        Primitive p;
+        p.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+        p.normals.assign(3, glm::vec3(0, 0, 1));
+        p.indices = {0, 1, 2};
+        p.targets.push_back(MorphTarget{{{0, 0, 2}, {0, 0, 0}, {0, 0, 0}}, {}});
+        Mesh m{"m", {p}};
+        m.weights = {0.25f};
+        s.meshes.push_back(m);
+        Node n;
+        n.id = s.nextNodeId++;
+        n.mesh = 0;
+        s.nodes[n.id] = n;
+        s.roots.push_back(n.id);
+        RenderScene a = RenderSceneBuilder::build(s);
+        const RenderPrimitive& pa = a.primitives[a.meshes[a.instances[0].mesh].firstPrimitive];
+        QCOMPARE(a.vertices[pa.baseVertex].position, glm::vec3(0, 0, 0.5f)); // mesh default weight
+        Pose pose;
+        pose.weights[n.id] = {1.0f};
+        RenderScene b = RenderSceneBuilder::build(s, &pose);
+        const RenderPrimitive& pb = b.primitives[b.meshes[b.instances[0].mesh].firstPrimitive];
+        QCOMPARE(b.vertices[pb.baseVertex].position, glm::vec3(0, 0, 2.0f));
     }
 
     void transformRefreshIsCheaperThanABuild()

@@ -42,6 +42,10 @@ private slots:
         QTest::newRow("flight-helmet") << scenePath("flight-helmet/FlightHelmet.gltf") << qint64(94722) << qint64(15);
         QTest::newRow("sponza") << scenePath("sponza-dabrovic/sponza.gltf") << qint64(66454) << qint64(-1);
         QTest::newRow("cornell-box") << scenePath("cornell-box/CornellBox.glb") << qint64(36) << qint64(-1);
+        QTest::newRow("fox (skin, 3 animations)") << scenePath("fox/Fox.glb") << qint64(576) << qint64(1);
+        QTest::newRow("cesium-man (skin)") << scenePath("cesium-man/CesiumMan.glb") << qint64(4672) << qint64(1);
+        QTest::newRow("iridescent-dish draco") << scenePath("iridescent-dish/IridescentDishWithOlives.draco.glb")
+                                              << qint64(24448) << qint64(11);
     }
 
     void sharedScenes()
