@@ -4,6 +4,7 @@
 #include "SurfaceFormat.h"
 
 #include <QApplication>
+#include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QTimer>
@@ -36,11 +37,17 @@ int runEditor(int argc, char** argv, const QString& fileToOpen)
 
     MainWindow window;
     window.show();
-    if (!fileToOpen.isEmpty()) {
-        // Open once the event loop runs, so the window is on screen behind the progress dialog
-        // (and behind the error, should the file be bad: the default scene then stays open).
-        QTimer::singleShot(0, &window, [&window, fileToOpen] { window.openFile(fileToOpen); });
-    }
+    // Once the event loop runs, so the window is on screen behind the questions, the progress
+    // dialog and any error (a bad file leaves the default scene open).
+    QTimer::singleShot(0, &window, [&window, fileToOpen] {
+        // Work a crashed session left comes first. The file asked for still opens after a
+        // restore (through the unsaved-changes prompt), unless it is the restored one.
+        const bool restored = window.offerRecovery();
+        if (fileToOpen.isEmpty() ||
+            (restored && QFileInfo(fileToOpen).absoluteFilePath() == window.document()->filePath()))
+            return;
+        window.openFile(fileToOpen);
+    });
     return app.exec();
 }
 

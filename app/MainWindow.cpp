@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "Autosave.h"
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
 #include "RecentFiles.h"
@@ -24,6 +25,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -56,8 +58,7 @@ MainWindow::MainWindow(QWidget* parent)
     createMenus();
     createStatusBar();
 
-    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this,
-            [this](bool clean) { setWindowModified(!clean); });
+    connect(m_document, &Document::modifiedChanged, this, &QWidget::setWindowModified);
     connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::sceneReset, this, &MainWindow::updateTitle);
     connect(m_document, &Document::sceneReset, this, &MainWindow::updateNodeCount);
@@ -74,6 +75,13 @@ MainWindow::MainWindow(QWidget* parent)
     restoreLayout();
     m_document->reset(makeDefaultScene(), QString());
     updateTitle();
+
+    m_autosave = new Autosave(m_document, this);
+    // Not a message box: a full disk would bring one up every interval. The next tick retries.
+    connect(m_autosave, &Autosave::failed, this, [this](const QString& message) {
+        qWarning("%s", qPrintable(message));
+        statusBar()->showMessage(message, 10000);
+    });
 }
 
 MainWindow::~MainWindow() = default;
@@ -412,6 +420,70 @@ bool MainWindow::saveFile(const QString& path)
     return true;
 }
 
+// ---- crash recovery --------------------------------------------------------------------------
+
+bool MainWindow::offerRecovery()
+{
+    if (!m_interactive)
+        return false;
+    const QStringList orphans = Autosave::orphanedSlots();
+    if (orphans.isEmpty())
+        return false;
+    // One document per window: the newest is offered; older ones wait for the next start.
+    const RecoverySlot slot = Autosave::readSlot(orphans.constFirst());
+    const QString name =
+        slot.originalPath.isEmpty() ? tr("Untitled") : QFileInfo(slot.originalPath).fileName();
+    QMessageBox box(QMessageBox::Question, tr("Restore Unsaved Changes"),
+                    tr("Lucent closed unexpectedly. Restore the unsaved changes to \"%1\" from %2?")
+                        .arg(name, QLocale().toString(slot.savedAt.toLocalTime(),
+                                                      QLocale::ShortFormat)),
+                    QMessageBox::NoButton, this);
+    QPushButton* restore = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);
+    box.addButton(QMessageBox::Discard);
+    box.setDefaultButton(restore);
+    // No escape button: closing the box must not throw work away by accident.
+    box.exec();
+    if (box.clickedButton() == restore)
+        return restoreRecovery(slot.scenePath);
+    Autosave::removeSlot(slot.scenePath);
+    return false;
+}
+
+bool MainWindow::restoreRecovery(const QString& slotPath)
+{
+    if (m_loading || !maybeSave())
+        return false;
+    const RecoverySlot slot = Autosave::readSlot(slotPath);
+    m_loading = true;
+    std::optional<ImportResult> result = SceneLoadTask::run(this, slotPath);
+    m_loading = false;
+    if (!result) {
+        statusBar()->showMessage(tr("Restoring the unsaved changes was cancelled."), 5000);
+        return false;
+    }
+    if (!result->ok) {
+        // The slot stays: it may be the only copy of the work, and the next start asks again.
+        reportError(tr("Restore Failed"),
+                    tr("Could not restore the unsaved changes from \"%1\":\n%2")
+                        .arg(QDir::toNativeSeparators(slotPath),
+                             QString::fromStdString(result->error)));
+        return false;
+    }
+    for (const std::string& warning : result->warnings)
+        qWarning("%s: %s", qPrintable(slotPath), warning.c_str());
+    // The scene differs from the file it names (or there is none yet): reset() makes the
+    // document clean, markModified() makes Save and the close prompt see the difference.
+    m_document->reset(std::move(result->scene), slot.originalPath);
+    m_document->markModified();
+    // Into this editor's slot before the orphan goes, so a second crash now still loses nothing.
+    if (m_autosave->saveNow() && QFileInfo(slotPath) != QFileInfo(m_autosave->slotPath()))
+        Autosave::removeSlot(slotPath);
+    statusBar()->showMessage(
+        tr("Restored the unsaved changes to \"%1\". Save to keep them.").arg(displayName()),
+        10000);
+    return true;
+}
+
 // ---- layout ----------------------------------------------------------------------------------
 
 void MainWindow::resetLayout()
@@ -456,6 +528,8 @@ void MainWindow::closeEvent(QCloseEvent* event)
         return;
     }
     saveLayout();
+    // Saved or given up on purpose: nothing for the next start to offer.
+    m_autosave->discard();
     event->accept();
 }
 

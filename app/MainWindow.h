@@ -1,6 +1,7 @@
 #pragma once
 // The editor window: the Viewport in the centre, Outliner / Inspector / Undo History docks,
-// File / Edit / View menus, unsaved-changes prompts, layout persistence and the status bar.
+// File / Edit / View menus, unsaved-changes prompts, autosave and crash recovery, layout
+// persistence and the status bar.
 
 #include "document/Document.h"
 
@@ -14,6 +15,7 @@ class QUndoView;
 
 namespace lucent {
 
+class Autosave;
 class InspectorDock;
 class OutlinerDock;
 class RecentFiles;
@@ -33,6 +35,7 @@ public:
     InspectorDock* inspectorDock() const { return m_inspector; }
     QDockWidget* undoDock() const { return m_undoDock; }
     RecentFiles* recentFiles() const { return m_recent; }
+    Autosave* autosave() const { return m_autosave; }
     QAction* undoAction() const { return m_undo; }
     QAction* redoAction() const { return m_redo; }
     QAction* deleteAction() const { return m_delete; }
@@ -51,6 +54,14 @@ public:
     bool openFile(const QString& path);
     /// Writes the document to `path` (.gltf or .glb) and makes it the document's file.
     bool saveFile(const QString& path);
+    /// For a start: when an editor that is no longer running left unsaved changes, asks whether
+    /// to restore the newest (Discard deletes them). Asks nothing when non-interactive. Returns
+    /// whether a restore happened.
+    bool offerRecovery();
+    /// Loads a recovery slot (Autosave::orphanedSlots()) as the document: its original file
+    /// name, modified, so Save writes it back there. On failure the error is reported, the
+    /// document stays as it was and the slot is kept.
+    bool restoreRecovery(const QString& slotPath);
     /// Geometry and dock layout to QSettings (also done on close).
     void saveLayout() const;
     /// Restores what saveLayout() stored; false when nothing was stored.
@@ -96,6 +107,7 @@ private:
     QDockWidget* m_undoDock = nullptr;
     QUndoView* m_undoView = nullptr;
     RecentFiles* m_recent = nullptr;
+    Autosave* m_autosave = nullptr;
 
     QAction* m_new = nullptr;
     QAction* m_open = nullptr;

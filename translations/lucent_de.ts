@@ -58,6 +58,19 @@
     </message>
 </context>
 <context>
+    <name>lucent::Autosave</name>
+    <message>
+        <location filename="../app/Autosave.cpp" line="+149"/>
+        <source>Cannot create the recovery folder &quot;%1&quot;.</source>
+        <translation>Der Wiederherstellungsordner „%1“ kann nicht angelegt werden.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Autosave failed: %1</source>
+        <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
+    </message>
+</context>
+<context>
     <name>lucent::InspectorDock</name>
     <message>
         <location filename="../widgets/InspectorDock.cpp" line="+17"/>
@@ -108,12 +121,12 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+70"/>
+        <location filename="../app/MainWindow.cpp" line="+71"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+24"/>
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
@@ -265,11 +278,12 @@
     <message>
         <location line="+10"/>
         <location line="+145"/>
+        <location line="+49"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location line="-140"/>
+        <location line="-189"/>
         <source>%1[*] - Lucent</source>
         <translation>%1[*] – Lucent</translation>
     </message>
@@ -358,6 +372,43 @@ Möchten Sie die Änderungen speichern?</translation>
         <location line="+8"/>
         <source>Saved &quot;%1&quot;.</source>
         <translation>„%1“ gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Restore Unsaved Changes</source>
+        <translation>Ungespeicherte Änderungen wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lucent closed unexpectedly. Restore the unsaved changes to &quot;%1&quot; from %2?</source>
+        <translation>Lucent wurde unerwartet beendet. Die ungespeicherten Änderungen an „%1“ vom %2 wiederherstellen?</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Restore</source>
+        <translation>&amp;Wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Restoring the unsaved changes was cancelled.</source>
+        <translation>Das Wiederherstellen der ungespeicherten Änderungen wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Restore Failed</source>
+        <translation>Wiederherstellen fehlgeschlagen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not restore the unsaved changes from &quot;%1&quot;:
+%2</source>
+        <translation>Die ungespeicherten Änderungen aus „%1“ konnten nicht wiederhergestellt werden:
+%2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Restored the unsaved changes to &quot;%1&quot;. Save to keep them.</source>
+        <translation>Die ungespeicherten Änderungen an „%1“ wurden wiederhergestellt. Speichern Sie, um sie zu behalten.</translation>
     </message>
 </context>
 <context>
@@ -508,7 +559,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+174"/>
+        <location filename="../widgets/Viewport.cpp" line="+176"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>

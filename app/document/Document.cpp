@@ -2,7 +2,34 @@
 
 namespace lucent {
 
-Document::Document(QObject* parent) : QObject(parent) {}
+Document::Document(QObject* parent) : QObject(parent)
+{
+    connect(&m_undoStack, &QUndoStack::cleanChanged, this, &Document::announceModified);
+}
+
+void Document::announceModified()
+{
+    // The undo stack's clean state is only half of isModified(): announce the combination, and
+    // only when it really changed (undoing back to the clean index of a restored scene does not).
+    const bool modified = isModified();
+    if (modified == m_announcedModified)
+        return;
+    m_announcedModified = modified;
+    emit modifiedChanged(modified);
+}
+
+void Document::markSaved()
+{
+    m_modifiedWithoutUndo = false;
+    m_undoStack.setClean();
+    announceModified();
+}
+
+void Document::markModified()
+{
+    m_modifiedWithoutUndo = true;
+    announceModified();
+}
 
 void Document::setFilePath(const QString& path)
 {
@@ -14,11 +41,13 @@ void Document::setFilePath(const QString& path)
 
 void Document::reset(Scene scene, const QString& filePath)
 {
+    m_modifiedWithoutUndo = false;
     m_undoStack.clear();
     m_scene = std::move(scene);
     m_selected = kNoNode;
     setFilePath(filePath);
     m_undoStack.setClean();
+    announceModified();
     ++m_version;
     emit sceneReset();
     emit selectionChanged(kNoNode);

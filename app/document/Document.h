@@ -37,9 +37,14 @@ public:
     /// File the document was opened from or last saved to; empty for an unsaved document.
     QString filePath() const { return m_filePath; }
     void setFilePath(const QString& path);
-    bool isModified() const { return !m_undoStack.isClean(); }
+    /// Unsaved changes: the undo stack is away from its clean state, or markModified() was called.
+    bool isModified() const { return m_modifiedWithoutUndo || !m_undoStack.isClean(); }
     /// Marks the current state as saved.
-    void markSaved() { m_undoStack.setClean(); }
+    void markSaved();
+    /// The scene differs from its file although no undo step made it so (a restored autosave
+    /// replaced it): isModified() stays true, whatever undo and redo do, until the next
+    /// markSaved() or reset().
+    void markModified();
 
     /// Replaces the whole scene (New, Open); clears undo history and selection.
     void reset(Scene scene, const QString& filePath);
@@ -67,15 +72,20 @@ signals:
     void selectionChanged(lucent::NodeId id);
     void changed(lucent::ChangeFlags what);
     void filePathChanged(const QString& path);
+    /// isModified() changed: follows the undo stack's cleanChanged and markModified().
+    void modifiedChanged(bool modified);
 
 private:
     void touch(ChangeFlags what);
+    void announceModified();
 
     Scene m_scene;
     QUndoStack m_undoStack;
     QString m_filePath;
     NodeId m_selected = kNoNode;
     quint64 m_version = 0;
+    bool m_modifiedWithoutUndo = false;
+    bool m_announcedModified = false; ///< isModified() as last sent by modifiedChanged
 };
 
 } // namespace lucent

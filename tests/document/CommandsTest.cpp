@@ -189,6 +189,56 @@ private slots:
         QVERIFY(!doc.isModified());
     }
 
+    void modifiedChangedFollowsUndoAndSave()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        QSignalSpy modified(&doc, &Document::modifiedChanged);
+        const NodeId lamp = findNode(doc.scene(), "Lamp");
+        doc.undoStack()->push(new RenameNodeCommand(&doc, lamp, "Bulb"));
+        doc.undoStack()->push(new RenameNodeCommand(&doc, lamp, "Light"));
+        QCOMPARE(modified.count(), 1); // once on the way out of clean, not per step
+        QCOMPARE(modified.last().at(0).toBool(), true);
+        doc.markSaved();
+        QCOMPARE(modified.count(), 2);
+        QCOMPARE(modified.last().at(0).toBool(), false);
+        doc.undoStack()->undo(); // away from the saved state again
+        QVERIFY(doc.isModified());
+        QCOMPARE(modified.count(), 3);
+        doc.reset(makeDefaultScene(), {});
+        QVERIFY(!doc.isModified());
+        QCOMPARE(modified.count(), 4);
+    }
+
+    void markModifiedSurvivesUndoUntilSaveOrReset()
+    {
+        // A restored autosave: clean undo stack, but the scene is not what its file holds.
+        Document doc;
+        doc.reset(makeDefaultScene(), QStringLiteral("/tmp/scene.gltf"));
+        QSignalSpy modified(&doc, &Document::modifiedChanged);
+        doc.markModified();
+        QVERIFY(doc.isModified());
+        QVERIFY(doc.undoStack()->isClean());
+        QCOMPARE(modified.count(), 1);
+        doc.markModified(); // no news
+        QCOMPARE(modified.count(), 1);
+        // An edit and its undo bring the stack back to clean; the document stays modified.
+        doc.undoStack()->push(new RenameNodeCommand(&doc, findNode(doc.scene(), "Lamp"), "Bulb"));
+        doc.undoStack()->undo();
+        QVERIFY(doc.undoStack()->isClean());
+        QVERIFY(doc.isModified());
+        QCOMPARE(modified.count(), 1);
+        doc.markSaved();
+        QVERIFY(!doc.isModified());
+        QCOMPARE(modified.count(), 2);
+        QCOMPARE(modified.last().at(0).toBool(), false);
+
+        doc.markModified();
+        doc.reset(makeDefaultScene(), {});
+        QVERIFY(!doc.isModified());
+        QCOMPARE(modified.last().at(0).toBool(), false);
+    }
+
     void randomSessionMatchesReplay()
     {
         Document doc;

@@ -1,5 +1,5 @@
 // The German translation is embedded in the application and complete for the command texts the
-// undo history shows.
+// undo history shows and the crash recovery question.
 #include <QCoreApplication>
 #include <QTest>
 #include <QTranslator>
@@ -17,6 +17,9 @@ private slots:
         QCoreApplication::installTranslator(&translator);
         QCOMPARE(QCoreApplication::translate("Commands", "Delete \"%1\""), QString::fromUtf8("„%1“ löschen"));
         QCOMPARE(QCoreApplication::translate("Commands", "%1 (copy)"), QStringLiteral("%1 (Kopie)"));
+        // The crash recovery question a German user sees at start.
+        QCOMPARE(QCoreApplication::translate("lucent::MainWindow", "Restore Unsaved Changes"),
+                 QString::fromUtf8("Ungespeicherte Änderungen wiederherstellen"));
         QCoreApplication::removeTranslator(&translator);
         QCOMPARE(QCoreApplication::translate("Commands", "%1 (copy)"), QStringLiteral("%1 (copy)"));
     }
