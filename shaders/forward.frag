@@ -48,6 +48,11 @@ void main()
     if (m.alphaMode == ALPHA_MASK && albedo.a < m.alphaCutoff)
         discard;
 
+    if (m.unlit != 0) {
+        outColor = vec4(albedo.rgb, m.alphaMode == ALPHA_BLEND ? albedo.a : 1.0);
+        return;
+    }
+
     vec3 V = normalize(uCameraPos - vWorldPos);
     vec3 geomN = normalize(vNormal);
     if (m.doubleSided != 0 && !gl_FrontFacing)
@@ -66,17 +71,22 @@ void main()
     if (m.occlusionTexture >= 0)
         ao = 1.0 + m.occlusionStrength * (texture(uOcclusionTex, slotUv(m, TEXTURE_SLOT_OCCLUSION)).r - 1.0);
 
+    // Dielectric reflectance at normal incidence from the IOR, tinted and scaled by
+    // KHR_materials_specular (1.5 and white give glTF's default 0.04).
+    float r0 = (m.specularIor.a - 1.0) / (m.specularIor.a + 1.0);
+    vec3 dielectricF0 = min(vec3(r0 * r0) * m.specularIor.rgb, vec3(1.0));
+
     vec3 color = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
         vec3 L;
         vec3 radiance = incidentLight(lights[i], vWorldPos, L);
         if (i == uShadowLight)
             radiance *= directionalShadow(vWorldPos, geomN, L);
-        color += evaluateBrdf(N, V, L, albedo.rgb, metallic, roughness) * radiance;
+        color += evaluateBrdf(N, V, L, albedo.rgb, metallic, roughness, dielectricF0, m.specularWeight) * radiance;
     }
     // A sky/ground hemisphere stands in for indirect light until VXGI replaces this term:
     // diffuse sees it along N, the specular lobe along the reflected view ray.
-    vec3 f0 = mix(vec3(0.04), albedo.rgb, metallic);
+    vec3 f0 = mix(dielectricF0, albedo.rgb, metallic);
     vec3 R = reflect(-V, N);
     vec3 ambientDiffuse = mix(uGroundAmbient, uSkyAmbient, N.y * 0.5 + 0.5);
     vec3 ambientSpecular = mix(uGroundAmbient, uSkyAmbient, smoothstep(-0.2, 0.2, R.y));

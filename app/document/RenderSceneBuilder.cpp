@@ -30,6 +30,10 @@ shared::GpuMaterial toGpu(const Material& m)
     g.alphaMode = m.alphaMode == AlphaMode::Mask ? ALPHA_MASK : m.alphaMode == AlphaMode::Blend ? ALPHA_BLEND : ALPHA_OPAQUE;
     g.alphaCutoff = m.alphaCutoff;
     g.doubleSided = m.doubleSided ? 1 : 0;
+    g.unlit = m.unlit ? 1 : 0;
+    glm::vec3 specular = m.specular ? m.specular->colorFactor * m.specular->factor : glm::vec3(1.0f);
+    g.specularIor = glm::vec4(specular, m.ior.value_or(1.5f));
+    g.specularWeight = m.specular ? m.specular->factor : 1.0f;
     const TextureRef* refs[TEXTURE_SLOT_COUNT] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
                                                     &m.occlusionTexture, &m.emissiveTexture};
     for (int i = 0; i < TEXTURE_SLOT_COUNT; ++i) {

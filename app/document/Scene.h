@@ -55,7 +55,47 @@ struct TextureRef
 
 enum class AlphaMode { Opaque, Mask, Blend };
 
-/// glTF metallic-roughness material (plus emissive strength).
+/// KHR_materials_transmission: thin-walled or (with volume) refractive transmission.
+struct MaterialTransmission
+{
+    float factor = 0.0f;
+    TextureRef texture; ///< R channel
+    bool operator==(const MaterialTransmission&) const = default;
+};
+
+/// KHR_materials_volume: the medium behind a transmissive surface.
+struct MaterialVolume
+{
+    float thicknessFactor = 0.0f;
+    TextureRef thicknessTexture;   ///< G channel
+    float attenuationDistance = 0.0f; ///< 0 = infinite, the extension's default
+    glm::vec3 attenuationColor{1.0f};
+    bool operator==(const MaterialVolume&) const = default;
+};
+
+/// KHR_materials_specular: strength and colour of the dielectric specular lobe.
+struct MaterialSpecular
+{
+    float factor = 1.0f;
+    TextureRef texture;      ///< A channel
+    glm::vec3 colorFactor{1.0f};
+    TextureRef colorTexture; ///< RGB, sRGB
+    bool operator==(const MaterialSpecular&) const = default;
+};
+
+/// KHR_materials_clearcoat: a second, smooth specular layer.
+struct MaterialClearcoat
+{
+    float factor = 0.0f;
+    TextureRef texture;
+    float roughnessFactor = 0.0f;
+    TextureRef roughnessTexture;
+    TextureRef normalTexture;
+    bool operator==(const MaterialClearcoat&) const = default;
+};
+
+/// glTF metallic-roughness material with the PBR extensions Lucent keeps. An extension is
+/// present in the file exactly when its optional member is set.
 struct Material
 {
     std::string name;
@@ -74,6 +114,12 @@ struct Material
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
+    std::optional<float> ior; ///< KHR_materials_ior (1.5 when absent)
+    std::optional<MaterialTransmission> transmission;
+    std::optional<MaterialVolume> volume;
+    std::optional<MaterialSpecular> specular;
+    std::optional<MaterialClearcoat> clearcoat;
+    bool unlit = false; ///< KHR_materials_unlit
     bool operator==(const Material&) const = default;
 };
 

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace lucent {
@@ -136,6 +137,71 @@ bool setTextureInfo(Info& t, const TextureRef& r)
 
 std::vector<double> toDoubles(const float* p, int n) { return std::vector<double>(p, p + n); }
 
+tinygltf::Value number(double v) { return tinygltf::Value(v); }
+tinygltf::Value vec3Value(const glm::vec3& v)
+{
+    return tinygltf::Value(tinygltf::Value::Array{number(v.x), number(v.y), number(v.z)});
+}
+
+/// A textureInfo object for a texture inside an extension; false when the slot is empty.
+bool textureValue(const TextureRef& r, tinygltf::Value::Object& parent, const char* key, bool* usesTransform)
+{
+    if (!r.valid())
+        return false;
+    tinygltf::TextureInfo info;
+    *usesTransform |= setTextureInfo(info, r);
+    tinygltf::Value::Object o;
+    o["index"] = tinygltf::Value(info.index);
+    if (info.texCoord != 0)
+        o["texCoord"] = tinygltf::Value(info.texCoord);
+    if (!info.extensions.empty())
+        o["extensions"] = tinygltf::Value(tinygltf::Value::Object(info.extensions.begin(), info.extensions.end()));
+    parent[key] = tinygltf::Value(o);
+    return true;
+}
+
+/// KHR_materials_ior, _transmission, _volume, _specular, _clearcoat and _unlit; adds the names
+/// used to `used`.
+void writeMaterialExtensions(const Material& m, tinygltf::Material& t, std::set<std::string>& used, bool* usesTransform)
+{
+    auto put = [&](const char* name, tinygltf::Value::Object o) {
+        t.extensions[name] = tinygltf::Value(o);
+        used.insert(name);
+    };
+    if (m.ior)
+        put("KHR_materials_ior", {{"ior", number(*m.ior)}});
+    if (m.transmission) {
+        tinygltf::Value::Object o{{"transmissionFactor", number(m.transmission->factor)}};
+        textureValue(m.transmission->texture, o, "transmissionTexture", usesTransform);
+        put("KHR_materials_transmission", o);
+    }
+    if (m.volume) {
+        tinygltf::Value::Object o{{"thicknessFactor", number(m.volume->thicknessFactor)},
+                                  {"attenuationColor", vec3Value(m.volume->attenuationColor)}};
+        if (m.volume->attenuationDistance > 0.0f)
+            o["attenuationDistance"] = number(m.volume->attenuationDistance);
+        textureValue(m.volume->thicknessTexture, o, "thicknessTexture", usesTransform);
+        put("KHR_materials_volume", o);
+    }
+    if (m.specular) {
+        tinygltf::Value::Object o{{"specularFactor", number(m.specular->factor)},
+                                  {"specularColorFactor", vec3Value(m.specular->colorFactor)}};
+        textureValue(m.specular->texture, o, "specularTexture", usesTransform);
+        textureValue(m.specular->colorTexture, o, "specularColorTexture", usesTransform);
+        put("KHR_materials_specular", o);
+    }
+    if (m.clearcoat) {
+        tinygltf::Value::Object o{{"clearcoatFactor", number(m.clearcoat->factor)},
+                                  {"clearcoatRoughnessFactor", number(m.clearcoat->roughnessFactor)}};
+        textureValue(m.clearcoat->texture, o, "clearcoatTexture", usesTransform);
+        textureValue(m.clearcoat->roughnessTexture, o, "clearcoatRoughnessTexture", usesTransform);
+        textureValue(m.clearcoat->normalTexture, o, "clearcoatNormalTexture", usesTransform);
+        put("KHR_materials_clearcoat", o);
+    }
+    if (m.unlit)
+        put("KHR_materials_unlit", {});
+}
+
 /// A URI we can write under the output folder: relative, no "..", no scheme.
 bool safeRelativeUri(const std::string& uri)
 {
@@ -167,6 +233,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
     BufferWriter writer(model);
     bool usesEmissiveStrength = false;
     bool usesTextureTransform = false;
+    std::set<std::string> materialExtensions;
 
     // Images: embedded in .glb; files beside a .gltf (their bytes unchanged).
     std::vector<std::pair<fs::path, std::shared_ptr<const std::vector<std::uint8_t>>>> imageFiles;
@@ -231,6 +298,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
             t.extensions["KHR_materials_emissive_strength"] = tinygltf::Value(o);
             usesEmissiveStrength = true;
         }
+        writeMaterialExtensions(m, t, materialExtensions, &usesTextureTransform);
         model.materials.push_back(t);
     }
     for (const Mesh& mesh : scene.meshes) {
@@ -390,6 +458,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         model.extensionsUsed.push_back("KHR_materials_emissive_strength");
     if (usesTextureTransform)
         model.extensionsUsed.push_back("KHR_texture_transform");
+    model.extensionsUsed.insert(model.extensionsUsed.end(), materialExtensions.begin(), materialExtensions.end());
     if (model.buffers[0].data.empty())
         model.buffers.clear();
 

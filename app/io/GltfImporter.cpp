@@ -95,6 +95,56 @@ glm::vec4 vec4Or(const std::vector<double>& v, glm::vec4 fallback)
     return fallback;
 }
 
+/// A textureInfo object inside an extension ({index, texCoord, extensions}).
+TextureRef extensionTexture(const tinygltf::Value& ext, const char* key, int textureCount,
+                            std::vector<std::string>& warnings)
+{
+    if (!ext.IsObject() || !ext.Has(key) || !ext.Get(key).IsObject())
+        return {};
+    const tinygltf::Value& t = ext.Get(key);
+    tinygltf::ExtensionMap nested;
+    if (t.Has("extensions") && t.Get("extensions").IsObject())
+        for (const std::string& k : t.Get("extensions").Keys())
+            nested[k] = t.Get("extensions").Get(k);
+    return textureRef(int(numberOr(t, "index", -1)), int(numberOr(t, "texCoord", 0)), nested, textureCount, warnings);
+}
+
+glm::vec3 vec3Or(const tinygltf::Value& v, const char* key, glm::vec3 fallback)
+{
+    if (!v.IsObject() || !v.Has(key) || !v.Get(key).IsArray() || v.Get(key).ArrayLen() < 3)
+        return fallback;
+    const tinygltf::Value& a = v.Get(key);
+    return glm::vec3(float(a.Get(0).GetNumberAsDouble()), float(a.Get(1).GetNumberAsDouble()),
+                     float(a.Get(2).GetNumberAsDouble()));
+}
+
+/// KHR_materials_ior, _transmission, _volume, _specular, _clearcoat and _unlit.
+void readMaterialExtensions(const tinygltf::Material& src, Material& m, int textureCount,
+                            std::vector<std::string>& warnings)
+{
+    auto ext = [&](const char* name) -> const tinygltf::Value* {
+        auto it = src.extensions.find(name);
+        return it == src.extensions.end() ? nullptr : &it->second;
+    };
+    auto tex = [&](const tinygltf::Value& v, const char* key) { return extensionTexture(v, key, textureCount, warnings); };
+    if (const auto* e = ext("KHR_materials_ior"))
+        m.ior = float(numberOr(*e, "ior", 1.5));
+    if (const auto* e = ext("KHR_materials_transmission"))
+        m.transmission = MaterialTransmission{float(numberOr(*e, "transmissionFactor", 0.0)), tex(*e, "transmissionTexture")};
+    if (const auto* e = ext("KHR_materials_volume"))
+        m.volume = MaterialVolume{float(numberOr(*e, "thicknessFactor", 0.0)), tex(*e, "thicknessTexture"),
+                                  float(numberOr(*e, "attenuationDistance", 0.0)),
+                                  vec3Or(*e, "attenuationColor", glm::vec3(1.0f))};
+    if (const auto* e = ext("KHR_materials_specular"))
+        m.specular = MaterialSpecular{float(numberOr(*e, "specularFactor", 1.0)), tex(*e, "specularTexture"),
+                                      vec3Or(*e, "specularColorFactor", glm::vec3(1.0f)), tex(*e, "specularColorTexture")};
+    if (const auto* e = ext("KHR_materials_clearcoat"))
+        m.clearcoat = MaterialClearcoat{float(numberOr(*e, "clearcoatFactor", 0.0)), tex(*e, "clearcoatTexture"),
+                                        float(numberOr(*e, "clearcoatRoughnessFactor", 0.0)),
+                                        tex(*e, "clearcoatRoughnessTexture"), tex(*e, "clearcoatNormalTexture")};
+    m.unlit = ext("KHR_materials_unlit") != nullptr;
+}
+
 Material convertMaterial(const tinygltf::Material& src, int textureCount, std::vector<std::string>& warnings)
 {
     Material m;
@@ -141,6 +191,7 @@ Material convertMaterial(const tinygltf::Material& src, int textureCount, std::v
         m.roughnessFactor = float(1.0 - numberOr(sg, "glossinessFactor", 1.0));
         m.metallicRoughnessTexture = {};
     }
+    readMaterialExtensions(src, m, textureCount, warnings);
     return m;
 }
 
@@ -346,6 +397,9 @@ const std::vector<std::string>& GltfImporter::supportedExtensions()
         "KHR_lights_punctual",       "KHR_materials_emissive_strength", "KHR_texture_transform",
         "KHR_mesh_quantization",     "KHR_draco_mesh_compression",
         "KHR_materials_pbrSpecularGlossiness", // converted to metallic-roughness on import
+        "KHR_materials_ior",         "KHR_materials_specular",          "KHR_materials_unlit",
+        // Kept and saved; the path tracer (#5) renders them, the rasterizer approximates.
+        "KHR_materials_transmission", "KHR_materials_volume",           "KHR_materials_clearcoat",
     };
     return list;
 }

@@ -6,11 +6,13 @@
 
 namespace lucent {
 
-static_assert(sizeof(shared::GpuMaterial) == 256, "GpuMaterial must match std430 layout");
+static_assert(sizeof(shared::GpuMaterial) == 272, "GpuMaterial must match std430 layout");
 static_assert(offsetof(shared::GpuMaterial, metallic) == 32);
 static_assert(offsetof(shared::GpuMaterial, doubleSided) == 76);
 static_assert(offsetof(shared::GpuMaterial, uvSets) == 80);
 static_assert(offsetof(shared::GpuMaterial, uvTransform) == 96);
+static_assert(offsetof(shared::GpuMaterial, specularIor) == 256);
+static_assert(offsetof(shared::GpuMaterial, specularWeight) == 88);
 static_assert(sizeof(shared::GpuLight) == 64, "GpuLight must match std430 layout");
 static_assert(offsetof(shared::GpuLight, cone) == 48);
 

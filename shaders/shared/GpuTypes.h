@@ -21,7 +21,7 @@ SHARED_BEGIN
 #define TEXTURE_SLOT_EMISSIVE 4
 #define TEXTURE_SLOT_COUNT 5
 
-/// One material, 256 bytes. Texture fields are slots into the renderer's texture table, -1 = none.
+/// One material, 272 bytes. Texture fields are slots into the renderer's texture table, -1 = none.
 struct GpuMaterial
 {
     vec4 baseColorFactor;
@@ -39,11 +39,12 @@ struct GpuMaterial
     float alphaCutoff;
     int doubleSided;
     int uvSets;   // bit i set: texture slot i samples TEXCOORD_1, else TEXCOORD_0
-    int pad0;
-    int pad1;
+    int unlit;    // KHR_materials_unlit: output the base colour as is
+    float specularWeight; // KHR_materials_specular factor: the dielectric lobe's F90
     int pad2;
     // KHR_texture_transform per slot: rows of the 2x3 affine map, uv' = (dot(r0.xyz, uv1), dot(r1.xyz, uv1))
     vec4 uvTransform[TEXTURE_SLOT_COUNT * 2];
+    vec4 specularIor; // rgb = KHR_materials_specular colour * factor, a = KHR_materials_ior
 };
 
 /// One punctual light in world space, 64 bytes.

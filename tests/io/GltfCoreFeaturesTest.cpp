@@ -5,6 +5,7 @@
 #include "io/GltfImporter.h"
 
 #include <QBuffer>
+#include <QFileInfo>
 #include <QImage>
 #include <QTemporaryDir>
 #include <QTest>
@@ -98,6 +99,41 @@ private slots:
         // A supported required extension opens.
         r = loadText(dir, extensionsGltf("\"KHR_mesh_quantization\"", "\"KHR_mesh_quantization\""));
         QVERIFY2(r.ok, r.error.c_str());
+    }
+
+    void materialExtensionsSurviveASave()
+    {
+        QTemporaryDir dir;
+        ImportResult r = loadText(dir, materialExtensionsGltf());
+        QVERIFY2(r.ok, r.error.c_str());
+        QVERIFY(r.warnings.empty());
+        const Material& coat = r.scene.materials[0];
+        QVERIFY(coat.clearcoat && coat.ior && coat.specular && !coat.unlit);
+        QCOMPARE(coat.clearcoat->factor, 0.8f);
+        QCOMPARE(*coat.ior, 1.33f);
+        QCOMPARE(coat.specular->colorFactor, glm::vec3(1.0f, 0.5f, 0.25f));
+        QVERIFY(r.scene.materials[1].unlit);
+        QVERIFY(!r.scene.materials[1].transmission && !r.scene.materials[1].ior);
+        std::string err = GltfExporter::save(r.scene, dir.filePath("m.glb").toStdString());
+        QVERIFY2(err.empty(), err.c_str());
+        ImportResult again = GltfImporter::load(dir.filePath("m.glb").toStdString());
+        QVERIFY(again.ok);
+        QVERIFY(again.scene.materials == r.scene.materials);
+    }
+
+    void iridescentDishTransmissionAndVolume()
+    {
+        QString f = QStringLiteral(LUCENT_SCENES_DIR "/iridescent-dish/IridescentDishWithOlives.glb");
+        if (!QFileInfo::exists(f))
+            QSKIP("iridescent-dish not present");
+        ImportResult r = GltfImporter::load(f.toStdString());
+        QVERIFY(r.ok);
+        bool glass = false;
+        for (const Material& m : r.scene.materials)
+            glass |= m.transmission && m.transmission->factor > 0.0f && m.volume && m.volume->thicknessFactor > 0.0f && m.ior;
+        QVERIFY2(glass, "no transmissive volume material read");
+        for (const std::string& w : r.warnings)
+            QVERIFY2(w.find("not supported") == std::string::npos, w.c_str());
     }
 
     void texCoord1ColorAndTextureTransform()

@@ -169,3 +169,20 @@ std::string firstDifference(const lucent::Scene& a, const lucent::Scene& b)
     return "node structure";
 }
 
+
+std::string materialExtensionsGltf()
+{
+    GltfBlob b = triangleBlob();
+    return R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_clearcoat","KHR_materials_unlit",
+        "KHR_materials_ior","KHR_materials_specular"],
+      "scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+      "materials":[{"name":"coat","extensions":{
+          "KHR_materials_clearcoat":{"clearcoatFactor":0.8,"clearcoatRoughnessFactor":0.1},
+          "KHR_materials_ior":{"ior":1.33},
+          "KHR_materials_specular":{"specularFactor":0.5,"specularColorFactor":[1,0.5,0.25]}}},
+        {"name":"flat","extensions":{"KHR_materials_unlit":{}}}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0},{"attributes":{"POSITION":0},"material":1}]}],
+      "buffers":[{"byteLength":36,"uri":")" + b.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteLength":36}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})";
+}

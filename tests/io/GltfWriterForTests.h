@@ -51,6 +51,8 @@ std::string extensionsGltf(const std::string& used, const std::string& required)
 /// A triangle with TEXCOORD_1, RGB u8 COLOR_0 and a base colour texture with KHR_texture_transform.
 std::string texturedAttributesGltf(const std::string& pngDataUri);
 
+/// Two materials: clearcoat + ior + specular, and unlit.
+std::string materialExtensionsGltf();
 /// Names the first part of two scenes that differs, so a failing round trip says what broke.
 std::string firstDifference(const lucent::Scene& a, const lucent::Scene& b);
 

@@ -136,6 +136,37 @@ private slots:
         }
     }
 
+    void zeroSpecularIsExactlyLambert()
+    {
+        // KHR_materials_specular with factor 0 leaves a pure Lambert floor: L = 0.5 / pi * cos / d^2
+        // exactly (the comparison PEERS.md prescribes against Cycles' Diffuse BSDF).
+        Scene s = floorScene();
+        s.materials[0].specular = MaterialSpecular{0.0f};
+        s.lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 1.0f});
+        s.nodes[addNode(s, "bulb", {0, 1, 0})].light = 0;
+        std::vector<float> img = renderTop(s);
+        for (glm::vec2 p : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1.2f, 1.2f)}) {
+            glm::vec3 w;
+            float got = radianceAt(img, p.x, p.y, &w);
+            float d = glm::length(glm::vec3(0, 1, 0) - w);
+            float expected = 0.5f / 3.14159265f * (1.0f / d) / (d * d);
+            qInfo("at (%.2f, %.2f): %.5f, Lambert %.5f", w.x, w.z, got, expected);
+            QVERIFY2(std::abs(got - expected) < 0.005f * expected, qPrintable(QString("%1 vs %2").arg(got).arg(expected)));
+        }
+    }
+
+    void unlitShowsTheBaseColour()
+    {
+        Scene s = floorScene();
+        s.materials[0].unlit = true;
+        s.materials[0].baseColorFactor = glm::vec4(0.2f, 0.4f, 0.6f, 1.0f);
+        s.lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 50.0f});
+        s.nodes[addNode(s, "bulb", {0, 1, 0})].light = 0;
+        std::vector<float> img = renderTop(s);
+        std::size_t c = (std::size_t(kSize / 2) * kSize + kSize / 2) * 4;
+        QVERIFY(std::abs(img[c] - 0.2f) < 1e-3f && std::abs(img[c + 1] - 0.4f) < 1e-3f && std::abs(img[c + 2] - 0.6f) < 1e-3f);
+    }
+
     void directionalLightShadows()
     {
         // A box floating 1 m up; a sun at 45 degrees casts its shadow 1 m towards +x.
