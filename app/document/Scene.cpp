@@ -192,7 +192,7 @@ bool Scene::equivalent(const Scene& o) const
         const Node& x = *node(a);
         const Node& y = *o.node(b);
         if (x.name != y.name || !(x.transform == y.transform) || x.mesh != y.mesh || x.skin != y.skin ||
-            x.weights != y.weights || x.camera != y.camera || x.light != y.light ||
+            x.weights != y.weights || x.extras != y.extras || x.camera != y.camera || x.light != y.light ||
             x.children.size() != y.children.size())
             return false;
         pair[a] = b;

@@ -120,6 +120,7 @@ struct Material
     std::optional<MaterialSpecular> specular;
     std::optional<MaterialClearcoat> clearcoat;
     bool unlit = false; ///< KHR_materials_unlit
+    std::string extras; ///< glTF "extras" as JSON text, written back verbatim
     bool operator==(const Material&) const = default;
 };
 
@@ -195,6 +196,7 @@ struct Mesh
     std::string name;
     std::vector<Primitive> primitives;
     std::vector<float> weights; ///< default morph weights, one per target
+    std::string extras; ///< glTF "extras" as JSON text, written back verbatim
     std::size_t triangleCount() const;
     bool operator==(const Mesh&) const = default;
 };
@@ -209,6 +211,7 @@ struct Camera
     float znear = 0.05f;
     float zfar = 0.0f;        ///< 0 = infinite
     float xmag = 1.0f, ymag = 1.0f;
+    std::string extras; ///< glTF "extras" as JSON text, written back verbatim
     bool operator==(const Camera&) const = default;
 };
 
@@ -223,6 +226,7 @@ struct Light
     float range = 0.0f;     ///< 0 = infinite
     float innerConeAngle = 0.0f;
     float outerConeAngle = 0.7853982f;
+    std::string extras; ///< glTF "extras" as JSON text, written back verbatim
     bool operator==(const Light&) const = default;
 };
 
@@ -279,6 +283,7 @@ struct Node
     int light = -1;
     NodeId parent = kNoNode;
     std::vector<NodeId> children;
+    std::string extras; ///< glTF "extras" as JSON text, written back verbatim
     bool operator==(const Node&) const = default;
 };
 

@@ -138,6 +138,40 @@ bool setTextureInfo(Info& t, const TextureRef& r)
 std::vector<double> toDoubles(const float* p, int n) { return std::vector<double>(p, p + n); }
 
 tinygltf::Value number(double v) { return tinygltf::Value(v); }
+
+/// JSON text (as imported into the document's `extras`) back into tinygltf's value tree.
+tinygltf::Value toValue(const nlohmann::json& j)
+{
+    switch (j.type()) {
+    case nlohmann::json::value_t::object: {
+        tinygltf::Value::Object o;
+        for (auto it = j.begin(); it != j.end(); ++it)
+            o[it.key()] = toValue(it.value());
+        return tinygltf::Value(o);
+    }
+    case nlohmann::json::value_t::array: {
+        tinygltf::Value::Array a;
+        for (const auto& x : j)
+            a.push_back(toValue(x));
+        return tinygltf::Value(a);
+    }
+    case nlohmann::json::value_t::string: return tinygltf::Value(j.get<std::string>());
+    case nlohmann::json::value_t::boolean: return tinygltf::Value(j.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned: return tinygltf::Value(int(j.get<std::int64_t>()));
+    case nlohmann::json::value_t::number_float: return tinygltf::Value(j.get<double>());
+    default: return tinygltf::Value();
+    }
+}
+
+/// Extras that do not parse are dropped rather than written broken.
+tinygltf::Value extrasValue(const std::string& text)
+{
+    if (text.empty())
+        return tinygltf::Value();
+    auto j = nlohmann::json::parse(text, nullptr, false);
+    return j.is_discarded() ? tinygltf::Value() : toValue(j);
+}
 tinygltf::Value vec3Value(const glm::vec3& v)
 {
     return tinygltf::Value(tinygltf::Value::Array{number(v.x), number(v.y), number(v.z)});
@@ -299,6 +333,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
             usesEmissiveStrength = true;
         }
         writeMaterialExtensions(m, t, materialExtensions, &usesTextureTransform);
+        t.extras = extrasValue(m.extras);
         model.materials.push_back(t);
     }
     for (const Mesh& mesh : scene.meshes) {
@@ -338,6 +373,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
             t.primitives.push_back(tp);
         }
         t.weights.assign(mesh.weights.begin(), mesh.weights.end());
+        t.extras = extrasValue(mesh.extras);
         model.meshes.push_back(t);
     }
     for (const Camera& c : scene.cameras) {
@@ -356,6 +392,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
             t.perspective.znear = c.znear;
             t.perspective.zfar = c.zfar;
         }
+        t.extras = extrasValue(c.extras);
         model.cameras.push_back(t);
     }
     for (const Light& l : scene.lights) {
@@ -367,6 +404,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         t.range = l.range;
         t.spot.innerConeAngle = l.innerConeAngle;
         t.spot.outerConeAngle = l.outerConeAngle;
+        t.extras = extrasValue(l.extras);
         model.lights.push_back(t);
     }
 
@@ -380,6 +418,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         t.mesh = n.mesh;
         t.camera = n.camera;
         t.skin = n.skin;
+        t.extras = extrasValue(n.extras);
         t.weights.assign(n.weights.begin(), n.weights.end());
         const Transform& tr = n.transform;
         if (tr.translation != glm::vec3(0.0f))

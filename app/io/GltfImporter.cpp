@@ -6,6 +6,7 @@
 #include "TangentGenerator.h"
 
 #include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
@@ -48,6 +49,16 @@ bool loadImage(tinygltf::Image* image, const int index, std::string*, std::strin
 }
 
 // ---- helpers ---------------------------------------------------------------------------------
+
+/// Extras as canonical JSON text (sorted keys, no whitespace), so a saved and reopened file
+/// compares equal whatever formatting it came with.
+std::string normalizedJson(const std::string& text)
+{
+    if (text.empty())
+        return {};
+    auto j = nlohmann::json::parse(text, nullptr, false);
+    return j.is_discarded() || j.is_null() ? std::string() : j.dump();
+}
 
 double numberOr(const tinygltf::Value& v, const char* key, double fallback)
 {
@@ -192,6 +203,7 @@ Material convertMaterial(const tinygltf::Material& src, int textureCount, std::v
         m.metallicRoughnessTexture = {};
     }
     readMaterialExtensions(src, m, textureCount, warnings);
+    m.extras = normalizedJson(src.extras_json_string);
     return m;
 }
 
@@ -424,6 +436,7 @@ ImportResult GltfImporter::load(const std::string& path)
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(access.callbacks());
     loader.SetImageLoader(loadImage, &sink);
+    loader.SetStoreOriginalJSONForExtrasAndExtensions(true); // extras are kept as JSON text
     tinygltf::Model model;
     std::string err, warn;
     const std::string baseDir = fs::absolute(path).parent_path().string();
@@ -509,6 +522,7 @@ ImportResult GltfImporter::load(const std::string& path)
         }
         for (double w : model.meshes[mi].weights)
             mesh.weights.push_back(float(w));
+        mesh.extras = normalizedJson(model.meshes[mi].extras_json_string);
         scene.meshes.push_back(std::move(mesh));
     }
 
@@ -528,6 +542,7 @@ ImportResult GltfImporter::load(const std::string& path)
             cam.znear = float(c.perspective.znear);
             cam.zfar = float(c.perspective.zfar);
         }
+        cam.extras = normalizedJson(c.extras_json_string);
         scene.cameras.push_back(cam);
     }
     for (const tinygltf::Light& l : model.lights) {
@@ -540,6 +555,7 @@ ImportResult GltfImporter::load(const std::string& path)
         light.range = float(l.range);
         light.innerConeAngle = float(l.spot.innerConeAngle);
         light.outerConeAngle = float(l.spot.outerConeAngle);
+        light.extras = normalizedJson(l.extras_json_string);
         scene.lights.push_back(light);
     }
 
@@ -568,6 +584,7 @@ ImportResult GltfImporter::load(const std::string& path)
             int l = int(numberOr(it->second, "light", -1));
             n.light = l >= 0 && l < int(scene.lights.size()) ? l : -1;
         }
+        n.extras = normalizedJson(src.extras_json_string);
         n.parent = parent;
         scene.nodes[n.id] = n;
         (parent == kNoNode ? scene.roots : scene.nodes[parent].children).push_back(n.id);

@@ -119,6 +119,11 @@ private slots:
         ImportResult again = GltfImporter::load(dir.filePath("m.glb").toStdString());
         QVERIFY(again.ok);
         QVERIFY(again.scene.materials == r.scene.materials);
+        // Extras survive, as canonical JSON.
+        QCOMPARE(r.scene.materials[0].extras, std::string("{\"author\":\"someone\"}"));
+        const Node& n = again.scene.nodes.begin()->second;
+        QCOMPARE(n.extras, std::string("{\"lod\":[1,2.5],\"ok\":true,\"tag\":\"hero\"}"));
+        QVERIFY(again.scene.equivalent(r.scene));
     }
 
     void iridescentDishTransmissionAndVolume()

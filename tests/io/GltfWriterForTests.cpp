@@ -175,8 +175,8 @@ std::string materialExtensionsGltf()
     GltfBlob b = triangleBlob();
     return R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_clearcoat","KHR_materials_unlit",
         "KHR_materials_ior","KHR_materials_specular"],
-      "scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
-      "materials":[{"name":"coat","extensions":{
+      "scenes":[{"nodes":[0]}],"nodes":[{"mesh":0,"extras":{"tag":"hero", "lod" : [1, 2.5], "ok": true}}],
+      "materials":[{"name":"coat","extras":{"author":"someone"},"extensions":{
           "KHR_materials_clearcoat":{"clearcoatFactor":0.8,"clearcoatRoughnessFactor":0.1},
           "KHR_materials_ior":{"ior":1.33},
           "KHR_materials_specular":{"specularFactor":0.5,"specularColorFactor":[1,0.5,0.25]}}},
