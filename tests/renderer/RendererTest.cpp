@@ -106,6 +106,23 @@ class RendererTest : public QObject
         return m_renderer->readLinear();
     }
 
+    /// A 1 cd point light 1 m above the 0.5-albedo floor: L = 0.5 / pi * cos(theta) / d^2
+    /// at each floor point, within `tolerance` (relative).
+    void checkPointLitFloor(Scene s, const std::vector<glm::vec2>& points, float tolerance)
+    {
+        s.lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 1.0f});
+        s.nodes[addNode(s, "bulb", {0, 1, 0})].light = 0;
+        std::vector<float> img = renderTop(s);
+        for (glm::vec2 p : points) {
+            glm::vec3 w;
+            float got = radianceAt(img, p.x, p.y, &w);
+            float d = glm::length(glm::vec3(0, 1, 0) - w);
+            float expected = 0.5f / 3.14159265f * (1.0f / d) / (d * d);
+            qInfo("at (%.2f, %.2f): %.5f, Lambert %.5f", w.x, w.z, got, expected);
+            QVERIFY2(std::abs(got - expected) < tolerance * expected, qPrintable(QString("%1 vs %2").arg(got).arg(expected)));
+        }
+    }
+
 private slots:
     void initTestCase()
     {
@@ -120,39 +137,17 @@ private slots:
 
     void pointLightGivesInverseSquareLambertRadiance()
     {
-        // 1 cd point light 1 m above a 0.5-albedo floor: L = 0.5 / pi * cos(theta) / d^2.
-        Scene s = floorScene();
-        s.lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 1.0f});
-        s.nodes[addNode(s, "bulb", {0, 1, 0})].light = 0;
-        std::vector<float> img = renderTop(s);
-        for (glm::vec2 p : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, -1.5f), glm::vec2(1.2f, 1.2f)}) {
-            glm::vec3 w;
-            float got = radianceAt(img, p.x, p.y, &w);
-            float d = glm::length(glm::vec3(0, 1, 0) - w);
-            float expected = 0.5f / 3.14159265f * (1.0f / d) / (d * d);
-            qInfo("at (%.2f, %.2f): %.5f, Lambert %.5f", w.x, w.z, got, expected);
-            // GGX adds a little specular and Fresnel takes a little diffuse: within 5%.
-            QVERIFY2(std::abs(got - expected) < 0.05f * expected, qPrintable(QString("radiance %1 vs %2").arg(got).arg(expected)));
-        }
+        // GGX adds a little specular and Fresnel takes a little diffuse: within 5% of Lambert.
+        checkPointLitFloor(floorScene(), {{0, 0}, {1, 0}, {0, -1.5f}, {1.2f, 1.2f}}, 0.05f);
     }
 
     void zeroSpecularIsExactlyLambert()
     {
-        // KHR_materials_specular with factor 0 leaves a pure Lambert floor: L = 0.5 / pi * cos / d^2
-        // exactly (the comparison PEERS.md prescribes against Cycles' Diffuse BSDF).
+        // KHR_materials_specular with factor 0 leaves a pure Lambert floor, exact to half-float
+        // precision (the comparison PEERS.md prescribes against Cycles' Diffuse BSDF).
         Scene s = floorScene();
         s.materials[0].specular = MaterialSpecular{0.0f};
-        s.lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 1.0f});
-        s.nodes[addNode(s, "bulb", {0, 1, 0})].light = 0;
-        std::vector<float> img = renderTop(s);
-        for (glm::vec2 p : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1.2f, 1.2f)}) {
-            glm::vec3 w;
-            float got = radianceAt(img, p.x, p.y, &w);
-            float d = glm::length(glm::vec3(0, 1, 0) - w);
-            float expected = 0.5f / 3.14159265f * (1.0f / d) / (d * d);
-            qInfo("at (%.2f, %.2f): %.5f, Lambert %.5f", w.x, w.z, got, expected);
-            QVERIFY2(std::abs(got - expected) < 0.005f * expected, qPrintable(QString("%1 vs %2").arg(got).arg(expected)));
-        }
+        checkPointLitFloor(s, {{0, 0}, {1, 0}, {1.2f, 1.2f}}, 0.005f);
     }
 
     void unlitShowsTheBaseColour()
