@@ -91,8 +91,12 @@ Autosave::Autosave(Document* document, QObject* parent)
             onTimeout();
     });
     connect(m_document, &Document::modifiedChanged, this, &Autosave::onModifiedChanged);
-    // Every mutation emits changed(), names included; sceneReset comes with one too.
-    connect(m_document, &Document::changed, this, [this] { m_pending = true; });
+    // Every mutation emits changed(), names included; sceneReset comes with one too. Playback
+    // (ChangePose) changes no saved data: a slot written before it is still current.
+    connect(m_document, &Document::changed, this, [this](ChangeFlags what) {
+        if (what & ~ChangePose)
+            m_pending = true;
+    });
     if (m_document->isModified())
         onModifiedChanged(true);
 }

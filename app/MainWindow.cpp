@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "AnimationControls.h"
 #include "Autosave.h"
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
@@ -9,7 +10,9 @@
 #include "commands/DeleteNodeCommand.h"
 #include "commands/DuplicateNodeCommand.h"
 #include "document/DefaultScene.h"
+#include "io/AssimpImporter.h"
 #include "io/GltfExporter.h"
+#include "io/SceneImporter.h"
 
 #include <QAction>
 #include <QApplication>
@@ -41,6 +44,13 @@ constexpr int kLayoutVersion = 1;
 const char* const kGeometryKey = "mainWindow/geometry";
 const char* const kStateKey = "mainWindow/state";
 const char* const kDirectoryKey = "mainWindow/lastDirectory";
+
+/// What GltfExporter writes, so what the document may keep as its file.
+bool isGltfPath(const QString& path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("gltf") || suffix == QLatin1String("glb");
+}
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -113,7 +123,7 @@ void MainWindow::createActions()
     m_open = new QAction(tr("&Open..."), this);
     m_open->setObjectName(QStringLiteral("actionOpen"));
     m_open->setShortcut(QKeySequence::Open);
-    m_open->setStatusTip(tr("Open a glTF scene"));
+    m_open->setStatusTip(tr("Open a glTF scene or import another 3D format"));
     connect(m_open, &QAction::triggered, this, &MainWindow::open);
 
     m_save = new QAction(tr("&Save"), this);
@@ -193,6 +203,10 @@ void MainWindow::createMenus()
     view->addSeparator();
     view->addAction(m_resetLayout);
 
+    m_animationMenu = menuBar()->addMenu(tr("&Animation"));
+    m_animationMenu->setObjectName(QStringLiteral("animationMenu"));
+    m_animationControls = new AnimationControls(m_document, m_animationMenu, this);
+
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Controls"), this, [this] {
         QMessageBox::information(
@@ -201,7 +215,8 @@ void MainWindow::createMenus()
                "<p><b>Fly:</b> hold the right mouse button and move the mouse; W/A/S/D move, "
                "Space rises, C sinks, Shift is faster, the wheel changes the speed.</p>"
                "<p><b>Orbit:</b> middle drag or Alt + left drag. <b>Dolly:</b> mouse wheel.</p>"
-               "<p><b>Gizmo:</b> W translate, E rotate, R scale; drag a handle.</p>"));
+               "<p><b>Gizmo:</b> W translate, E rotate, R scale; drag a handle.</p>"
+               "<p><b>Animation:</b> P plays or pauses, Shift+P rewinds.</p>"));
     });
     help->addAction(tr("&About Lucent"), this, [this] {
         QMessageBox::about(this, tr("About Lucent"),
@@ -223,6 +238,17 @@ void MainWindow::createStatusBar()
     m_drawCallLabel = addLabel(QStringLiteral("drawCallLabel"));
     m_triangleLabel = addLabel(QStringLiteral("triangleLabel"));
     m_nodeLabel = addLabel(QStringLiteral("nodeCountLabel"));
+    // Before the statistics: it changes width every tick, and the left end moves the least.
+    m_animationLabel = new QLabel(this);
+    m_animationLabel->setObjectName(QStringLiteral("animationLabel"));
+    m_animationLabel->setContentsMargins(6, 0, 6, 0);
+    m_animationLabel->hide();
+    statusBar()->insertPermanentWidget(0, m_animationLabel);
+    connect(m_animationControls, &AnimationControls::statusTextChanged, this,
+            [this](const QString& text) {
+                m_animationLabel->setText(text);
+                m_animationLabel->setVisible(!text.isEmpty());
+            });
     connect(m_viewport, &Viewport::frameRendered, this,
             [this](double ms, int drawCalls, qint64 triangles) {
                 const QLocale locale;
@@ -237,7 +263,10 @@ void MainWindow::createStatusBar()
 
 QString MainWindow::displayName() const
 {
-    const QString path = m_document->filePath();
+    // An imported file names the document although Save does not write to it.
+    QString path = m_document->filePath();
+    if (path.isEmpty())
+        path = m_document->importedFrom();
     return path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName();
 }
 
@@ -318,8 +347,9 @@ void MainWindow::open()
             .value(QLatin1String(kDirectoryKey),
                    QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
             .toString();
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open Scene"), start, tr("glTF scenes (*.gltf *.glb);;All files (*)"));
+    const QString filter = QString::fromStdString(SceneImporter::fileFilter()) +
+                           QStringLiteral(";;") + tr("All files (*)");
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), start, filter);
     if (path.isEmpty())
         return;
     settings.setValue(QLatin1String(kDirectoryKey), QFileInfo(path).absolutePath());
@@ -352,8 +382,13 @@ bool MainWindow::loadFile(const QString& path)
             m_recent->remove(path);
         return false;
     }
-    m_document->reset(std::move(result->scene), QFileInfo(path).absoluteFilePath());
-    m_recent->add(path);
+    // Another format is read, never written: the first Save asks for a glTF name beside it.
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (isGltfPath(path))
+        m_document->reset(std::move(result->scene), absolute);
+    else
+        m_document->reset(std::move(result->scene), QString(), absolute);
+    m_recent->add(path); // imports too: Open Recent re-imports them
     for (const std::string& warning : result->warnings)
         qWarning("%s: %s", qPrintable(name), warning.c_str());
     if (result->warnings.empty())
@@ -374,17 +409,26 @@ bool MainWindow::save()
     return saveFile(m_document->filePath());
 }
 
+QString MainWindow::suggestedSavePath() const
+{
+    if (!m_document->filePath().isEmpty())
+        return m_document->filePath();
+    const QFileInfo imported(m_document->importedFrom());
+    if (!m_document->importedFrom().isEmpty())
+        return imported.dir().filePath(imported.completeBaseName() + QStringLiteral(".gltf"));
+    const QString dir =
+        QSettings()
+            .value(QLatin1String(kDirectoryKey),
+                   QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+            .toString();
+    return QDir(dir).filePath(tr("Untitled") + QStringLiteral(".gltf"));
+}
+
 bool MainWindow::saveAs()
 {
-    QString start = m_document->filePath();
-    if (start.isEmpty()) {
-        const QString dir =
-            QSettings()
-                .value(QLatin1String(kDirectoryKey),
-                       QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
-                .toString();
-        start = QDir(dir).filePath(tr("Untitled") + QStringLiteral(".gltf"));
-    }
+    if (!m_interactive)
+        return false; // a file dialog would wait for an answer nobody gives
+    const QString start = suggestedSavePath();
     QFileDialog dialog(this, tr("Save Scene As"), start);
     dialog.setAcceptMode(QFileDialog::AcceptSave);
     const QString gltf = tr("glTF (*.gltf)"), glb = tr("Binary glTF (*.glb)");
@@ -539,8 +583,8 @@ QString MainWindow::sceneFileFromDrop(const QMimeData* mime)
         return {};
     for (const QUrl& url : mime->urls()) {
         const QString path = url.toLocalFile();
-        const QString suffix = QFileInfo(path).suffix().toLower();
-        if (!path.isEmpty() && (suffix == QLatin1String("gltf") || suffix == QLatin1String("glb")))
+        if (!path.isEmpty() &&
+            (isGltfPath(path) || AssimpImporter::canRead(QFile::encodeName(path).toStdString())))
             return path;
     }
     return {};

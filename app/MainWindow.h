@@ -1,7 +1,7 @@
 #pragma once
 // The editor window: the Viewport in the centre, Outliner / Inspector / Undo History docks,
-// File / Edit / View menus, unsaved-changes prompts, autosave and crash recovery, layout
-// persistence and the status bar.
+// File / Edit / View / Animation menus, unsaved-changes prompts, autosave and crash recovery,
+// layout persistence and the status bar.
 
 #include "document/Document.h"
 
@@ -15,6 +15,7 @@ class QUndoView;
 
 namespace lucent {
 
+class AnimationControls;
 class Autosave;
 class InspectorDock;
 class OutlinerDock;
@@ -36,24 +37,31 @@ public:
     QDockWidget* undoDock() const { return m_undoDock; }
     RecentFiles* recentFiles() const { return m_recent; }
     Autosave* autosave() const { return m_autosave; }
+    AnimationControls* animationControls() const { return m_animationControls; }
+    QMenu* animationMenu() const { return m_animationMenu; }
     QAction* undoAction() const { return m_undo; }
     QAction* redoAction() const { return m_redo; }
     QAction* deleteAction() const { return m_delete; }
     QAction* duplicateAction() const { return m_duplicate; }
 
     /// Interactive (the default): errors and questions are message boxes. Non-interactive (tests,
-    /// scripted use): errors are only recorded (lastError(), errorReported()) and the
-    /// unsaved-changes question is answered "Discard".
+    /// scripted use): errors are only recorded (lastError(), errorReported()), the
+    /// unsaved-changes question is answered "Discard" and Save As, having nobody to ask for a
+    /// name, saves nothing.
     void setInteractive(bool interactive) { m_interactive = interactive; }
     bool isInteractive() const { return m_interactive; }
     /// The last error reported to the user; empty when there was none.
     QString lastError() const { return m_lastError; }
 
-    /// Asks about unsaved changes, then loads `path`. On failure the error is reported and the
-    /// open document stays as it was. Returns whether the file is now open.
+    /// Asks about unsaved changes, then loads `path` (glTF, or any format Assimp reads: those
+    /// are imported, and the first Save asks where to write the glTF). On failure the error is
+    /// reported and the open document stays as it was. Returns whether the file is now open.
     bool openFile(const QString& path);
     /// Writes the document to `path` (.gltf or .glb) and makes it the document's file.
     bool saveFile(const QString& path);
+    /// Where Save As starts: the document's file; for an imported file the same folder and base
+    /// name with .gltf; else "Untitled.gltf" in the last folder used.
+    QString suggestedSavePath() const;
     /// For a start: when an editor that is no longer running left unsaved changes, asks whether
     /// to restore the newest (Discard deletes them). Asks nothing when non-interactive. Returns
     /// whether a restore happened.
@@ -97,7 +105,7 @@ private:
     void deleteSelected();
     void duplicateSelected();
     QString displayName() const;
-    /// The first .gltf/.glb among dropped URLs, or empty.
+    /// The first dropped local file that is glTF or a format Assimp reads, or empty.
     static QString sceneFileFromDrop(const QMimeData* mime);
 
     Document* m_document;
@@ -108,6 +116,8 @@ private:
     QUndoView* m_undoView = nullptr;
     RecentFiles* m_recent = nullptr;
     Autosave* m_autosave = nullptr;
+    AnimationControls* m_animationControls = nullptr;
+    QMenu* m_animationMenu = nullptr;
 
     QAction* m_new = nullptr;
     QAction* m_open = nullptr;
@@ -125,6 +135,7 @@ private:
     QLabel* m_drawCallLabel = nullptr;
     QLabel* m_triangleLabel = nullptr;
     QLabel* m_nodeLabel = nullptr;
+    QLabel* m_animationLabel = nullptr;
 
     bool m_interactive = true;
     bool m_loading = false;

@@ -1,5 +1,6 @@
 # Sources of the main window part of lucent_app (owned by the editor UI work).
 set(LUCENT_MAINWINDOW_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/AnimationControls.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Autosave.cpp
   ${CMAKE_CURRENT_LIST_DIR}/EditorMain.cpp
   ${CMAKE_CURRENT_LIST_DIR}/MainWindow.cpp

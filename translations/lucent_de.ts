@@ -58,14 +58,58 @@
     </message>
 </context>
 <context>
+    <name>lucent::AnimationControls</name>
+    <message>
+        <location filename="../app/AnimationControls.cpp" line="+15"/>
+        <location line="+83"/>
+        <source>&amp;Play</source>
+        <translation>&amp;Abspielen</translation>
+    </message>
+    <message>
+        <location line="-80"/>
+        <source>Play or pause the selected animation</source>
+        <translation>Die gewählte Animation abspielen oder anhalten</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Re&amp;wind</source>
+        <translation>Zu&amp;rückspulen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Go back to the start of the animation</source>
+        <translation>Zum Anfang der Animation zurückkehren</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>No animation</source>
+        <translation>Keine Animation</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Animation %1</source>
+        <translation>Animation %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1  t = %2 / %3 s</source>
+        <translation>%1  t = %2 / %3 s</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+</context>
+<context>
     <name>lucent::Autosave</name>
     <message>
-        <location filename="../app/Autosave.cpp" line="+149"/>
+        <location filename="../app/Autosave.cpp" line="+159"/>
         <source>Cannot create the recovery folder &quot;%1&quot;.</source>
         <translation>Der Wiederherstellungsordner „%1“ kann nicht angelegt werden.</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
@@ -121,7 +165,7 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+71"/>
+        <location filename="../app/MainWindow.cpp" line="+81"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
@@ -151,12 +195,7 @@
         <translation>Ö&amp;ffnen …</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Open a glTF scene</source>
-        <translation>Eine glTF-Szene öffnen</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+6"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
@@ -226,7 +265,7 @@
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+14"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -241,12 +280,7 @@
         <translation>Steuerung der Ansicht</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>&lt;p&gt;&lt;b&gt;Select:&lt;/b&gt; left click. &lt;b&gt;Frame selection:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fly:&lt;/b&gt; hold the right mouse button and move the mouse; W/A/S/D move, Space rises, C sinks, Shift is faster, the wheel changes the speed.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Orbit:&lt;/b&gt; middle drag or Alt + left drag. &lt;b&gt;Dolly:&lt;/b&gt; mouse wheel.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W translate, E rotate, R scale; drag a handle.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;&lt;b&gt;Auswählen:&lt;/b&gt; Linksklick. &lt;b&gt;Auswahl einpassen:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fliegen:&lt;/b&gt; rechte Maustaste gedrückt halten und die Maus bewegen; W/A/S/D bewegen, Leertaste steigt, C sinkt, Umschalt ist schneller, das Mausrad ändert das Tempo.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Umkreisen:&lt;/b&gt; mit der mittleren Maustaste oder Alt + linker Maustaste ziehen. &lt;b&gt;Heranfahren:&lt;/b&gt; Mausrad.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W verschieben, E drehen, R skalieren; einen Griff ziehen.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>&amp;About Lucent</source>
         <translation>Ü&amp;ber Lucent</translation>
     </message>
@@ -261,7 +295,7 @@
         <translation>&lt;p&gt;&lt;b&gt;Lucent&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Ein Szeneneditor für glTF 2.0.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+32"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -276,14 +310,14 @@
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <location line="+145"/>
-        <location line="+49"/>
+        <location line="+13"/>
+        <location line="+154"/>
+        <location line="+55"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location line="-189"/>
+        <location line="-204"/>
         <source>%1[*] - Lucent</source>
         <translation>%1[*] – Lucent</translation>
     </message>
@@ -305,17 +339,32 @@ Do you want to save your changes?</source>
 Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>glTF scenes (*.gltf *.glb);;All files (*)</source>
-        <translation>glTF-Szenen (*.gltf *.glb);;Alle Dateien (*)</translation>
+        <location line="-226"/>
+        <source>Open a glTF scene or import another 3D format</source>
+        <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+80"/>
+        <source>&amp;Animation</source>
+        <translation>Ani&amp;mation</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&lt;p&gt;&lt;b&gt;Select:&lt;/b&gt; left click. &lt;b&gt;Frame selection:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fly:&lt;/b&gt; hold the right mouse button and move the mouse; W/A/S/D move, Space rises, C sinks, Shift is faster, the wheel changes the speed.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Orbit:&lt;/b&gt; middle drag or Alt + left drag. &lt;b&gt;Dolly:&lt;/b&gt; mouse wheel.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W translate, E rotate, R scale; drag a handle.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Animation:&lt;/b&gt; P plays or pauses, Shift+P rewinds.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Auswählen:&lt;/b&gt; Linksklick. &lt;b&gt;Auswahl einpassen:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fliegen:&lt;/b&gt; rechte Maustaste gedrückt halten und die Maus bewegen; W/A/S/D bewegen, Leertaste steigt, C sinkt, Umschalt ist schneller, das Mausrad ändert das Tempo.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Umkreisen:&lt;/b&gt; mit der mittleren Maustaste oder Alt + linker Maustaste ziehen. &lt;b&gt;Heranfahren:&lt;/b&gt; Mausrad.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W verschieben, E drehen, R skalieren; einen Griff ziehen.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Animation:&lt;/b&gt; P spielt ab oder hält an, Umschalt+P spult zurück.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+137"/>
+        <source>All files (*)</source>
+        <translation>Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Opening &quot;%1&quot; was cancelled.</source>
         <translation>Das Öffnen von „%1“ wurde abgebrochen.</translation>
     </message>
@@ -332,7 +381,7 @@ Möchten Sie die Änderungen speichern?</translation>
 %2</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+17"/>
         <source>Opened &quot;%1&quot;.</source>
         <translation>„%1“ geöffnet.</translation>
     </message>
@@ -342,7 +391,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>„%1“ geöffnet (Warnungen: %2). Die erste: %3</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+35"/>
         <source>Save Scene As</source>
         <translation>Szene speichern unter</translation>
     </message>
@@ -559,7 +608,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+176"/>
+        <location filename="../widgets/Viewport.cpp" line="+182"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>

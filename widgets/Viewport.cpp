@@ -46,6 +46,10 @@ void Viewport::onDocumentChanged(ChangeFlags what)
     unsigned changes = RenderSceneBuilder::renderChanges(what);
     if (changes == 0)
         return; // a rename: nothing to draw differently
+    // Skinned and morphed vertices are deformed on the CPU from the node transforms: a new pose,
+    // or a joint moved by an edit, re-deforms them.
+    if ((changes & RenderChangeInstances) && RenderSceneBuilder::deforms(m_document->scene()))
+        changes |= RenderChangeGeometry;
     m_pendingChanges |= changes;
     m_cpuScene.reset();
     update();
@@ -64,8 +68,10 @@ void Viewport::uploadPending()
     if (!m_renderer || m_pendingChanges == 0)
         return;
     const Scene& scene = m_document->scene();
-    m_renderer->editScene([&](RenderScene& rs) { RenderSceneBuilder::refresh(scene, rs, m_pendingChanges); },
-                          m_pendingChanges);
+    const Pose& pose = m_document->pose();
+    m_renderer->editScene(
+        [&](RenderScene& rs) { RenderSceneBuilder::refresh(scene, rs, m_pendingChanges, &pose); },
+        m_pendingChanges);
     m_pendingChanges = 0;
 }
 
@@ -84,7 +90,7 @@ const RenderScene& Viewport::renderScene()
         return m_renderer->scene();
     }
     if (!m_cpuScene)
-        m_cpuScene = RenderSceneBuilder::build(m_document->scene());
+        m_cpuScene = RenderSceneBuilder::build(m_document->scene(), &m_document->pose());
     return *m_cpuScene;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The 3D view: a QOpenGLWidget hosting the Renderer. It mirrors the Document into a RenderScene
-// (rebuilt lazily after Document::changed, uploaded with only the changed parts), drives the
-// camera, the gizmo and click picking, and reports frame statistics.
+// (rebuilt lazily after Document::changed, uploaded with only the changed parts, posed by
+// Document::pose()), drives the camera, the gizmo and click picking (both on the posed scene),
+// and reports frame statistics.
 
 // glad must come before any Qt GL header (QOpenGLWidget pulls in qopengl.h).
 #include <glad/gl.h>

@@ -1,5 +1,7 @@
 #include "Document.h"
 
+#include <cmath>
+
 namespace lucent {
 
 Document::Document(QObject* parent) : QObject(parent)
@@ -39,12 +41,17 @@ void Document::setFilePath(const QString& path)
     emit filePathChanged(path);
 }
 
-void Document::reset(Scene scene, const QString& filePath)
+void Document::reset(Scene scene, const QString& filePath, const QString& importedFrom)
 {
     m_modifiedWithoutUndo = false;
     m_undoStack.clear();
     m_scene = std::move(scene);
     m_selected = kNoNode;
+    // A clip index means nothing in another scene.
+    m_animation = -1;
+    m_animationTime = 0.0;
+    m_pose = Pose();
+    m_importedFrom = importedFrom;
     setFilePath(filePath);
     m_undoStack.setClean();
     announceModified();
@@ -64,10 +71,42 @@ void Document::setSelectedNode(NodeId id)
     emit selectionChanged(id);
 }
 
+void Document::setAnimation(int index)
+{
+    if (index < 0 || index >= int(m_scene.animations.size()))
+        index = -1;
+    if (index == m_animation)
+        return;
+    m_animation = index;
+    touch(ChangePose);
+}
+
+void Document::setAnimationTime(double seconds)
+{
+    if (!std::isfinite(seconds) || seconds == m_animationTime)
+        return;
+    m_animationTime = seconds;
+    touch(ChangePose);
+}
+
+void Document::updatePose()
+{
+    m_pose = m_animation < 0
+                 ? Pose()
+                 : AnimationEvaluator::evaluate(m_scene, m_scene.animations[m_animation],
+                                                float(m_animationTime));
+}
+
 void Document::touch(ChangeFlags what)
 {
+    // A pose change is render-relevant (a progressive render restarts) but no edit: version()
+    // moves, the undo stack and isModified() do not.
     if (what & ~ChangeNames)
         ++m_version;
+    // The pose starts from the nodes' own transforms, so moving or deleting nodes re-evaluates
+    // it (an edit of an animated node shows only in the parts its channels do not set).
+    if (what & (ChangePose | ChangeTransforms | ChangeStructure))
+        updatePose();
     emit changed(what);
 }
 

@@ -1,8 +1,9 @@
 #pragma once
-// The Document: the open scene, its file, its undo stack and the selection. Widgets read it and
-// push commands; only commands call the mutators below, so every change is undoable and
-// announced through the signals (the RenderSceneBuilder and the views listen).
+// The Document: the open scene, its file, its undo stack, the selection and the animation clock.
+// Widgets read it and push commands; only commands call the mutators below, so every change is
+// undoable and announced through the signals (the RenderSceneBuilder and the views listen).
 
+#include "AnimationEvaluator.h"
 #include "Scene.h"
 
 #include <QObject>
@@ -21,6 +22,9 @@ enum ChangeFlag : unsigned {
     ChangeCameras = 1u << 4,
     ChangeStructure = 1u << 5, ///< nodes added, removed or reparented
     ChangeNames = 1u << 6,
+    /// The animation clock or clip changed: pose() is new. View state, not an edit: the scene
+    /// is unchanged, nothing is modified, undoable or saved.
+    ChangePose = 1u << 7,
     ChangeAll = 0xffffffffu,
 };
 using ChangeFlags = unsigned;
@@ -46,14 +50,31 @@ public:
     /// markSaved() or reset().
     void markModified();
 
-    /// Replaces the whole scene (New, Open); clears undo history and selection.
-    void reset(Scene scene, const QString& filePath);
+    /// A file of another format (OBJ, FBX, ...) the scene was imported from; empty for glTF
+    /// files and new documents. It names the document but is no save target: filePath() is
+    /// empty until the first save.
+    QString importedFrom() const { return m_importedFrom; }
+
+    /// Replaces the whole scene (New, Open); clears undo history, selection and animation.
+    void reset(Scene scene, const QString& filePath, const QString& importedFrom = QString());
 
     NodeId selectedNode() const { return m_selected; }
     void setSelectedNode(NodeId id);
 
     /// Monotonic counter of render-relevant changes; progressive renderers restart when it moves.
     quint64 version() const { return m_version; }
+
+    // ---- animation playback: view state, set directly (no commands), emits ChangePose --------
+    /// Index into scene().animations of the clip shown; -1: none (the scene's own transforms).
+    int animation() const { return m_animation; }
+    /// Out-of-range indices select none.
+    void setAnimation(int index);
+    /// The clock in seconds; the evaluator clamps it to the clip's keys (looping is the player's).
+    double animationTime() const { return m_animationTime; }
+    void setAnimationTime(double seconds);
+    /// The active clip at the clock's time over the current scene; empty without a clip. Kept
+    /// up to date on clip, time and scene changes, so renderers may pass it on every refresh.
+    const Pose& pose() const { return m_pose; }
 
     // ---- mutators: for commands only --------------------------------------------------------
     void setNodeName(NodeId id, const std::string& name);
@@ -78,14 +99,19 @@ signals:
 private:
     void touch(ChangeFlags what);
     void announceModified();
+    void updatePose();
 
     Scene m_scene;
     QUndoStack m_undoStack;
     QString m_filePath;
+    QString m_importedFrom;
     NodeId m_selected = kNoNode;
     quint64 m_version = 0;
     bool m_modifiedWithoutUndo = false;
     bool m_announcedModified = false; ///< isModified() as last sent by modifiedChanged
+    int m_animation = -1;
+    double m_animationTime = 0.0;
+    Pose m_pose;
 };
 
 } // namespace lucent

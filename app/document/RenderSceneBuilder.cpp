@@ -304,7 +304,9 @@ unsigned RenderSceneBuilder::renderChanges(unsigned doc)
     if (doc == ChangeAll)
         return RenderChangeAll;
     unsigned r = 0;
-    if (doc & (ChangeTransforms | ChangeStructure))
+    // A pose moves nodes like a transform edit; its deformation (RenderChangeGeometry) is the
+    // caller's to add, as only it knows whether the scene deforms (see deforms()).
+    if (doc & (ChangeTransforms | ChangeStructure | ChangePose))
         r |= RenderChangeInstances | RenderChangeLights;
     if (doc & ChangeMaterials)
         r |= RenderChangeMaterials;

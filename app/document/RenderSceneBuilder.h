@@ -19,7 +19,8 @@ public:
     static void refresh(const Scene& scene, RenderScene& rs, unsigned renderChanges, const Pose* pose = nullptr);
     /// True when poses deform vertices (skins or morph targets), not only move nodes.
     static bool deforms(const Scene& scene);
-    /// Maps the Document's ChangeFlags to RenderChange bits.
+    /// Maps the Document's ChangeFlags to RenderChange bits (ChangePose: instances and lights;
+    /// add RenderChangeGeometry where deforms(scene)).
     static unsigned renderChanges(unsigned documentChanges);
     /// The camera a render uses when none is chosen: the scene's first camera node (by
     /// depth-first order), else a framing of the bounds. `name` picks a camera node by name.

@@ -1,6 +1,7 @@
 // The whole editor window on a real GL context (Xvfb + llvmpipe): docks and layout
 // persistence, undo through the Edit menu's actions, file errors that leave the document alone,
-// saving and reopening, drops, picking and a gizmo drag driven by mouse events.
+// saving and reopening, other formats opened as imports, drops, picking and a gizmo drag driven
+// by mouse events.
 #include "MainWindow.h"
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
@@ -14,8 +15,10 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QFileDialog>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
@@ -334,6 +337,70 @@ private slots:
         refused.ignore();
         QApplication::sendEvent(m_window.get(), &refused);
         QVERIFY(!refused.isAccepted());
+    }
+
+    void opensOtherFormatsAsImports()
+    {
+        const QString source = QStringLiteral("/usr/share/assimp/models/OBJ/box.obj");
+        if (!QFile::exists(source))
+            QSKIP("assimp's sample models not present");
+        // A copy in a folder of its own, so "nothing written beside it" can be checked.
+        QVERIFY(QDir(m_dir.path()).mkpath(QStringLiteral("obj")));
+        const QString obj = m_dir.filePath(QStringLiteral("obj/box.obj"));
+        QFile::remove(obj);
+        QVERIFY(QFile::copy(source, obj));
+        const QDir folder = QFileInfo(obj).dir();
+        const QStringList before = folder.entryList(QDir::Files);
+
+        QVERIFY2(m_window->openFile(obj), qPrintable(m_window->lastError()));
+        QCOMPARE(m_window->viewport()->renderScene().triangleCount(), std::size_t(12));
+        // Named after the file, but the file is no save target.
+        QCOMPARE(m_window->windowTitle(), QStringLiteral("box.obj[*] - Lucent"));
+        QVERIFY(doc()->filePath().isEmpty());
+        QCOMPARE(doc()->importedFrom(), QFileInfo(obj).absoluteFilePath());
+        QCOMPARE(m_window->suggestedSavePath(),
+                 folder.absoluteFilePath(QStringLiteral("box.gltf")));
+        QCOMPARE(m_window->recentFiles()->files().value(0), QFileInfo(obj).absoluteFilePath());
+
+        // Save is Save As: without anyone to ask, nothing is written.
+        m_window->findChild<QAction*>("actionSave")->trigger();
+        QCOMPARE(folder.entryList(QDir::Files), before);
+        // Interactively, the dialog offers box.gltf beside the .obj.
+        m_window->setInteractive(true);
+        QString offered;
+        QTimer closer;
+        connect(&closer, &QTimer::timeout, this, [&] {
+            if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                offered = dialog->selectedFiles().value(0);
+                dialog->reject();
+            }
+        });
+        closer.start(50);
+        QVERIFY(!m_window->save());
+        closer.stop();
+        m_window->setInteractive(false);
+        QCOMPARE(QFileInfo(offered).fileName(), QStringLiteral("box.gltf"));
+        QCOMPARE(folder.entryList(QDir::Files), before);
+
+        // Saved as glTF, the saved file is the document's from then on.
+        const QString gltf = folder.absoluteFilePath(QStringLiteral("box.gltf"));
+        QVERIFY2(m_window->saveFile(gltf), qPrintable(m_window->lastError()));
+        QCOMPARE(doc()->filePath(), gltf);
+        QCOMPARE(m_window->windowTitle(), QStringLiteral("box.gltf[*] - Lucent"));
+        // A new document forgets the import.
+        m_window->newDocument();
+        QVERIFY(doc()->importedFrom().isEmpty());
+
+        // Dropped, an .obj opens too.
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(obj)});
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton,
+                              Qt::NoModifier);
+        QApplication::sendEvent(m_window.get(), &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(m_window.get(), &drop);
+        QTRY_COMPARE(doc()->importedFrom(), QFileInfo(obj).absoluteFilePath());
     }
 
     void viewportSurvivesNewContext()

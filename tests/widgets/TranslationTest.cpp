@@ -1,5 +1,5 @@
 // The German translation is embedded in the application and complete for the command texts the
-// undo history shows and the crash recovery question.
+// undo history shows, the crash recovery question and the Animation menu.
 #include <QCoreApplication>
 #include <QTest>
 #include <QTranslator>
@@ -20,6 +20,9 @@ private slots:
         // The crash recovery question a German user sees at start.
         QCOMPARE(QCoreApplication::translate("lucent::MainWindow", "Restore Unsaved Changes"),
                  QString::fromUtf8("Ungespeicherte Änderungen wiederherstellen"));
+        // The Animation menu.
+        QCOMPARE(QCoreApplication::translate("lucent::AnimationControls", "No animation"),
+                 QStringLiteral("Keine Animation"));
         QCoreApplication::removeTranslator(&translator);
         QCOMPARE(QCoreApplication::translate("Commands", "%1 (copy)"), QStringLiteral("%1 (copy)"));
     }
