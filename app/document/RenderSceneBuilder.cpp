@@ -278,7 +278,10 @@ void RenderSceneBuilder::buildInstancesAndLights(const Scene& scene, RenderScene
             bool skinned = n.skin >= 0 && n.skin < int(scene.skins.size()) && !scene.skins[n.skin].joints.empty();
             rs.instances.push_back(RenderInstance{skinned ? glm::mat4(1.0f) : world, it->second, id});
         } else if (n.mesh >= 0 && n.mesh < int(scene.meshes.size())) {
-            rs.instances.push_back(RenderInstance{world, std::uint32_t(n.mesh), id});
+            if (n.instances.empty())
+                rs.instances.push_back(RenderInstance{world, std::uint32_t(n.mesh), id});
+            for (const Transform& inst : n.instances) // EXT_mesh_gpu_instancing: one draw per instance
+                rs.instances.push_back(RenderInstance{world * inst.matrix(), std::uint32_t(n.mesh), id});
         }
         if (n.light >= 0 && n.light < int(scene.lights.size())) {
             const Light& l = scene.lights[n.light];

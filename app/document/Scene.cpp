@@ -192,7 +192,7 @@ bool Scene::equivalent(const Scene& o) const
         const Node& x = *node(a);
         const Node& y = *o.node(b);
         if (x.name != y.name || !(x.transform == y.transform) || x.mesh != y.mesh || x.skin != y.skin ||
-            x.weights != y.weights || x.extras != y.extras || x.camera != y.camera || x.light != y.light ||
+            x.weights != y.weights || x.extras != y.extras || !(x.instances == y.instances) || x.camera != y.camera || x.light != y.light ||
             x.children.size() != y.children.size())
             return false;
         pair[a] = b;
@@ -232,7 +232,7 @@ std::size_t Scene::worldTriangleCount() const
     std::size_t n = 0;
     for (const auto& [id, node] : nodes)
         if (node.mesh >= 0 && node.mesh < int(meshes.size()))
-            n += meshes[node.mesh].triangleCount();
+            n += meshes[node.mesh].triangleCount() * std::max<std::size_t>(1, node.instances.size());
     return n;
 }
 

@@ -279,6 +279,8 @@ struct Node
     int mesh = -1;
     int skin = -1;
     std::vector<float> weights; ///< morph weights overriding the mesh's, empty = use the mesh's
+    /// EXT_mesh_gpu_instancing: the mesh drawn once per transform (relative to this node).
+    std::vector<Transform> instances;
     int camera = -1;
     int light = -1;
     NodeId parent = kNoNode;

@@ -268,6 +268,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
     bool usesEmissiveStrength = false;
     bool usesTextureTransform = false;
     std::set<std::string> materialExtensions;
+    bool usesInstancing = false;
 
     // Images: embedded in .glb; files beside a .gltf (their bytes unchanged).
     std::vector<std::pair<fs::path, std::shared_ptr<const std::vector<std::uint8_t>>>> imageFiles;
@@ -434,6 +435,21 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
             o["light"] = tinygltf::Value(n.light);
             t.extensions["KHR_lights_punctual"] = tinygltf::Value(o);
         }
+        if (!n.instances.empty()) {
+            std::vector<float> tr, rot, sc;
+            for (const Transform& x : n.instances) {
+                tr.insert(tr.end(), {x.translation.x, x.translation.y, x.translation.z});
+                rot.insert(rot.end(), {x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w});
+                sc.insert(sc.end(), {x.scale.x, x.scale.y, x.scale.z});
+            }
+            const std::size_t count = n.instances.size();
+            tinygltf::Value::Object attrs{
+                {"TRANSLATION", tinygltf::Value(writer.addRawFloats(tr, count, TINYGLTF_TYPE_VEC3, false))},
+                {"ROTATION", tinygltf::Value(writer.addRawFloats(rot, count, TINYGLTF_TYPE_VEC4, false))},
+                {"SCALE", tinygltf::Value(writer.addRawFloats(sc, count, TINYGLTF_TYPE_VEC3, false))}};
+            t.extensions["EXT_mesh_gpu_instancing"] = tinygltf::Value(tinygltf::Value::Object{{"attributes", tinygltf::Value(attrs)}});
+            usesInstancing = true;
+        }
         model.nodes.push_back(t);
     }
     // Joints and animated nodes the user has deleted since: those skins and channels are dropped.
@@ -498,6 +514,8 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
     if (usesTextureTransform)
         model.extensionsUsed.push_back("KHR_texture_transform");
     model.extensionsUsed.insert(model.extensionsUsed.end(), materialExtensions.begin(), materialExtensions.end());
+    if (usesInstancing)
+        model.extensionsUsed.push_back("EXT_mesh_gpu_instancing");
     if (model.buffers[0].data.empty())
         model.buffers.clear();
 

@@ -369,6 +369,45 @@ bool convertPrimitive(const tinygltf::Primitive& src, const AccessorReader& read
     return true;
 }
 
+/// EXT_mesh_gpu_instancing: TRANSLATION, ROTATION and SCALE accessors of one count.
+void readInstances(const tinygltf::Value& ext, const AccessorReader& reader, Node& n, std::vector<std::string>& warnings)
+{
+    if (!ext.Has("attributes") || !ext.Get("attributes").IsObject())
+        return;
+    const tinygltf::Value& attrs = ext.Get("attributes");
+    std::size_t count = 0;
+    std::vector<float> t, r, s;
+    std::string problem;
+    auto read = [&](const char* name, int components, std::vector<float>* out) {
+        if (!attrs.Has(name))
+            return true;
+        int accessor = int(numberOr(attrs, name, -1));
+        if (!reader.readFloats(accessor, components, out, &problem))
+            return false;
+        std::size_t c = out->size() / std::size_t(components);
+        if (count != 0 && c != count) {
+            problem = "instance attributes differ in count";
+            return false;
+        }
+        count = c;
+        return true;
+    };
+    if (!read("TRANSLATION", 3, &t) || !read("ROTATION", 4, &r) || !read("SCALE", 3, &s)) {
+        warnings.push_back("node \"" + n.name + "\": EXT_mesh_gpu_instancing ignored: " + problem);
+        return;
+    }
+    n.instances.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        Transform& x = n.instances[i];
+        if (!t.empty())
+            x.translation = glm::vec3(t[i * 3], t[i * 3 + 1], t[i * 3 + 2]);
+        if (!r.empty())
+            x.rotation = glm::quat(r[i * 4 + 3], r[i * 4], r[i * 4 + 1], r[i * 4 + 2]);
+        if (!s.empty())
+            x.scale = glm::vec3(s[i * 3], s[i * 3 + 1], s[i * 3 + 2]);
+    }
+}
+
 Transform nodeTransform(const tinygltf::Node& n, std::vector<std::string>& warnings)
 {
     Transform t;
@@ -410,6 +449,7 @@ const std::vector<std::string>& GltfImporter::supportedExtensions()
         "KHR_mesh_quantization",     "KHR_draco_mesh_compression",
         "KHR_materials_pbrSpecularGlossiness", // converted to metallic-roughness on import
         "KHR_materials_ior",         "KHR_materials_specular",          "KHR_materials_unlit",
+        "EXT_mesh_gpu_instancing",
         // Kept and saved; the path tracer (#5) renders them, the rasterizer approximates.
         "KHR_materials_transmission", "KHR_materials_volume",           "KHR_materials_clearcoat",
     };
@@ -585,6 +625,8 @@ ImportResult GltfImporter::load(const std::string& path)
             n.light = l >= 0 && l < int(scene.lights.size()) ? l : -1;
         }
         n.extras = normalizedJson(src.extras_json_string);
+        if (auto it = src.extensions.find("EXT_mesh_gpu_instancing"); it != src.extensions.end())
+            readInstances(it->second, reader, n, warnings);
         n.parent = parent;
         scene.nodes[n.id] = n;
         (parent == kNoNode ? scene.roots : scene.nodes[parent].children).push_back(n.id);

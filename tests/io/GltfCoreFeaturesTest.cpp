@@ -1,6 +1,7 @@
 // glTF core features beyond the first slice: sparse accessors, TEXCOORD_1, COLOR_0,
 // KHR_texture_transform, and the required/optional extension policy; each survives a save.
 #include "GltfWriterForTests.h"
+#include "document/RenderSceneBuilder.h"
 #include "io/GltfExporter.h"
 #include "io/GltfImporter.h"
 
@@ -139,6 +140,24 @@ private slots:
         QVERIFY2(glass, "no transmissive volume material read");
         for (const std::string& w : r.warnings)
             QVERIFY2(w.find("not supported") == std::string::npos, w.c_str());
+    }
+
+    void gpuInstancingDrawsEveryInstance()
+    {
+        QTemporaryDir dir;
+        ImportResult r = loadText(dir, instancedGltf());
+        QVERIFY2(r.ok, r.error.c_str());
+        QVERIFY(r.warnings.empty());
+        QCOMPARE(r.scene.worldTriangleCount(), std::size_t(3));
+        RenderScene rs = RenderSceneBuilder::build(r.scene);
+        QCOMPARE(rs.instances.size(), std::size_t(3));
+        for (int i = 0; i < 3; ++i)
+            QCOMPARE(glm::vec3(rs.instances[i].world[3]), glm::vec3(2.0f * i, 1.0f, 0.0f)); // node * instance
+        for (const char* name : {"i.gltf", "i.glb"}) {
+            QVERIFY(GltfExporter::save(r.scene, dir.filePath(name).toStdString()).empty());
+            ImportResult again = GltfImporter::load(dir.filePath(name).toStdString());
+            QVERIFY2(again.ok && again.scene.equivalent(r.scene), name);
+        }
     }
 
     void texCoord1ColorAndTextureTransform()

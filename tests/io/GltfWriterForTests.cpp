@@ -186,3 +186,18 @@ std::string materialExtensionsGltf()
       "bufferViews":[{"buffer":0,"byteLength":36}],
       "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})";
 }
+
+std::string instancedGltf()
+{
+    GltfBlob b = triangleBlob();
+    std::size_t t = b.append(std::vector<float>{0, 0, 0, 2, 0, 0, 4, 0, 0});
+    auto n = [](std::size_t v) { return std::to_string(v); };
+    return R"({"asset":{"version":"2.0"},"extensionsUsed":["EXT_mesh_gpu_instancing"],
+      "scenes":[{"nodes":[0]}],
+      "nodes":[{"mesh":0,"translation":[0,1,0],"extensions":{"EXT_mesh_gpu_instancing":{"attributes":{"TRANSLATION":1}}}}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+      "buffers":[{"byteLength":)" + n(b.bin.size()) + R"(,"uri":")" + b.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":)" + n(t) + R"(,"byteLength":36}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+                   {"bufferView":1,"componentType":5126,"count":3,"type":"VEC3"}]})";
+}

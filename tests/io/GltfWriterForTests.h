@@ -53,6 +53,8 @@ std::string texturedAttributesGltf(const std::string& pngDataUri);
 
 /// Two materials: clearcoat + ior + specular, and unlit.
 std::string materialExtensionsGltf();
+/// One triangle drawn three times through EXT_mesh_gpu_instancing (x = 0, 2, 4; node at y = 1).
+std::string instancedGltf();
 /// Names the first part of two scenes that differs, so a failing round trip says what broke.
 std::string firstDifference(const lucent::Scene& a, const lucent::Scene& b);
 
