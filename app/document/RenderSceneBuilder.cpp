@@ -105,6 +105,7 @@ RenderMesh appendMesh(RenderScene& rs, const Mesh& mesh, const std::vector<glm::
         rp.boundsMin = glm::vec3(INFINITY);
         rp.boundsMax = glm::vec3(-INFINITY);
         const bool skinned = joints && p.joints0.size() == p.positions.size() && p.weights0.size() == p.positions.size();
+        const bool skinned8 = skinned && p.joints1.size() == p.positions.size() && p.weights1.size() == p.positions.size();
         for (std::size_t i = 0; i < p.positions.size(); ++i) {
             RenderVertex v{};
             v.position = p.positions[i];
@@ -126,6 +127,10 @@ RenderMesh appendMesh(RenderScene& rs, const Mesh& mesh, const std::vector<glm::
                 for (int c = 0; c < 4; ++c)
                     if (p.weights0[i][c] != 0.0f && p.joints0[i][c] < joints->size())
                         m += p.weights0[i][c] * (*joints)[p.joints0[i][c]];
+                if (skinned8) // influences 5 to 8
+                    for (int c = 0; c < 4; ++c)
+                        if (p.weights1[i][c] != 0.0f && p.joints1[i][c] < joints->size())
+                            m += p.weights1[i][c] * (*joints)[p.joints1[i][c]];
                 v.position = glm::vec3(m * glm::vec4(v.position, 1.0f));
                 v.normal = glm::mat3(m) * v.normal;
                 v.tangent = glm::vec4(glm::mat3(m) * glm::vec3(v.tangent), v.tangent.w);

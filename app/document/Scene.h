@@ -183,6 +183,8 @@ struct Primitive
     std::vector<glm::vec4> tangents; ///< xyz tangent, w handedness; may be empty
     std::vector<glm::uvec4> joints0;  ///< JOINTS_0: indices into the node's Skin::joints
     std::vector<glm::vec4> weights0;  ///< WEIGHTS_0
+    std::vector<glm::uvec4> joints1;  ///< JOINTS_1: influences 5 to 8
+    std::vector<glm::vec4> weights1;  ///< WEIGHTS_1
     std::vector<MorphTarget> targets;
     std::vector<std::uint32_t> indices;
     int material = -1;

@@ -359,6 +359,10 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
                 tp.attributes["JOINTS_0"] = writer.addJoints(p.joints0);
                 tp.attributes["WEIGHTS_0"] = writer.addFloatAccessor(p.weights0, TINYGLTF_TYPE_VEC4, false);
             }
+            if (!p.joints1.empty() && p.weights1.size() == p.joints1.size()) {
+                tp.attributes["JOINTS_1"] = writer.addJoints(p.joints1);
+                tp.attributes["WEIGHTS_1"] = writer.addFloatAccessor(p.weights1, TINYGLTF_TYPE_VEC4, false);
+            }
             for (const MorphTarget& target : p.targets) {
                 std::map<std::string, int> t;
                 if (!target.positions.empty())

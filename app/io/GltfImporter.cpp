@@ -307,20 +307,25 @@ bool convertPrimitive(const tinygltf::Primitive& src, const AccessorReader& read
             out->colors0[i] = glm::vec4(f[i * n], f[i * n + 1], f[i * n + 2], n == 4 ? f[i * n + 3] : 1.0f);
     }
 
-    int joints = attr("JOINTS_0"), weights = attr("WEIGHTS_0");
-    if (joints >= 0 && weights >= 0) {
+    // Up to eight influences: JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1.
+    for (int set = 0; set < 2; ++set) {
+        int joints = attr(set == 0 ? "JOINTS_0" : "JOINTS_1"), weights = attr(set == 0 ? "WEIGHTS_0" : "WEIGHTS_1");
+        if (joints < 0 || weights < 0)
+            continue;
         std::vector<float> w;
         if (!reader.readFloats(joints, 4, &f, problem) || !reader.readFloats(weights, 4, &w, problem))
             return false;
         if (f.size() / 4 != vertexCount || w.size() / 4 != vertexCount) {
-            *problem = "JOINTS_0 or WEIGHTS_0 count differs from POSITION";
+            *problem = "JOINTS or WEIGHTS count differs from POSITION";
             return false;
         }
-        out->joints0.resize(vertexCount);
-        out->weights0.resize(vertexCount);
+        auto& js = set == 0 ? out->joints0 : out->joints1;
+        auto& ws = set == 0 ? out->weights0 : out->weights1;
+        js.resize(vertexCount);
+        ws.resize(vertexCount);
         for (std::size_t i = 0; i < vertexCount; ++i) {
-            out->joints0[i] = glm::uvec4(f[i * 4], f[i * 4 + 1], f[i * 4 + 2], f[i * 4 + 3]);
-            out->weights0[i] = glm::vec4(w[i * 4], w[i * 4 + 1], w[i * 4 + 2], w[i * 4 + 3]);
+            js[i] = glm::uvec4(f[i * 4], f[i * 4 + 1], f[i * 4 + 2], f[i * 4 + 3]);
+            ws[i] = glm::vec4(w[i * 4], w[i * 4 + 1], w[i * 4 + 2], w[i * 4 + 3]);
         }
     }
     for (const auto& target : src.targets) {

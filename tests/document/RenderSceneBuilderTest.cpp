@@ -6,7 +6,10 @@
 #include "document/DefaultScene.h"
 #include "document/Document.h"
 #include "document/RenderSceneBuilder.h"
+#include "io/GltfExporter.h"
 #include "io/GltfImporter.h"
+
+#include <QTemporaryDir>
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -119,6 +122,23 @@ private slots:
         QVERIFY(near(posed.vertices[pp.baseVertex + 1].position, glm::vec3(0, 1, 0)));     // turned by the bone
         QVERIFY(near(posed.vertices[pp.baseVertex + 2].position, glm::vec3(-0.5f, 0.5f, 0))); // half of each
         QVERIFY(RenderSceneBuilder::deforms(s));
+
+        // Influences 5-8 (JOINTS_1/WEIGHTS_1) count too: move vertex 0's weight over to them.
+        Primitive& prim = s.meshes[0].primitives[0];
+        prim.weights0[0] = glm::vec4(0.0f);
+        prim.joints1 = {glm::uvec4(1, 0, 0, 0), glm::uvec4(0), glm::uvec4(0)};
+        prim.weights1 = {glm::vec4(1, 0, 0, 0), glm::vec4(0), glm::vec4(0)};
+        prim.positions[0] = glm::vec3(1, 0, 0);
+        RenderScene eight = RenderSceneBuilder::build(s, &pose);
+        const RenderPrimitive& ep = eight.primitives[eight.meshes[eight.instances[0].mesh].firstPrimitive];
+        QVERIFY(near(eight.vertices[ep.baseVertex].position, glm::vec3(0, 1, 0)));
+
+        // The skin, both influence sets and the animation survive a save.
+        QTemporaryDir dir;
+        QVERIFY(GltfExporter::save(s, dir.filePath("skin.glb").toStdString()).empty());
+        ImportResult again = GltfImporter::load(dir.filePath("skin.glb").toStdString());
+        QVERIFY2(again.ok, again.error.c_str());
+        QVERIFY(again.scene.equivalent(s));
     }
 
     void morphTargetsBlendByWeight()
