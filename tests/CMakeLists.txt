@@ -22,6 +22,7 @@ lucent_test(test_hostile_files io/HostileFilesTest.cpp io/GltfWriterForTests.cpp
 lucent_test(test_gltf_core_features io/GltfCoreFeaturesTest.cpp io/GltfWriterForTests.cpp)
 lucent_test(test_assimp_import io/AssimpImportTest.cpp io/GltfWriterForTests.cpp)
 lucent_test(test_tangents io/TangentGeneratorTest.cpp)
+lucent_test(test_image_decoder io/ImageDecoderTest.cpp)
 lucent_test(test_cli cli/CliTest.cpp)
 add_dependencies(test_cli lucent)
 lucent_test(test_renderer renderer/RendererTest.cpp)

@@ -27,6 +27,15 @@ std::shared_ptr<const ImagePixels> decodeImage(const std::uint8_t* bytes, std::s
         return nullptr;
     }
     int w = 0, h = 0, comp = 0;
+    // Look at the header first: a small file may claim a huge image (a decompression bomb).
+    if (!stbi_info_from_memory(bytes, int(size), &w, &h, &comp)) {
+        *error = stbi_failure_reason();
+        return nullptr;
+    }
+    if (w > kMaxImageSide || h > kMaxImageSide || std::size_t(w) * std::size_t(h) > kMaxImagePixels) {
+        *error = "image of " + std::to_string(w) + " x " + std::to_string(h) + " pixels is larger than Lucent accepts";
+        return nullptr;
+    }
     stbi_uc* data = stbi_load_from_memory(bytes, int(size), &w, &h, &comp, 4);
     if (!data) {
         *error = stbi_failure_reason();
