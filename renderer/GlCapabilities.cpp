@@ -29,18 +29,4 @@ GlCapabilities GlCapabilities::probe()
     return c;
 }
 
-std::vector<std::pair<std::string, bool>> GlCapabilities::list() const
-{
-    return {{"GL_KHR_debug", khrDebug},
-            {"GL_ARB_bindless_texture", bindlessTexture},
-            {"GL_KHR_shader_subgroup", shaderSubgroup},
-            {"GL_NV_conservative_raster", conservativeRaster},
-            {"GL_NV_shader_atomic_fp16_vector", atomicFp16Vector},
-            {"GL_ARB_shader_viewport_layer_array", viewportLayerArray},
-            {"GL_ARB_shader_draw_parameters", drawParameters},
-            {"GL_ARB_indirect_parameters", indirectParameters},
-            {"GL_NV_mesh_shader", meshShader},
-            {"GL_ARB_texture_filter_anisotropic", anisotropicFilter}};
-}
-
 } // namespace lucent

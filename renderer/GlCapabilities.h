@@ -2,7 +2,6 @@
 // Which optional GL extensions this context has. Every optional path checks here and has a
 // fallback; the fallback is what CI (Mesa llvmpipe) runs.
 #include <string>
-#include <vector>
 
 namespace lucent {
 
@@ -23,8 +22,6 @@ struct GlCapabilities
 
     /// Reads the current context (glad must be loaded).
     static GlCapabilities probe();
-    /// "name: yes/no" lines for `lucent info --gpu` and the status bar.
-    std::vector<std::pair<std::string, bool>> list() const;
 };
 
 } // namespace lucent

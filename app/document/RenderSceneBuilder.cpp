@@ -201,6 +201,8 @@ void RenderSceneBuilder::buildGeometry(const Scene& scene, RenderScene& rs, cons
     // Every triangle primitive of every mesh, once; instances reference meshes.
     for (const Mesh& mesh : scene.meshes)
         rs.meshes.push_back(appendMesh(rs, mesh, nullptr, nullptr));
+    if (!deforms(scene))
+        return;
     // Skinned and morphed nodes get their own deformed copy (skinned: in world space).
     const auto world = worldMatrices(scene, pose);
     for (const auto& [id, n] : scene.nodes) {

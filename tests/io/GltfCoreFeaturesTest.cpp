@@ -33,13 +33,6 @@ ImportResult loadText(const QTemporaryDir& dir, const std::string& json)
     return GltfImporter::load(p.toStdString());
 }
 
-bool warned(const ImportResult& r, const char* text)
-{
-    for (const std::string& w : r.warnings)
-        if (w.find(text) != std::string::npos)
-            return true;
-    return false;
-}
 } // namespace
 
 class GltfCoreFeaturesTest : public QObject
@@ -75,7 +68,7 @@ private slots:
         json.replace(json.find(from), from.size(), "\"sparse\":{\"count\":4,\"indices\":{\"bufferView\":1");
         ImportResult r = loadText(dir, json);
         if (r.ok) {
-            QVERIFY(warned(r, "sparse accessor"));
+            QVERIFY(hasWarning(r, "sparse accessor"));
             QCOMPARE(r.scene.meshes[0].primitives.size(), std::size_t(1)); // the broken one is skipped
         } else {
             QVERIFY(!r.error.empty());
@@ -95,8 +88,8 @@ private slots:
         QTemporaryDir dir;
         ImportResult r = loadText(dir, extensionsGltf("\"EXT_made_up\",\"KHR_texture_transform\"", ""));
         QVERIFY2(r.ok, r.error.c_str());
-        QVERIFY(warned(r, "EXT_made_up"));
-        QVERIFY(!warned(r, "KHR_texture_transform"));
+        QVERIFY(hasWarning(r, "EXT_made_up"));
+        QVERIFY(!hasWarning(r, "KHR_texture_transform"));
         // A supported required extension opens.
         r = loadText(dir, extensionsGltf("\"KHR_mesh_quantization\"", "\"KHR_mesh_quantization\""));
         QVERIFY2(r.ok, r.error.c_str());

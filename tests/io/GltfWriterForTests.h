@@ -2,6 +2,7 @@
 // Builds small glTF files by hand for the io tests: raw JSON plus a binary buffer, so a test
 // can produce exactly the layout (strides, component types, broken offsets) it wants to check.
 #include "document/Scene.h"
+#include "io/GltfImporter.h"
 
 #include <QByteArray>
 #include <QFile>
@@ -57,6 +58,15 @@ std::string materialExtensionsGltf();
 std::string instancedGltf();
 /// Names the first part of two scenes that differs, so a failing round trip says what broke.
 std::string firstDifference(const lucent::Scene& a, const lucent::Scene& b);
+
+/// True when one of the import's warnings contains `text`.
+inline bool hasWarning(const lucent::ImportResult& r, const char* text)
+{
+    for (const std::string& w : r.warnings)
+        if (w.find(text) != std::string::npos)
+            return true;
+    return false;
+}
 
 inline bool writeText(const QString& path, const std::string& text)
 {

@@ -9,18 +9,6 @@
 
 using namespace lucent;
 
-namespace {
-
-bool anyWarningContains(const ImportResult& r, const char* text)
-{
-    for (const std::string& w : r.warnings)
-        if (w.find(text) != std::string::npos)
-            return true;
-    return false;
-}
-
-} // namespace
-
 class HostileFilesTest : public QObject
 {
     Q_OBJECT
@@ -62,12 +50,9 @@ private slots:
         QString p = m_outside.filePath("scene/escape.gltf");
         QVERIFY(writeText(p, triangleGltf("../secret.bin", 36)));
         ImportResult r = GltfImporter::load(p.toStdString());
-        for (const std::string& w : r.warnings)
-            qInfo("warning: %s", w.c_str());
-        qInfo("error: %s", r.error.c_str());
         // The buffer outside the folder is never read: the load fails (the mesh has no data).
         QVERIFY(!r.ok || r.scene.worldTriangleCount() == 0);
-        QVERIFY((!r.ok && r.error.find("outside") != std::string::npos) || anyWarningContains(r, "outside"));
+        QVERIFY((!r.ok && r.error.find("outside") != std::string::npos) || hasWarning(r, "outside"));
     }
 
     void absoluteAndFileUrisAreRefused()
@@ -109,7 +94,7 @@ private slots:
         ImportResult r = GltfImporter::load(p.toStdString());
         QVERIFY2(r.ok, r.error.c_str());
         QCOMPARE(r.scene.worldTriangleCount(), std::size_t(1));
-        QVERIFY(anyWarningContains(r, "nothere.png"));
+        QVERIFY(hasWarning(r, "nothere.png"));
         QVERIFY(!r.scene.images[0].pixels);
     }
 
@@ -125,7 +110,7 @@ private slots:
         ImportResult r = GltfImporter::load(p.toStdString());
         if (r.ok) {
             QCOMPARE(r.scene.worldTriangleCount(), std::size_t(0));
-            QVERIFY(anyWarningContains(r, "past the end"));
+            QVERIFY(hasWarning(r, "past the end"));
         } else {
             QVERIFY(!r.error.empty());
         }
@@ -139,7 +124,7 @@ private slots:
         ImportResult r = GltfImporter::load(p.toStdString());
         QVERIFY2(r.ok, r.error.c_str());
         QCOMPARE(r.scene.worldTriangleCount(), std::size_t(0));
-        QVERIFY(anyWarningContains(r, "index past the vertex count"));
+        QVERIFY(hasWarning(r, "index past the vertex count"));
     }
 
     void nodeCycleIsAnError()
