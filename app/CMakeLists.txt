@@ -6,10 +6,11 @@ add_library(lucent_document STATIC
   commands/SetMaterialFactorCommand.cpp
   io/AtomicFile.cpp io/GltfImporter.cpp io/GltfExporter.cpp io/SceneFileAccess.cpp io/AccessorReader.cpp
   io/TinyGltfImplementation.cpp io/ImageDecoder.cpp io/ConfinedIOSystem.cpp
-  io/AssimpImporter.cpp io/SceneImporter.cpp io/TangentGenerator.cpp)
+  io/AssimpImporter.cpp io/SceneImporter.cpp io/TangentGenerator.cpp io/GltfConformance.cpp
+  io/MeshoptDecoder.cpp io/GlbContainer.cpp)
 target_include_directories(lucent_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lucent_document PUBLIC Qt6::Core Qt6::Gui lucent_renderer glm::glm
-                      PRIVATE lucent_tinygltf assimp::assimp lucent_warnings)
+                      PRIVATE lucent_tinygltf assimp::assimp meshoptimizer::meshoptimizer lucent_warnings)
 set_target_properties(lucent_document PROPERTIES AUTOMOC ON)
 
 # lucent_app: the main window and the headless subcommands; the executable is a thin main().

@@ -13,6 +13,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(assimp 5 REQUIRED)
+find_package(meshoptimizer REQUIRED) # EXT_meshopt_compression decoding
 
 # OpenImageIO's exported target names /usr/include/opencv4, which Debian does not ship.
 find_package(OpenImageIO REQUIRED)

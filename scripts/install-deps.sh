@@ -9,7 +9,7 @@ PACKAGES=(
   qt6-translations-l10n
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenimageio-dev openimageio-tools libimgui-dev
-  libassimp-dev zlib1g-dev libembree-dev libdraco-dev libmeshoptimizer-dev
+  libassimp-dev zlib1g-dev libembree-dev libdraco-dev libmeshoptimizer-dev gltfpack
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   python3-glad glslang-tools libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libgles-dev
   xvfb xauth x11-utils imagemagick assimp-testmodels

@@ -1,8 +1,12 @@
 #include "GltfImporter.h"
 
+#include "GlbContainer.h"
+#include "MeshoptDecoder.h"
+
 #include "AccessorReader.h"
 #include "ImageDecoder.h"
 #include "SceneFileAccess.h"
+#include "GltfConformance.h"
 #include "TangentGenerator.h"
 
 #include <tiny_gltf.h>
@@ -443,6 +447,32 @@ Transform nodeTransform(const tinygltf::Node& n, std::vector<std::string>& warni
     return t;
 }
 
+/// Gives EXT_meshopt_compression fallback buffers placeholders tinygltf can parse (see
+/// MeshoptDecoder); the JSON is only parsed here when the file mentions the extension.
+bool prepareMeshoptFallbacks(std::vector<unsigned char>* bytes, bool binary, MeshoptDecoder* meshopt, std::string* error)
+{
+    static const std::string kName = "EXT_meshopt_compression";
+    if (std::search(bytes->begin(), bytes->end(), kName.begin(), kName.end()) == bytes->end())
+        return true;
+    if (binary) {
+        GlbContainer glb;
+        if (!glb.parse(*bytes, error))
+            return false;
+        std::string json = glb.json();
+        if (!meshopt->prepareJson(&json, bytes->size(), error))
+            return false;
+        if (meshopt->rewroteJson())
+            *bytes = glb.withJson(json);
+        return true;
+    }
+    std::string json(bytes->begin(), bytes->end());
+    if (!meshopt->prepareJson(&json, bytes->size(), error))
+        return false;
+    if (meshopt->rewroteJson())
+        bytes->assign(json.begin(), json.end());
+    return true;
+}
+
 } // namespace
 
 // ---- GltfImporter::load ----------------------------------------------------------------------
@@ -454,7 +484,7 @@ const std::vector<std::string>& GltfImporter::supportedExtensions()
         "KHR_mesh_quantization",     "KHR_draco_mesh_compression",
         "KHR_materials_pbrSpecularGlossiness", // converted to metallic-roughness on import
         "KHR_materials_ior",         "KHR_materials_specular",          "KHR_materials_unlit",
-        "EXT_mesh_gpu_instancing",
+        "EXT_mesh_gpu_instancing",   "EXT_meshopt_compression", // decoded on import, saved plain
         // Kept and saved; the path tracer (#5) renders them, the rasterizer approximates.
         "KHR_materials_transmission", "KHR_materials_volume",           "KHR_materials_clearcoat",
     };
@@ -476,7 +506,15 @@ ImportResult GltfImporter::load(const std::string& path)
         return result;
     }
 
-    SceneFileAccess access(fs::path(path).parent_path());
+    const std::string fileName = fs::path(path).filename().string();
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    MeshoptDecoder meshopt;
+    if (!prepareMeshoptFallbacks(&bytes, binary, &meshopt, &result.error)) {
+        result.error = "cannot open \"" + fileName + "\": " + result.error;
+        return result;
+    }
+
+    SceneFileAccess access(fs::absolute(path, ec).parent_path());
     ImageSink sink;
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(access.callbacks());
@@ -484,8 +522,7 @@ ImportResult GltfImporter::load(const std::string& path)
     loader.SetStoreOriginalJSONForExtrasAndExtensions(true); // extras are kept as JSON text
     tinygltf::Model model;
     std::string err, warn;
-    const std::string baseDir = fs::absolute(path).parent_path().string();
-    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    const std::string baseDir = fs::absolute(path, ec).parent_path().string();
     bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir)
                      : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                                   unsigned(bytes.size()), baseDir);
@@ -493,6 +530,10 @@ ImportResult GltfImporter::load(const std::string& path)
         result.error = "cannot open \"" + fs::path(path).filename().string() + "\": " + (err.empty() ? "not a glTF file" : err);
         for (const std::string& r : access.refused())
             result.error += "\nrefused to read \"" + r + "\": outside the scene's folder";
+        return result;
+    }
+    if (std::string problem; !meshopt.decode(&model, &problem)) {
+        result.error = "cannot open \"" + fileName + "\": " + problem;
         return result;
     }
     auto& warnings = result.warnings;
@@ -729,6 +770,9 @@ ImportResult GltfImporter::load(const std::string& path)
         scene.animations.push_back(std::move(anim));
     }
     scene.extensionsUsed = model.extensionsUsed;
+    // Zero normals, weights off one, repeated key times: repaired here so the document holds
+    // valid glTF and a save reloads equal.
+    GltfConformance::repair(scene);
     result.ok = true;
     return result;
 }

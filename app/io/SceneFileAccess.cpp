@@ -10,10 +10,12 @@ namespace fs = std::filesystem;
 
 SceneFileAccess::SceneFileAccess(const fs::path& folder)
 {
+    // A file named without a folder ("scene.gltf") lives in the current directory.
     std::error_code ec;
-    m_root = fs::weakly_canonical(fs::absolute(folder), ec);
+    const fs::path absolute = fs::absolute(folder.empty() ? fs::path(".") : folder, ec);
+    m_root = ec ? folder : fs::weakly_canonical(absolute, ec);
     if (ec)
-        m_root = folder;
+        m_root = absolute;
 }
 
 bool SceneFileAccess::allows(const std::string& path) const
@@ -23,8 +25,9 @@ bool SceneFileAccess::allows(const std::string& path) const
         return false;
     }
     std::error_code ec;
-    fs::path resolved = fs::weakly_canonical(fs::absolute(path), ec);
-    if (ec) {
+    const fs::path absolute = path.empty() ? fs::path() : fs::absolute(path, ec);
+    fs::path resolved = ec || absolute.empty() ? fs::path() : fs::weakly_canonical(absolute, ec);
+    if (ec || resolved.empty()) {
         m_refused.push_back(path);
         return false;
     }
