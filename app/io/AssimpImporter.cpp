@@ -2,6 +2,7 @@
 
 #include "ConfinedIOSystem.h"
 #include "ImageDecoder.h"
+#include "GltfConformance.h"
 #include "TangentGenerator.h"
 
 #include <assimp/Importer.hpp>
@@ -319,6 +320,7 @@ ImportResult AssimpImporter::load(const std::string& path)
         for (Primitive& p : m.primitives)
             if (p.tangents.empty() && p.material >= 0 && result.scene.materials[p.material].normalTexture.valid())
                 TangentGenerator::generate(p);
+    GltfConformance::repair(result.scene); // as the glTF importer does
     for (const std::string& r : io->refused())
         result.warnings.push_back("refused to read \"" + r + "\": outside the scene's folder");
     if (ai->mNumAnimations > 0)

@@ -1,6 +1,7 @@
 #include "GltfExporter.h"
 
 #include "AtomicFile.h"
+#include "GltfConformance.h"
 #include "ImageDecoder.h"
 
 #include <tiny_gltf.h>
@@ -340,7 +341,12 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
     for (const Mesh& mesh : scene.meshes) {
         tinygltf::Mesh t;
         t.name = mesh.name;
-        for (const Primitive& p : mesh.primitives) {
+        for (const Primitive& source : mesh.primitives) {
+            // Values glTF forbids (zero normals, weights off one, ...) are written repaired.
+            const Material* material = source.material >= 0 && source.material < int(scene.materials.size())
+                                           ? &scene.materials[source.material] : nullptr;
+            const std::optional<Primitive> fixed = GltfConformance::repaired(source, material);
+            const Primitive& p = fixed ? *fixed : source;
             tinygltf::Primitive tp;
             tp.mode = int(p.mode);
             tp.material = p.material;
@@ -485,7 +491,7 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
             ts.interpolation = as.interpolation == Interpolation::Step          ? "STEP"
                                : as.interpolation == Interpolation::CubicSpline ? "CUBICSPLINE"
                                                                                 : "LINEAR";
-            ts.input = writer.addRawFloats(as.times, as.times.size(), TINYGLTF_TYPE_SCALAR, true);
+            ts.input = writer.addRawFloats(GltfConformance::increasingTimes(as.times), as.times.size(), TINYGLTF_TYPE_SCALAR, true);
             // Weights outputs are SCALAR (one per target per key); T/R/S outputs VEC3/VEC4.
             const int type = as.components == 3 ? TINYGLTF_TYPE_VEC3 : as.components == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_SCALAR;
             const std::size_t perElement = type == TINYGLTF_TYPE_SCALAR ? 1 : std::size_t(as.components);
