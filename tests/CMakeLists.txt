@@ -25,6 +25,7 @@ lucent_test(test_meshopt_import io/MeshoptImportTest.cpp io/GltfWriterForTests.c
 find_program(GLTFPACK_PROGRAM gltfpack)
 target_compile_definitions(test_meshopt_import PRIVATE LUCENT_GLTFPACK="${GLTFPACK_PROGRAM}")
 lucent_test(test_tangents io/TangentGeneratorTest.cpp)
+lucent_test(test_gltf_conformance io/GltfConformanceTest.cpp)
 lucent_test(test_image_decoder io/ImageDecoderTest.cpp)
 lucent_test(test_cli cli/CliTest.cpp)
 add_dependencies(test_cli lucent)

@@ -16,11 +16,12 @@ glm::vec3 perpendicular(const glm::vec3& n)
     return glm::normalize(glm::cross(glm::cross(n, a), n));
 }
 
-/// Appends to every vertex attribute a copy of vertex v; returns the new index.
+/// Appends to every vertex attribute a copy of vertex v; returns the new index. Skin and morph
+/// attributes too: one left short would make the file invalid and skinning read past its end.
 std::uint32_t duplicateVertex(Primitive& p, std::uint32_t v)
 {
     auto copy = [v](auto& attr) {
-        if (!attr.empty())
+        if (v < attr.size())
             attr.push_back(attr[v]);
     };
     copy(p.positions);
@@ -28,6 +29,14 @@ std::uint32_t duplicateVertex(Primitive& p, std::uint32_t v)
     copy(p.texcoords0);
     copy(p.texcoords1);
     copy(p.colors0);
+    copy(p.joints0);
+    copy(p.weights0);
+    copy(p.joints1);
+    copy(p.weights1);
+    for (MorphTarget& t : p.targets) {
+        copy(t.positions);
+        copy(t.normals);
+    }
     return std::uint32_t(p.positions.size() - 1);
 }
 } // namespace

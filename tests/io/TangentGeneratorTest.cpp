@@ -61,6 +61,34 @@ private slots:
         QVERIFY(p.tangents[p.indices[7]].x < -0.99f);
     }
 
+    void splitKeepsSkinAndMorphAttributesInStep()
+    {
+        Primitive p;
+        p.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}, {2, 1, 0}};
+        p.normals.assign(6, glm::vec3(0, 0, 1));
+        p.texcoords0 = {{0, 1}, {1, 1}, {1, 0}, {0, 0}, {0, 1}, {0, 0}};
+        p.indices = {0, 1, 2, 0, 2, 3, 1, 4, 5, 1, 5, 2};
+        for (unsigned v = 0; v < 6; ++v) {
+            p.joints0.push_back(glm::uvec4(v, 0, 0, 0));
+            p.weights0.push_back(glm::vec4(1, 0, 0, 0));
+        }
+        MorphTarget t;
+        for (int v = 0; v < 6; ++v)
+            t.positions.push_back(glm::vec3(0, 0, float(v)));
+        p.targets.push_back(t);
+        QVERIFY(TangentGenerator::generate(p));
+        QVERIFY(p.positions.size() > 6);
+        QCOMPARE(p.joints0.size(), p.positions.size());
+        QCOMPARE(p.weights0.size(), p.positions.size());
+        QCOMPARE(p.targets[0].positions.size(), p.positions.size());
+        // A split vertex is a copy of the one it splits: same joint, same morph offset.
+        for (std::size_t c = 0; c < p.indices.size(); ++c) {
+            const std::uint32_t v = p.indices[c];
+            QCOMPARE(p.targets[0].positions[v].z, float(p.joints0[v].x));
+            QCOMPARE(p.positions[v], p.positions[p.joints0[v].x]);
+        }
+    }
+
     void degenerateUvsGiveFiniteTangents()
     {
         Primitive p;
