@@ -24,6 +24,11 @@ lucent_test(test_assimp_import io/AssimpImportTest.cpp io/GltfWriterForTests.cpp
 lucent_test(test_meshopt_import io/MeshoptImportTest.cpp io/GltfWriterForTests.cpp)
 find_program(GLTFPACK_PROGRAM gltfpack)
 target_compile_definitions(test_meshopt_import PRIVATE LUCENT_GLTFPACK="${GLTFPACK_PROGRAM}")
+# Exported files against the Khronos glTF-Validator (npm package in tools/validator, run by node).
+lucent_test(test_gltf_validator io/GltfValidatorTest.cpp io/GltfWriterForTests.cpp)
+find_program(NODE_PROGRAM node)
+target_compile_definitions(test_gltf_validator PRIVATE LUCENT_NODE="${NODE_PROGRAM}"
+                           LUCENT_GLTF_VALIDATE="${PROJECT_SOURCE_DIR}/tools/validator/validate.mjs")
 lucent_test(test_tangents io/TangentGeneratorTest.cpp)
 lucent_test(test_gltf_conformance io/GltfConformanceTest.cpp)
 lucent_test(test_image_decoder io/ImageDecoderTest.cpp)
