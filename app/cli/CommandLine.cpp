@@ -1,5 +1,6 @@
 #include "CommandLine.h"
 
+#include "BenchCommand.h"
 #include "InfoCommand.h"
 #include "RenderCommand.h"
 
@@ -20,6 +21,10 @@ void printUsage()
               "                                    render a frame headless (.png sRGB, .exr linear),\n"
               "                                    posed by animation N at a time\n"
               "  lucent info SCENE [--json]        print what the scene holds\n"
+              "  lucent bench load [SCENE] [--repeat N] [--json]\n"
+              "                                    time a load (import, image decoding, render\n"
+              "                                    input) and report peak memory against the\n"
+              "                                    decoded data size\n"
               "  lucent --help                     this text");
 }
 } // namespace
@@ -33,6 +38,8 @@ int runCommandLine(int argc, char** argv)
         return runRenderCommand(args);
     if (std::strcmp(argv[1], "info") == 0)
         return runInfoCommand(args);
+    if (std::strcmp(argv[1], "bench") == 0)
+        return runBenchCommand(args);
     if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
         printUsage();
         return 0;

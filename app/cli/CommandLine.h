@@ -3,7 +3,7 @@
 
 namespace lucent {
 
-/// Runs `lucent render|info ...` when argv names a subcommand and returns its exit code;
+/// Runs `lucent render|info|bench ...` when argv names a subcommand and returns its exit code;
 /// returns -1 when argv is for the editor (no subcommand).
 int runCommandLine(int argc, char** argv);
 

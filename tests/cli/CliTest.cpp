@@ -73,6 +73,34 @@ private slots:
         QCOMPARE(lucent({"info", dir.filePath("missing.glb")}).code, 1);
     }
 
+    void benchLoadReportsTimeAndMemory()
+    {
+        Run r = lucent({"bench", "load", "--repeat", "2", "--json"}); // the built-in scene
+        QCOMPARE(r.code, 0);
+        QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["repeats"].toInt(), 2);
+        QVERIFY(o["triangles"].toInteger() > 0);
+        const double median = o["loadMsMedian"].toDouble(), fastest = o["loadMsMin"].toDouble();
+        QVERIFY(fastest > 0.0 && fastest <= median);
+        QVERIFY(o["importMsMedian"].toDouble() > 0.0 && o["buildMsMedian"].toDouble() >= 0.0);
+        const qint64 before = o["rssBeforeBytes"].toInteger(), peak = o["peakRssBytes"].toInteger();
+        QVERIFY(before > 0 && peak >= before && o["peakRssAllRepeatsBytes"].toInteger() >= peak);
+        const qint64 decoded = o["decodedBytes"].toInteger();
+        QVERIFY(o["geometryBytes"].toInteger() > 0 && o["pixelBytes"].toInteger() > 0);
+        QCOMPARE(decoded, o["geometryBytes"].toInteger() + o["animationBytes"].toInteger() +
+                              o["pixelBytes"].toInteger() + o["encodedImageBytes"].toInteger());
+        QCOMPARE(o["imagesDecoded"].toInt(), o["images"].toInt());
+        QVERIFY(o["renderSceneBytes"].toInteger() > 0);
+        QVERIFY(qAbs(o["peakIncreaseOverDecoded"].toDouble() - double(peak - before) / double(decoded)) < 1e-9);
+
+        Run text = lucent({"bench", "load"});
+        QCOMPARE(text.code, 0);
+        for (const char* field : {"load ms", "rss before MiB", "peak rss MiB", "decoded MiB", "peak increase/decoded"})
+            QVERIFY2(text.out.contains(field), field);
+        QCOMPARE(lucent({"bench", "load", "--repeat", "0"}).code, 2);
+        QCOMPARE(lucent({"bench", "unpack"}).code, 2);
+    }
+
     void renderDefaultSceneToPngAndExr()
     {
         QTemporaryDir dir;
