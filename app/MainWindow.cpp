@@ -2,6 +2,7 @@
 
 #include "AnimationControls.h"
 #include "Autosave.h"
+#include "ImageDecodeQueue.h"
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
 #include "RecentFiles.h"
@@ -28,6 +29,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -87,6 +89,16 @@ MainWindow::MainWindow(QWidget* parent)
     updateTitle();
 
     m_autosave = new Autosave(m_document, this);
+    m_imageQueue = new ImageDecodeQueue(m_document, this);
+    connect(m_imageQueue, &ImageDecodeQueue::progress, this, [this](int done, int total) {
+        m_textureProgress->setRange(0, std::max(total, 1));
+        m_textureProgress->setValue(done);
+        m_textureProgress->setVisible(done < total);
+    });
+    connect(m_imageQueue, &ImageDecodeQueue::warning, this, [this](const QString& text) {
+        qWarning("%s", qPrintable(text));
+        statusBar()->showMessage(text, 8000);
+    });
     // Not a message box: a full disk would bring one up every interval. The next tick retries.
     connect(m_autosave, &Autosave::failed, this, [this](const QString& message) {
         qWarning("%s", qPrintable(message));
@@ -234,6 +246,13 @@ void MainWindow::createStatusBar()
         statusBar()->addPermanentWidget(label);
         return label;
     };
+    // Textures still decoding after a load; hidden when none are left.
+    m_textureProgress = new QProgressBar(this);
+    m_textureProgress->setObjectName(QStringLiteral("textureProgress"));
+    m_textureProgress->setFormat(tr("Textures %v/%m"));
+    m_textureProgress->setMaximumWidth(160);
+    m_textureProgress->setVisible(false);
+    statusBar()->addPermanentWidget(m_textureProgress);
     m_frameLabel = addLabel(QStringLiteral("frameTimeLabel"));
     m_drawCallLabel = addLabel(QStringLiteral("drawCallLabel"));
     m_triangleLabel = addLabel(QStringLiteral("triangleLabel"));

@@ -10,6 +10,7 @@
 class QAction;
 class QDockWidget;
 class QLabel;
+class QProgressBar;
 class QMimeData;
 class QUndoView;
 
@@ -17,6 +18,7 @@ namespace lucent {
 
 class AnimationControls;
 class Autosave;
+class ImageDecodeQueue;
 class InspectorDock;
 class OutlinerDock;
 class RecentFiles;
@@ -37,6 +39,7 @@ public:
     QDockWidget* undoDock() const { return m_undoDock; }
     RecentFiles* recentFiles() const { return m_recent; }
     Autosave* autosave() const { return m_autosave; }
+    ImageDecodeQueue* imageDecodeQueue() const { return m_imageQueue; }
     AnimationControls* animationControls() const { return m_animationControls; }
     QMenu* animationMenu() const { return m_animationMenu; }
     QAction* undoAction() const { return m_undo; }
@@ -116,6 +119,8 @@ private:
     QUndoView* m_undoView = nullptr;
     RecentFiles* m_recent = nullptr;
     Autosave* m_autosave = nullptr;
+    ImageDecodeQueue* m_imageQueue = nullptr;
+    QProgressBar* m_textureProgress = nullptr;
     AnimationControls* m_animationControls = nullptr;
     QMenu* m_animationMenu = nullptr;
 

@@ -28,7 +28,8 @@ std::optional<ImportResult> SceneLoadTask::run(QWidget* parent, const QString& p
     auto state = std::make_shared<LoadState>();
     const std::string file = QFile::encodeName(path).toStdString();
     QThreadPool::globalInstance()->start([state, file] {
-        state->result = SceneImporter::load(file);
+        // Geometry now; textures decode afterwards, while the scene is already open (ImageDecodeQueue).
+        state->result = SceneImporter::load(file, ImageDecoding::Deferred);
         QMetaObject::invokeMethod(
             qApp,
             [state] {

@@ -61,6 +61,19 @@ void Document::reset(Scene scene, const QString& filePath, const QString& import
     emit changed(ChangeAll);
 }
 
+bool Document::setImagePixels(int index, const std::shared_ptr<const std::vector<std::uint8_t>>& encoded,
+                              std::shared_ptr<const ImagePixels> pixels)
+{
+    if (index < 0 || index >= int(m_scene.images.size()) || !pixels)
+        return false;
+    Image& img = m_scene.images[std::size_t(index)];
+    if (img.encoded != encoded || img.pixels)
+        return false;
+    img.pixels = std::move(pixels);
+    emit changed(ChangeTextures);
+    return true;
+}
+
 void Document::setSelectedNode(NodeId id)
 {
     if (id != kNoNode && !m_scene.node(id))

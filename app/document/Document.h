@@ -25,6 +25,8 @@ enum ChangeFlag : unsigned {
     /// The animation clock or clip changed: pose() is new. View state, not an edit: the scene
     /// is unchanged, nothing is modified, undoable or saved.
     ChangePose = 1u << 7,
+    /// Decoded pixels arrived for images (loaded in the background): derived data, not an edit.
+    ChangeTextures = 1u << 8,
     ChangeAll = 0xffffffffu,
 };
 using ChangeFlags = unsigned;
@@ -54,6 +56,12 @@ public:
     /// files and new documents. It names the document but is no save target: filePath() is
     /// empty until the first save.
     QString importedFrom() const { return m_importedFrom; }
+
+    /// Pixels decoded in the background for image `index` (see ImageDecodeQueue). Taken only
+    /// while that image still holds `encoded` and has no pixels, so a result for a replaced
+    /// scene is dropped. Not an edit: nothing becomes undoable or modified. Emits ChangeTextures.
+    bool setImagePixels(int index, const std::shared_ptr<const std::vector<std::uint8_t>>& encoded,
+                        std::shared_ptr<const ImagePixels> pixels);
 
     /// Replaces the whole scene (New, Open); clears undo history, selection and animation.
     void reset(Scene scene, const QString& filePath, const QString& importedFrom = QString());

@@ -324,6 +324,8 @@ unsigned RenderSceneBuilder::renderChanges(unsigned doc)
         r |= RenderChangeAll; // new meshes renumber primitives: everything follows
     if (doc & ChangeLights)
         r |= RenderChangeLights;
+    if (doc & ChangeTextures)
+        r |= RenderChangeTextures;
     return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include "ConfinedIOSystem.h"
 #include "ImageDecoder.h"
+#include "SceneImages.h"
 #include "GltfConformance.h"
 #include "TangentGenerator.h"
 
@@ -82,12 +83,15 @@ private:
             img.uri = rel;
             img.name = file.stem().string();
         }
-        std::string error;
-        img.pixels = decodeImage(bytes.data(), bytes.size(), &error);
-        if (!img.pixels)
-            m_out.warnings.push_back("texture \"" + key + "\" cannot be decoded: " + error);
-        bool jpeg = bytes.size() > 2 && bytes[0] == 0xFF && bytes[1] == 0xD8;
-        bool png = bytes.size() > 4 && bytes[0] == 0x89 && bytes[1] == 'P';
+        const std::string format = imageFormat(bytes.data(), bytes.size(), fs::path(key).extension().string());
+        const bool jpeg = format == "jpeg", png = format == "png";
+        if (!jpeg && !png) {
+            // Decoded now, not with the other images: it must become a PNG to be savable.
+            std::string error;
+            img.pixels = decodeImage(bytes.data(), bytes.size(), &error, format);
+            if (!img.pixels)
+                m_out.warnings.push_back("texture \"" + key + "\" cannot be decoded: " + error);
+        }
         if (!jpeg && !png && img.pixels) {
             // glTF allows PNG and JPEG only: other formats (TGA, BMP, ...) are re-encoded as PNG.
             m_out.warnings.push_back("texture \"" + key + "\" is not PNG or JPEG: it will be saved as PNG");
@@ -292,7 +296,7 @@ bool AssimpImporter::canRead(const std::string& path)
     return importer.IsExtensionSupported(fs::path(path).extension().string());
 }
 
-ImportResult AssimpImporter::load(const std::string& path)
+ImportResult AssimpImporter::load(const std::string& path, ImageDecoding images)
 {
     ImportResult result;
     std::error_code ec;
@@ -325,6 +329,8 @@ ImportResult AssimpImporter::load(const std::string& path)
         result.warnings.push_back("refused to read \"" + r + "\": outside the scene's folder");
     if (ai->mNumAnimations > 0)
         result.warnings.push_back("animations in non-glTF files are not imported yet");
+    if (images == ImageDecoding::Now)
+        SceneImages::decodeAll(result.scene, &result.warnings);
     result.ok = true;
     return result;
 }

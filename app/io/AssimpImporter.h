@@ -8,7 +8,7 @@ namespace lucent {
 class AssimpImporter
 {
 public:
-    static ImportResult load(const std::string& path);
+    static ImportResult load(const std::string& path, ImageDecoding images = ImageDecoding::Now);
     /// True when Assimp has a reader for the file's extension.
     static bool canRead(const std::string& path);
 };

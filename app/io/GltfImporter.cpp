@@ -4,9 +4,9 @@
 #include "MeshoptDecoder.h"
 
 #include "AccessorReader.h"
-#include "ImageDecoder.h"
-#include "SceneFileAccess.h"
 #include "GltfConformance.h"
+#include "SceneImages.h"
+#include "SceneFileAccess.h"
 #include "TangentGenerator.h"
 
 #include <tiny_gltf.h>
@@ -15,6 +15,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
 
+#include <climits>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -28,27 +29,18 @@ namespace {
 
 // ---- images ----------------------------------------------------------------------------------
 
-/// Collects the encoded bytes and decoded pixels of every image while tinygltf parses.
+/// Collects the encoded bytes of every image while tinygltf parses; decoding comes after
+/// (SceneImages), on worker threads.
 struct ImageSink
 {
     std::map<int, std::shared_ptr<const std::vector<std::uint8_t>>> encoded;
-    std::map<int, std::shared_ptr<const ImagePixels>> pixels;
-    std::vector<std::string> warnings;
 };
 
-bool loadImage(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
-               const unsigned char* bytes, int size, void* user)
+bool loadImage(tinygltf::Image*, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
+               int size, void* user)
 {
     auto* sink = static_cast<ImageSink*>(user);
-    sink->encoded[index] = std::make_shared<const std::vector<std::uint8_t>>(bytes, bytes + size);
-    std::string error;
-    auto px = decodeImage(bytes, std::size_t(std::max(size, 0)), &error);
-    if (!px) {
-        // A texture that cannot be decoded must not stop the scene from opening.
-        sink->warnings.push_back("image " + std::to_string(index) + " (" + image->name + ") cannot be decoded: " + error);
-        return true;
-    }
-    sink->pixels[index] = std::move(px);
+    sink->encoded[index] = std::make_shared<const std::vector<std::uint8_t>>(bytes, bytes + std::max(size, 0));
     return true;
 }
 
@@ -70,6 +62,14 @@ double numberOr(const tinygltf::Value& v, const char* key, double fallback)
         return fallback;
     const tinygltf::Value& x = v.Get(key);
     return x.IsNumber() ? x.GetNumberAsDouble() : fallback;
+}
+
+/// An index or small integer from extension JSON: a value outside int (1e300, NaN) is the
+/// fallback, since converting it to int would be undefined behaviour.
+int intOr(const tinygltf::Value& v, const char* key, int fallback)
+{
+    const double d = numberOr(v, key, fallback);
+    return d >= double(INT_MIN) && d <= double(INT_MAX) ? int(d) : fallback;
 }
 
 glm::vec2 vec2Or(const tinygltf::Value& v, const char* key, glm::vec2 fallback)
@@ -97,7 +97,7 @@ TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& ext
         t.offset = vec2Or(it->second, "offset", t.offset);
         t.rotation = float(numberOr(it->second, "rotation", 0.0));
         t.scale = vec2Or(it->second, "scale", t.scale);
-        t.texCoord = std::clamp(int(numberOr(it->second, "texCoord", -1)), -1, 1);
+        t.texCoord = std::clamp(intOr(it->second, "texCoord", -1), -1, 1);
         ref.transform = t;
     }
     return ref;
@@ -121,7 +121,7 @@ TextureRef extensionTexture(const tinygltf::Value& ext, const char* key, int tex
     if (t.Has("extensions") && t.Get("extensions").IsObject())
         for (const std::string& k : t.Get("extensions").Keys())
             nested[k] = t.Get("extensions").Get(k);
-    return textureRef(int(numberOr(t, "index", -1)), int(numberOr(t, "texCoord", 0)), nested, textureCount, warnings);
+    return textureRef(intOr(t, "index", -1), intOr(t, "texCoord", 0), nested, textureCount, warnings);
 }
 
 glm::vec3 vec3Or(const tinygltf::Value& v, const char* key, glm::vec3 fallback)
@@ -199,7 +199,7 @@ Material convertMaterial(const tinygltf::Material& src, int textureCount, std::v
             if (t.Has("extensions") && t.Get("extensions").IsObject())
                 for (const std::string& key : t.Get("extensions").Keys())
                     ext[key] = t.Get("extensions").Get(key);
-            m.baseColorTexture = textureRef(int(numberOr(t, "index", -1)), int(numberOr(t, "texCoord", 0)), ext,
+            m.baseColorTexture = textureRef(intOr(t, "index", -1), intOr(t, "texCoord", 0), ext,
                                             textureCount, warnings);
         }
         m.metallicFactor = 0.0f;
@@ -328,6 +328,11 @@ bool convertPrimitive(const tinygltf::Primitive& src, const AccessorReader& read
         js.resize(vertexCount);
         ws.resize(vertexCount);
         for (std::size_t i = 0; i < vertexCount; ++i) {
+            for (int c = 0; c < 4; ++c)
+                if (!(f[i * 4 + c] >= 0.0f && f[i * 4 + c] < 65536.0f)) { // also false for NaN
+                    *problem = std::string(set == 0 ? "JOINTS_0" : "JOINTS_1") + " holds values that are not joint indices";
+                    return false;
+                }
             js[i] = glm::uvec4(f[i * 4], f[i * 4 + 1], f[i * 4 + 2], f[i * 4 + 3]);
             ws[i] = glm::vec4(w[i * 4], w[i * 4 + 1], w[i * 4 + 2], w[i * 4 + 3]);
         }
@@ -390,7 +395,7 @@ void readInstances(const tinygltf::Value& ext, const AccessorReader& reader, Nod
     auto read = [&](const char* name, int components, std::vector<float>* out) {
         if (!attrs.Has(name))
             return true;
-        int accessor = int(numberOr(attrs, name, -1));
+        int accessor = intOr(attrs, name, -1);
         if (!reader.readFloats(accessor, components, out, &problem))
             return false;
         std::size_t c = out->size() / std::size_t(components);
@@ -491,7 +496,7 @@ const std::vector<std::string>& GltfImporter::supportedExtensions()
     return list;
 }
 
-ImportResult GltfImporter::load(const std::string& path)
+ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
 {
     ImportResult result;
     std::error_code ec;
@@ -553,7 +558,6 @@ ImportResult GltfImporter::load(const std::string& path)
         warnings.push_back(warn);
     for (const std::string& r : access.refused())
         warnings.push_back("refused to read \"" + r + "\": outside the scene's folder");
-    warnings.insert(warnings.end(), sink.warnings.begin(), sink.warnings.end());
 
     Scene& scene = result.scene;
     // Images, samplers, textures
@@ -569,8 +573,6 @@ ImportResult GltfImporter::load(const std::string& path)
         }
         if (auto it = sink.encoded.find(int(i)); it != sink.encoded.end())
             img.encoded = it->second;
-        if (auto it = sink.pixels.find(int(i)); it != sink.pixels.end())
-            img.pixels = it->second;
         if (!img.encoded)
             warnings.push_back("image \"" + (src.uri.empty() ? src.name : src.uri) + "\" is missing");
         scene.images.push_back(std::move(img));
@@ -596,11 +598,17 @@ ImportResult GltfImporter::load(const std::string& path)
             Primitive prim;
             std::string problem;
             if (!convertPrimitive(model.meshes[mi].primitives[pi], reader, int(scene.materials.size()), &prim, &problem)) {
-                warnings.push_back("mesh \"" + mesh.name + "\" primitive " + std::to_string(pi) + " skipped: " + problem);
+                warnings.push_back("meshes[" + std::to_string(mi) + "].primitives[" + std::to_string(pi) + "] (mesh \"" +
+                                   mesh.name + "\") skipped: " + problem);
                 continue;
             }
             if (prim.mode != PrimitiveMode::Triangles)
                 warnings.push_back("mesh \"" + mesh.name + "\" has point or line primitives: kept, not rendered");
+            // Kept (their triangles draw nothing), but said: a NaN usually means a broken exporter.
+            if (auto bad = std::count_if(prim.positions.begin(), prim.positions.end(),
+                                         [](const glm::vec3& p) { return !std::isfinite(p.x + p.y + p.z); }))
+                warnings.push_back("meshes[" + std::to_string(mi) + "].primitives[" + std::to_string(pi) + "] (mesh \"" +
+                                   mesh.name + "\") has " + std::to_string(bad) + " NaN or infinite positions");
             // A normal map needs tangents: generate them the way the map was most likely baked.
             if (prim.tangents.empty() && prim.material >= 0 && scene.materials[prim.material].normalTexture.valid())
                 TangentGenerator::generate(prim);
@@ -647,13 +655,20 @@ ImportResult GltfImporter::load(const std::string& path)
 
     // Nodes of the default scene; ids follow glTF node order so a re-saved file keeps them.
     std::set<int> visited;
-    std::function<bool(int, NodeId)> addNode = [&](int index, NodeId parent) {
+    // Deeper hierarchies are refused: this walk (and later ones over the tree) recurses, and a
+    // hostile chain of nodes would run out of stack.
+    constexpr int kMaxDepth = 1000;
+    std::function<bool(int, NodeId, int)> addNode = [&](int index, NodeId parent, int depth) {
         if (index < 0 || index >= int(model.nodes.size())) {
             warnings.push_back("scene names missing node " + std::to_string(index));
             return true;
         }
         if (!visited.insert(index).second) {
-            result.error = "node " + std::to_string(index) + " appears twice in the hierarchy (a cycle or a shared child)";
+            result.error = "nodes[" + std::to_string(index) + "] appears twice in the hierarchy (a cycle or a shared child)";
+            return false;
+        }
+        if (depth >= kMaxDepth) {
+            result.error = "nodes[" + std::to_string(index) + "] is nested deeper than " + std::to_string(kMaxDepth) + " levels";
             return false;
         }
         const tinygltf::Node& src = model.nodes[index];
@@ -661,14 +676,26 @@ ImportResult GltfImporter::load(const std::string& path)
         n.id = NodeId(index) + 1;
         n.name = src.name.empty() ? "Node " + std::to_string(index) : src.name;
         n.transform = nodeTransform(src, warnings);
+        // 1e39 is a valid JSON number but no float: a transform that overflowed would poison the
+        // world bounds (framing, picking) of everything below it.
+        const Transform& t = n.transform;
+        if (!std::isfinite(t.translation.x + t.translation.y + t.translation.z + t.scale.x + t.scale.y + t.scale.z +
+                           t.rotation.x + t.rotation.y + t.rotation.z + t.rotation.w)) {
+            warnings.push_back("nodes[" + std::to_string(index) + "] has a transform that is not finite: identity used");
+            n.transform = Transform{};
+        }
         n.mesh = src.mesh >= 0 && src.mesh < int(scene.meshes.size()) ? src.mesh : -1;
         n.camera = src.camera >= 0 && src.camera < int(scene.cameras.size()) ? src.camera : -1;
         n.skin = src.skin >= 0 && src.skin < int(model.skins.size()) ? src.skin : -1;
+        if (n.mesh != src.mesh || n.camera != src.camera || n.skin != src.skin)
+            warnings.push_back("nodes[" + std::to_string(index) + "] names a missing mesh, camera or skin: ignored");
         for (double w : src.weights)
             n.weights.push_back(float(w));
         if (auto it = src.extensions.find("KHR_lights_punctual"); it != src.extensions.end()) {
-            int l = int(numberOr(it->second, "light", -1));
+            int l = intOr(it->second, "light", -1);
             n.light = l >= 0 && l < int(scene.lights.size()) ? l : -1;
+            if (n.light < 0)
+                warnings.push_back("nodes[" + std::to_string(index) + "] names a missing light: ignored");
         }
         n.extras = normalizedJson(src.extras_json_string);
         if (auto it = src.extensions.find("EXT_mesh_gpu_instancing"); it != src.extensions.end())
@@ -677,14 +704,14 @@ ImportResult GltfImporter::load(const std::string& path)
         scene.nodes[n.id] = n;
         (parent == kNoNode ? scene.roots : scene.nodes[parent].children).push_back(n.id);
         for (int c : src.children)
-            if (!addNode(c, n.id))
+            if (!addNode(c, n.id, depth + 1))
                 return false;
         return true;
     };
     int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
     if (sceneIndex < int(model.scenes.size())) {
         for (int r : model.scenes[sceneIndex].nodes)
-            if (!addNode(r, kNoNode))
+            if (!addNode(r, kNoNode, 0))
                 return result;
     } else {
         // No scene list: every node that is nobody's child is a root.
@@ -692,7 +719,7 @@ ImportResult GltfImporter::load(const std::string& path)
         for (const auto& n : model.nodes)
             children.insert(n.children.begin(), n.children.end());
         for (int i = 0; i < int(model.nodes.size()); ++i)
-            if (!children.count(i) && !addNode(i, kNoNode))
+            if (!children.count(i) && !addNode(i, kNoNode, 0))
                 return result;
     }
     scene.nextNodeId = NodeId(model.nodes.size()) + 1;
@@ -711,8 +738,11 @@ ImportResult GltfImporter::load(const std::string& path)
         std::vector<float> m;
         std::string problem;
         if (src.inverseBindMatrices >= 0) {
-            if (!reader.readFloats(src.inverseBindMatrices, 16, &m, &problem) || m.size() != skin.joints.size() * 16) {
-                warnings.push_back("skin \"" + src.name + "\" has bad inverse bind matrices: " + problem);
+            if (reader.readFloats(src.inverseBindMatrices, 16, &m, &problem) && m.size() != skin.joints.size() * 16)
+                problem = std::to_string(m.size() / 16) + " matrices for " + std::to_string(skin.joints.size()) + " joints";
+            if (!problem.empty()) {
+                warnings.push_back("skins[" + std::to_string(si) + "] \"" + src.name + "\" has bad inverse bind matrices: " + problem);
+                m.clear(); // the loop below must not read matrices that are not there
                 ok = false;
             }
         }
@@ -773,6 +803,9 @@ ImportResult GltfImporter::load(const std::string& path)
     // Zero normals, weights off one, repeated key times: repaired here so the document holds
     // valid glTF and a save reloads equal.
     GltfConformance::repair(scene);
+    model = tinygltf::Model(); // its buffers are copied into the scene: free them before decoding
+    if (images == ImageDecoding::Now)
+        SceneImages::decodeAll(scene, &warnings);
     result.ok = true;
     return result;
 }

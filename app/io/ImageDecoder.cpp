@@ -1,9 +1,12 @@
 #include "ImageDecoder.h"
 
-#include <stb_image.h>
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
 #include <stb_image_write.h>
 
-#include <climits>
+#include <algorithm>
+#include <cctype>
+#include <cstring>
 
 namespace lucent {
 
@@ -20,32 +23,87 @@ std::shared_ptr<const std::vector<std::uint8_t>> encodePng(const ImagePixels& px
     return encoded;
 }
 
-std::shared_ptr<const ImagePixels> decodeImage(const std::uint8_t* bytes, std::size_t size, std::string* error)
+std::string imageFormat(const std::uint8_t* b, std::size_t n, const std::string& hint)
 {
-    if (size > std::size_t(INT_MAX)) {
-        *error = "image larger than 2 GiB";
+    auto starts = [&](const char* magic, std::size_t len, std::size_t at = 0) {
+        return n >= at + len && std::memcmp(b + at, magic, len) == 0;
+    };
+    if (starts("\x89PNG", 4))
+        return "png";
+    if (starts("\xFF\xD8\xFF", 3))
+        return "jpeg";
+    if (starts("RIFF", 4) && starts("WEBP", 4, 8))
+        return "webp";
+    if (starts("#?RADIANCE", 10) || starts("#?RGBE", 6))
+        return "hdr";
+    if (starts("\x76\x2F\x31\x01", 4))
+        return "openexr";
+    if (starts("BM", 2))
+        return "bmp";
+    std::string h = hint;
+    std::transform(h.begin(), h.end(), h.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (!h.empty() && h[0] == '.')
+        h.erase(0, 1);
+    return h == "jpg" ? "jpeg" : h == "exr" ? "openexr" : h == "tga" ? "targa" : h;
+}
+
+std::shared_ptr<const ImagePixels> decodeImage(const std::uint8_t* bytes, std::size_t size, std::string* error,
+                                               const std::string& formatHint)
+{
+    const std::string format = imageFormat(bytes, size, formatHint);
+    if (format.empty()) {
+        *error = "unknown image format";
         return nullptr;
     }
-    int w = 0, h = 0, comp = 0;
-    // Look at the header first: a small file may claim a huge image (a decompression bomb).
-    if (!stbi_info_from_memory(bytes, int(size), &w, &h, &comp)) {
-        *error = stbi_failure_reason();
+    auto in = OIIO::ImageInput::create(format);
+    if (!in || !in->supports("ioproxy")) {
+        *error = "no reader for " + format + " images";
         return nullptr;
     }
-    if (w > kMaxImageSide || h > kMaxImageSide || std::size_t(w) * std::size_t(h) > kMaxImagePixels) {
+    OIIO::Filesystem::IOMemReader memory(bytes, size);
+    in->set_ioproxy(&memory);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1); // glTF colour is not premultiplied
+    OIIO::ImageSpec spec;
+    if (!in->open("memory." + format, spec, config)) {
+        *error = in->geterror();
+        if (error->empty())
+            *error = "not a readable " + format + " image";
+        return nullptr;
+    }
+    // The header alone: a small file may claim a huge image (a decompression bomb).
+    const int w = spec.width, h = spec.height, channels = spec.nchannels;
+    if (w <= 0 || h <= 0 || channels <= 0 || w > kMaxImageSide || h > kMaxImageSide ||
+        std::size_t(w) * std::size_t(h) > kMaxImagePixels) {
         *error = "image of " + std::to_string(w) + " x " + std::to_string(h) + " pixels is larger than Lucent accepts";
         return nullptr;
     }
-    stbi_uc* data = stbi_load_from_memory(bytes, int(size), &w, &h, &comp, 4);
-    if (!data) {
-        *error = stbi_failure_reason();
+    const int kept = std::min(channels, 4);
+    std::vector<std::uint8_t> raw(std::size_t(w) * h * kept);
+    if (!in->read_image(0, 0, 0, kept, OIIO::TypeDesc::UINT8, raw.data())) {
+        *error = in->geterror();
+        if (error->empty())
+            *error = "the " + format + " image data is damaged";
         return nullptr;
     }
+    in->close();
+
+    // Expand grey, grey + alpha and RGB to RGBA.
     auto px = std::make_shared<ImagePixels>();
     px->width = w;
     px->height = h;
-    px->rgba.assign(data, data + std::size_t(w) * h * 4);
-    stbi_image_free(data);
+    px->rgba.resize(std::size_t(w) * h * 4);
+    for (std::size_t i = 0, n = std::size_t(w) * h; i < n; ++i) {
+        const std::uint8_t* s = &raw[i * kept];
+        std::uint8_t* d = &px->rgba[i * 4];
+        if (kept >= 3) {
+            d[0] = s[0], d[1] = s[1], d[2] = s[2];
+            d[3] = kept == 4 ? s[3] : 255;
+        } else {
+            d[0] = d[1] = d[2] = s[0];
+            d[3] = kept == 2 ? s[1] : 255;
+        }
+    }
     return px;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Decodes PNG/JPEG/... bytes (and encodes PNG) into the document's RGBA8 pixels (stb_image; #3 moves decoding to
-// OpenImageIO on worker threads).
+// Decodes image file bytes into the document's RGBA8 pixels through OpenImageIO (PNG, JPEG, WebP,
+// HDR, EXR, TGA, BMP, ... read from memory), and encodes PNG for images without a file of their own.
+// Thread-safe: images are decoded on worker threads (see SceneImageDecoding).
 #include "document/Scene.h"
 
 #include <memory>
@@ -16,7 +17,13 @@ std::shared_ptr<const std::vector<std::uint8_t>> encodePng(const ImagePixels& pi
 constexpr int kMaxImageSide = 16384;
 constexpr std::size_t kMaxImagePixels = std::size_t(1) << 27;
 
+/// The OpenImageIO format name for these bytes, from their signature ("png", "jpeg", "webp",
+/// "hdr", "openexr", "bmp"), or `hint` (a file extension such as "tga") when they have none.
+std::string imageFormat(const std::uint8_t* bytes, std::size_t size, const std::string& hint = {});
+
 /// Returns null with *error set when the bytes are not a readable image or are too large.
-std::shared_ptr<const ImagePixels> decodeImage(const std::uint8_t* bytes, std::size_t size, std::string* error);
+/// Alpha stays unassociated (glTF's convention); float images are clamped to [0, 1].
+std::shared_ptr<const ImagePixels> decodeImage(const std::uint8_t* bytes, std::size_t size, std::string* error,
+                                               const std::string& formatHint = {});
 
 } // namespace lucent

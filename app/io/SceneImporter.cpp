@@ -9,13 +9,13 @@
 
 namespace lucent {
 
-ImportResult SceneImporter::load(const std::string& path)
+ImportResult SceneImporter::load(const std::string& path, ImageDecoding images)
 {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     if (ext == ".gltf" || ext == ".glb" || !AssimpImporter::canRead(path))
-        return GltfImporter::load(path); // unknown extensions get the glTF reader's clear error
-    return AssimpImporter::load(path);
+        return GltfImporter::load(path, images); // unknown extensions get the glTF reader's clear error
+    return AssimpImporter::load(path, images);
 }
 
 std::string SceneImporter::fileFilter()

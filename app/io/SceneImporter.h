@@ -7,7 +7,7 @@ namespace lucent {
 class SceneImporter
 {
 public:
-    static ImportResult load(const std::string& path);
+    static ImportResult load(const std::string& path, ImageDecoding images = ImageDecoding::Now);
     /// File dialog filter: glTF first, then every extension Assimp reads.
     static std::string fileFilter();
 };

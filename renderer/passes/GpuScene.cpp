@@ -53,14 +53,23 @@ void GpuScene::upload(unsigned changes)
     if (changes & RenderChangeLights)
         m_lights.upload(scene.lights.empty() ? std::vector<shared::GpuLight>(1) : scene.lights);
     if (changes & RenderChangeTextures) {
-        m_textures.clear();
-        m_textureBytes = 0;
         m_textures.resize(scene.textures.size());
+        m_textureSources.resize(scene.textures.size());
+        m_textureBytes = 0;
         for (std::size_t i = 0; i < scene.textures.size(); ++i) {
             const RenderTexture& t = scene.textures[i];
-            if (!t.data || t.width <= 0 || t.height <= 0)
+            const bool usable = t.data && t.width > 0 && t.height > 0;
+            const TextureSource source{usable ? t.data : nullptr, t.width, t.height, t.srgb,
+                                       t.wrapS, t.wrapT, t.minFilter, t.magFilter};
+            if (usable)
+                m_textureBytes += std::size_t(t.width) * t.height * 4 * 4 / 3;
+            if (source == m_textureSources[i] && (m_textures[i].id() != 0) == usable)
                 continue;
+            m_textureSources[i] = source;
             gl::Texture& tex = m_textures[i];
+            tex = gl::Texture();
+            if (!usable)
+                continue;
             tex.create2D(t.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, t.width, t.height, 0);
             tex.upload(0, GL_RGBA, GL_UNSIGNED_BYTE, t.data);
             tex.generateMipmaps();
@@ -68,7 +77,6 @@ void GpuScene::upload(unsigned changes)
             tex.setFilter(mipmapped ? GLenum(t.minFilter) : GL_LINEAR_MIPMAP_LINEAR,
                           t.magFilter == GL_NEAREST ? GL_NEAREST : GL_LINEAR);
             tex.setWrap(GLenum(t.wrapS), GLenum(t.wrapT));
-            m_textureBytes += std::size_t(t.width) * t.height * 4 * 4 / 3;
         }
     }
 }

@@ -39,6 +39,17 @@ private:
     gl::GlHandle<gl::deleteVertexArray> m_vao;
     gl::Buffer m_vertices, m_indices, m_materials, m_lights;
     std::vector<gl::Texture> m_textures;
+    /// What each GL texture was made from: a texture whose source is unchanged is not
+    /// uploaded again (textures arriving one by one from background decoding).
+    struct TextureSource
+    {
+        const std::uint8_t* data = nullptr;
+        int width = 0, height = 0;
+        bool srgb = false;
+        int wrapS = 0, wrapT = 0, minFilter = 0, magFilter = 0;
+        bool operator==(const TextureSource&) const = default;
+    };
+    std::vector<TextureSource> m_textureSources;
     gl::Texture m_white, m_flatNormal;
     std::size_t m_textureBytes = 0;
 };

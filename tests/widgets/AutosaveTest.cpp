@@ -4,6 +4,7 @@
 // slots of running editors are left alone, and a broken slot is an error, never a crash.
 #include "Autosave.h"
 #include "MainWindow.h"
+#include "ImageDecodeQueue.h"
 #include "SurfaceFormat.h"
 #include "TestScenes.h"
 #include "commands/RenameNodeCommand.h"
@@ -41,6 +42,12 @@ private:
     QTemporaryDir m_dir;
 
     Document* doc() const { return m_window->document(); }
+    /// The document's scene once the textures of the last load are decoded (they arrive after it).
+    const Scene& loadedScene() const
+    {
+        m_window->imageDecodeQueue()->waitForDone();
+        return doc()->scene();
+    }
     Autosave* autosave() const { return m_window->autosave(); }
     QString ownSidecar() const
     {
@@ -279,7 +286,7 @@ private slots:
         QCOMPARE(Autosave::readSlot(orphan).originalPath, original);
 
         QVERIFY2(m_window->restoreRecovery(orphan), qPrintable(m_window->lastError()));
-        QVERIFY(doc()->scene().equivalent(crashed));
+        QVERIFY(loadedScene().equivalent(crashed));
         QCOMPARE(doc()->filePath(), original);
         QVERIFY(doc()->isModified());
         QVERIFY(m_window->isWindowModified());
@@ -353,7 +360,7 @@ private slots:
         doc()->undoStack()->undo();
         QVERIFY(QFile::exists(orphan));
         QVERIFY(m_window->restoreRecovery(orphan));
-        QVERIFY(doc()->scene().equivalent(crashed));
+        QVERIFY(loadedScene().equivalent(crashed));
         QCOMPARE(doc()->filePath(), original);
         // Taken over in place: the file is this editor's slot now, no longer an orphan.
         QVERIFY(QFile::exists(orphan));
@@ -437,7 +444,7 @@ private slots:
         QVERIFY(restored);
         QVERIFY2(shown->contains(QStringLiteral("closed unexpectedly")), qPrintable(*shown));
         QVERIFY2(shown->contains(QStringLiteral("asked.gltf")), qPrintable(*shown));
-        QVERIFY(doc()->scene().equivalent(crashed));
+        QVERIFY(loadedScene().equivalent(crashed));
         QCOMPARE(doc()->filePath(), original);
         QVERIFY(doc()->isModified());
     }

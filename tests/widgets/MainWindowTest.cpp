@@ -3,6 +3,7 @@
 // saving and reopening, other formats opened as imports, drops, picking and a gizmo drag driven
 // by mouse events.
 #include "MainWindow.h"
+#include "ImageDecodeQueue.h"
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
 #include "OutlinerModel.h"
@@ -23,6 +24,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QOpenGLContext>
+#include <QProgressBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -45,6 +47,12 @@ private:
     QTemporaryDir m_dir;
 
     Document* doc() const { return m_window->document(); }
+    /// The document's scene once the textures of the last load are decoded (they arrive after it).
+    const Scene& loadedScene() const
+    {
+        m_window->imageDecodeQueue()->waitForDone();
+        return doc()->scene();
+    }
     NodeId node(const char* name) const { return test::findNode(doc()->scene(), name); }
 
     std::unique_ptr<MainWindow> showWindow()
@@ -290,6 +298,38 @@ private slots:
         QVERIFY(glm::length(glm::vec3(doc()->scene().worldMatrix(box)[3]) - origin) < 1e-5f);
     }
 
+    void texturesArriveAfterTheSceneOpens()
+    {
+        // The default scene has a checker texture: saved, reopened, its image decodes in the
+        // background. The scene is there at once (geometry, no pixels), then the texture.
+        const QString path = m_dir.filePath("textured.glb");
+        QVERIFY2(m_window->saveFile(path), qPrintable(m_window->lastError()));
+        QVERIFY(m_window->openFile(path));
+        const Scene& scene = doc()->scene();
+        QVERIFY(!scene.images.empty());
+        QVERIFY(scene.worldTriangleCount() > 0);
+        QCOMPARE(m_window->imageDecodeQueue()->total(), int(scene.images.size()));
+        QVERIFY(scene.images[0].encoded && !scene.images[0].pixels);
+        auto* bar = m_window->findChild<QProgressBar*>("textureProgress");
+        QVERIFY(bar && !bar->isHidden());
+        QSignalSpy textures(doc(), &Document::changed);
+        m_window->imageDecodeQueue()->waitForDone();
+        QVERIFY(scene.images[0].pixels && scene.images[0].pixels->width > 0);
+        QCOMPARE(m_window->imageDecodeQueue()->remaining(), 0);
+        QVERIFY(bar->isHidden());
+        bool announced = false;
+        for (const QList<QVariant>& args : textures)
+            announced |= (args.at(0).toUInt() & ChangeTextures) != 0;
+        QVERIFY(announced);
+        // Derived data, not an edit: nothing to undo, nothing unsaved.
+        QVERIFY(!doc()->isModified());
+        QCOMPARE(doc()->undoStack()->count(), 0);
+        // The viewport's GPU scene picked the texture up.
+        m_window->viewport()->grabFramebuffer();
+        QCOMPARE(int(m_window->viewport()->renderScene().textures.size()), int(scene.textures.size()));
+        QVERIFY(m_window->viewport()->renderScene().textures[0].data != nullptr);
+    }
+
     void saveAndReopen()
     {
         const QString path = m_dir.filePath(QStringLiteral("saved.gltf"));
@@ -309,7 +349,7 @@ private slots:
         QVERIFY(doc()->filePath().isEmpty());
         QVERIFY(m_window->openFile(path));
         QCOMPARE(doc()->filePath(), QFileInfo(path).absoluteFilePath());
-        QVERIFY(doc()->scene().equivalent(edited));
+        QVERIFY(loadedScene().equivalent(edited));
         // Saving somewhere unwritable reports and keeps the file name.
         QVERIFY(!m_window->saveFile(QStringLiteral("/nonexistent-dir/x.gltf")));
         QCOMPARE(doc()->filePath(), QFileInfo(path).absoluteFilePath());

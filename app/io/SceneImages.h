@@ -1,0 +1,30 @@
+#pragma once
+// Decoding a scene's images after its geometry is in: importers keep each image's encoded bytes,
+// and either decode them all before returning (`ImageDecoding::Now`: the command line, tests) or
+// leave that to the editor, which decodes on worker threads while the scene is already usable
+// (`ImageDecoding::Deferred`, see app/ImageDecodeQueue).
+#include "document/Scene.h"
+
+#include <string>
+#include <vector>
+
+namespace lucent {
+
+enum class ImageDecoding { Now, Deferred };
+
+class SceneImages
+{
+public:
+    /// Indices of images that have encoded bytes but no pixels yet.
+    static std::vector<int> pending(const Scene& scene);
+    /// Decodes one image's bytes; null with *error when they cannot be decoded.
+    static std::shared_ptr<const ImagePixels> decode(const Image& image, std::string* error);
+    /// The warning for an image that failed to decode, the same wherever it is decoded.
+    static std::string failureWarning(const Scene& scene, int index, const std::string& error);
+    /// Decodes every pending image, on up to `threads` threads (0: one per core).
+    static void decodeAll(Scene& scene, std::vector<std::string>* warnings, unsigned threads = 0);
+    /// Bytes of decoded pixels the scene holds (what its textures cost before mips).
+    static std::size_t decodedBytes(const Scene& scene);
+};
+
+} // namespace lucent
