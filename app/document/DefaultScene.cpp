@@ -52,7 +52,7 @@ Scene makeDefaultScene()
     Scene s;
     s.images.push_back(checkerImage());
     s.samplers.push_back(Sampler{9729, 9987, 10497, 10497}); // linear, trilinear, repeat
-    s.textures.push_back(Texture{"checker", 0, 0});
+    s.textures.push_back(Texture{"checker", 0, 0, -1});
 
     Material floor = material("Floor", {1.0f, 1.0f, 1.0f}, 0.0f, 0.8f);
     floor.baseColorTexture = TextureRef{0, 0};

@@ -157,8 +157,10 @@ struct Sampler
 struct Texture
 {
     std::string name;
-    int image = -1;
+    int image = -1;   ///< what is decoded and drawn (a WebP image under EXT_texture_webp)
     int sampler = -1;
+    /// EXT_texture_webp: the PNG/JPEG image the file offers viewers without WebP; -1: none.
+    int fallbackImage = -1;
     bool operator==(const Texture&) const = default;
 };
 

@@ -103,7 +103,7 @@ private:
             img.encoded = std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes));
         }
         m_scene.images.push_back(std::move(img));
-        m_scene.textures.push_back(Texture{key, int(m_scene.images.size()) - 1, -1});
+        m_scene.textures.push_back(Texture{key, int(m_scene.images.size()) - 1, -1, -1});
         int index = int(m_scene.textures.size()) - 1;
         m_textureByPath[key] = index;
         return index;

@@ -288,7 +288,8 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         } else if (src.encoded) {
             std::string uri = src.uri;
             if (!safeRelativeUri(uri))
-                uri = "image_" + std::to_string(i) + (src.mimeType == "image/jpeg" ? ".jpg" : ".png");
+                uri = "image_" + std::to_string(i) +
+                      (src.mimeType == "image/jpeg" ? ".jpg" : src.mimeType == "image/webp" ? ".webp" : ".png");
             img.uri = uri;
             imageFiles.emplace_back(folder / uri, src.encoded);
         } else {
@@ -304,11 +305,24 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         t.wrapT = s.wrapT;
         model.samplers.push_back(t);
     }
+    bool usesWebp = false, requiresWebp = false;
     for (const Texture& t : scene.textures) {
         tinygltf::Texture tex;
         tex.name = t.name;
         tex.source = t.image;
         tex.sampler = t.sampler;
+        const bool webp = t.image >= 0 && t.image < int(scene.images.size()) &&
+                          scene.images[std::size_t(t.image)].mimeType == "image/webp";
+        if (webp) {
+            // glTF's core allows PNG and JPEG only: WebP goes in EXT_texture_webp, with the
+            // fallback image (if any) as the core source. Without one, viewers need WebP.
+            tinygltf::Value::Object ext;
+            ext["source"] = tinygltf::Value(t.image);
+            tex.extensions["EXT_texture_webp"] = tinygltf::Value(ext);
+            tex.source = t.fallbackImage;
+            usesWebp = true;
+            requiresWebp |= t.fallbackImage < 0;
+        }
         model.textures.push_back(tex);
     }
     for (const Material& m : scene.materials) {
@@ -526,6 +540,10 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
     model.extensionsUsed.insert(model.extensionsUsed.end(), materialExtensions.begin(), materialExtensions.end());
     if (usesInstancing)
         model.extensionsUsed.push_back("EXT_mesh_gpu_instancing");
+    if (usesWebp)
+        model.extensionsUsed.push_back("EXT_texture_webp");
+    if (requiresWebp)
+        model.extensionsRequired.push_back("EXT_texture_webp");
     if (model.buffers[0].data.empty())
         model.buffers.clear();
 

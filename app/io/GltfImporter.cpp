@@ -5,6 +5,7 @@
 
 #include "AccessorReader.h"
 #include "GltfConformance.h"
+#include "ImageDecoder.h"
 #include "SceneImages.h"
 #include "SceneFileAccess.h"
 #include "TangentGenerator.h"
@@ -452,28 +453,32 @@ Transform nodeTransform(const tinygltf::Node& n, std::vector<std::string>& warni
     return t;
 }
 
-/// Gives EXT_meshopt_compression fallback buffers placeholders tinygltf can parse (see
-/// MeshoptDecoder); the JSON is only parsed here when the file mentions the extension.
-bool prepareMeshoptFallbacks(std::vector<unsigned char>* bytes, bool binary, MeshoptDecoder* meshopt, std::string* error)
+/// Edits the JSON where tinygltf would fail on valid glTF, before it parses: EXT_meshopt_compression
+/// fallback buffers get placeholders (see MeshoptDecoder), and WebP data URIs, which tinygltf
+/// does not recognise, are relabelled as octet streams (the importer identifies images by their
+/// bytes). The JSON is only touched when the file contains either.
+bool prepareForTinyGltf(std::vector<unsigned char>* bytes, bool binary, MeshoptDecoder* meshopt, std::string* error)
 {
-    static const std::string kName = "EXT_meshopt_compression";
-    if (std::search(bytes->begin(), bytes->end(), kName.begin(), kName.end()) == bytes->end())
+    static const std::string kMeshopt = "EXT_meshopt_compression";
+    static const std::string kWebpUri = "data:image/webp;base64,";
+    static const std::string kOctetUri = "data:application/octet-stream;base64,";
+    auto contains = [&](const std::string& what) {
+        return std::search(bytes->begin(), bytes->end(), what.begin(), what.end()) != bytes->end();
+    };
+    const bool hasMeshopt = contains(kMeshopt), hasWebp = contains(kWebpUri);
+    if (!hasMeshopt && !hasWebp)
         return true;
-    if (binary) {
-        GlbContainer glb;
-        if (!glb.parse(*bytes, error))
-            return false;
-        std::string json = glb.json();
-        if (!meshopt->prepareJson(&json, bytes->size(), error))
-            return false;
-        if (meshopt->rewroteJson())
-            *bytes = glb.withJson(json);
-        return true;
-    }
-    std::string json(bytes->begin(), bytes->end());
-    if (!meshopt->prepareJson(&json, bytes->size(), error))
+    GlbContainer glb;
+    if (binary && !glb.parse(*bytes, error))
         return false;
-    if (meshopt->rewroteJson())
+    std::string json = binary ? glb.json() : std::string(bytes->begin(), bytes->end());
+    if (hasMeshopt && !meshopt->prepareJson(&json, bytes->size(), error))
+        return false;
+    for (std::size_t at = 0; hasWebp && (at = json.find(kWebpUri, at)) != std::string::npos; at += kOctetUri.size())
+        json.replace(at, kWebpUri.size(), kOctetUri);
+    if (binary)
+        *bytes = glb.withJson(json);
+    else
         bytes->assign(json.begin(), json.end());
     return true;
 }
@@ -490,6 +495,7 @@ const std::vector<std::string>& GltfImporter::supportedExtensions()
         "KHR_materials_pbrSpecularGlossiness", // converted to metallic-roughness on import
         "KHR_materials_ior",         "KHR_materials_specular",          "KHR_materials_unlit",
         "EXT_mesh_gpu_instancing",   "EXT_meshopt_compression", // decoded on import, saved plain
+        "EXT_texture_webp",          // decoded by OpenImageIO
         // Kept and saved; the path tracer (#5) renders them, the rasterizer approximates.
         "KHR_materials_transmission", "KHR_materials_volume",           "KHR_materials_clearcoat",
     };
@@ -514,7 +520,7 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
     const std::string fileName = fs::path(path).filename().string();
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     MeshoptDecoder meshopt;
-    if (!prepareMeshoptFallbacks(&bytes, binary, &meshopt, &result.error)) {
+    if (!prepareForTinyGltf(&bytes, binary, &meshopt, &result.error)) {
         result.error = "cannot open \"" + fileName + "\": " + result.error;
         return result;
     }
@@ -566,13 +572,14 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
         Image img;
         img.name = src.name;
         img.uri = src.uri.rfind("data:", 0) == 0 ? std::string() : src.uri;
-        img.mimeType = src.mimeType;
-        if (img.mimeType.empty()) {
-            std::string ext = fs::path(src.uri).extension().string();
-            img.mimeType = (ext == ".jpg" || ext == ".jpeg") ? "image/jpeg" : "image/png";
-        }
         if (auto it = sink.encoded.find(int(i)); it != sink.encoded.end())
             img.encoded = it->second;
+        // The bytes say what they are (a data URI's or a file's declared type may be missing or wrong).
+        const std::string ext = fs::path(src.uri).extension().string();
+        const std::string format = img.encoded ? imageFormat(img.encoded->data(), img.encoded->size(), ext) : "";
+        img.mimeType = format == "png" || format == "jpeg" || format == "webp" ? "image/" + format : src.mimeType;
+        if (img.mimeType.empty())
+            img.mimeType = (ext == ".jpg" || ext == ".jpeg") ? "image/jpeg" : ext == ".webp" ? "image/webp" : "image/png";
         if (!img.encoded)
             warnings.push_back("image \"" + (src.uri.empty() ? src.name : src.uri) + "\" is missing");
         scene.images.push_back(std::move(img));
@@ -582,7 +589,19 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
     for (const tinygltf::Texture& t : model.textures) {
         Texture tex;
         tex.name = t.name;
-        tex.image = t.source >= 0 && t.source < int(scene.images.size()) ? t.source : -1;
+        auto image = [&](int i) { return i >= 0 && i < int(scene.images.size()) ? i : -1; };
+        tex.image = image(t.source);
+        // EXT_texture_webp: OpenImageIO reads WebP, so its image is drawn; the core source, a
+        // PNG or JPEG for viewers without WebP, is kept to be written back.
+        if (auto webp = t.extensions.find("EXT_texture_webp"); webp != t.extensions.end()) {
+            if (const int source = image(intOr(webp->second, "source", -1)); source >= 0) {
+                tex.fallbackImage = tex.image;
+                tex.image = source;
+            } else {
+                warnings.push_back("textures[" + std::to_string(scene.textures.size()) +
+                                   "]: EXT_texture_webp names an image that does not exist");
+            }
+        }
         tex.sampler = t.sampler >= 0 && t.sampler < int(scene.samplers.size()) ? t.sampler : -1;
         scene.textures.push_back(tex);
     }

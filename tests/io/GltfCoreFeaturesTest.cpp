@@ -5,7 +5,12 @@
 #include "io/GltfExporter.h"
 #include "io/GltfImporter.h"
 
+#include <OpenImageIO/imageio.h>
+
 #include <QBuffer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QFileInfo>
 #include <QImage>
 #include <QTemporaryDir>
@@ -24,6 +29,24 @@ std::string pngDataUri()
     buf.open(QIODevice::WriteOnly);
     img.save(&buf, "PNG");
     return "data:image/png;base64," + bytes.toBase64().toStdString();
+}
+
+/// A 16x16 WebP, left half red, right half green (wide enough for lossy WebP's 2x2 chroma),
+/// written by OpenImageIO, as a data URI.
+std::string webpDataUri(const QTemporaryDir& dir)
+{
+    const std::string file = dir.filePath("t.webp").toStdString();
+    auto out = OIIO::ImageOutput::create(file);
+    std::vector<std::uint8_t> px(16 * 16 * 3, 0);
+    for (int i = 0; i < 16 * 16; ++i)
+        px[std::size_t(i * 3 + (i % 16 < 8 ? 0 : 1))] = 255;
+    if (!out || !out->open(file, OIIO::ImageSpec(16, 16, 3, OIIO::TypeDesc::UINT8)) ||
+        !out->write_image(OIIO::TypeDesc::UINT8, px.data()))
+        return {};
+    out->close();
+    QFile f(QString::fromStdString(file));
+    f.open(QIODevice::ReadOnly);
+    return "data:image/webp;base64," + f.readAll().toBase64().toStdString();
 }
 
 ImportResult loadText(const QTemporaryDir& dir, const std::string& json)
@@ -151,6 +174,47 @@ private slots:
             ImportResult again = GltfImporter::load(dir.filePath(name).toStdString());
             QVERIFY2(again.ok && again.scene.equivalent(r.scene), name);
         }
+    }
+
+    void webpTextures_data()
+    {
+        QTest::addColumn<bool>("withFallback");
+        QTest::newRow("webp with png fallback") << true;
+        QTest::newRow("webp only (required)") << false;
+    }
+
+    void webpTextures()
+    {
+        QFETCH(bool, withFallback);
+        QTemporaryDir dir;
+        const std::string webp = webpDataUri(dir);
+        QVERIFY(!webp.empty());
+        ImportResult r = loadText(dir, webpTextureGltf(webp, withFallback ? pngDataUri() : std::string()));
+        QVERIFY2(r.ok, r.error.c_str());
+        QCOMPARE(r.scene.textures.size(), std::size_t(1));
+        const Texture& t = r.scene.textures[0];
+        QCOMPARE(t.image, 0); // the WebP image is the one drawn
+        QCOMPARE(t.fallbackImage, withFallback ? 1 : -1);
+        QCOMPARE(r.scene.images[0].mimeType, std::string("image/webp"));
+        const auto& px = r.scene.images[0].pixels;
+        QVERIFY(px && px->width == 16 && px->height == 16);
+        QVERIFY(px->rgba[0] > 230 && px->rgba[1] < 25);        // red on the left
+        QVERIFY(px->rgba[15 * 4] < 25 && px->rgba[15 * 4 + 1] > 230); // green on the right
+        for (const char* name : {"out.gltf", "out.glb"}) {
+            std::string err = GltfExporter::save(r.scene, dir.filePath(name).toStdString());
+            QVERIFY2(err.empty(), err.c_str());
+            ImportResult again = GltfImporter::load(dir.filePath(name).toStdString());
+            QVERIFY2(again.ok, again.error.c_str());
+            QVERIFY2(again.scene.equivalent(r.scene), firstDifference(again.scene, r.scene).c_str());
+            auto& used = again.scene.extensionsUsed;
+            QVERIFY(std::find(used.begin(), used.end(), "EXT_texture_webp") != used.end());
+        }
+        // Required exactly when there is no fallback: readers without WebP must refuse it.
+        QFile gltf(dir.filePath("out.gltf"));
+        QVERIFY(gltf.open(QIODevice::ReadOnly));
+        const QJsonObject json = QJsonDocument::fromJson(gltf.readAll()).object();
+        QCOMPARE(json["extensionsRequired"].toArray().contains("EXT_texture_webp"), !withFallback);
+        QCOMPARE(json["textures"].toArray()[0].toObject().contains("source"), withFallback);
     }
 
     void texCoord1ColorAndTextureTransform()

@@ -201,3 +201,20 @@ std::string instancedGltf()
       "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
                    {"bufferView":1,"componentType":5126,"count":3,"type":"VEC3"}]})";
 }
+
+std::string webpTextureGltf(const std::string& webpDataUri, const std::string& pngDataUri)
+{
+    GltfBlob b = triangleBlob();
+    const bool fallback = !pngDataUri.empty();
+    const std::string images = "{\"uri\":\"" + webpDataUri + "\",\"mimeType\":\"image/webp\"}" +
+                               (fallback ? ",{\"uri\":\"" + pngDataUri + "\"}" : std::string());
+    return R"({"asset":{"version":"2.0"},"extensionsUsed":["EXT_texture_webp"],)" +
+           std::string(fallback ? "" : R"("extensionsRequired":["EXT_texture_webp"],)") +
+           R"("scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"images":[)" + images + R"(],
+      "textures":[{)" + (fallback ? R"("source":1,)" : "") + R"("extensions":{"EXT_texture_webp":{"source":0}}}],
+      "materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],
+      "buffers":[{"byteLength":36,"uri":")" + b.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteLength":36}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})";
+}

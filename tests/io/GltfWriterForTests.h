@@ -56,6 +56,9 @@ std::string texturedAttributesGltf(const std::string& pngDataUri);
 std::string materialExtensionsGltf();
 /// One triangle drawn three times through EXT_mesh_gpu_instancing (x = 0, 2, 4; node at y = 1).
 std::string instancedGltf();
+/// A triangle whose base colour texture is a WebP image (EXT_texture_webp), with a PNG fallback
+/// as the core source when `pngDataUri` is not empty (else the extension is required).
+std::string webpTextureGltf(const std::string& webpDataUri, const std::string& pngDataUri);
 /// Names the first part of two scenes that differs, so a failing round trip says what broke.
 std::string firstDifference(const lucent::Scene& a, const lucent::Scene& b);
 
