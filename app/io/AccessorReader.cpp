@@ -44,6 +44,18 @@ float toFloat(const unsigned char* p, int type, bool normalized)
     }
     return 0.0f;
 }
+
+/// True when [offset, offset + length) lies inside [0, size); offsets come from the file, so
+/// the sum is never formed (it could wrap around).
+bool fits(std::size_t offset, std::size_t length, std::size_t size)
+{
+    return offset <= size && length <= size - offset;
+}
+
+std::string accessorName(int index)
+{
+    return "accessors[" + std::to_string(index) + "]";
+}
 } // namespace
 
 std::size_t AccessorReader::count(int accessor) const
@@ -64,14 +76,14 @@ bool AccessorReader::locate(int index, int components, const unsigned char** bas
                             std::size_t* elementSize, std::string* error) const
 {
     if (index < 0 || index >= int(m_model.accessors.size())) {
-        *error = "accessor " + std::to_string(index) + " does not exist";
+        *error = accessorName(index) + " does not exist";
         return false;
     }
     const tinygltf::Accessor& a = m_model.accessors[index];
     int cb = componentBytes(a.componentType);
     int nc = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
     if (cb == 0 || nc <= 0 || (components > 0 && nc != components)) {
-        *error = "accessor " + std::to_string(index) + " has an unexpected type";
+        *error = accessorName(index) + " has an unexpected type";
         return false;
     }
     *elementSize = std::size_t(cb) * nc;
@@ -81,20 +93,26 @@ bool AccessorReader::locate(int index, int components, const unsigned char** bas
         return true;
     }
     if (a.bufferView >= int(m_model.bufferViews.size())) {
-        *error = "accessor " + std::to_string(index) + " names a missing buffer view";
+        *error = accessorName(index) + " names a missing buffer view";
         return false;
     }
     const tinygltf::BufferView& v = m_model.bufferViews[a.bufferView];
+    const std::string viewName = "bufferViews[" + std::to_string(a.bufferView) + "]";
     if (v.buffer < 0 || v.buffer >= int(m_model.buffers.size())) {
-        *error = "buffer view " + std::to_string(a.bufferView) + " names a missing buffer";
+        *error = viewName + " names a missing buffer";
         return false;
     }
     const tinygltf::Buffer& b = m_model.buffers[v.buffer];
     *stride = v.byteStride ? v.byteStride : *elementSize;
-    // Every element must lie inside both the view and the buffer.
-    std::size_t need = a.count == 0 ? 0 : a.byteOffset + (a.count - 1) * *stride + *elementSize;
-    if (v.byteOffset + v.byteLength > b.data.size() || need > v.byteLength) {
-        *error = "accessor " + std::to_string(index) + " reads past the end of its buffer";
+    if (!fits(v.byteOffset, v.byteLength, b.data.size())) {
+        *error = viewName + " reads past the end of its buffer";
+        return false;
+    }
+    // Every element must lie inside the view: the last one starts (count - 1) strides in.
+    const bool inside = a.count == 0 || (fits(a.byteOffset, *elementSize, v.byteLength) &&
+                                         (a.count - 1) <= (v.byteLength - a.byteOffset - *elementSize) / *stride);
+    if (!inside) {
+        *error = accessorName(index) + " reads past the end of its buffer";
         return false;
     }
     *base = b.data.data() + v.byteOffset + a.byteOffset;
@@ -106,7 +124,7 @@ bool AccessorReader::locateSparse(int index, std::vector<std::uint32_t>* indices
 {
     const tinygltf::Accessor& a = m_model.accessors[index];
     const auto& sp = a.sparse;
-    const std::string name = "sparse accessor " + std::to_string(index);
+    const std::string name = accessorName(index) + ": sparse accessor";
     auto view = [&](int v, std::size_t offset, std::size_t bytes, const unsigned char** out) {
         if (v < 0 || v >= int(m_model.bufferViews.size())) {
             *error = name + " names a missing buffer view";
@@ -114,7 +132,7 @@ bool AccessorReader::locateSparse(int index, std::vector<std::uint32_t>* indices
         }
         const tinygltf::BufferView& bv = m_model.bufferViews[v];
         if (bv.buffer < 0 || bv.buffer >= int(m_model.buffers.size()) ||
-            bv.byteOffset + bv.byteLength > m_model.buffers[bv.buffer].data.size() || offset + bytes > bv.byteLength) {
+            !fits(bv.byteOffset, bv.byteLength, m_model.buffers[bv.buffer].data.size()) || !fits(offset, bytes, bv.byteLength)) {
             *error = name + " reads past the end of its buffer";
             return false;
         }
@@ -157,6 +175,18 @@ bool AccessorReader::locateSparse(int index, std::vector<std::uint32_t>* indices
     return true;
 }
 
+bool AccessorReader::spend(int index, std::size_t count, int components, std::string* error) const
+{
+    const std::size_t left = kMaxValues - m_spent;
+    if (components <= 0 || count > left / std::size_t(components)) {
+        *error = accessorName(index) + " has " + std::to_string(count) +
+                 " elements: the file asks for more vertex data than Lucent accepts";
+        return false;
+    }
+    m_spent += count * std::size_t(components);
+    return true;
+}
+
 bool AccessorReader::readFloats(int index, int components, std::vector<float>* out, std::string* error) const
 {
     const unsigned char* base = nullptr;
@@ -164,6 +194,8 @@ bool AccessorReader::readFloats(int index, int components, std::vector<float>* o
     if (!locate(index, components, &base, &stride, &elementSize, error))
         return false;
     const tinygltf::Accessor& a = m_model.accessors[index];
+    if (!spend(index, a.count, components, error))
+        return false;
     int cb = componentBytes(a.componentType);
     out->assign(a.count * std::size_t(components), 0.0f);
     if (base)
@@ -193,9 +225,11 @@ bool AccessorReader::readIndices(int index, std::vector<std::uint32_t>* out, std
     if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
-        *error = "index accessor " + std::to_string(index) + " is not unsigned";
+        *error = accessorName(index) + " holds indices that are not unsigned";
         return false;
     }
+    if (!spend(index, a.count, 1, error))
+        return false;
     auto read = [&](const unsigned char* p) {
         std::uint32_t v = 0;
         if (elementSize == 1)

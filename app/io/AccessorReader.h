@@ -24,6 +24,10 @@ public:
     std::size_t count(int accessor) const;
     /// Components per element (3 for VEC3), 0 for a missing accessor.
     int componentCount(int accessor) const;
+    /// Values (floats or indices) one reader hands out in total. A few bytes of JSON can name a
+    /// zero-filled accessor of 2^40 elements, or one big accessor from a thousand primitives:
+    /// past this budget reads fail instead of exhausting memory.
+    static constexpr std::size_t kMaxValues = std::size_t(1) << 28;
 
 private:
     /// Reads a sparse accessor's indices and value pointer, bounds-checked.
@@ -31,7 +35,10 @@ private:
                       std::string* error) const;
     bool locate(int accessor, int components, const unsigned char** base, std::size_t* stride,
                 std::size_t* elementSize, std::string* error) const;
+    /// Takes `values` from the budget, or says why not.
+    bool spend(int accessor, std::size_t count, int components, std::string* error) const;
     const tinygltf::Model& m_model;
+    mutable std::size_t m_spent = 0;
 };
 
 } // namespace lucent

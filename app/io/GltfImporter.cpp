@@ -5,6 +5,7 @@
 
 #include "AccessorReader.h"
 #include "GltfConformance.h"
+#include "GltfPreflight.h"
 #include "ImageDecoder.h"
 #include "SceneImages.h"
 #include "SceneFileAccess.h"
@@ -519,6 +520,11 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
 
     const std::string fileName = fs::path(path).filename().string();
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    // First, before any JSON code runs: what would crash tinygltf (deep nesting, bad Draco references).
+    if (std::string problem = GltfPreflight::check(bytes, binary, fs::absolute(path, ec).parent_path()); !problem.empty()) {
+        result.error = "cannot open \"" + fileName + "\": " + problem;
+        return result;
+    }
     MeshoptDecoder meshopt;
     if (!prepareForTinyGltf(&bytes, binary, &meshopt, &result.error)) {
         result.error = "cannot open \"" + fileName + "\": " + result.error;
