@@ -156,7 +156,9 @@ int runBenchCommand(const std::vector<std::string>& args)
             triangles = rs.triangleCount();
         }
     }
-    const long long peakAll = procStatusBytes("VmHWM");
+    // The kernel's RSS counters are per-CPU and folded in lazily, so a later VmHWM can read a few
+    // pages below an earlier one; the peak over all repeats is at least the first one's.
+    const long long peakAll = std::max(procStatusBytes("VmHWM"), peakFirst);
     const double ratio = size.total() > 0 && peakFirst >= 0 ? double(peakFirst - rssBefore) / double(size.total()) : 0.0;
     const std::string name = path.empty() ? std::string("(built-in scene)") : std::filesystem::path(path).filename().string();
 

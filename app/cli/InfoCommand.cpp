@@ -41,6 +41,8 @@ int runInfoCommand(const std::vector<std::string>& args)
     }
     for (const char* key : {"nodes", "meshes", "triangles", "materials", "textures", "cameras", "lights", "animations"})
         std::printf("%-12s %lld\n", key, info[key].toVariant().toLongLong());
+    std::printf("%-12s %lld (showing %s)\n", "scenes", info["scenes"].toVariant().toLongLong(),
+                info["scene"].toString().isEmpty() ? "the default" : ("\"" + info["scene"].toString() + "\"").toUtf8().constData());
     std::printf("%-12s", "extensions");
     for (const auto& e : info["extensionsUsed"].toArray())
         std::printf(" %s", e.toString().toUtf8().constData());

@@ -205,7 +205,8 @@ void RenderSceneBuilder::buildGeometry(const Scene& scene, RenderScene& rs, cons
         return;
     // Skinned and morphed nodes get their own deformed copy (skinned: in world space).
     const auto world = worldMatrices(scene, pose);
-    for (const auto& [id, n] : scene.nodes) {
+    for (NodeId id : scene.depthFirst()) { // the shown scene's nodes, not the file's other scenes
+        const Node& n = *scene.node(id);
         if (n.mesh < 0 || n.mesh >= int(scene.meshes.size()))
             continue;
         const Skin* skin = n.skin >= 0 && n.skin < int(scene.skins.size()) && !scene.skins[n.skin].joints.empty()

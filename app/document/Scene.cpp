@@ -69,7 +69,8 @@ bool Scene::operator==(const Scene& o) const
     return meshes == o.meshes && materials == o.materials && images == o.images &&
            samplers == o.samplers && textures == o.textures && cameras == o.cameras &&
            lights == o.lights && nodes == o.nodes && roots == o.roots &&
-           skins == o.skins && animations == o.animations && extensionsUsed == o.extensionsUsed;
+           skins == o.skins && animations == o.animations && extensionsUsed == o.extensionsUsed &&
+           sceneName == o.sceneName && sceneExtras == o.sceneExtras && otherScenes == o.otherScenes && sceneIndex == o.sceneIndex;
 }
 
 const Node* Scene::node(NodeId id) const
@@ -146,10 +147,12 @@ NodeSubtree Scene::removeSubtree(NodeId root, int* indexInSiblings)
 {
     NodeSubtree s = extractSubtree(root);
     std::vector<NodeId>& sib = siblings(root);
+    // A root of one of the file's other scenes is in no sibling list of the shown scene.
     auto it = std::find(sib.begin(), sib.end(), root);
     if (indexInSiblings)
-        *indexInSiblings = int(it - sib.begin());
-    sib.erase(it);
+        *indexInSiblings = it == sib.end() ? -1 : int(it - sib.begin());
+    if (it != sib.end())
+        sib.erase(it);
     for (const Node& n : s.nodes)
         nodes.erase(n.id);
     return s;
@@ -204,6 +207,21 @@ bool Scene::equivalent(const Scene& o) const
     for (std::size_t i = 0; i < roots.size(); ++i)
         if (!same(roots[i], o.roots[i]))
             return false;
+    // The other scenes, walked the same way (a node shared with the shown scene is paired already).
+    if (sceneName != o.sceneName || sceneExtras != o.sceneExtras || sceneIndex != o.sceneIndex || otherScenes.size() != o.otherScenes.size())
+        return false;
+    for (std::size_t s = 0; s < otherScenes.size(); ++s) {
+        const OtherScene& a = otherScenes[s];
+        const OtherScene& b = o.otherScenes[s];
+        if (a.name != b.name || a.extras != b.extras || a.roots.size() != b.roots.size())
+            return false;
+        for (std::size_t i = 0; i < a.roots.size(); ++i) {
+            if (!node(a.roots[i]) || !o.node(b.roots[i]))
+                return false;
+            if (auto it = pair.find(a.roots[i]); it != pair.end() ? it->second != b.roots[i] : !same(a.roots[i], b.roots[i]))
+                return false;
+        }
+    }
     auto mapped = [&](NodeId id) {
         auto it = pair.find(id);
         return it == pair.end() ? kNoNode : it->second;
@@ -230,9 +248,11 @@ bool Scene::equivalent(const Scene& o) const
 std::size_t Scene::worldTriangleCount() const
 {
     std::size_t n = 0;
-    for (const auto& [id, node] : nodes)
+    for (NodeId id : depthFirst()) { // the shown scene: the file's other scenes are not drawn
+        const Node& node = nodes.at(id);
         if (node.mesh >= 0 && node.mesh < int(meshes.size()))
             n += meshes[node.mesh].triangleCount() * std::max<std::size_t>(1, node.instances.size());
+    }
     return n;
 }
 

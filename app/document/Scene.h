@@ -300,6 +300,17 @@ struct NodeSubtree
     bool operator==(const NodeSubtree&) const = default;
 };
 
+/// One more glTF scene of the file: the document shows one scene (Scene::roots); the file's
+/// others are kept by their root nodes, so that a save writes them back. Their nodes live in
+/// Scene::nodes, reachable from Scene::roots only where scenes share them.
+struct OtherScene
+{
+    std::string name;
+    std::vector<NodeId> roots;
+    std::string extras;
+    bool operator==(const OtherScene&) const = default;
+};
+
 struct Scene
 {
     std::vector<Mesh> meshes;
@@ -315,6 +326,10 @@ struct Scene
     std::vector<Skin> skins;
     std::vector<Animation> animations;
     std::vector<std::string> extensionsUsed;  ///< as read from the file
+    std::string sceneName;                    ///< the shown glTF scene's name
+    std::string sceneExtras;                  ///< and its extras (JSON text)
+    std::vector<OtherScene> otherScenes;      ///< the file's other scenes, in file order
+    int sceneIndex = 0;                       ///< the shown scene's place among the file's scenes
 
     /// Content equality; nextNodeId is an allocator counter, not content, and is ignored.
     bool operator==(const Scene&) const;

@@ -15,6 +15,9 @@ QJsonObject sceneInfo(const Scene& scene)
     o["cameras"] = qint64(scene.cameras.size());
     o["lights"] = qint64(scene.lights.size());
     o["animations"] = qint64(scene.animations.size());
+    // A file's glTF scenes: the one shown (its triangles are counted above) and the others kept.
+    o["scenes"] = qint64(1 + scene.otherScenes.size());
+    o["scene"] = QString::fromStdString(scene.sceneName);
     QJsonArray ext;
     for (const std::string& e : scene.extensionsUsed)
         ext.append(QString::fromStdString(e));

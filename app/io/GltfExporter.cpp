@@ -528,11 +528,29 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         if (n.skin >= 0)
             n.skin = n.skin < int(skinIndex.size()) ? skinIndex[n.skin] : -1;
 
-    tinygltf::Scene s;
+    // The shown scene goes back to its place among the file's other scenes. Their roots are
+    // written where they still are roots: an edit may have deleted or reparented them.
+    tinygltf::Scene shown;
+    shown.name = scene.sceneName;
+    shown.extras = extrasValue(scene.sceneExtras);
     for (NodeId r : scene.roots)
-        s.nodes.push_back(indexOf.at(r));
-    model.scenes.push_back(s);
-    model.defaultScene = 0;
+        shown.nodes.push_back(indexOf.at(r));
+    const int shownAt = std::clamp(scene.sceneIndex, 0, int(scene.otherScenes.size()));
+    for (int i = 0, next = 0; i <= int(scene.otherScenes.size()); ++i) {
+        if (i == shownAt) {
+            model.scenes.push_back(shown);
+            continue;
+        }
+        const OtherScene& other = scene.otherScenes[std::size_t(next++)];
+        tinygltf::Scene t;
+        t.name = other.name;
+        t.extras = extrasValue(other.extras);
+        for (NodeId r : other.roots)
+            if (const Node* n = scene.node(r); n && n->parent == kNoNode)
+                t.nodes.push_back(indexOf.at(r));
+        model.scenes.push_back(t);
+    }
+    model.defaultScene = shownAt;
     if (usesEmissiveStrength)
         model.extensionsUsed.push_back("KHR_materials_emissive_strength");
     if (usesTextureTransform)

@@ -683,6 +683,7 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
     // Deeper hierarchies are refused: this walk (and later ones over the tree) recurses, and a
     // hostile chain of nodes would run out of stack.
     constexpr int kMaxDepth = 1000;
+    std::vector<NodeId>* rootList = &scene.roots; // where a node without parent goes: the scene being read
     std::function<bool(int, NodeId, int)> addNode = [&](int index, NodeId parent, int depth) {
         if (index < 0 || index >= int(model.nodes.size())) {
             warnings.push_back("scene names missing node " + std::to_string(index));
@@ -727,17 +728,43 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
             readInstances(it->second, reader, n, warnings);
         n.parent = parent;
         scene.nodes[n.id] = n;
-        (parent == kNoNode ? scene.roots : scene.nodes[parent].children).push_back(n.id);
+        (parent == kNoNode ? *rootList : scene.nodes[parent].children).push_back(n.id);
         for (int c : src.children)
             if (!addNode(c, n.id, depth + 1))
                 return false;
         return true;
     };
-    int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
+    const int sceneIndex = model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
     if (sceneIndex < int(model.scenes.size())) {
-        for (int r : model.scenes[sceneIndex].nodes)
+        // The default scene is shown; the others are read too and kept (OtherScene).
+        scene.sceneIndex = sceneIndex;
+        scene.sceneName = model.scenes[std::size_t(sceneIndex)].name;
+        scene.sceneExtras = normalizedJson(model.scenes[std::size_t(sceneIndex)].extras_json_string);
+        for (int r : model.scenes[std::size_t(sceneIndex)].nodes)
             if (!addNode(r, kNoNode, 0))
                 return result;
+        scene.otherScenes.reserve(model.scenes.size() - 1);
+        for (int si = 0; si < int(model.scenes.size()); ++si) {
+            if (si == sceneIndex)
+                continue;
+            const tinygltf::Scene& src = model.scenes[std::size_t(si)];
+            OtherScene& other = scene.otherScenes.emplace_back();
+            other.name = src.name;
+            other.extras = normalizedJson(src.extras_json_string);
+            rootList = &other.roots;
+            for (int r : src.nodes) {
+                if (!visited.count(r)) {
+                    if (!addNode(r, kNoNode, 0))
+                        return result;
+                } else if (scene.nodes[NodeId(r) + 1].parent == kNoNode) {
+                    other.roots.push_back(NodeId(r) + 1); // a root shared by two scenes
+                } else {
+                    warnings.push_back("scenes[" + std::to_string(si) + "]: nodes[" + std::to_string(r) +
+                                       "] is a child elsewhere, not a root: left out of that scene");
+                }
+            }
+        }
+        rootList = &scene.roots;
     } else {
         // No scene list: every node that is nobody's child is a root.
         std::set<int> children;

@@ -84,7 +84,7 @@ private slots:
         QVERIFY(fastest > 0.0 && fastest <= median);
         QVERIFY(o["importMsMedian"].toDouble() > 0.0 && o["buildMsMedian"].toDouble() >= 0.0);
         const qint64 before = o["rssBeforeBytes"].toInteger(), peak = o["peakRssBytes"].toInteger();
-        QVERIFY(before > 0 && peak >= before && o["peakRssAllRepeatsBytes"].toInteger() >= peak);
+        QVERIFY2(before > 0 && peak >= before && o["peakRssAllRepeatsBytes"].toInteger() >= peak, r.out.constData());
         const qint64 decoded = o["decodedBytes"].toInteger();
         QVERIFY(o["geometryBytes"].toInteger() > 0 && o["pixelBytes"].toInteger() > 0);
         QCOMPARE(decoded, o["geometryBytes"].toInteger() + o["animationBytes"].toInteger() +

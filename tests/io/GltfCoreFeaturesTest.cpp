@@ -176,6 +176,49 @@ private slots:
         }
     }
 
+    void multipleScenesShowTheDefaultAndKeepTheOthers()
+    {
+        QTemporaryDir dir;
+        ImportResult r = loadText(dir, multiSceneGltf());
+        QVERIFY2(r.ok, r.error.c_str());
+        const Scene& s = r.scene;
+        // The default scene ("Main") is the document: its roots, its triangles only.
+        QCOMPARE(s.sceneName, std::string("Main"));
+        QCOMPARE(s.sceneIndex, 1);
+        QCOMPARE(s.roots.size(), std::size_t(2));
+        QCOMPARE(s.node(s.roots[0])->name, std::string("parent"));
+        QCOMPARE(s.node(s.roots[1])->name, std::string("shared"));
+        QCOMPARE(s.worldTriangleCount(), std::size_t(2)); // child + shared, not "only in Extra"
+        QCOMPARE(s.depthFirst().size(), std::size_t(3));
+        // The others are kept, with the root they share.
+        QCOMPARE(s.otherScenes.size(), std::size_t(2));
+        QCOMPARE(s.otherScenes[0].name, std::string("First"));
+        QCOMPARE(s.otherScenes[0].roots, std::vector<NodeId>{s.roots[1]});
+        QCOMPARE(s.otherScenes[1].name, std::string("Extra"));
+        QCOMPARE(s.node(s.otherScenes[1].roots.at(0))->name, std::string("only in Extra"));
+        QCOMPARE(s.nodes.size(), std::size_t(4));
+        // What the renderer draws is the shown scene.
+        QCOMPARE(RenderSceneBuilder::build(s).instances.size(), std::size_t(2));
+
+        for (const char* name : {"multi.gltf", "multi.glb"}) {
+            std::string err = GltfExporter::save(s, dir.filePath(name).toStdString());
+            QVERIFY2(err.empty(), err.c_str());
+            ImportResult again = GltfImporter::load(dir.filePath(name).toStdString());
+            QVERIFY2(again.ok, again.error.c_str());
+            QVERIFY2(again.scene.equivalent(s), name);
+        }
+        // Deleting the other scene's only node: that scene is written empty, not broken.
+        Scene edited = s;
+        edited.removeSubtree(edited.otherScenes[1].roots[0]);
+        const std::string err = GltfExporter::save(edited, dir.filePath("edited.gltf").toStdString());
+        QVERIFY2(err.empty(), err.c_str());
+        ImportResult again = GltfImporter::load(dir.filePath("edited.gltf").toStdString());
+        QVERIFY2(again.ok, again.error.c_str());
+        QCOMPARE(again.scene.otherScenes.size(), std::size_t(2));
+        QVERIFY(again.scene.otherScenes[1].roots.empty());
+        QCOMPARE(again.scene.worldTriangleCount(), std::size_t(2));
+    }
+
     void webpTextures_data()
     {
         QTest::addColumn<bool>("withFallback");

@@ -218,3 +218,20 @@ std::string webpTextureGltf(const std::string& webpDataUri, const std::string& p
       "bufferViews":[{"buffer":0,"byteLength":36}],
       "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})";
 }
+
+std::string multiSceneGltf()
+{
+    GltfBlob b = triangleBlob();
+    // Node 0 is shared by scenes 0 and 1 (allowed: the same root in two scenes); node 1 has a
+    // child (2); node 3 is in scene 2 only. Scene 1 is the default.
+    return R"({"asset":{"version":"2.0"},"scene":1,
+      "scenes":[{"name":"First","nodes":[0]},
+                {"name":"Main","nodes":[1,0],"extras":{"note":"shown"}},
+                {"name":"Extra","nodes":[3],"extras":{"kind":"alt"}}],
+      "nodes":[{"name":"shared","mesh":0},{"name":"parent","children":[2],"translation":[1,0,0]},
+               {"name":"child","mesh":0},{"name":"only in Extra","mesh":0,"translation":[0,5,0]}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+      "buffers":[{"byteLength":36,"uri":")" + b.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteLength":36}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})";
+}
