@@ -12,6 +12,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(cmake/Dependencies.cmake)
 include(cmake/Glad.cmake)
 
+# LUCENT_FUZZ (clang): every target gets ASan, UBSan and libFuzzer coverage, and tests/fuzz builds
+# the fuzzers (scripts/fuzz.sh). Set here, before any target, so the importer is instrumented.
+option(LUCENT_FUZZ "Build the libFuzzer targets (clang, ASan, UBSan)" OFF)
+if(LUCENT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LUCENT_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(lucent_warnings INTERFACE)
 target_compile_options(lucent_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
 

@@ -14,6 +14,7 @@ PACKAGES=(
   python3-glad glslang-tools libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libgles-dev
   xvfb xauth x11-utils imagemagick assimp-testmodels
   fonts-dejavu-core
+  clang libclang-rt-14-dev
   nodejs
 )
 # Debian ships npm as its own package; NodeSource's nodejs bundles it. Ask for it only when missing.

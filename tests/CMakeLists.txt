@@ -42,3 +42,6 @@ target_link_libraries(test_shaders PRIVATE Qt6::Core)
 target_compile_definitions(test_shaders PRIVATE LUCENT_GLSLANG="${GLSLANG_VALIDATOR}")
 
 add_subdirectory(widgets)
+if(LUCENT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
