@@ -7,6 +7,7 @@
 #include "OutlinerDock.h"
 #include "RecentFiles.h"
 #include "SceneLoadTask.h"
+#include "Renderer.h"
 #include "Viewport.h"
 #include "commands/DeleteNodeCommand.h"
 #include "commands/DuplicateNodeCommand.h"
@@ -408,6 +409,8 @@ bool MainWindow::loadFile(const QString& path)
     else
         m_document->reset(std::move(result->scene), QString(), absolute);
     m_recent->add(path); // imports too: Open Recent re-imports them
+    if (const int clip = m_document->scene().editor.animation; clip >= 0)
+        m_document->setAnimation(clip); // the clip shown when it was saved
     for (const std::string& warning : result->warnings)
         qWarning("%s: %s", qPrintable(name), warning.c_str());
     if (result->warnings.empty())
@@ -465,8 +468,20 @@ bool MainWindow::saveAs()
     return saveFile(path);
 }
 
+EditorState MainWindow::editorState()
+{
+    EditorState state;
+    state.view = m_viewport->cameraController().camera();
+    if (const Renderer* renderer = m_viewport->renderer())
+        state.render = renderer->settings();
+    state.animation = m_document->animation();
+    return state;
+}
+
 bool MainWindow::saveFile(const QString& path)
 {
+    // The file carries the editor's state too (LUCENT_editor): the view, render settings, clip.
+    m_document->setEditorState(editorState());
     const std::string error =
         GltfExporter::save(m_document->scene(), QFile::encodeName(path).toStdString());
     if (!error.empty()) {

@@ -55,6 +55,8 @@ public:
     bool isInteractive() const { return m_interactive; }
     /// The last error reported to the user; empty when there was none.
     QString lastError() const { return m_lastError; }
+    /// What a save writes into LUCENT_editor: the viewport's view, render settings, the clip.
+    EditorState editorState();
 
     /// Asks about unsaved changes, then loads `path` (glTF, or any format Assimp reads: those
     /// are imported, and the first Save asks where to write the glTF). On failure the error is

@@ -9,6 +9,7 @@ struct RenderSettings
     bool shadows = true;
     int shadowMapSize = 2048;
     bool highlightSelection = true;
+    bool operator==(const RenderSettings&) const = default;
 };
 
 /// Figures of the last frame, for the status bar and benchmarks.

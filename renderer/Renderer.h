@@ -35,6 +35,7 @@ public:
     void editScene(const std::function<void(RenderScene&)>& edit, unsigned changes);
     const RenderScene& scene() const;
     RenderSettings& settings() { return m_settings; }
+    const RenderSettings& settings() const { return m_settings; }
     const GlCapabilities& capabilities() const { return m_caps; }
 
     /// Renders the scene into the internal HDR target at width x height.

@@ -59,6 +59,8 @@ void Viewport::onSceneReset()
 {
     if (m_drag == DragMode::Gizmo)
         m_gizmo.endDrag();
+    if (m_renderer)
+        m_renderer->settings() = m_document->scene().editor.render; // as saved with the file
     m_cameraNeedsReset = true;
     update();
 }
@@ -102,8 +104,11 @@ void Viewport::ensureCamera()
         return;
     m_cameraNeedsReset = false;
     const RenderScene& rs = renderScene();
+    // The view saved with the file, else the scene's first camera, else one that frames it.
     RenderCamera camera;
-    if (!RenderSceneBuilder::sceneCamera(m_document->scene(), std::string(), &camera))
+    if (const auto& saved = m_document->scene().editor.view)
+        camera = *saved;
+    else if (!RenderSceneBuilder::sceneCamera(m_document->scene(), std::string(), &camera))
         camera = RenderSceneBuilder::framingCamera(rs);
     Aabb bounds = Aabb::ofScene(rs);
     m_camera.setCamera(camera, bounds.valid() ? bounds.radius() : 1.0f);
@@ -194,6 +199,7 @@ void Viewport::initializeGL()
         emit rendererFailed(m_rendererError);
         return;
     }
+    m_renderer->settings() = m_document->scene().editor.render;
     m_pendingChanges = RenderChangeAll;
     m_cpuScene.reset(); // the renderer holds the CPU copy from now on
     uploadPending();

@@ -63,6 +63,10 @@ public:
     bool setImagePixels(int index, const std::shared_ptr<const std::vector<std::uint8_t>>& encoded,
                         std::shared_ptr<const ImagePixels> pixels);
 
+    /// The editor state a save writes into the file (LUCENT_editor). View state, not an edit:
+    /// nothing becomes undoable or modified, no signal.
+    void setEditorState(const EditorState& state) { m_scene.editor = state; }
+
     /// Replaces the whole scene (New, Open); clears undo history, selection and animation.
     void reset(Scene scene, const QString& filePath, const QString& importedFrom = QString());
 

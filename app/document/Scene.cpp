@@ -70,7 +70,7 @@ bool Scene::operator==(const Scene& o) const
            samplers == o.samplers && textures == o.textures && cameras == o.cameras &&
            lights == o.lights && nodes == o.nodes && roots == o.roots &&
            skins == o.skins && animations == o.animations && extensionsUsed == o.extensionsUsed &&
-           sceneName == o.sceneName && sceneExtras == o.sceneExtras && otherScenes == o.otherScenes && sceneIndex == o.sceneIndex;
+           editor == o.editor && sceneName == o.sceneName && sceneExtras == o.sceneExtras && otherScenes == o.otherScenes && sceneIndex == o.sceneIndex;
 }
 
 const Node* Scene::node(NodeId id) const
@@ -208,6 +208,7 @@ bool Scene::equivalent(const Scene& o) const
         if (!same(roots[i], o.roots[i]))
             return false;
     // The other scenes, walked the same way (a node shared with the shown scene is paired already).
+    // `editor` is view state saved alongside (the camera moves on every save): not compared.
     if (sceneName != o.sceneName || sceneExtras != o.sceneExtras || sceneIndex != o.sceneIndex || otherScenes.size() != o.otherScenes.size())
         return false;
     for (std::size_t s = 0; s < otherScenes.size(); ++s) {

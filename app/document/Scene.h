@@ -2,6 +2,9 @@
 // The editable scene: plain data, no Qt, no GL. The Document owns one and every edit goes through
 // a command, so these types stay simple values that compare and copy exactly (undo relies on it).
 
+#include "RenderSettings.h"
+#include "scene/RenderScene.h"
+
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -311,6 +314,17 @@ struct OtherScene
     bool operator==(const OtherScene&) const = default;
 };
 
+/// Editor state saved in the file (the glTF root extension LUCENT_editor), so one file carries
+/// the whole document: the view the user last had, the render settings and the clip shown.
+/// (VXGI grid bounds and camera tracks join it with their features.)
+struct EditorState
+{
+    std::optional<RenderCamera> view; ///< absent: frame the scene (or use its first camera)
+    RenderSettings render;
+    int animation = -1; ///< clip shown, -1: none
+    bool operator==(const EditorState&) const = default;
+};
+
 struct Scene
 {
     std::vector<Mesh> meshes;
@@ -330,6 +344,7 @@ struct Scene
     std::string sceneExtras;                  ///< and its extras (JSON text)
     std::vector<OtherScene> otherScenes;      ///< the file's other scenes, in file order
     int sceneIndex = 0;                       ///< the shown scene's place among the file's scenes
+    EditorState editor;                       ///< LUCENT_editor: set on save, applied on open
 
     /// Content equality; nextNodeId is an allocator counter, not content, and is ignored.
     bool operator==(const Scene&) const;
@@ -350,7 +365,8 @@ struct Scene
     /// Inserts a subtree under `parent` (kNoNode = a root) at `index` (-1 = at the end).
     void insertSubtree(const NodeSubtree& subtree, NodeId parent, int index);
 
-    /// Structural equality that ignores node ids (a saved and reopened file renumbers them).
+    /// Structural equality that ignores node ids (a saved and reopened file renumbers them) and
+    /// the editor state (view state, not content).
     bool equivalent(const Scene& other) const;
     std::size_t worldTriangleCount() const;
 };

@@ -1,5 +1,7 @@
 #include "GltfExporter.h"
 
+#include "EditorStateJson.h"
+
 #include "AtomicFile.h"
 #include "GltfConformance.h"
 #include "ImageDecoder.h"
@@ -560,6 +562,10 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
         model.extensionsUsed.push_back("EXT_mesh_gpu_instancing");
     if (usesWebp)
         model.extensionsUsed.push_back("EXT_texture_webp");
+    if (!(scene.editor == EditorState{})) {
+        model.extensions[EditorStateJson::kExtension] = EditorStateJson::write(scene.editor);
+        model.extensionsUsed.push_back(EditorStateJson::kExtension);
+    }
     if (requiresWebp)
         model.extensionsRequired.push_back("EXT_texture_webp");
     if (model.buffers[0].data.empty())

@@ -1,5 +1,6 @@
 #include "GltfImporter.h"
 
+#include "EditorStateJson.h"
 #include "GlbContainer.h"
 #include "MeshoptDecoder.h"
 
@@ -497,6 +498,7 @@ const std::vector<std::string>& GltfImporter::supportedExtensions()
         "KHR_materials_ior",         "KHR_materials_specular",          "KHR_materials_unlit",
         "EXT_mesh_gpu_instancing",   "EXT_meshopt_compression", // decoded on import, saved plain
         "EXT_texture_webp",          // decoded by OpenImageIO
+        "LUCENT_editor",             // our own editor state (EditorStateJson)
         // Kept and saved; the path tracer (#5) renders them, the rasterizer approximates.
         "KHR_materials_transmission", "KHR_materials_volume",           "KHR_materials_clearcoat",
     };
@@ -852,6 +854,11 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
         scene.animations.push_back(std::move(anim));
     }
     scene.extensionsUsed = model.extensionsUsed;
+    if (auto it = model.extensions.find(EditorStateJson::kExtension); it != model.extensions.end()) {
+        scene.editor = EditorStateJson::read(it->second, &warnings);
+        if (scene.editor.animation >= int(scene.animations.size()))
+            scene.editor.animation = -1;
+    }
     // Zero normals, weights off one, repeated key times: repaired here so the document holds
     // valid glTF and a save reloads equal.
     GltfConformance::repair(scene);

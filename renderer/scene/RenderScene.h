@@ -78,6 +78,7 @@ struct RenderCamera
     float ymag = 1.0f;
     glm::vec3 position() const;
     glm::mat4 projection(float aspect) const;
+    bool operator==(const RenderCamera&) const = default;
 };
 
 struct RenderScene

@@ -6,6 +6,7 @@
 #include "io/GltfImporter.h"
 
 #include <OpenImageIO/imageio.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <QBuffer>
 #include <QJsonArray>
@@ -217,6 +218,74 @@ private slots:
         QCOMPARE(again.scene.otherScenes.size(), std::size_t(2));
         QVERIFY(again.scene.otherScenes[1].roots.empty());
         QCOMPARE(again.scene.worldTriangleCount(), std::size_t(2));
+    }
+
+    void editorStateTravelsInTheFile()
+    {
+        QTemporaryDir dir;
+        ImportResult r = loadText(dir, instancedGltf());
+        QVERIFY2(r.ok, r.error.c_str());
+        Scene s = r.scene;
+        // Nothing to say: no extension written.
+        QVERIFY(GltfExporter::save(s, dir.filePath("plain.gltf").toStdString()).empty());
+        QFile plain(dir.filePath("plain.gltf"));
+        QVERIFY(plain.open(QIODevice::ReadOnly));
+        QVERIFY(!plain.readAll().contains("LUCENT_editor"));
+
+        RenderCamera view;
+        view.view = glm::lookAt(glm::vec3(3, 2, 5), glm::vec3(0), glm::vec3(0, 1, 0));
+        view.yfov = 0.6f;
+        view.znear = 0.01f;
+        s.editor.view = view;
+        s.editor.render.exposure = 2.5f;
+        s.editor.render.shadows = false;
+        s.editor.render.shadowMapSize = 4096;
+        for (const char* name : {"state.gltf", "state.glb"}) {
+            QVERIFY(GltfExporter::save(s, dir.filePath(name).toStdString()).empty());
+            ImportResult again = GltfImporter::load(dir.filePath(name).toStdString());
+            QVERIFY2(again.ok, again.error.c_str());
+            QVERIFY(again.warnings.empty());
+            QVERIFY(again.scene.editor.view.has_value());
+            QCOMPARE(again.scene.editor.view->view, view.view); // floats written as doubles: exact
+            QCOMPARE(again.scene.editor.render.exposure, 2.5f);
+            QVERIFY(again.scene.editor == s.editor);
+            QVERIFY(again.scene.equivalent(s));
+        }
+        // Used, never required: other viewers ignore it.
+        QFile f(dir.filePath("state.gltf"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QJsonObject json = QJsonDocument::fromJson(f.readAll()).object();
+        QVERIFY(json["extensionsUsed"].toArray().contains("LUCENT_editor"));
+        QVERIFY(!json["extensionsRequired"].toArray().contains("LUCENT_editor"));
+
+        // A hand-edited state: bad values keep their defaults, with warnings; the file opens.
+        QJsonObject ext = json["extensions"].toObject()["LUCENT_editor"].toObject();
+        QJsonObject render = ext["render"].toObject();
+        render["exposure"] = "bright";
+        render["shadowMapSize"] = 1000; // not a power of two
+        ext["render"] = render;
+        QJsonObject viewJson = ext["view"].toObject();
+        QJsonArray matrix = viewJson["matrix"].toArray();
+        matrix.removeLast();
+        viewJson["matrix"] = matrix;
+        ext["view"] = viewJson;
+        ext["animation"] = 99; // no such clip
+        QJsonObject exts = json["extensions"].toObject();
+        exts["LUCENT_editor"] = ext;
+        json["extensions"] = exts;
+        QFile edited(dir.filePath("edited.gltf"));
+        QVERIFY(edited.open(QIODevice::WriteOnly));
+        edited.write(QJsonDocument(json).toJson());
+        edited.close();
+        QFile::copy(dir.filePath("state.bin"), dir.filePath("edited.bin")); // keep the buffer uri valid
+        ImportResult bad = GltfImporter::load(dir.filePath("edited.gltf").toStdString());
+        QVERIFY2(bad.ok, bad.error.c_str());
+        QVERIFY(!bad.scene.editor.view.has_value());
+        QCOMPARE(bad.scene.editor.render.exposure, 1.0f);
+        QCOMPARE(bad.scene.editor.render.shadowMapSize, 2048);
+        QCOMPARE(bad.scene.editor.render.shadows, false); // the valid value is kept
+        QCOMPARE(bad.scene.editor.animation, -1);
+        QVERIFY(bad.warnings.size() >= 2);
     }
 
     void webpTextures_data()

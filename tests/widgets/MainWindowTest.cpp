@@ -3,6 +3,8 @@
 // saving and reopening, other formats opened as imports, drops, picking and a gizmo drag driven
 // by mouse events.
 #include "MainWindow.h"
+#include "Renderer.h"
+#include "CameraController.h"
 #include "ImageDecodeQueue.h"
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
@@ -296,6 +298,35 @@ private slots:
                  qPrintable(QString("%1 %2 %3").arg(moved.x).arg(moved.y).arg(moved.z)));
         m_window->undoAction()->trigger();
         QVERIFY(glm::length(glm::vec3(doc()->scene().worldMatrix(box)[3]) - origin) < 1e-5f);
+    }
+
+    void viewAndRenderSettingsComeBackWithTheFile()
+    {
+        // The user moved the camera and changed a setting, saved, and opens the file later.
+        m_window->viewport()->grabFramebuffer();
+        CameraController& camera = m_window->viewport()->cameraController();
+        camera.look(120.0f, -40.0f);
+        camera.dolly(3.0f);
+        const RenderCamera before = camera.camera();
+        QVERIFY(m_window->viewport()->renderer());
+        m_window->viewport()->renderer()->settings().exposure = 1.75f;
+        const QString path = m_dir.filePath("view.gltf");
+        QVERIFY2(m_window->saveFile(path), qPrintable(m_window->lastError()));
+        QVERIFY(!doc()->isModified()); // the state is written, not an edit
+
+        m_window->newDocument();
+        m_window->viewport()->grabFramebuffer();
+        QVERIFY(m_window->viewport()->cameraController().camera().view != before.view);
+        QCOMPARE(m_window->viewport()->renderer()->settings().exposure, 1.0f);
+        QVERIFY(m_window->openFile(path));
+        m_window->viewport()->grabFramebuffer();
+        const RenderCamera after = m_window->viewport()->cameraController().camera();
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                QVERIFY2(std::abs(after.view[c][r] - before.view[c][r]) < 1e-4f,
+                         qPrintable(QString("view[%1][%2]: %3 vs %4").arg(c).arg(r).arg(after.view[c][r]).arg(before.view[c][r])));
+        QCOMPARE(after.yfov, before.yfov);
+        QCOMPARE(m_window->viewport()->renderer()->settings().exposure, 1.75f);
     }
 
     void texturesArriveAfterTheSceneOpens()

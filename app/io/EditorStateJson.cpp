@@ -1,0 +1,105 @@
+#include "EditorStateJson.h"
+
+#include <tiny_gltf.h>
+
+#include <cmath>
+
+namespace lucent {
+
+namespace {
+using Object = tinygltf::Value::Object;
+
+tinygltf::Value number(double v) { return tinygltf::Value(v); }
+
+/// A finite number in [lo, hi] at `key`, else `fallback` (with a warning when present but bad).
+double readNumber(const tinygltf::Value& o, const char* key, double lo, double hi, double fallback,
+                  std::vector<std::string>* warnings)
+{
+    if (!o.IsObject() || !o.Has(key))
+        return fallback;
+    const tinygltf::Value& v = o.Get(key);
+    const double d = v.IsNumber() ? v.GetNumberAsDouble() : NAN;
+    if (std::isfinite(d) && d >= lo && d <= hi)
+        return d;
+    warnings->push_back(std::string(EditorStateJson::kExtension) + "." + key + " is not a number in [" +
+                        std::to_string(lo) + ", " + std::to_string(hi) + "]: ignored");
+    return fallback;
+}
+
+bool readBool(const tinygltf::Value& o, const char* key, bool fallback)
+{
+    return o.IsObject() && o.Has(key) && o.Get(key).IsBool() ? o.Get(key).Get<bool>() : fallback;
+}
+} // namespace
+
+tinygltf::Value EditorStateJson::write(const EditorState& state)
+{
+    Object root;
+    if (state.view) {
+        const RenderCamera& c = *state.view;
+        tinygltf::Value::Array m;
+        for (int col = 0; col < 4; ++col)
+            for (int row = 0; row < 4; ++row)
+                m.push_back(number(c.view[col][row]));
+        Object view;
+        view["matrix"] = tinygltf::Value(m);
+        view["yfov"] = number(c.yfov);
+        view["znear"] = number(c.znear);
+        view["zfar"] = number(c.zfar);
+        view["orthographic"] = tinygltf::Value(c.orthographic);
+        view["ymag"] = number(c.ymag);
+        root["view"] = tinygltf::Value(view);
+    }
+    Object render;
+    render["exposure"] = number(state.render.exposure);
+    render["shadows"] = tinygltf::Value(state.render.shadows);
+    render["shadowMapSize"] = tinygltf::Value(state.render.shadowMapSize);
+    render["highlightSelection"] = tinygltf::Value(state.render.highlightSelection);
+    root["render"] = tinygltf::Value(render);
+    root["animation"] = tinygltf::Value(state.animation);
+    return tinygltf::Value(root);
+}
+
+EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std::string>* warnings)
+{
+    EditorState state;
+    if (!value.IsObject()) {
+        warnings->push_back(std::string(kExtension) + " is not an object: ignored");
+        return state;
+    }
+    if (value.Has("view")) {
+        const tinygltf::Value& v = value.Get("view");
+        const tinygltf::Value& m = v.IsObject() && v.Has("matrix") ? v.Get("matrix") : tinygltf::Value();
+        bool ok = m.IsArray() && m.ArrayLen() == 16;
+        RenderCamera c;
+        for (int i = 0; ok && i < 16; ++i) {
+            const double d = m.Get(i).IsNumber() ? m.Get(i).GetNumberAsDouble() : NAN;
+            ok = std::isfinite(d) && std::abs(d) < 1e15;
+            c.view[i / 4][i % 4] = float(d);
+        }
+        if (ok) {
+            c.yfov = float(readNumber(v, "yfov", 1e-3, 3.1, c.yfov, warnings));
+            c.znear = float(readNumber(v, "znear", 1e-6, 1e9, c.znear, warnings));
+            c.zfar = float(readNumber(v, "zfar", 0.0, 1e12, c.zfar, warnings));
+            c.orthographic = readBool(v, "orthographic", false);
+            c.ymag = float(readNumber(v, "ymag", 1e-6, 1e9, c.ymag, warnings));
+            state.view = c;
+        } else {
+            warnings->push_back(std::string(kExtension) + ".view has no valid 4x4 matrix: the scene is framed instead");
+        }
+    }
+    if (value.Has("render")) {
+        const tinygltf::Value& r = value.Get("render");
+        RenderSettings& s = state.render;
+        s.exposure = float(readNumber(r, "exposure", 1e-4, 1e4, s.exposure, warnings));
+        s.shadows = readBool(r, "shadows", s.shadows);
+        // Shadow maps are square powers of two the GPU can allocate.
+        const int size = int(readNumber(r, "shadowMapSize", 256, 8192, s.shadowMapSize, warnings));
+        s.shadowMapSize = (size & (size - 1)) == 0 ? size : s.shadowMapSize;
+        s.highlightSelection = readBool(r, "highlightSelection", s.highlightSelection);
+    }
+    state.animation = int(readNumber(value, "animation", -1, 1e6, -1, warnings));
+    return state;
+}
+
+} // namespace lucent
