@@ -2,6 +2,7 @@
 
 #include "AnimationControls.h"
 #include "Autosave.h"
+#include "GltfpackOptimizer.h"
 #include "ImageDecodeQueue.h"
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
@@ -18,6 +19,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
@@ -148,6 +150,17 @@ void MainWindow::createActions()
     m_saveAs->setObjectName(QStringLiteral("actionSaveAs"));
     m_saveAs->setShortcut(QKeySequence::SaveAs);
     connect(m_saveAs, &QAction::triggered, this, &MainWindow::saveAs);
+    m_optimize = new QAction(tr("Optimize with &gltfpack..."), this);
+    m_optimize->setObjectName(QStringLiteral("actionOptimizeGltfpack"));
+    m_optimize->setStatusTip(tr("Reorder and merge the file's meshes for faster drawing (gltfpack); "
+                                "writes NAME.packed.glb beside it and opens that"));
+    m_optimize->setEnabled(false);
+    connect(m_optimize, &QAction::triggered, this, &MainWindow::optimizeWithGltfpack);
+    connect(m_document, &Document::filePathChanged, this, [this](const QString& path) {
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        m_optimize->setEnabled(!GltfpackOptimizer::program().isEmpty() &&
+                               (suffix == QLatin1String("gltf") || suffix == QLatin1String("glb")));
+    });
 
     m_quit = new QAction(tr("&Quit"), this);
     m_quit->setObjectName(QStringLiteral("actionQuit"));
@@ -196,6 +209,8 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(m_save);
     file->addAction(m_saveAs);
+    file->addSeparator();
+    file->addAction(m_optimize);
     file->addSeparator();
     file->addAction(m_quit);
 
@@ -411,6 +426,7 @@ bool MainWindow::loadFile(const QString& path)
     m_recent->add(path); // imports too: Open Recent re-imports them
     if (const int clip = m_document->scene().editor.animation; clip >= 0)
         m_document->setAnimation(clip); // the clip shown when it was saved
+    offerGltfpack(path);
     for (const std::string& warning : result->warnings)
         qWarning("%s: %s", qPrintable(name), warning.c_str());
     if (result->warnings.empty())
@@ -422,6 +438,47 @@ bool MainWindow::loadFile(const QString& path)
                                      .arg(QString::fromStdString(result->warnings.front())),
                                  15000);
     return true;
+}
+
+void MainWindow::offerGltfpack(const QString& path)
+{
+    // Asked once per file, and never again once the user says so.
+    static const char* kOfferKey = "gltfpack/offer";
+    if (!m_interactive || !QSettings().value(QLatin1String(kOfferKey), true).toBool() ||
+        !GltfpackOptimizer::worthOffering(path, m_document->scene()))
+        return;
+    // After the load has returned: the question must not block the open itself.
+    QTimer::singleShot(0, this, [this, path] {
+        if (m_document->filePath() != QFileInfo(path).absoluteFilePath())
+            return;
+        QMessageBox box(QMessageBox::Question, tr("Optimize Scene"),
+                        tr("gltfpack can reorder and merge the meshes of \"%1\" so it draws faster. "
+                           "It writes \"%2\" beside it and opens that; the original stays as it is.")
+                            .arg(QFileInfo(path).fileName(), QFileInfo(GltfpackOptimizer::outputPath(path)).fileName()),
+                        QMessageBox::Yes | QMessageBox::No, this);
+        box.setDefaultButton(QMessageBox::No);
+        auto* never = new QCheckBox(tr("Do not ask again"), &box);
+        box.setCheckBox(never);
+        const bool yes = box.exec() == QMessageBox::Yes;
+        if (never->isChecked())
+            QSettings().setValue(QLatin1String(kOfferKey), false);
+        if (yes)
+            optimizeWithGltfpack();
+    });
+}
+
+bool MainWindow::optimizeWithGltfpack()
+{
+    const QString path = m_document->filePath();
+    if (path.isEmpty() || !maybeSave())
+        return false;
+    QString error;
+    const QString out = GltfpackOptimizer::run(m_interactive ? this : nullptr, path, &error);
+    if (out.isEmpty()) {
+        reportError(tr("Optimize Failed"), error);
+        return false;
+    }
+    return loadFile(out);
 }
 
 bool MainWindow::save()

@@ -55,6 +55,9 @@ public:
     bool isInteractive() const { return m_interactive; }
     /// The last error reported to the user; empty when there was none.
     QString lastError() const { return m_lastError; }
+    /// File > Optimize with gltfpack: packs the open glTF file into NAME.packed.glb beside it
+    /// and opens that. False when not possible or cancelled (lastError() says why).
+    bool optimizeWithGltfpack();
     /// What a save writes into LUCENT_editor: the viewport's view, render settings, the clip.
     EditorState editorState();
 
@@ -103,6 +106,8 @@ private:
     void createStatusBar();
     bool maybeSave();
     bool loadFile(const QString& path);
+    /// Offers gltfpack for a freshly opened glTF file that is not packed (once, if installed).
+    void offerGltfpack(const QString& path);
     void reportError(const QString& title, const QString& message);
     void updateTitle();
     void updateEditActions();
@@ -130,6 +135,7 @@ private:
     QAction* m_open = nullptr;
     QAction* m_save = nullptr;
     QAction* m_saveAs = nullptr;
+    QAction* m_optimize = nullptr;
     QAction* m_quit = nullptr;
     QAction* m_undo = nullptr;
     QAction* m_redo = nullptr;

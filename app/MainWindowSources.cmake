@@ -3,6 +3,7 @@ set(LUCENT_MAINWINDOW_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/AnimationControls.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Autosave.cpp
   ${CMAKE_CURRENT_LIST_DIR}/EditorMain.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/GltfpackOptimizer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ImageDecodeQueue.cpp
   ${CMAKE_CURRENT_LIST_DIR}/MainWindow.cpp
   ${CMAKE_CURRENT_LIST_DIR}/RecentFiles.cpp

@@ -40,9 +40,47 @@
     </message>
 </context>
 <context>
+    <name>GltfpackOptimizer</name>
+    <message>
+        <location filename="../app/GltfpackOptimizer.cpp" line="+44"/>
+        <source>gltfpack is not installed (Debian package &quot;gltfpack&quot;).</source>
+        <translation>gltfpack ist nicht installiert (Debian-Paket &quot;gltfpack&quot;).</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>gltfpack did not start: %1</source>
+        <translation>gltfpack ist nicht gestartet: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Optimizing &quot;%1&quot; with gltfpack...</source>
+        <translation>&quot;%1&quot; wird mit gltfpack optimiert...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Optimizing was cancelled.</source>
+        <translation>Die Optimierung wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>gltfpack failed: %1</source>
+        <translation>gltfpack ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>exit code %1</source>
+        <translation>Exit-Code %1</translation>
+    </message>
+</context>
+<context>
     <name>SceneLoadTask</name>
     <message>
-        <location filename="../app/SceneLoadTask.cpp" line="+44"/>
+        <location filename="../app/SceneLoadTask.cpp" line="+45"/>
         <source>Opening &quot;%1&quot;...</source>
         <translation>„%1“ wird geöffnet …</translation>
     </message>
@@ -165,12 +203,12 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+81"/>
+        <location filename="../app/MainWindow.cpp" line="+86"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+34"/>
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
@@ -205,7 +243,17 @@
         <translation>Speichern &amp;unter …</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
+        <source>Optimize with &amp;gltfpack...</source>
+        <translation>Mit &amp;gltfpack optimieren...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reorder and merge the file&apos;s meshes for faster drawing (gltfpack); writes NAME.packed.glb beside it and opens that</source>
+        <translation>Ordnet und vereint die Meshes der Datei für schnelleres Zeichnen (gltfpack); schreibt NAME.packed.glb daneben und öffnet diese</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -255,7 +303,7 @@
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
@@ -295,7 +343,12 @@
         <translation>&lt;p&gt;&lt;b&gt;Lucent&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Ein Szeneneditor für glTF 2.0.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+17"/>
+        <source>Textures %v/%m</source>
+        <translation>Texturen %v/%m</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -311,13 +364,13 @@
     </message>
     <message>
         <location line="+13"/>
-        <location line="+154"/>
-        <location line="+55"/>
+        <location line="+198"/>
+        <location line="+67"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location line="-204"/>
+        <location line="-260"/>
         <source>%1[*] - Lucent</source>
         <translation>%1[*] – Lucent</translation>
     </message>
@@ -344,12 +397,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-226"/>
+        <location line="-246"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+93"/>
         <source>&amp;Animation</source>
         <translation>Ani&amp;mation</translation>
     </message>
@@ -359,7 +412,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>&lt;p&gt;&lt;b&gt;Auswählen:&lt;/b&gt; Linksklick. &lt;b&gt;Auswahl einpassen:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fliegen:&lt;/b&gt; rechte Maustaste gedrückt halten und die Maus bewegen; W/A/S/D bewegen, Leertaste steigt, C sinkt, Umschalt ist schneller, das Mausrad ändert das Tempo.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Umkreisen:&lt;/b&gt; mit der mittleren Maustaste oder Alt + linker Maustaste ziehen. &lt;b&gt;Heranfahren:&lt;/b&gt; Mausrad.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W verschieben, E drehen, R skalieren; einen Griff ziehen.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Animation:&lt;/b&gt; P spielt ab oder hält an, Umschalt+P spult zurück.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+137"/>
+        <location line="+144"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
@@ -381,7 +434,7 @@ Möchten Sie die Änderungen speichern?</translation>
 %2</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+20"/>
         <source>Opened &quot;%1&quot;.</source>
         <translation>„%1“ geöffnet.</translation>
     </message>
@@ -391,7 +444,27 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>„%1“ geöffnet (Warnungen: %2). Die erste: %3</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+19"/>
+        <source>Optimize Scene</source>
+        <translation>Szene optimieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>gltfpack can reorder and merge the meshes of &quot;%1&quot; so it draws faster. It writes &quot;%2&quot; beside it and opens that; the original stays as it is.</source>
+        <translation>gltfpack kann die Meshes von &quot;%1&quot; neu ordnen und vereinen, damit die Szene schneller gezeichnet wird. Es schreibt &quot;%2&quot; daneben und öffnet diese; das Original bleibt unverändert.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Do not ask again</source>
+        <translation>Nicht mehr fragen</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Optimize Failed</source>
+        <translation>Optimieren fehlgeschlagen</translation>
+    </message>
+    <message>
+        <location line="+33"/>
         <source>Save Scene As</source>
         <translation>Szene speichern unter</translation>
     </message>
@@ -406,7 +479,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Binäres glTF (*.glb)</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+32"/>
         <source>Save Failed</source>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
@@ -608,7 +681,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+182"/>
+        <location filename="../widgets/Viewport.cpp" line="+187"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>

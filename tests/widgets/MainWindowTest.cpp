@@ -3,6 +3,7 @@
 // saving and reopening, other formats opened as imports, drops, picking and a gizmo drag driven
 // by mouse events.
 #include "MainWindow.h"
+#include "GltfpackOptimizer.h"
 #include "Renderer.h"
 #include "CameraController.h"
 #include "ImageDecodeQueue.h"
@@ -298,6 +299,36 @@ private slots:
                  qPrintable(QString("%1 %2 %3").arg(moved.x).arg(moved.y).arg(moved.z)));
         m_window->undoAction()->trigger();
         QVERIFY(glm::length(glm::vec3(doc()->scene().worldMatrix(box)[3]) - origin) < 1e-5f);
+    }
+
+    void gltfpackOptimizesAndOpensTheCopy()
+    {
+        if (GltfpackOptimizer::program().isEmpty()) {
+            if (qEnvironmentVariableIsSet("CI"))
+                QFAIL("gltfpack is not installed (scripts/install-deps.sh installs it)");
+            QSKIP("gltfpack is not installed");
+        }
+        const QString path = m_dir.filePath("pack-me.glb");
+        QVERIFY2(m_window->saveFile(path), qPrintable(m_window->lastError()));
+        QVERIFY(m_window->openFile(path));
+        const Scene original = loadedScene();
+        QVERIFY(GltfpackOptimizer::worthOffering(path, original));
+        auto* action = m_window->findChild<QAction*>("actionOptimizeGltfpack");
+        QVERIFY(action && action->isEnabled());
+
+        QVERIFY2(m_window->optimizeWithGltfpack(), qPrintable(m_window->lastError()));
+        const QString packed = GltfpackOptimizer::outputPath(path);
+        QCOMPARE(doc()->filePath(), QFileInfo(packed).absoluteFilePath());
+        QVERIFY(QFile::exists(path)); // the original stays
+        const Scene& optimized = loadedScene();
+        QCOMPARE(optimized.worldTriangleCount(), original.worldTriangleCount());
+        // Named nodes and materials are kept (-kn -km), so the outliner still reads the same.
+        for (NodeId id : original.depthFirst())
+            if (original.node(id)->mesh >= 0)
+                QVERIFY2(test::findNode(optimized, original.node(id)->name.c_str()) != kNoNode,
+                         original.node(id)->name.c_str());
+        QCOMPARE(optimized.materials.size(), original.materials.size());
+        QVERIFY(!GltfpackOptimizer::worthOffering(packed, optimized)); // not offered again
     }
 
     void viewAndRenderSettingsComeBackWithTheFile()
