@@ -43,9 +43,9 @@ start=$(date +%s)
 set +e
 # ASan's default allocator limit equals the RSS limit: one allocation above 2 GiB counts as a
 # finding (a small file that asks for gigabytes is a hostile file the importer must refuse).
-# UBSan stops at its first report (a finding); tests/*.supp name the third-party reports accepted.
+# UBSan stops at its first report (a finding); tests/lsan.supp names the third-party leaks accepted.
 ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}" LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/lsan.supp}" \
-UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1:suppressions=$root/tests/ubsan.supp}" \
+UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}" \
   "$build/bin/gltf_importer_fuzzer" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2560 \
   -max_len=65536 -dict="$root/tests/fuzz/gltf.dict" -artifact_prefix="$artifacts/" \
   -print_final_stats=1 "$@" "$corpus" "$seeds" >"$log" 2>&1
