@@ -78,30 +78,29 @@ std::shared_ptr<const ImagePixels> decodeImage(const std::uint8_t* bytes, std::s
         *error = "image of " + std::to_string(w) + " x " + std::to_string(h) + " pixels is larger than Lucent accepts";
         return nullptr;
     }
+    // Read straight into the RGBA buffer and widen in place, back to front (each pixel moves to
+    // an offset at or after its own): no second full-size copy of the image.
     const int kept = std::min(channels, 4);
-    std::vector<std::uint8_t> raw(std::size_t(w) * h * kept);
-    if (!in->read_image(0, 0, 0, kept, OIIO::TypeDesc::UINT8, raw.data())) {
+    const std::size_t count = std::size_t(w) * std::size_t(h);
+    auto px = std::make_shared<ImagePixels>();
+    px->width = w;
+    px->height = h;
+    px->rgba.resize(count * 4);
+    std::uint8_t* rgba = px->rgba.data();
+    if (!in->read_image(0, 0, 0, kept, OIIO::TypeDesc::UINT8, rgba)) {
         *error = in->geterror();
         if (error->empty())
             *error = "the " + format + " image data is damaged";
         return nullptr;
     }
     in->close();
-
-    // Expand grey, grey + alpha and RGB to RGBA.
-    auto px = std::make_shared<ImagePixels>();
-    px->width = w;
-    px->height = h;
-    px->rgba.resize(std::size_t(w) * h * 4);
-    for (std::size_t i = 0, n = std::size_t(w) * h; i < n; ++i) {
-        const std::uint8_t* s = &raw[i * kept];
-        std::uint8_t* d = &px->rgba[i * 4];
-        if (kept >= 3) {
-            d[0] = s[0], d[1] = s[1], d[2] = s[2];
-            d[3] = kept == 4 ? s[3] : 255;
-        } else {
-            d[0] = d[1] = d[2] = s[0];
-            d[3] = kept == 2 ? s[1] : 255;
+    if (kept < 4) {
+        for (std::size_t i = count; i-- > 0;) {
+            const std::uint8_t* s = rgba + i * std::size_t(kept);
+            std::uint8_t* d = rgba + i * 4;
+            const std::uint8_t r = s[0], g = kept == 3 ? s[1] : s[0], b = kept == 3 ? s[2] : s[0];
+            const std::uint8_t a = kept == 2 ? s[1] : 255;
+            d[0] = r, d[1] = g, d[2] = b, d[3] = a;
         }
     }
     return px;
