@@ -167,6 +167,7 @@ bool Autosave::write()
         QJsonObject meta;
         meta.insert(QStringLiteral("format"), kFormat);
         meta.insert(QStringLiteral("filePath"), m_document->filePath());
+        meta.insert(QStringLiteral("importedFrom"), m_document->importedFrom());
         meta.insert(QStringLiteral("savedAt"),
                     QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
         meta.insert(QStringLiteral("bootId"), bootId());
@@ -207,6 +208,7 @@ RecoverySlot Autosave::readSlot(const QString& scenePath)
     slot.pid = QFileInfo(scenePath).completeBaseName().toLongLong();
     const QJsonObject meta = readSidecar(sidecarFor(scenePath));
     slot.originalPath = meta.value(QStringLiteral("filePath")).toString();
+    slot.importedFrom = meta.value(QStringLiteral("importedFrom")).toString();
     slot.savedAt = QDateTime::fromString(meta.value(QStringLiteral("savedAt")).toString(),
                                          Qt::ISODateWithMs);
     if (!slot.savedAt.isValid())

@@ -26,6 +26,7 @@ struct RecoverySlot
 {
     QString scenePath;    ///< the .glb
     QString originalPath; ///< the document's file when it was autosaved; empty: never saved
+    QString importedFrom; ///< the OBJ/FBX/... file an unsaved import came from, else empty
     QDateTime savedAt;    ///< when the slot was written (the .glb's time without a sidecar)
     qint64 pid = 0;       ///< the editor that wrote it
 };

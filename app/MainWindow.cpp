@@ -566,8 +566,9 @@ bool MainWindow::offerRecovery()
         return false;
     // One document per window: the newest is offered; older ones wait for the next start.
     const RecoverySlot slot = Autosave::readSlot(orphans.constFirst());
-    const QString name =
-        slot.originalPath.isEmpty() ? tr("Untitled") : QFileInfo(slot.originalPath).fileName();
+    // An unsaved import is named after the file it came from, as it was in the title bar.
+    const QString named = slot.originalPath.isEmpty() ? slot.importedFrom : slot.originalPath;
+    const QString name = named.isEmpty() ? tr("Untitled") : QFileInfo(named).fileName();
     QMessageBox box(QMessageBox::Question, tr("Restore Unsaved Changes"),
                     tr("Lucent closed unexpectedly. Restore the unsaved changes to \"%1\" from %2?")
                         .arg(name, QLocale().toString(slot.savedAt.toLocalTime(),
@@ -608,7 +609,7 @@ bool MainWindow::restoreRecovery(const QString& slotPath)
         qWarning("%s: %s", qPrintable(slotPath), warning.c_str());
     // The scene differs from the file it names (or there is none yet): reset() makes the
     // document clean, markModified() makes Save and the close prompt see the difference.
-    m_document->reset(std::move(result->scene), slot.originalPath);
+    m_document->reset(std::move(result->scene), slot.originalPath, slot.originalPath.isEmpty() ? slot.importedFrom : QString());
     m_document->markModified();
     // Into this editor's slot before the orphan goes, so a second crash now still loses nothing.
     if (m_autosave->saveNow() && QFileInfo(slotPath) != QFileInfo(m_autosave->slotPath()))

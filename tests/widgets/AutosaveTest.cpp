@@ -275,6 +275,39 @@ private slots:
         m_window->setInteractive(false);
     }
 
+    void recoveredImportKeepsTheNameItCameFrom()
+    {
+        // An OBJ import, edited, never saved as glTF: its slot remembers where it came from.
+        const QString obj = m_dir.filePath(QStringLiteral("part.obj"));
+        QFile f(obj);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("o Part\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        f.close();
+        QVERIFY(m_window->openFile(obj));
+        QVERIFY(doc()->filePath().isEmpty());
+        QCOMPARE(doc()->importedFrom(), QFileInfo(obj).absoluteFilePath());
+        const NodeId part = doc()->scene().roots.front();
+        doc()->undoStack()->push(new RenameNodeCommand(doc(), part, "Renamed"));
+        QVERIFY(autosave()->saveNow());
+        const RecoverySlot slot = Autosave::readSlot(autosave()->slotPath());
+        QCOMPARE(slot.originalPath, QString());
+        QCOMPARE(slot.importedFrom, QFileInfo(obj).absoluteFilePath());
+
+        // Restored (as after a crash: the slot copied to a dead editor's name): named after the
+        // OBJ, not "Untitled"; still no save target.
+        const QDir recovery = QFileInfo(slot.scenePath).dir();
+        const QString orphan = recovery.filePath(QString::number(deadPid()) + QStringLiteral(".glb"));
+        QVERIFY(QFile::copy(slot.scenePath, orphan));
+        QVERIFY(QFile::copy(ownSidecar(), recovery.filePath(QString::number(deadPid()) + QStringLiteral(".json"))));
+        m_window->newDocument();
+        QVERIFY2(m_window->restoreRecovery(orphan), qPrintable(m_window->lastError()));
+        QCOMPARE(doc()->importedFrom(), QFileInfo(obj).absoluteFilePath());
+        QVERIFY(doc()->filePath().isEmpty());
+        QVERIFY(doc()->isModified());
+        QVERIFY2(m_window->windowTitle().startsWith(QStringLiteral("part.obj")), qPrintable(m_window->windowTitle()));
+        QVERIFY(test::findNode(doc()->scene(), "Renamed") != kNoNode);
+    }
+
     void orphanedSlotRestoresModifiedUnderOriginalName()
     {
         const Scene crashed = editedScene();
