@@ -32,6 +32,10 @@ bool GlbContainer::parse(const std::vector<unsigned char>& bytes, std::string* e
         *error = "GLB header length " + std::to_string(total) + " exceeds the file size " + std::to_string(bytes.size());
         return false;
     }
+    if (total < 20) { // "total - 20" below would wrap around and let any JSON length through
+        *error = "GLB header length " + std::to_string(total) + " is shorter than the GLB header";
+        return false;
+    }
     const std::size_t jsonLength = readU32(&bytes[12]);
     if (readU32(&bytes[16]) != kJsonChunk || jsonLength > total - 20) {
         *error = "GLB JSON chunk is missing or longer than the file";
