@@ -14,6 +14,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -46,6 +48,63 @@ public:
             m_camerasByNode[m_ai.mCameras[i]->mName.C_Str()] = convertCamera(*m_ai.mCameras[i]);
         if (m_ai.mRootNode)
             addNode(*m_ai.mRootNode, kNoNode);
+        for (unsigned i = 0; i < m_ai.mNumAnimations; ++i)
+            convertAnimation(*m_ai.mAnimations[i]);
+    }
+
+    /// Node animations (translation, rotation, scale keys) become glTF LINEAR samplers in seconds.
+    /// Channels name nodes; a name that is not in the scene is skipped with a warning.
+    void convertAnimation(const aiAnimation& src)
+    {
+        Animation anim;
+        anim.name = src.mName.length ? src.mName.C_Str() : "Animation " + std::to_string(m_scene.animations.size());
+        // Assimp leaves the rate 0 where the file has none; 25 ticks a second is its own default.
+        const double ticksPerSecond = src.mTicksPerSecond > 0.0 ? src.mTicksPerSecond : 25.0;
+        auto addSampler = [&](NodeId node, AnimationPath path, int components, unsigned count, auto&& key) {
+            AnimationSampler sampler;
+            sampler.components = components;
+            double last = -1.0;
+            for (unsigned k = 0; k < count; ++k) {
+                const auto [time, value] = key(k);
+                const double t = time / ticksPerSecond;
+                if (!std::isfinite(t) || t <= last) // keys must increase; repeated ones are dropped
+                    continue;
+                last = t;
+                sampler.times.push_back(float(t));
+                sampler.values.insert(sampler.values.end(), value.begin(), value.begin() + components);
+            }
+            if (sampler.times.empty())
+                return;
+            anim.samplers.push_back(std::move(sampler));
+            anim.channels.push_back(AnimationChannel{int(anim.samplers.size()) - 1, node, path});
+        };
+        for (unsigned c = 0; c < src.mNumChannels; ++c) {
+            const aiNodeAnim& ch = *src.mChannels[c];
+            const auto it = m_nodeByName.find(ch.mNodeName.C_Str());
+            if (it == m_nodeByName.end()) {
+                m_out.warnings.push_back("animation \"" + anim.name + "\" names node \"" + ch.mNodeName.C_Str() +
+                                         "\", which is not in the scene: channel skipped");
+                continue;
+            }
+            using Value = std::array<float, 4>;
+            addSampler(it->second, AnimationPath::Translation, 3, ch.mNumPositionKeys, [&](unsigned k) {
+                const aiVectorKey& key = ch.mPositionKeys[k];
+                return std::pair{key.mTime, Value{key.mValue.x, key.mValue.y, key.mValue.z, 0.0f}};
+            });
+            addSampler(it->second, AnimationPath::Rotation, 4, ch.mNumRotationKeys, [&](unsigned k) {
+                const aiQuatKey& key = ch.mRotationKeys[k];
+                glm::quat q = glm::normalize(glm::quat(key.mValue.w, key.mValue.x, key.mValue.y, key.mValue.z));
+                return std::pair{key.mTime, Value{q.x, q.y, q.z, q.w}}; // glTF order: x, y, z, w
+            });
+            addSampler(it->second, AnimationPath::Scale, 3, ch.mNumScalingKeys, [&](unsigned k) {
+                const aiVectorKey& key = ch.mScalingKeys[k];
+                return std::pair{key.mTime, Value{key.mValue.x, key.mValue.y, key.mValue.z, 0.0f}};
+            });
+        }
+        if (src.mNumMorphMeshChannels > 0 || src.mNumMeshChannels > 0)
+            m_out.warnings.push_back("animation \"" + anim.name + "\": morph and mesh channels are not imported");
+        if (!anim.channels.empty())
+            m_scene.animations.push_back(std::move(anim));
     }
 
 private:
@@ -272,6 +331,7 @@ private:
             n.camera = it->second;
         n.parent = parent;
         m_scene.nodes[n.id] = n;
+        m_nodeByName.emplace(src.mName.C_Str(), n.id); // the first of equal names, as animations find them
         (parent == kNoNode ? m_scene.roots : m_scene.nodes[parent].children).push_back(n.id);
         for (unsigned i = 0; i < src.mNumChildren; ++i)
             addNode(*src.mChildren[i], n.id);
@@ -286,6 +346,7 @@ private:
     std::map<std::vector<unsigned>, int> m_meshByList;
     std::map<std::string, int> m_textureByPath;
     std::map<std::string, int> m_lightsByNode, m_camerasByNode;
+    std::map<std::string, NodeId> m_nodeByName;
 };
 
 } // namespace
@@ -327,8 +388,11 @@ ImportResult AssimpImporter::load(const std::string& path, ImageDecoding images)
     GltfConformance::repair(result.scene); // as the glTF importer does
     for (const std::string& r : io->refused())
         result.warnings.push_back("refused to read \"" + r + "\": outside the scene's folder");
-    if (ai->mNumAnimations > 0)
-        result.warnings.push_back("animations in non-glTF files are not imported yet");
+    for (unsigned i = 0; i < ai->mNumMeshes; ++i)
+        if (ai->mMeshes[i]->mNumBones > 0) {
+            result.warnings.push_back("skinning (bones) in non-glTF files is not imported yet: meshes keep their bind pose");
+            break;
+        }
     if (images == ImageDecoding::Now)
         SceneImages::decodeAll(result.scene, &result.warnings);
     result.ok = true;

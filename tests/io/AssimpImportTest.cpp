@@ -2,6 +2,7 @@
 // equal; their side files (mtllib, textures) stay inside the folder.
 #include "GltfWriterForTests.h"
 #include "io/GltfExporter.h"
+#include "document/AnimationEvaluator.h"
 #include "io/SceneImporter.h"
 
 #include <QDir>
@@ -60,6 +61,55 @@ private slots:
                 if (p.mode == PrimitiveMode::Triangles)
                     QCOMPARE(p.normals.size(), p.positions.size());
         saveAndReopen(r.scene);
+    }
+
+    void nodeAnimationsImport_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("nodes");
+        QTest::newRow("collada rotations between keys") << "Collada/anims_with_full_rotations_between_keys.DAE" << 129;
+        QTest::newRow("bvh motion capture") << "BVH/01_01.bvh" << 38;
+    }
+
+    void nodeAnimationsImport()
+    {
+        QFETCH(QString, file);
+        QFETCH(int, nodes);
+        const QString f = kModels + file;
+        if (!QFileInfo::exists(f))
+            QSKIP("assimp-testmodels not installed");
+        ImportResult r = SceneImporter::load(f.toStdString());
+        QVERIFY2(r.ok, r.error.c_str());
+        QCOMPARE(int(r.scene.nodes.size()), nodes);
+        QCOMPARE(r.scene.animations.size(), std::size_t(1));
+        const Animation& anim = r.scene.animations[0];
+        QVERIFY(!anim.channels.empty());
+        float end = 0.0f;
+        for (const AnimationChannel& c : anim.channels) {
+            QVERIFY(r.scene.node(c.node));
+            const AnimationSampler& s = anim.samplers[std::size_t(c.sampler)];
+            QCOMPARE(s.values.size(), s.times.size() * std::size_t(s.components));
+            QVERIFY(std::is_sorted(s.times.begin(), s.times.end()));
+            QVERIFY(std::adjacent_find(s.times.begin(), s.times.end()) == s.times.end()); // strictly
+            if (c.path == AnimationPath::Rotation)
+                for (std::size_t k = 0; k + 3 < s.values.size(); k += 4) {
+                    const float len = std::sqrt(s.values[k] * s.values[k] + s.values[k + 1] * s.values[k + 1] +
+                                                s.values[k + 2] * s.values[k + 2] + s.values[k + 3] * s.values[k + 3]);
+                    QVERIFY(std::abs(len - 1.0f) < 1e-4f);
+                }
+            end = std::max(end, s.times.back());
+        }
+        QVERIFY(end > 0.0f);
+        // Played, it moves something: some node's pose half way differs from the one at the start.
+        const Pose start = AnimationEvaluator::evaluate(r.scene, anim, 0.0f);
+        const Pose middle = AnimationEvaluator::evaluate(r.scene, anim, end * 0.5f);
+        bool moved = false;
+        for (const auto& [id, t] : middle.transforms)
+            if (auto it = start.transforms.find(id); it != start.transforms.end())
+                moved |= glm::length(t.translation - it->second.translation) > 1e-4f ||
+                         std::abs(glm::dot(t.rotation, it->second.rotation)) < 0.9999f;
+        QVERIFY(moved);
+        saveAndReopen(r.scene); // and it survives as glTF
     }
 
     void objWithTexturesDecodesThem()

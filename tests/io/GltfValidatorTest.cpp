@@ -99,6 +99,8 @@ private slots:
         QTest::newRow("generated instancing") << "generated:instanced";
         QTest::newRow("generated material extensions") << "generated:materials";
         QTest::newRow("obj through assimp (textured)") << assimpModel("OBJ/spider.obj");
+        QTest::newRow("bvh through assimp (node animation)") << assimpModel("BVH/01_01.bvh");
+        QTest::newRow("collada through assimp (node animation)") << assimpModel("Collada/anims_with_full_rotations_between_keys.DAE");
     }
 
     void exportedFilesHaveNoErrors()
