@@ -631,11 +631,37 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
             }
             if (prim.mode != PrimitiveMode::Triangles)
                 warnings.push_back("mesh \"" + mesh.name + "\" has point or line primitives: kept, not rendered");
-            // Kept (their triangles draw nothing), but said: a NaN usually means a broken exporter.
-            if (auto bad = std::count_if(prim.positions.begin(), prim.positions.end(),
-                                         [](const glm::vec3& p) { return !std::isfinite(p.x + p.y + p.z); }))
+            // A NaN usually means a broken exporter: its triangles are dropped (they would poison
+            // bounds, BVH and picking) and the vertices parked at the origin, which nothing uses.
+            auto finite = [](const glm::vec3& p) { return std::isfinite(p.x + p.y + p.z); };
+            if (auto bad = std::count_if(prim.positions.begin(), prim.positions.end(), [&](const glm::vec3& p) { return !finite(p); })) {
+                std::size_t dropped = 0;
+                if (prim.mode == PrimitiveMode::Triangles) {
+                    if (prim.indices.empty())
+                        for (std::uint32_t v = 0; v < prim.positions.size(); ++v)
+                            prim.indices.push_back(v);
+                    std::vector<std::uint32_t> kept;
+                    kept.reserve(prim.indices.size());
+                    for (std::size_t t = 0; t + 2 < prim.indices.size(); t += 3) {
+                        const std::uint32_t* tri = &prim.indices[t];
+                        if (finite(prim.positions[tri[0]]) && finite(prim.positions[tri[1]]) && finite(prim.positions[tri[2]]))
+                            kept.insert(kept.end(), tri, tri + 3);
+                        else
+                            ++dropped;
+                    }
+                    prim.indices = std::move(kept);
+                }
+                for (glm::vec3& p : prim.positions)
+                    if (!finite(p))
+                        p = glm::vec3(0.0f);
                 warnings.push_back("meshes[" + std::to_string(mi) + "].primitives[" + std::to_string(pi) + "] (mesh \"" +
-                                   mesh.name + "\") has " + std::to_string(bad) + " NaN or infinite positions");
+                                   mesh.name + "\") has " + std::to_string(bad) + " NaN or infinite positions: " +
+                                   std::to_string(dropped) + " triangles dropped");
+                // No index list would read as "not indexed": a primitive left without a triangle
+                // is skipped, as a broken one is.
+                if (prim.mode == PrimitiveMode::Triangles && prim.indices.empty())
+                    continue;
+            }
             // A normal map needs tangents: generate them the way the map was most likely baked.
             if (prim.tangents.empty() && prim.material >= 0 && scene.materials[prim.material].normalTexture.valid())
                 TangentGenerator::generate(prim);

@@ -149,8 +149,32 @@ private slots:
         QVERIFY(writeText(p, json));
         ImportResult r = GltfImporter::load(p.toStdString());
         QVERIFY2(r.ok, r.error.c_str());
+        // Reported, and the triangle that touches them dropped (its primitive, left empty, too).
+        QCOMPARE(r.scene.worldTriangleCount(), std::size_t(0));
+        QVERIFY(r.scene.meshes[0].primitives.empty());
+        bool reported = false;
+        for (const std::string& w : r.warnings)
+            reported |= w.find("NaN or infinite positions: 1 triangles dropped") != std::string::npos;
+        QVERIFY(reported);
+
+        // With a good triangle beside it, the good one stays, all finite.
+        GltfBlob two;
+        two.append(std::vector<float>{0, 0, 0, NAN, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0});
+        std::string twoJson = triangleGltf(two.dataUri(), 72);
+        const std::string count = "\"count\":3";
+        QVERIFY(twoJson.find(count) != std::string::npos);
+        twoJson.replace(twoJson.find(count), count.size(), "\"count\":6");
+        const std::string length = "\"byteLength\":36";
+        for (std::size_t at; (at = twoJson.find(length)) != std::string::npos;)
+            twoJson.replace(at, length.size(), "\"byteLength\":72");
+        QVERIFY(writeText(p, twoJson));
+        r = GltfImporter::load(p.toStdString());
+        QVERIFY2(r.ok, r.error.c_str());
         QCOMPARE(r.scene.worldTriangleCount(), std::size_t(1));
-        for (const glm::vec3& n : r.scene.meshes[0].primitives[0].normals)
+        const Primitive& prim = r.scene.meshes[0].primitives.at(0);
+        for (const glm::vec3& v : prim.positions)
+            QVERIFY(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z));
+        for (const glm::vec3& n : prim.normals)
             QVERIFY(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z));
     }
 
