@@ -15,7 +15,12 @@
 
 namespace lucent {
 
-QString GltfpackOptimizer::program() { return QStandardPaths::findExecutable(QStringLiteral("gltfpack")); }
+QString GltfpackOptimizer::program()
+{
+    // Searched once: the menu asks on every file change, and PATH does not change under us.
+    static const QString exe = QStandardPaths::findExecutable(QStringLiteral("gltfpack"));
+    return exe;
+}
 
 bool GltfpackOptimizer::worthOffering(const QString& path, const Scene& scene)
 {

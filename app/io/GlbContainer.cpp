@@ -60,11 +60,13 @@ std::vector<unsigned char> GlbContainer::withJson(const std::string& json) const
     // Chunks are 4-byte aligned: JSON is padded with spaces, BIN with zeros (glTF 2.0, 4.4.3).
     const std::size_t jsonPadded = (json.size() + 3) & ~std::size_t(3);
     const std::size_t binPadded = (m_binLength + 3) & ~std::size_t(3);
+    // The header's length is this sum, not the vector's capacity (reserve() may round it up).
+    const std::size_t total = 12 + 8 + jsonPadded + (m_hasBin ? 8 + binPadded : 0);
     std::vector<unsigned char> out;
-    out.reserve(12 + 8 + jsonPadded + (m_hasBin ? 8 + binPadded : 0));
+    out.reserve(total);
     out.insert(out.end(), {'g', 'l', 'T', 'F'});
     appendU32(&out, 2);
-    appendU32(&out, std::uint32_t(out.capacity()));
+    appendU32(&out, std::uint32_t(total));
     appendU32(&out, std::uint32_t(jsonPadded));
     appendU32(&out, kJsonChunk);
     out.insert(out.end(), json.begin(), json.end());

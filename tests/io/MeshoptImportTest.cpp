@@ -318,6 +318,13 @@ private slots:
         for (const Case& c : cases) {
             const QString path = editedGlb(m_dishCompressed, m_dir.filePath(QString("hostile-%1.glb").arg(c.name)), c.edit);
             QVERIFY(!path.isEmpty());
+            // The rewritten container is well formed: its header length is the file's size.
+            QFile written(path);
+            QVERIFY(written.open(QIODevice::ReadOnly));
+            const QByteArray bytes = written.readAll();
+            const quint32 length = quint32(quint8(bytes[8])) | quint32(quint8(bytes[9])) << 8 |
+                                   quint32(quint8(bytes[10])) << 16 | quint32(quint8(bytes[11])) << 24;
+            QCOMPARE(qint64(length), qint64(bytes.size()));
             const ImportResult r = load(path);
             QVERIFY2(!r.ok, c.name);
             QVERIFY2(QString::fromStdString(r.error).contains(c.expected),
