@@ -7,8 +7,6 @@
 #include <QObject>
 #include <QThreadPool>
 
-#include <string>
-
 namespace lucent {
 
 class Document;

@@ -5,7 +5,6 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace lucent {
