@@ -1,6 +1,7 @@
 add_library(lucent_renderer STATIC
   GlCapabilities.cpp ImageFile.cpp Renderer.cpp ShaderRoot.cpp
   context/EglContext.cpp
+  bvh/BvhStatistics.cpp bvh/ConvexPolygon.cpp
   gl/Buffer.cpp gl/Framebuffer.cpp gl/GlHandle.cpp gl/Program.cpp gl/ShaderSource.cpp gl/Texture.cpp
   passes/DrawList.cpp passes/ForwardPass.cpp passes/GpuScene.cpp passes/OverlayPass.cpp
   passes/ShadowPass.cpp passes/TonemapPass.cpp
