@@ -7,9 +7,16 @@
 #include <QObject>
 #include <QThreadPool>
 
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace lucent {
 
 class Document;
+struct ImagePixels;
 
 class ImageDecodeQueue : public QObject
 {
@@ -31,7 +38,12 @@ signals:
     void warning(const QString& text);
 
 private:
+    using DerivedPixels = std::vector<std::pair<int, std::shared_ptr<const ImagePixels>>>;
     void start();
+    /// Called on a worker: hands one image's result (and the images derived from it) to the
+    /// main thread, which applies it unless the scene was replaced meanwhile.
+    void deliver(unsigned generation, int index, std::shared_ptr<const std::vector<std::uint8_t>> encoded,
+                 std::shared_ptr<const ImagePixels> pixels, std::string error, DerivedPixels derived);
 
     Document* m_document;
     QThreadPool m_pool;       // our own, so every task ends before this object does

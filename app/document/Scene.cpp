@@ -46,7 +46,7 @@ bool Image::operator==(const Image& o) const
         return *a == *b;
     };
     return name == o.name && uri == o.uri && mimeType == o.mimeType &&
-           sameBytes(encoded, o.encoded) && sameBytes(pixels, o.pixels);
+           derived == o.derived && sameBytes(encoded, o.encoded) && sameBytes(pixels, o.pixels);
 }
 
 std::size_t Primitive::triangleCount() const

@@ -136,6 +136,17 @@ struct ImagePixels
     bool operator==(const ImagePixels&) const = default;
 };
 
+/// How an image without bytes of its own is computed from another image's pixels.
+/// KHR_materials_pbrSpecularGlossiness stores glossiness in the alpha of its specular texture;
+/// metallic-roughness wants roughness in green, so import adds an image derived per pixel:
+/// G = 1 - glossinessFactor * A, R = B = 0 (metallic 0), A = 1.
+struct ImageDerivation
+{
+    int source = -1;              ///< the spec-gloss texture's image
+    float glossinessFactor = 1.0f;
+    bool operator==(const ImageDerivation&) const = default;
+};
+
 /// A glTF image: the encoded file bytes (written back unchanged on save) and decoded pixels.
 struct Image
 {
@@ -144,6 +155,8 @@ struct Image
     std::string mimeType; ///< image/png or image/jpeg
     std::shared_ptr<const std::vector<std::uint8_t>> encoded;
     std::shared_ptr<const ImagePixels> pixels; ///< null when the image failed to decode
+    /// Set for an image computed on import (no encoded bytes until saved as PNG).
+    std::optional<ImageDerivation> derived;
     bool operator==(const Image& o) const;
 };
 

@@ -5,6 +5,7 @@
 #include "AtomicFile.h"
 #include "GltfConformance.h"
 #include "ImageDecoder.h"
+#include "SceneImages.h"
 
 #include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
@@ -277,6 +278,18 @@ std::string GltfExporter::save(const Scene& scene, const std::string& path)
     std::vector<std::pair<fs::path, std::shared_ptr<const std::vector<std::uint8_t>>>> imageFiles;
     for (std::size_t i = 0; i < scene.images.size(); ++i) {
         Image src = scene.images[i];
+        if (!src.encoded && !src.pixels && src.derived) {
+            // Saved before the editor got to derive it (textures decode in the background).
+            const int from = src.derived->source;
+            std::shared_ptr<const ImagePixels> source;
+            if (from >= 0 && from < int(scene.images.size()) && std::size_t(from) != i) {
+                source = scene.images[std::size_t(from)].pixels;
+                std::string error;
+                if (!source && scene.images[std::size_t(from)].encoded)
+                    source = SceneImages::decode(scene.images[std::size_t(from)], &error);
+            }
+            src.pixels = SceneImages::derive(*src.derived, source.get());
+        }
         if (!src.encoded && src.pixels) {
             // Pixels without a file (converted from another format): written as PNG.
             src.encoded = encodePng(*src.pixels);

@@ -163,7 +163,84 @@ void readMaterialExtensions(const tinygltf::Material& src, Material& m, int text
     m.unlit = ext("KHR_materials_unlit") != nullptr;
 }
 
-Material convertMaterial(const tinygltf::Material& src, int textureCount, std::vector<std::string>& warnings)
+/// The texture whose image is the roughness derived from a spec-gloss texture's glossiness (see
+/// ImageDerivation); materials sharing a texture and factor share it.
+int derivedRoughnessTexture(Scene& scene, int specGlossTexture, float glossinessFactor)
+{
+    const Texture& source = scene.textures[std::size_t(specGlossTexture)];
+    if (source.image < 0)
+        return -1;
+    const ImageDerivation how{source.image, glossinessFactor};
+    for (std::size_t t = 0; t < scene.textures.size(); ++t) {
+        const Texture& tex = scene.textures[t];
+        if (tex.image >= 0 && tex.sampler == source.sampler && scene.images[std::size_t(tex.image)].derived == how)
+            return int(t);
+    }
+    Image img;
+    const Image& sourceImage = scene.images[std::size_t(source.image)];
+    const std::string base = !sourceImage.name.empty() ? sourceImage.name
+                           : !sourceImage.uri.empty() ? fs::path(sourceImage.uri).stem().string()
+                                                      : "image" + std::to_string(source.image);
+    img.name = base + "_roughness";
+    img.mimeType = "image/png";
+    img.derived = how;
+    scene.images.push_back(std::move(img));
+    Texture tex;
+    tex.name = source.name.empty() ? std::string() : source.name + "_roughness";
+    tex.image = int(scene.images.size()) - 1;
+    tex.sampler = source.sampler;
+    scene.textures.push_back(tex);
+    return int(scene.textures.size()) - 1;
+}
+
+/// KHR_materials_pbrSpecularGlossiness as metallic-roughness with KHR_materials_specular and
+/// _ior, the conversion Khronos' tools use: diffuse becomes the base colour of a dielectric
+/// (metallic 0) whose F0 is the specular colour (ior 1000 makes ((ior-1)/(ior+1))^2 = 0.996, so
+/// F0 = 0.996 * specular), and roughness = 1 - glossiness. The specular-glossiness texture
+/// serves as the specular colour texture as it is (RGB, sRGB in both); its alpha, glossiness,
+/// becomes a derived roughness image.
+void convertSpecularGlossiness(const tinygltf::Value& sg, Scene& scene, int fileTextures, Material& m,
+                               std::vector<std::string>& warnings)
+{
+    auto textureInfo = [&](const char* key) -> TextureRef {
+        if (!sg.Has(key) || !sg.Get(key).IsObject())
+            return {};
+        const auto& t = sg.Get(key);
+        tinygltf::ExtensionMap ext;
+        if (t.Has("extensions") && t.Get("extensions").IsObject())
+            for (const std::string& name : t.Get("extensions").Keys())
+                ext[name] = t.Get("extensions").Get(name);
+        return textureRef(intOr(t, "index", -1), intOr(t, "texCoord", 0), ext, fileTextures, warnings);
+    };
+    m.baseColorFactor = glm::vec4(1.0f);
+    if (sg.Has("diffuseFactor") && sg.Get("diffuseFactor").IsArray()) {
+        const auto& f = sg.Get("diffuseFactor");
+        for (int i = 0; i < 4 && i < int(f.ArrayLen()); ++i)
+            m.baseColorFactor[i] = float(f.Get(i).GetNumberAsDouble());
+    }
+    m.baseColorTexture = textureInfo("diffuseTexture");
+    const float glossiness = std::clamp(float(numberOr(sg, "glossinessFactor", 1.0)), 0.0f, 1.0f);
+    const TextureRef specGloss = textureInfo("specularGlossinessTexture");
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 1.0f - glossiness;
+    m.metallicRoughnessTexture = {};
+    if (specGloss.valid()) {
+        if (const int derived = derivedRoughnessTexture(scene, specGloss.texture, glossiness); derived >= 0) {
+            m.metallicRoughnessTexture = specGloss;
+            m.metallicRoughnessTexture.texture = derived;
+            m.roughnessFactor = 1.0f; // the factor is in the derived pixels
+        }
+    }
+    MaterialSpecular specular;
+    specular.factor = 1.0f;
+    specular.colorFactor = vec3Or(sg, "specularFactor", glm::vec3(1.0f));
+    specular.colorTexture = specGloss;
+    m.specular = specular;
+    m.ior = 1000.0f;
+}
+
+/// `textureCount`: the file's textures (derived ones are appended after them).
+Material convertMaterial(const tinygltf::Material& src, Scene& scene, int textureCount, std::vector<std::string>& warnings)
 {
     Material m;
     m.name = src.name;
@@ -187,29 +264,10 @@ Material convertMaterial(const tinygltf::Material& src, int textureCount, std::v
     m.doubleSided = src.doubleSided;
     if (auto it = src.extensions.find("KHR_materials_emissive_strength"); it != src.extensions.end())
         m.emissiveStrength = float(numberOr(it->second, "emissiveStrength", 1.0));
-    // Spec-gloss is converted to the closest metallic-roughness material: diffuse becomes the base
-    // colour of a dielectric, roughness = 1 - glossiness. (#3 converts the textures fully.)
-    if (auto it = src.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != src.extensions.end()) {
-        const tinygltf::Value& sg = it->second;
-        if (sg.Has("diffuseFactor") && sg.Get("diffuseFactor").IsArray()) {
-            const auto& f = sg.Get("diffuseFactor");
-            for (int i = 0; i < 4 && i < int(f.ArrayLen()); ++i)
-                m.baseColorFactor[i] = float(f.Get(i).GetNumberAsDouble());
-        }
-        if (sg.Has("diffuseTexture") && sg.Get("diffuseTexture").IsObject()) {
-            const auto& t = sg.Get("diffuseTexture");
-            tinygltf::ExtensionMap ext;
-            if (t.Has("extensions") && t.Get("extensions").IsObject())
-                for (const std::string& key : t.Get("extensions").Keys())
-                    ext[key] = t.Get("extensions").Get(key);
-            m.baseColorTexture = textureRef(intOr(t, "index", -1), intOr(t, "texCoord", 0), ext,
-                                            textureCount, warnings);
-        }
-        m.metallicFactor = 0.0f;
-        m.roughnessFactor = float(1.0 - numberOr(sg, "glossinessFactor", 1.0));
-        m.metallicRoughnessTexture = {};
-    }
     readMaterialExtensions(src, m, textureCount, warnings);
+    // Last, so it replaces the metallic-roughness fallback a spec-gloss file carries beside it.
+    if (auto it = src.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != src.extensions.end())
+        convertSpecularGlossiness(it->second, scene, textureCount, m, warnings);
     m.extras = normalizedJson(src.extras_json_string);
     return m;
 }
@@ -613,8 +671,9 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
         tex.sampler = t.sampler >= 0 && t.sampler < int(scene.samplers.size()) ? t.sampler : -1;
         scene.textures.push_back(tex);
     }
+    const int fileTextures = int(scene.textures.size());
     for (const tinygltf::Material& m : model.materials)
-        scene.materials.push_back(convertMaterial(m, int(scene.textures.size()), warnings));
+        scene.materials.push_back(convertMaterial(m, scene, fileTextures, warnings));
 
     // Meshes
     AccessorReader reader(model);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <thread>
 
@@ -36,11 +37,55 @@ std::string SceneImages::failureWarning(const Scene& scene, int index, const std
     return "image " + std::to_string(index) + (name.empty() ? "" : " (" + name + ")") + " cannot be decoded: " + error;
 }
 
+std::vector<int> SceneImages::pendingDerived(const Scene& scene)
+{
+    std::vector<int> out;
+    for (std::size_t i = 0; i < scene.images.size(); ++i)
+        if (scene.images[i].derived && !scene.images[i].pixels)
+            out.push_back(int(i));
+    return out;
+}
+
+std::shared_ptr<const ImagePixels> SceneImages::derive(const ImageDerivation& how, const ImagePixels* source)
+{
+    auto out = std::make_shared<ImagePixels>();
+    const bool have = source && source->width > 0 && source->height > 0 &&
+                      source->rgba.size() == std::size_t(source->width) * std::size_t(source->height) * 4;
+    out->width = have ? source->width : 1;
+    out->height = have ? source->height : 1;
+    const std::size_t count = std::size_t(out->width) * std::size_t(out->height);
+    out->rgba.resize(count * 4);
+    const float factor = std::clamp(how.glossinessFactor, 0.0f, 1.0f);
+    for (std::size_t p = 0; p < count; ++p) {
+        const float glossiness = factor * (have ? float(source->rgba[p * 4 + 3]) / 255.0f : 1.0f);
+        std::uint8_t* o = &out->rgba[p * 4];
+        o[0] = 0;
+        o[1] = std::uint8_t(std::lround((1.0f - glossiness) * 255.0f));
+        o[2] = 0;
+        o[3] = 255;
+    }
+    return out;
+}
+
+void SceneImages::deriveAll(Scene& scene)
+{
+    for (int index : pendingDerived(scene)) {
+        Image& img = scene.images[std::size_t(index)];
+        const int src = img.derived->source;
+        const ImagePixels* source = src >= 0 && src < int(scene.images.size()) && src != index
+                                        ? scene.images[std::size_t(src)].pixels.get()
+                                        : nullptr;
+        img.pixels = derive(*img.derived, source);
+    }
+}
+
 void SceneImages::decodeAll(Scene& scene, std::vector<std::string>* warnings, unsigned threads)
 {
     const std::vector<int> todo = pending(scene);
-    if (todo.empty())
+    if (todo.empty()) {
+        deriveAll(scene);
         return;
+    }
     if (threads == 0)
         threads = std::max(1u, std::thread::hardware_concurrency());
     threads = std::min<unsigned>(threads, unsigned(todo.size()));
@@ -72,6 +117,7 @@ void SceneImages::decodeAll(Scene& scene, std::vector<std::string>* warnings, un
         else if (warnings)
             warnings->push_back(failureWarning(scene, todo[i], errors[i]));
     }
+    deriveAll(scene);
 }
 
 std::size_t SceneImages::decodedBytes(const Scene& scene)

@@ -21,7 +21,15 @@ public:
     static std::shared_ptr<const ImagePixels> decode(const Image& image, std::string* error);
     /// The warning for an image that failed to decode, the same wherever it is decoded.
     static std::string failureWarning(const Scene& scene, int index, const std::string& error);
-    /// Decodes every pending image, on up to `threads` threads (0: one per core).
+    /// Indices of derived images (ImageDerivation) that have no pixels yet.
+    static std::vector<int> pendingDerived(const Scene& scene);
+    /// Computes a derived image from its source's pixels; without them (the source failed to
+    /// decode), a 1x1 image that reads as a full-alpha source, which is what the material means
+    /// when its texture is missing.
+    static std::shared_ptr<const ImagePixels> derive(const ImageDerivation& how, const ImagePixels* source);
+    /// Fills every pending derived image from its source (after decodeAll, so sources have pixels).
+    static void deriveAll(Scene& scene);
+    /// Decodes every pending image, on up to `threads` threads (0: one per core), then derives.
     static void decodeAll(Scene& scene, std::vector<std::string>* warnings, unsigned threads = 0);
     /// Bytes of decoded pixels the scene holds (what its textures cost before mips).
     static std::size_t decodedBytes(const Scene& scene);

@@ -4,6 +4,7 @@
 #include "document/RenderSceneBuilder.h"
 #include "io/GltfExporter.h"
 #include "io/GltfImporter.h"
+#include "io/SceneImages.h"
 
 #include <OpenImageIO/imageio.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -327,6 +328,95 @@ private slots:
         const QJsonObject json = QJsonDocument::fromJson(gltf.readAll()).object();
         QCOMPARE(json["extensionsRequired"].toArray().contains("EXT_texture_webp"), !withFallback);
         QCOMPARE(json["textures"].toArray()[0].toObject().contains("source"), withFallback);
+    }
+
+    void specularGlossinessTexturesConvertPerPixel_data()
+    {
+        QTest::addColumn<bool>("deferred");
+        QTest::newRow("decoded on import") << false;
+        QTest::newRow("decoded later, saved before") << true;
+    }
+
+    // KHR_materials_pbrSpecularGlossiness with textures: glossiness (alpha) becomes a derived
+    // roughness image, G = 1 - glossinessFactor * A; the texture's RGB stays the specular colour.
+    void specularGlossinessTexturesConvertPerPixel()
+    {
+        QFETCH(bool, deferred);
+        QTemporaryDir dir;
+        QImage sg(4, 1, QImage::Format_RGBA8888);
+        const int alpha[4] = {0, 64, 128, 255};
+        for (int x = 0; x < 4; ++x)
+            sg.setPixelColor(x, 0, QColor(200, 100, 50, alpha[x]));
+        QByteArray bytes;
+        QBuffer buf(&bytes);
+        buf.open(QIODevice::WriteOnly);
+        sg.save(&buf, "PNG");
+        const std::string uri = "data:image/png;base64," + bytes.toBase64().toStdString();
+        QString path = dir.filePath("sg.gltf");
+        writeText(path, specularGlossinessGltf(uri, 0.5f, 0.25f));
+        ImportResult r = GltfImporter::load(path.toStdString(), deferred ? ImageDecoding::Deferred : ImageDecoding::Now);
+        QVERIFY2(r.ok, r.error.c_str());
+        QCOMPARE(r.scene.textures.size(), std::size_t(2));
+        QCOMPARE(r.scene.images.size(), std::size_t(2));
+        const Material& m = r.scene.materials[0];
+        QCOMPARE(m.baseColorFactor, glm::vec4(0.5f, 0.6f, 0.7f, 1.0f));
+        QCOMPARE(m.baseColorTexture.texture, 0);
+        QCOMPARE(m.metallicFactor, 0.0f); // not the file's metallic-roughness fallback (0.7)
+        QCOMPARE(m.roughnessFactor, 1.0f);
+        QCOMPARE(m.metallicRoughnessTexture.texture, 1);
+        QCOMPARE(r.scene.textures[1].sampler, 0); // sampled like its source
+        QVERIFY(m.specular && m.ior);
+        QCOMPARE(m.specular->colorFactor, glm::vec3(0.25f));
+        QCOMPARE(m.specular->colorTexture.texture, 0);
+        QCOMPARE(*m.ior, 1000.0f);
+        const Image& derived = r.scene.images[1];
+        QVERIFY(derived.derived && derived.derived->source == 0);
+        QCOMPARE(bool(derived.pixels), !deferred);
+        if (deferred) {
+            // Saved before the editor decoded anything: the exporter derives it itself.
+            QCOMPARE(SceneImages::pendingDerived(r.scene), std::vector<int>{1});
+        } else {
+            QVERIFY(derived.pixels->width == 4 && derived.pixels->height == 1);
+            for (int x = 0; x < 4; ++x) {
+                const int expected = int(std::lround((1.0 - 0.5 * alpha[x] / 255.0) * 255.0));
+                QCOMPARE(int(derived.pixels->rgba[std::size_t(x) * 4 + 1]), expected);
+                QCOMPARE(int(derived.pixels->rgba[std::size_t(x) * 4 + 2]), 0); // metallic 0
+            }
+        }
+        // Saved as metallic-roughness with KHR_materials_specular and _ior; the roughness image
+        // is a PNG that reads back with the same pixels.
+        std::string err = GltfExporter::save(r.scene, dir.filePath("out.gltf").toStdString());
+        QVERIFY2(err.empty(), err.c_str());
+        ImportResult again = GltfImporter::load(dir.filePath("out.gltf").toStdString());
+        QVERIFY2(again.ok, again.error.c_str());
+        const auto& used = again.scene.extensionsUsed;
+        QVERIFY(std::find(used.begin(), used.end(), "KHR_materials_pbrSpecularGlossiness") == used.end());
+        const Material& back = again.scene.materials[0];
+        QCOMPARE(back.metallicRoughnessTexture.texture, 1);
+        QCOMPARE(*back.ior, 1000.0f);
+        const auto& px = again.scene.images[1].pixels;
+        QVERIFY(px && px->width == 4);
+        for (int x = 0; x < 4; ++x)
+            QCOMPARE(int(px->rgba[std::size_t(x) * 4 + 1]), int(std::lround((1.0 - 0.5 * alpha[x] / 255.0) * 255.0)));
+    }
+
+    void specularGlossinessWithoutTexture()
+    {
+        QTemporaryDir dir;
+        QString path = dir.filePath("sg.gltf");
+        std::string json = specularGlossinessGltf(pngDataUri(), 0.8f, 0.04f);
+        const std::string tex = R"(,"specularGlossinessTexture":{"index":0,"texCoord":0})";
+        QVERIFY(json.find(tex) != std::string::npos);
+        json.erase(json.find(tex), tex.size());
+        writeText(path, json);
+        ImportResult r = GltfImporter::load(path.toStdString());
+        QVERIFY2(r.ok, r.error.c_str());
+        QCOMPARE(r.scene.textures.size(), std::size_t(1)); // nothing derived
+        const Material& m = r.scene.materials[0];
+        QVERIFY(!m.metallicRoughnessTexture.valid());
+        QVERIFY(std::abs(m.roughnessFactor - 0.2f) < 1e-6f);
+        QCOMPARE(m.specular->colorFactor, glm::vec3(0.04f));
+        QVERIFY(!m.specular->colorTexture.valid());
     }
 
     void texCoord1ColorAndTextureTransform()

@@ -6,6 +6,7 @@
 #include "GltfWriterForTests.h"
 #include "document/DefaultScene.h"
 #include "io/GltfExporter.h"
+#include "io/ImageDecoder.h"
 #include "io/SceneImporter.h"
 
 #include <QDir>
@@ -35,6 +36,17 @@ QString validatorMissing()
     return {};
 }
 
+/// A 2x2 specular-glossiness texture (varying alpha) as a data URI.
+std::string specularGlossinessPng()
+{
+    ImagePixels px;
+    px.width = px.height = 2;
+    px.rgba = {200, 100, 50, 0, 200, 100, 50, 90, 10, 20, 30, 180, 10, 20, 30, 255};
+    const auto png = encodePng(px);
+    const QByteArray bytes(reinterpret_cast<const char*>(png->data()), qsizetype(png->size()));
+    return "data:image/png;base64," + bytes.toBase64().toStdString();
+}
+
 /// The scene a row names: "default", "generated:NAME" (a GltfWriterForTests file) or a path.
 ImportResult loadSource(const QString& source, const QTemporaryDir& dir)
 {
@@ -50,6 +62,7 @@ ImportResult loadSource(const QString& source, const QTemporaryDir& dir)
         const std::string json = name == "sparse" ? sparseGltf()
                                  : name == "layouts" ? layoutsGltf()
                                  : name == "instanced" ? instancedGltf()
+                                 : name == "specgloss" ? specularGlossinessGltf(specularGlossinessPng(), 0.7f, 0.3f)
                                                        : materialExtensionsGltf();
         path = dir.filePath("source/" + name + ".gltf");
         QDir().mkpath(dir.filePath("source"));
@@ -98,6 +111,7 @@ private slots:
         QTest::newRow("generated layouts (strip, fan, strides)") << "generated:layouts";
         QTest::newRow("generated instancing") << "generated:instanced";
         QTest::newRow("generated material extensions") << "generated:materials";
+        QTest::newRow("generated specular-glossiness textures") << "generated:specgloss";
         QTest::newRow("obj through assimp (textured)") << assimpModel("OBJ/spider.obj");
         QTest::newRow("bvh through assimp (node animation)") << assimpModel("BVH/01_01.bvh");
         QTest::newRow("collada through assimp (node animation)") << assimpModel("Collada/anims_with_full_rotations_between_keys.DAE");

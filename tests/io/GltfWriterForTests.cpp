@@ -235,3 +235,22 @@ std::string multiSceneGltf()
       "bufferViews":[{"buffer":0,"byteLength":36}],
       "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})";
 }
+
+std::string specularGlossinessGltf(const std::string& sgDataUri, float glossinessFactor, float specularFactor)
+{
+    GltfBlob b = triangleBlob();
+    const std::size_t uv = b.append(std::vector<float>{0, 0, 1, 0, 0, 1});
+    const std::string g = std::to_string(glossinessFactor), sp = std::to_string(specularFactor);
+    return R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_pbrSpecularGlossiness"],
+      "scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"images":[{"uri":")" + sgDataUri + R"("}],
+      "samplers":[{"wrapS":33071}],"textures":[{"source":0,"sampler":0}],
+      "materials":[{"pbrMetallicRoughness":{"metallicFactor":0.7},
+        "extensions":{"KHR_materials_pbrSpecularGlossiness":{"diffuseFactor":[0.5,0.6,0.7,1],
+          "diffuseTexture":{"index":0},"specularFactor":[)" + sp + "," + sp + "," + sp + R"(],
+          "glossinessFactor":)" + g + R"(,"specularGlossinessTexture":{"index":0,"texCoord":0}}}}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1},"material":0}]}],
+      "buffers":[{"byteLength":)" + std::to_string(b.bin.size()) + R"(,"uri":")" + b.dataUri() + R"("}],
+      "bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":)" + std::to_string(uv) + R"(,"byteLength":24}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+                   {"bufferView":1,"componentType":5126,"count":3,"type":"VEC2"}]})";
+}

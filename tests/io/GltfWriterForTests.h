@@ -59,6 +59,9 @@ std::string instancedGltf();
 /// A triangle whose base colour texture is a WebP image (EXT_texture_webp), with a PNG fallback
 /// as the core source when `pngDataUri` is not empty (else the extension is required).
 std::string webpTextureGltf(const std::string& webpDataUri, const std::string& pngDataUri);
+/// A triangle with a KHR_materials_pbrSpecularGlossiness material: diffuse and
+/// specular-glossiness textures from `sgDataUri` (both the same image), factors as given.
+std::string specularGlossinessGltf(const std::string& sgDataUri, float glossinessFactor, float specularFactor);
 /// Three glTF scenes, the second the default; a root shared by two of them; scene extras.
 std::string multiSceneGltf();
 /// Names the first part of two scenes that differs, so a failing round trip says what broke.

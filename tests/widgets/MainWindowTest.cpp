@@ -23,6 +23,9 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
@@ -390,6 +393,50 @@ private slots:
         m_window->viewport()->grabFramebuffer();
         QCOMPARE(int(m_window->viewport()->renderScene().textures.size()), int(scene.textures.size()));
         QVERIFY(m_window->viewport()->renderScene().textures[0].data != nullptr);
+    }
+
+    void specularGlossinessRoughnessDerivedInTheBackground()
+    {
+        // The default scene saved as .gltf, its first material turned spec-gloss with the
+        // checker as specular-glossiness texture: the derived roughness image arrives with the
+        // checker's decode, not as an edit.
+        const QString path = m_dir.filePath("specgloss.gltf");
+        QVERIFY2(m_window->saveFile(path), qPrintable(m_window->lastError()));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+        file.close();
+        QJsonArray materials = json["materials"].toArray();
+        QVERIFY(!materials.isEmpty() && !json["textures"].toArray().isEmpty());
+        QJsonObject material = materials[0].toObject();
+        QJsonObject sg{{"glossinessFactor", 0.5},
+                       {"specularGlossinessTexture", QJsonObject{{"index", 0}}}};
+        material["extensions"] = QJsonObject{{"KHR_materials_pbrSpecularGlossiness", sg}};
+        materials[0] = material;
+        json["materials"] = materials;
+        QJsonArray used = json["extensionsUsed"].toArray();
+        used.append("KHR_materials_pbrSpecularGlossiness");
+        json["extensionsUsed"] = used;
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(QJsonDocument(json).toJson());
+        file.close();
+
+        QVERIFY(m_window->openFile(path));
+        const Scene& scene = doc()->scene();
+        const int derived = scene.materials[0].metallicRoughnessTexture.texture;
+        QVERIFY(derived >= 0);
+        const int image = scene.textures[std::size_t(derived)].image;
+        QVERIFY(scene.images[std::size_t(image)].derived && !scene.images[std::size_t(image)].pixels);
+        m_window->imageDecodeQueue()->waitForDone();
+        const auto& source = scene.images[std::size_t(scene.images[std::size_t(image)].derived->source)].pixels;
+        const auto& pixels = scene.images[std::size_t(image)].pixels;
+        QVERIFY(source && pixels);
+        QCOMPARE(pixels->width, source->width);
+        QCOMPARE(pixels->height, source->height);
+        // An opaque checker has glossiness 1 everywhere: roughness 1 - 0.5 * 1.
+        QCOMPARE(int(pixels->rgba[1]), 128);
+        QVERIFY(!doc()->isModified());
+        QCOMPARE(doc()->undoStack()->count(), 0);
     }
 
     void saveAndReopen()
