@@ -113,6 +113,22 @@ private slots:
         QVERIFY(QFileInfo::exists(dir.filePath("a.exr")));
     }
 
+    void editorWithoutADisplaySaysWhatToDo()
+    {
+        // Not Qt's plugin abort: a clear message naming the headless command, exit status 2.
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
+            env.remove(name);
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(LUCENT_BINARY), {});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 2);
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(err.contains("no display") && err.contains("lucent render"), err.constData());
+    }
+
     void renderRejectsBadArguments()
     {
         QTemporaryDir dir;
