@@ -5,7 +5,9 @@ add_library(lucent_renderer STATIC
   gl/Buffer.cpp gl/Framebuffer.cpp gl/GlHandle.cpp gl/Program.cpp gl/ShaderSource.cpp gl/Texture.cpp
   passes/DrawList.cpp passes/ForwardPass.cpp passes/GpuScene.cpp passes/OverlayPass.cpp
   passes/ShadowPass.cpp passes/TonemapPass.cpp
-  scene/RenderScene.cpp)
+  scene/RenderScene.cpp
+  bvh/BinnedSahBuilder.cpp bvh/BvhBuilder.cpp bvh/BvhBuildTree.cpp bvh/BvhTraversal.cpp bvh/RadixSort.cpp
+  bvh/SweepSahBuilder.cpp bvh/TrianglePreSplitter.cpp)
 add_library(lucent::renderer ALIAS lucent_renderer)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scene
                                                   ${PROJECT_SOURCE_DIR}/shaders/shared)

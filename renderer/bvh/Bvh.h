@@ -37,6 +37,10 @@ struct CacheLineAllocator
 
 struct Bvh
 {
+    /// The builders keep every leaf within this many levels of the root (the root is level 0), so
+    /// a traversal stack of this many entries never overflows.
+    static constexpr std::uint32_t maxDepth = 64;
+
     /// See GpuBvhNode: [0] root, [1] padding, children in adjacent pairs from index 2.
     std::vector<shared::GpuBvhNode, CacheLineAllocator<shared::GpuBvhNode>> nodes;
     /// Leaves reference ranges of this list; entries are indices into the triangle array the tree

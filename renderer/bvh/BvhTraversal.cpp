@@ -1,0 +1,159 @@
+#include "BvhTraversal.h"
+
+#include "RayTriangle.h"
+
+namespace lucent {
+
+namespace {
+/// Slab distances carry rounding; widening the far side by 1 + 2*gamma(3) (Ize 2013, "Robust
+/// BVH Ray Traversal") keeps every box a hit whose exact interval is a hit.
+constexpr float kFarScale = 1.0f + 4.0f * 0x1.0p-24f;
+
+// Minimum and maximum that return the second argument when the first is NaN: a slab distance is
+// NaN only for a ray lying in a box face and parallel to it (0 * inf), and ignoring that slab
+// counts the ray as inside it.
+inline float minFirst(float slab, float acc) { return slab < acc ? slab : acc; }
+inline float maxFirst(float slab, float acc) { return slab > acc ? slab : acc; }
+
+bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+struct TraversalRay
+{
+    glm::vec3 origin;
+    glm::vec3 invDir;
+    bool negative[3];
+    float tMin;
+    WatertightRay watertight;
+};
+
+TraversalRay prepare(const BvhRay& ray)
+{
+    TraversalRay r;
+    r.origin = ray.origin;
+    r.invDir = 1.0f / ray.direction; // +-inf on zero components
+    for (int a = 0; a < 3; ++a)
+        r.negative[a] = std::signbit(r.invDir[a]);
+    r.tMin = ray.tMin;
+    r.watertight = makeWatertightRay(ray.origin, ray.direction);
+    return r;
+}
+
+/// Entry distance into the node's box within [tMin, tMax], or INFINITY when the ray misses it.
+inline float enterBox(const shared::GpuBvhNode& n, const TraversalRay& r, float tMax)
+{
+    const float nx = r.negative[0] ? n.max.x : n.min.x, fx = r.negative[0] ? n.min.x : n.max.x;
+    const float ny = r.negative[1] ? n.max.y : n.min.y, fy = r.negative[1] ? n.min.y : n.max.y;
+    const float nz = r.negative[2] ? n.max.z : n.min.z, fz = r.negative[2] ? n.min.z : n.max.z;
+    float tNear = maxFirst((nx - r.origin.x) * r.invDir.x, r.tMin);
+    tNear = maxFirst((ny - r.origin.y) * r.invDir.y, tNear);
+    tNear = maxFirst((nz - r.origin.z) * r.invDir.z, tNear);
+    float tFar = minFirst((fx - r.origin.x) * r.invDir.x, tMax);
+    tFar = minFirst((fy - r.origin.y) * r.invDir.y, tFar);
+    tFar = minFirst((fz - r.origin.z) * r.invDir.z, tFar);
+    return tNear <= tFar * kFarScale ? tNear : INFINITY;
+}
+
+template <bool AnyHit>
+bool traverse(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray, BvhHit& hit)
+{
+    // An empty tree's root is interior with child index 0 (see buildBvh); non-finite rays would
+    // enter every box (NaN slabs are ignored) and can hit nothing.
+    if (bvh.nodes.empty() || (bvh.nodes[0].triangleCount == 0 && bvh.nodes[0].firstChildOrTriangle == 0))
+        return false;
+    if (!finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
+        return false;
+    const TraversalRay r = prepare(ray);
+    const shared::GpuBvhNode* nodes = bvh.nodes.data();
+    const std::uint32_t* refs = bvh.triangleRefs.data();
+    const BvhTriangle* tris = triangles.data();
+    float tMax = AnyHit ? ray.tMax : std::fmin(ray.tMax, hit.t);
+    if (enterBox(nodes[0], r, tMax) == INFINITY)
+        return false;
+
+    struct Entry
+    {
+        std::uint32_t node;
+        float t;
+    };
+    Entry stack[Bvh::maxDepth];
+    int top = 0;
+    std::uint32_t index = 0;
+    bool found = false;
+    for (;;) {
+        const shared::GpuBvhNode& n = nodes[index];
+        if (n.triangleCount > 0) {
+            const std::uint32_t end = n.firstChildOrTriangle + n.triangleCount;
+            for (std::uint32_t i = n.firstChildOrTriangle; i < end; ++i) {
+                const std::uint32_t id = refs[i];
+                float t, u, v;
+                if (intersectWatertight(r.watertight, tris[id], r.tMin, tMax, t, u, v)) {
+                    if constexpr (AnyHit)
+                        return true;
+                    tMax = t;
+                    hit.t = t;
+                    hit.u = u;
+                    hit.v = v;
+                    hit.triangle = id;
+                    found = true;
+                }
+            }
+        } else {
+            const std::uint32_t c = n.firstChildOrTriangle;
+            float d0 = enterBox(nodes[c], r, tMax), d1 = enterBox(nodes[c + 1], r, tMax);
+            std::uint32_t near = c, far = c + 1;
+            if (d1 < d0) {
+                std::swap(d0, d1);
+                std::swap(near, far);
+            }
+            if (d0 != INFINITY) {
+                if (d1 != INFINITY)
+                    stack[top++] = {far, d1};
+                index = near;
+                continue;
+            }
+        }
+        // Pop the nearest pending subtree that can still hold a closer hit.
+        for (;;) {
+            if (top == 0)
+                return found;
+            const Entry& e = stack[--top];
+            if (AnyHit || e.t <= tMax * kFarScale) {
+                index = e.node;
+                break;
+            }
+        }
+    }
+}
+} // namespace
+
+bool intersectClosest(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray, BvhHit& hit)
+{
+    return traverse<false>(bvh, triangles, ray, hit);
+}
+
+bool intersectAny(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray)
+{
+    BvhHit unused;
+    return traverse<true>(bvh, triangles, ray, unused);
+}
+
+bool intersectBruteForce(std::span<const BvhTriangle> triangles, const BvhRay& ray, BvhHit& hit)
+{
+    const WatertightRay r = makeWatertightRay(ray.origin, ray.direction);
+    float tMax = std::fmin(ray.tMax, hit.t);
+    bool found = false;
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        float t, u, v;
+        if (intersectWatertight(r, triangles[i], ray.tMin, tMax, t, u, v)) {
+            tMax = t;
+            hit.t = t;
+            hit.u = u;
+            hit.v = v;
+            hit.triangle = std::uint32_t(i);
+            found = true;
+        }
+    }
+    return found;
+}
+
+} // namespace lucent
