@@ -34,3 +34,11 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# The BVH benchmark against Embree 3 (bench/README.md): only where Embree is installed.
+find_package(embree 3 CONFIG QUIET)
+if(embree_FOUND)
+  add_subdirectory(bench)
+else()
+  message(STATUS "Embree 3 not found: lucent-bench-bvh is not built")
+endif()

@@ -1,0 +1,29 @@
+#pragma once
+// One row of the benchmark: one builder on one scene.
+
+#include <string>
+
+namespace lucent {
+
+struct BenchRecord
+{
+    std::string scene;
+    std::string builder; ///< lucent-fast, lucent-medium, lucent-high, embree-medium, embree-high
+    double buildMs = 0;  ///< best of the build repetitions, all cores
+    double sah = 0, epo = 0;
+    std::size_t nodes = 0, leaves = 0, references = 0, triangles = 0;
+    unsigned maxDepth = 0;
+    double bytesPerTriangle = 0;
+    /// Single thread, best of the repetitions: our traversal on our trees; rtcIntersect1 on an
+    /// Embree scene committed at the same quality for the embree rows.
+    double primaryMrays = 0, diffuseMrays = 0;
+    /// Embree rows only: our traversal on Embree's rtcBuildBVH tree (tree quality apart from
+    /// traversal code), and rtcCommitScene's time for the scene rtcIntersect1 traces.
+    double treePrimaryMrays = 0, treeDiffuseMrays = 0;
+    double commitMs = 0;
+    /// Fraction of rays whose hit/miss matches rtcIntersect1 on Embree's HIGH scene (the
+    /// reference), over both ray sets; the worst of the row's tracers.
+    double agreement = 0;
+};
+
+} // namespace lucent
