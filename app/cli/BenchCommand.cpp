@@ -5,6 +5,9 @@
 #include "document/RenderSceneBuilder.h"
 #include "io/SceneImporter.h"
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -124,7 +127,7 @@ int runBenchCommand(const std::vector<std::string>& args)
     // the next. The peak is read after the first, so it is that of a load in a fresh process.
     const long long rssBefore = procStatusBytes("VmRSS");
     const long long rssBeforeFiles = procStatusBytes("RssFile"); // mapped libraries, mostly
-    long long peakFirst = -1;
+    long long peakFirst = -1, rssLoaded = -1;
     std::vector<double> importMs, buildMs, totalMs;
     DecodedSize size;
     std::size_t renderBytes = 0, triangles = 0;
@@ -150,6 +153,12 @@ int runBenchCommand(const std::vector<std::string>& args)
             for (const std::string& w : r.warnings)
                 std::fprintf(stderr, "lucent: warning: %s\n", w.c_str());
             peakFirst = procStatusBytes("VmHWM");
+            // What stays while the scene is open; peak minus this is transient (decoder buffers).
+            // glibc keeps freed heap pages mapped: trimmed first, so they are not counted as held.
+#ifdef __GLIBC__
+            malloc_trim(0);
+#endif
+            rssLoaded = procStatusBytes("VmRSS");
             size = decodedSize(r.scene);
             // Textures share the scene's pixels: only vertices and indices are the build's own.
             renderBytes = bytesOf(rs.vertices) + bytesOf(rs.indices);
@@ -160,6 +169,8 @@ int runBenchCommand(const std::vector<std::string>& args)
     // pages below an earlier one; the peak over all repeats is at least the first one's.
     const long long peakAll = std::max(procStatusBytes("VmHWM"), peakFirst);
     const double ratio = size.total() > 0 && peakFirst >= 0 ? double(peakFirst - rssBefore) / double(size.total()) : 0.0;
+    const double residentRatio =
+        size.total() > 0 && rssLoaded >= 0 ? double(rssLoaded - rssBefore) / double(size.total()) : 0.0;
     const std::string name = path.empty() ? std::string("(built-in scene)") : std::filesystem::path(path).filename().string();
 
     if (json) {
@@ -174,6 +185,7 @@ int runBenchCommand(const std::vector<std::string>& args)
                       {"rssBeforeFileBytes", rssBeforeFiles},
                       {"peakRssBytes", peakFirst},
                       {"peakRssAllRepeatsBytes", peakAll},
+                      {"loadedRssBytes", rssLoaded},
                       {"decodedBytes", qint64(size.total())},
                       {"geometryBytes", qint64(size.geometry)},
                       {"animationBytes", qint64(size.animation)},
@@ -182,7 +194,8 @@ int runBenchCommand(const std::vector<std::string>& args)
                       {"imagesDecoded", size.imagesDecoded},
                       {"encodedImageBytes", qint64(size.encoded)},
                       {"renderSceneBytes", qint64(renderBytes)},
-                      {"peakIncreaseOverDecoded", ratio}};
+                      {"peakIncreaseOverDecoded", ratio},
+                      {"loadedIncreaseOverDecoded", residentRatio}};
         std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
         return 0;
     }
@@ -192,11 +205,13 @@ int runBenchCommand(const std::vector<std::string>& args)
                 median(totalMs), *std::min_element(totalMs.begin(), totalMs.end()), median(importMs), median(buildMs));
     std::printf("rss before MiB       %.1f (%.1f of it mapped files: the libraries)\n", mib(rssBefore), mib(rssBeforeFiles));
     std::printf("peak rss MiB         %.1f (first load; %.1f after all repeats)\n", mib(peakFirst), mib(peakAll));
+    std::printf("loaded rss MiB       %.1f (scene and render input held; the rest of the peak was transient)\n",
+                mib(rssLoaded));
     std::printf("decoded MiB          %.1f (geometry %.1f, animation %.1f, pixels %.1f, encoded images %.1f)\n",
                 mib(size.total()), mib(size.geometry), mib(size.animation), mib(size.pixels), mib(size.encoded));
     std::printf("images               %d, %d decoded\n", size.images, size.imagesDecoded);
     std::printf("render input MiB     %.1f (vertices and indices; textures share the pixels)\n", mib(renderBytes));
-    std::printf("peak increase/decoded %.2f\n", ratio);
+    std::printf("peak increase/decoded %.2f (loaded increase/decoded %.2f)\n", ratio, residentRatio);
     return 0;
 }
 

@@ -609,6 +609,7 @@ ImportResult GltfImporter::load(const std::string& path, ImageDecoding images)
             result.error += "\nrefused to read \"" + r + "\": outside the scene's folder";
         return result;
     }
+    std::vector<unsigned char>().swap(bytes); // tinygltf copied what it needs: the file's bytes go now
     if (std::string problem; !meshopt.decode(&model, &problem)) {
         result.error = "cannot open \"" + fileName + "\": " + problem;
         return result;

@@ -87,7 +87,10 @@ std::shared_ptr<const ImagePixels> decodeImage(const std::uint8_t* bytes, std::s
     px->height = h;
     px->rgba.resize(count * 4);
     std::uint8_t* rgba = px->rgba.data();
-    if (!in->read_image(0, 0, 0, kept, OIIO::TypeDesc::UINT8, rgba)) {
+    // Native 8-bit data is asked for as UNKNOWN ("as stored"): OpenImageIO 2.4 sends any named
+    // format through a conversion buffer of up to 64 MiB, a second copy of a 4K texture.
+    const bool native8 = spec.format == OIIO::TypeDesc::UINT8 && spec.channelformats.empty();
+    if (!in->read_image(0, 0, 0, kept, native8 ? OIIO::TypeDesc(OIIO::TypeDesc::UNKNOWN) : OIIO::TypeDesc::UINT8, rgba)) {
         *error = in->geterror();
         if (error->empty())
             *error = "the " + format + " image data is damaged";

@@ -92,10 +92,13 @@ private slots:
         QCOMPARE(o["imagesDecoded"].toInt(), o["images"].toInt());
         QVERIFY(o["renderSceneBytes"].toInteger() > 0);
         QVERIFY(qAbs(o["peakIncreaseOverDecoded"].toDouble() - double(peak - before) / double(decoded)) < 1e-9);
+        const qint64 loaded = o["loadedRssBytes"].toInteger();
+        QVERIFY2(loaded > 0 && loaded <= peak, r.out.constData());
+        QVERIFY(qAbs(o["loadedIncreaseOverDecoded"].toDouble() - double(loaded - before) / double(decoded)) < 1e-9);
 
         Run text = lucent({"bench", "load"});
         QCOMPARE(text.code, 0);
-        for (const char* field : {"load ms", "rss before MiB", "peak rss MiB", "decoded MiB", "peak increase/decoded"})
+        for (const char* field : {"load ms", "rss before MiB", "peak rss MiB", "loaded rss MiB", "decoded MiB", "peak increase/decoded"})
             QVERIFY2(text.out.contains(field), field);
         QCOMPARE(lucent({"bench", "load", "--repeat", "0"}).code, 2);
         QCOMPARE(lucent({"bench", "unpack"}).code, 2);
