@@ -55,13 +55,14 @@ inline bool intersectWatertight(const WatertightRay& r, const BvhTriangle& tri, 
     const float bx = (p[3 + r.kx] - r.ox) - r.sx * bz0, by = (p[3 + r.ky] - r.oy) - r.sy * bz0;
     const float cx = (p[6 + r.kx] - r.ox) - r.sx * cz0, cy = (p[6 + r.ky] - r.oy) - r.sy * cz0;
     float eu = cx * by - cy * bx, ev = ax * cy - ay * cx, ew = bx * ay - by * ax;
-    if (eu == 0.0f || ev == 0.0f || ew == 0.0f) {
+    // Bitwise | on the comparisons: no branch per edge (most tests in a leaf miss, unpredictably).
+    if ((eu == 0.0f) | (ev == 0.0f) | (ew == 0.0f)) {
         // On an edge in float: decide in double, so both triangles sharing it agree.
         eu = float(double(cx) * by - double(cy) * bx);
         ev = float(double(ax) * cy - double(ay) * cx);
         ew = float(double(bx) * ay - double(by) * ax);
     }
-    if ((eu < 0.0f || ev < 0.0f || ew < 0.0f) && (eu > 0.0f || ev > 0.0f || ew > 0.0f))
+    if (((eu < 0.0f) | (ev < 0.0f) | (ew < 0.0f)) & ((eu > 0.0f) | (ev > 0.0f) | (ew > 0.0f)))
         return false;
     const float det = eu + ev + ew;
     if (det == 0.0f)

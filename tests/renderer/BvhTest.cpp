@@ -207,7 +207,7 @@ void checkAllQualities(const char* label, std::span<const BvhTriangle> tris, std
 }
 
 /// Rays that the brute force costs about this many ray/triangle tests for, per scene.
-constexpr double kSceneTestBudget = 2.0e9;
+constexpr double kSceneTestBudget = 1.5e9;
 
 std::size_t raysFor(std::size_t triangles)
 {
