@@ -9,7 +9,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <functional>
 #include <limits>
+#include <memory>
 
 namespace lucent {
 
@@ -20,21 +23,25 @@ double elapsedMs(std::chrono::steady_clock::time_point start)
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// Traces every ray on this thread, best of `repetitions`; returns million rays per second and
-/// leaves the hits in `hits`.
-template <class Trace>
-double bestMrays(const std::vector<BvhRay>& rays, std::vector<BvhHit>& hits, int repetitions, Trace trace)
+/// CPU time of the calling thread: a single-threaded ray loop measured by it does not count the
+/// time other processes on a shared machine take from it.
+double threadCpuMs()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+using Trace = std::function<void(const BvhRay&, BvhHit&)>;
+
+/// Traces every ray once on this thread; returns the thread CPU milliseconds, hits in `hits`.
+double traceAll(const std::vector<BvhRay>& rays, std::vector<BvhHit>& hits, const Trace& trace)
 {
     hits.assign(rays.size(), BvhHit{});
-    double best = std::numeric_limits<double>::max();
-    for (int r = 0; r < repetitions; ++r) {
-        std::fill(hits.begin(), hits.end(), BvhHit{});
-        const auto start = std::chrono::steady_clock::now();
-        for (std::size_t i = 0; i < rays.size(); ++i)
-            trace(rays[i], hits[i]);
-        best = std::min(best, elapsedMs(start));
-    }
-    return rays.empty() ? 0.0 : double(rays.size()) / (best * 1e3);
+    const double start = threadCpuMs();
+    for (std::size_t i = 0; i < rays.size(); ++i)
+        trace(rays[i], hits[i]);
+    return threadCpuMs() - start;
 }
 
 std::size_t sameHitMiss(const std::vector<BvhHit>& a, const std::vector<BvhHit>& b)
@@ -57,19 +64,16 @@ void fillStatistics(BenchRecord& r, const BvhStatistics& s)
     r.bytesPerTriangle = s.bytesPerTriangle;
 }
 
-/// BvhStatistics::compute, its time on stderr (EPO clips triangles to boxes: seconds, not ms).
-BvhStatistics statistics(const Bvh& bvh, std::span<const BvhTriangle> tris, float ct, float ci)
+/// One timed ray tracer: where its rays per second and its agreement go.
+struct Tracer
 {
-    const auto start = std::chrono::steady_clock::now();
-    BvhStatistics s = BvhStatistics::compute(bvh, tris, ct, ci);
-    std::fprintf(stderr, "  statistics in %.0f ms\n", elapsedMs(start));
-    return s;
-}
-
-const char* qualityName(BvhQuality q)
-{
-    return q == BvhQuality::Fast ? "fast" : q == BvhQuality::Medium ? "medium" : "high";
-}
+    Trace trace;
+    double* primaryMrays;
+    double* diffuseMrays;
+    double* agreement; ///< lowered to this tracer's agreement where that is lower
+    double bestPrimaryMs = std::numeric_limits<double>::max();
+    double bestDiffuseMs = std::numeric_limits<double>::max();
+};
 
 } // namespace
 
@@ -81,77 +85,88 @@ float BenchRunner::rayOffset(const BenchScene& scene)
 std::vector<BenchRecord> BenchRunner::run(const BenchScene& scene) const
 {
     const std::span<const BvhTriangle> tris(scene.triangles);
-    const int reps = std::max(1, settings_.rayRepetitions);
     const BvhBuildOptions& opt = settings_.options;
+    const EmbreeBvhBuilder embreeBuilder(device_);
+    std::fprintf(stderr, "%s: %zu triangles\n", scene.name.c_str(), tris.size());
 
-    // The reference and the ray sets: rtcIntersect1 on Embree's HIGH scene; the bounce rays
-    // start from its primary hits, so every tracer traces the very same rays.
-    std::fprintf(stderr, "%s: %zu triangles; Embree reference scene\n", scene.name.c_str(), tris.size());
-    const EmbreeRayTracer reference(device_, tris, RTC_BUILD_QUALITY_HIGH);
-    const std::vector<BvhRay> primary = BenchRays::primary(scene.lo, scene.hi, settings_.side);
-    std::vector<BvhHit> refPrimary, refDiffuse, hits;
-    auto embreeTrace = [](const EmbreeRayTracer& t) { return [&t](const BvhRay& ray, BvhHit& hit) { t.intersect(ray, hit); }; };
-    const double refPrimaryMrays = bestMrays(primary, refPrimary, reps, embreeTrace(reference));
-    const std::vector<BvhRay> diffuse = BenchRays::diffuse(primary, refPrimary, tris, rayOffset(scene), settings_.seed);
-    const double refDiffuseMrays = bestMrays(diffuse, refDiffuse, reps, embreeTrace(reference));
-    const double totalRays = double(primary.size() + diffuse.size());
-
-    // Times both ray sets through `trace` and returns the hit/miss agreement with the reference.
-    auto measure = [&](auto trace, double* primaryMrays, double* diffuseMrays) {
-        *primaryMrays = bestMrays(primary, hits, reps, trace);
-        std::size_t same = sameHitMiss(hits, refPrimary);
-        *diffuseMrays = bestMrays(diffuse, hits, reps, trace);
-        same += sameHitMiss(hits, refDiffuse);
-        return totalRays > 0 ? double(same) / totalRays : 1.0;
-    };
-    auto ourTrace = [&](const Bvh& bvh) {
-        return [&bvh, tris](const BvhRay& ray, BvhHit& hit) { intersectClosest(bvh, tris, ray, hit); };
-    };
-
+    // Rows and how each builds its tree. Repetitions go round the builders (and below round the
+    // tracers), so a busy moment on a shared machine does not fall on one row's every try.
     std::vector<BenchRecord> rows;
+    std::vector<std::function<Bvh(double*)>> builds;
     for (BvhQuality q : {BvhQuality::Fast, BvhQuality::Medium, BvhQuality::High}) {
-        BenchRecord r{scene.name, std::string("lucent-") + qualityName(q)};
-        std::fprintf(stderr, "%s: %s\n", scene.name.c_str(), r.builder.c_str());
-        BvhBuildOptions o = opt;
-        o.quality = q;
-        Bvh bvh;
-        r.buildMs = std::numeric_limits<double>::max();
-        for (int b = 0; b < std::max(1, settings_.buildRepetitions); ++b) {
+        rows.push_back({scene.name, q == BvhQuality::Fast     ? "lucent-fast"
+                                    : q == BvhQuality::Medium ? "lucent-medium"
+                                                              : "lucent-high"});
+        builds.push_back([&, q](double* ms) {
+            BvhBuildOptions o = opt;
+            o.quality = q;
             const auto start = std::chrono::steady_clock::now();
-            bvh = buildBvh(tris, o);
-            r.buildMs = std::min(r.buildMs, elapsedMs(start));
+            Bvh bvh = buildBvh(tris, o);
+            *ms = elapsedMs(start);
+            return bvh;
+        });
+    }
+    for (RTCBuildQuality q : {RTC_BUILD_QUALITY_MEDIUM, RTC_BUILD_QUALITY_HIGH}) {
+        rows.push_back({scene.name, q == RTC_BUILD_QUALITY_HIGH ? "embree-high" : "embree-medium"});
+        const EmbreeBuildSettings es{q, opt.maxLeafTriangles, opt.traversalCost, opt.triangleCost, opt.splitBudget};
+        builds.push_back([&, es](double* ms) { return embreeBuilder.build(tris, es, ms); });
+    }
+    std::vector<Bvh> trees(rows.size());
+    for (BenchRecord& r : rows)
+        r.buildMs = std::numeric_limits<double>::max();
+    for (int rep = 0; rep < std::max(1, settings_.buildRepetitions); ++rep)
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            double ms = 0;
+            trees[i] = builds[i](&ms);
+            rows[i].buildMs = std::min(rows[i].buildMs, ms);
         }
-        fillStatistics(r, statistics(bvh, tris, o.traversalCost, o.triangleCost));
-        r.agreement = measure(ourTrace(bvh), &r.primaryMrays, &r.diffuseMrays);
-        rows.push_back(r);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        fillStatistics(rows[i], BvhStatistics::compute(trees[i], tris, opt.traversalCost, opt.triangleCost));
+        std::fprintf(stderr, "  %s: built in %.1f ms, statistics in %.0f ms\n", rows[i].builder.c_str(),
+                     rows[i].buildMs, elapsedMs(start));
     }
 
-    const EmbreeBvhBuilder builder(device_);
-    for (RTCBuildQuality q : {RTC_BUILD_QUALITY_MEDIUM, RTC_BUILD_QUALITY_HIGH}) {
-        const bool high = q == RTC_BUILD_QUALITY_HIGH;
-        BenchRecord r{scene.name, high ? "embree-high" : "embree-medium"};
-        std::fprintf(stderr, "%s: %s\n", scene.name.c_str(), r.builder.c_str());
-        const EmbreeBuildSettings es{q, opt.maxLeafTriangles, opt.traversalCost, opt.triangleCost, opt.splitBudget};
-        Bvh bvh;
-        r.buildMs = std::numeric_limits<double>::max();
-        for (int b = 0; b < std::max(1, settings_.buildRepetitions); ++b) {
-            double ms = 0;
-            bvh = builder.build(tris, es, &ms);
-            r.buildMs = std::min(r.buildMs, ms);
+    // Embree's own scenes, and the rays: the bounce rays start from rtcIntersect1's primary hits
+    // on the HIGH scene (the reference), so every tracer traces the very same rays.
+    const EmbreeRayTracer embreeMedium(device_, tris, RTC_BUILD_QUALITY_MEDIUM);
+    const EmbreeRayTracer embreeHigh(device_, tris, RTC_BUILD_QUALITY_HIGH);
+    BenchRecord& mediumRow = rows[3];
+    BenchRecord& highRow = rows[4];
+    mediumRow.commitMs = embreeMedium.commitMilliseconds();
+    highRow.commitMs = embreeHigh.commitMilliseconds();
+    auto embree = [](const EmbreeRayTracer& t) -> Trace { return [&t](const BvhRay& ray, BvhHit& hit) { t.intersect(ray, hit); }; };
+    auto ours = [tris](const Bvh& bvh) -> Trace {
+        return [&bvh, tris](const BvhRay& ray, BvhHit& hit) { intersectClosest(bvh, tris, ray, hit); };
+    };
+    const std::vector<BvhRay> primary = BenchRays::primary(scene.lo, scene.hi, settings_.side);
+    std::vector<BvhHit> refPrimary, refDiffuse, hits;
+    traceAll(primary, refPrimary, embree(embreeHigh));
+    const std::vector<BvhRay> diffuse = BenchRays::diffuse(primary, refPrimary, tris, rayOffset(scene), settings_.seed);
+    traceAll(diffuse, refDiffuse, embree(embreeHigh));
+
+    std::vector<Tracer> tracers;
+    for (std::size_t i = 0; i < 3; ++i)
+        tracers.push_back({ours(trees[i]), &rows[i].primaryMrays, &rows[i].diffuseMrays, &rows[i].agreement});
+    tracers.push_back({embree(embreeMedium), &mediumRow.primaryMrays, &mediumRow.diffuseMrays, &mediumRow.agreement});
+    tracers.push_back({embree(embreeHigh), &highRow.primaryMrays, &highRow.diffuseMrays, &highRow.agreement});
+    for (std::size_t i = 3; i < 5; ++i)
+        tracers.push_back({ours(trees[i]), &rows[i].treePrimaryMrays, &rows[i].treeDiffuseMrays, &rows[i].agreement});
+    for (BenchRecord& r : rows)
+        r.agreement = 1.0;
+    const double totalRays = double(primary.size() + diffuse.size());
+    for (int rep = 0; rep < std::max(1, settings_.rayRepetitions); ++rep)
+        for (Tracer& t : tracers) {
+            t.bestPrimaryMs = std::min(t.bestPrimaryMs, traceAll(primary, hits, t.trace));
+            std::size_t same = sameHitMiss(hits, refPrimary);
+            t.bestDiffuseMs = std::min(t.bestDiffuseMs, traceAll(diffuse, hits, t.trace));
+            same += sameHitMiss(hits, refDiffuse);
+            if (rep == 0 && totalRays > 0)
+                *t.agreement = std::min(*t.agreement, double(same) / totalRays);
         }
-        fillStatistics(r, statistics(bvh, tris, opt.traversalCost, opt.triangleCost));
-        const double treeAgreement = measure(ourTrace(bvh), &r.treePrimaryMrays, &r.treeDiffuseMrays);
-        if (high) {
-            r.primaryMrays = refPrimaryMrays;
-            r.diffuseMrays = refDiffuseMrays;
-            r.commitMs = reference.commitMilliseconds();
-            r.agreement = treeAgreement;
-        } else {
-            const EmbreeRayTracer tracer(device_, tris, q);
-            r.commitMs = tracer.commitMilliseconds();
-            r.agreement = std::min(treeAgreement, measure(embreeTrace(tracer), &r.primaryMrays, &r.diffuseMrays));
-        }
-        rows.push_back(r);
+    for (const Tracer& t : tracers) {
+        *t.primaryMrays = primary.empty() ? 0.0 : double(primary.size()) / (t.bestPrimaryMs * 1e3);
+        *t.diffuseMrays = diffuse.empty() ? 0.0 : double(diffuse.size()) / (t.bestDiffuseMs * 1e3);
     }
     return rows;
 }

@@ -89,8 +89,9 @@ int main(int argc, char** argv)
                 o.maxLeafTriangles, double(o.traversalCost), double(o.triangleCost), double(o.splitBudget));
     std::printf("build ms: best of %d; lucent: buildBvh; embree: rtcBuildBVH into GpuBvhNode\n",
                 settings.buildRepetitions);
-    std::printf("rays/s: best of %d, single thread; lucent: intersectClosest; embree: rtcIntersect1 on an Embree "
-                "scene at the same quality; agreement: hit/miss equal to rtcIntersect1 on the HIGH scene\n",
+    std::printf("rays/s: best of %d, single thread, per thread CPU second; lucent: intersectClosest; embree: "
+                "rtcIntersect1 on an Embree scene at the same quality; agreement: hit/miss equal to rtcIntersect1 on "
+                "the HIGH scene; repetitions go round the builders and tracers\n",
                 settings.rayRepetitions);
     std::printf("%s\n\n", BenchRays::describe(settings.side, "1e-5 x the scene diagonal", settings.seed).c_str());
     std::fflush(stdout);
