@@ -22,6 +22,9 @@ lucent_test(test_hostile_files io/HostileFilesTest.cpp io/GltfWriterForTests.cpp
 lucent_test(test_malformed_corpus io/MalformedCorpusTest.cpp)
 lucent_test(test_gltf_core_features io/GltfCoreFeaturesTest.cpp io/GltfWriterForTests.cpp)
 lucent_test(test_assimp_import io/AssimpImportTest.cpp io/GltfWriterForTests.cpp)
+# Bones through Assimp, checked against Assimp's own data (links Assimp directly for that).
+lucent_test(test_assimp_skin io/AssimpSkinTest.cpp io/GltfWriterForTests.cpp)
+target_link_libraries(test_assimp_skin PRIVATE assimp::assimp)
 lucent_test(test_meshopt_import io/MeshoptImportTest.cpp io/GltfWriterForTests.cpp)
 find_program(GLTFPACK_PROGRAM gltfpack)
 target_compile_definitions(test_meshopt_import PRIVATE LUCENT_GLTFPACK="${GLTFPACK_PROGRAM}")

@@ -14,12 +14,14 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 
 namespace lucent {
 
@@ -48,6 +50,8 @@ public:
             m_camerasByNode[m_ai.mCameras[i]->mName.C_Str()] = convertCamera(*m_ai.mCameras[i]);
         if (m_ai.mRootNode)
             addNode(*m_ai.mRootNode, kNoNode);
+        for (const auto& [node, list] : m_boneMeshLists)
+            convertSkin(node, list);
         for (unsigned i = 0; i < m_ai.mNumAnimations; ++i)
             convertAnimation(*m_ai.mAnimations[i]);
     }
@@ -289,6 +293,96 @@ private:
         return int(m_scene.cameras.size()) - 1;
     }
 
+    // ---- skins -------------------------------------------------------------------------------
+
+    /// Assimp's bones as a glTF skin. A bone's offset matrix takes mesh space to bone space in
+    /// the bind pose, which is what an inverse bind matrix is; its name is the joint node. A node
+    /// of several Assimp meshes gets one skin over all their bones, so the primitives of its one
+    /// glTF mesh index the same joints. Vertices no bone moves follow the mesh's node: that node
+    /// becomes a joint with an identity inverse bind matrix.
+    void convertSkin(NodeId nodeId, const std::vector<unsigned>& list)
+    {
+        Node& node = m_scene.nodes[nodeId];
+        if (auto it = m_skinByList.find(list); it != m_skinByList.end()) {
+            node.skin = it->second;
+            return;
+        }
+        Skin skin;
+        skin.name = node.name;
+        std::map<std::string, std::uint32_t> jointByBone;
+        struct Influence { std::uint32_t joint; float weight; };
+        std::vector<std::vector<std::vector<Influence>>> influences(list.size());
+        std::optional<std::uint32_t> meshNodeJoint;
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            const aiMesh& mesh = *m_ai.mMeshes[list[k]];
+            influences[k].resize(mesh.mNumVertices);
+            for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+                const aiBone& bone = *mesh.mBones[b];
+                const std::string name = bone.mName.C_Str();
+                auto joint = jointByBone.find(name);
+                if (joint == jointByBone.end()) {
+                    auto found = m_nodeByName.find(name);
+                    if (found == m_nodeByName.end()) {
+                        m_out.warnings.push_back("mesh \"" + std::string(mesh.mName.C_Str()) + "\": bone \"" + name +
+                                                 "\" names no node; its weights are dropped");
+                        continue;
+                    }
+                    joint = jointByBone.emplace(name, std::uint32_t(skin.joints.size())).first;
+                    skin.joints.push_back(found->second);
+                    skin.inverseBindMatrices.push_back(glm::transpose(glm::make_mat4(&bone.mOffsetMatrix.a1)));
+                }
+                for (unsigned w = 0; w < bone.mNumWeights; ++w) {
+                    const aiVertexWeight& vw = bone.mWeights[w];
+                    if (vw.mVertexId < mesh.mNumVertices && vw.mWeight > 0.0f && std::isfinite(vw.mWeight))
+                        influences[k][vw.mVertexId].push_back({joint->second, vw.mWeight});
+                }
+            }
+        }
+        if (skin.joints.empty())
+            return;
+        Mesh& target = m_scene.meshes[std::size_t(node.mesh)];
+        bool dropped = false;
+        for (std::size_t k = 0; k < list.size() && k < target.primitives.size(); ++k) {
+            Primitive& p = target.primitives[k];
+            const std::size_t count = p.positions.size();
+            const bool eight = std::any_of(influences[k].begin(), influences[k].end(),
+                                           [](const auto& v) { return v.size() > 4; });
+            p.joints0.assign(count, glm::uvec4(0));
+            p.weights0.assign(count, glm::vec4(0.0f));
+            p.joints1.assign(eight ? count : 0, glm::uvec4(0));
+            p.weights1.assign(eight ? count : 0, glm::vec4(0.0f));
+            for (std::size_t v = 0; v < count && v < influences[k].size(); ++v) {
+                auto& inf = influences[k][v];
+                if (inf.empty()) {
+                    if (!meshNodeJoint) {
+                        meshNodeJoint = std::uint32_t(skin.joints.size());
+                        skin.joints.push_back(nodeId);
+                        skin.inverseBindMatrices.push_back(glm::mat4(1.0f));
+                    }
+                    inf.push_back({*meshNodeJoint, 1.0f});
+                }
+                // The strongest eight, normalised: glTF wants weights that sum to one.
+                std::stable_sort(inf.begin(), inf.end(), [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
+                dropped |= inf.size() > 8;
+                inf.resize(std::min<std::size_t>(inf.size(), 8));
+                float sum = 0.0f;
+                for (const Influence& i : inf)
+                    sum += i.weight;
+                for (std::size_t i = 0; i < inf.size(); ++i) {
+                    auto& joints = i < 4 ? p.joints0[v] : p.joints1[v];
+                    auto& weights = i < 4 ? p.weights0[v] : p.weights1[v];
+                    joints[int(i % 4)] = inf[i].joint;
+                    weights[int(i % 4)] = inf[i].weight / sum;
+                }
+            }
+        }
+        if (dropped)
+            m_out.warnings.push_back("mesh \"" + target.name + "\": vertices with more than 8 bone influences keep the strongest 8");
+        m_scene.skins.push_back(std::move(skin));
+        node.skin = int(m_scene.skins.size()) - 1;
+        m_skinByList[list] = node.skin;
+    }
+
     // ---- nodes -------------------------------------------------------------------------------
 
     /// glTF nodes carry one mesh: a node with several Assimp meshes gets one Mesh of several
@@ -325,6 +419,9 @@ private:
         }
         n.transform.rotation = glm::normalize(n.transform.rotation);
         n.mesh = meshFor(src);
+        if (n.mesh >= 0 && std::any_of(src.mMeshes, src.mMeshes + src.mNumMeshes,
+                                       [&](unsigned i) { return i < m_ai.mNumMeshes && m_ai.mMeshes[i]->mNumBones > 0; }))
+            m_boneMeshLists.emplace_back(n.id, std::vector<unsigned>(src.mMeshes, src.mMeshes + src.mNumMeshes));
         if (auto it = m_lightsByNode.find(src.mName.C_Str()); it != m_lightsByNode.end())
             n.light = it->second;
         if (auto it = m_camerasByNode.find(src.mName.C_Str()); it != m_camerasByNode.end())
@@ -347,6 +444,8 @@ private:
     std::map<std::string, int> m_textureByPath;
     std::map<std::string, int> m_lightsByNode, m_camerasByNode;
     std::map<std::string, NodeId> m_nodeByName;
+    std::vector<std::pair<NodeId, std::vector<unsigned>>> m_boneMeshLists; ///< skinned nodes, their meshes
+    std::map<std::vector<unsigned>, int> m_skinByList;
 };
 
 } // namespace
@@ -388,11 +487,6 @@ ImportResult AssimpImporter::load(const std::string& path, ImageDecoding images)
     GltfConformance::repair(result.scene); // as the glTF importer does
     for (const std::string& r : io->refused())
         result.warnings.push_back("refused to read \"" + r + "\": outside the scene's folder");
-    for (unsigned i = 0; i < ai->mNumMeshes; ++i)
-        if (ai->mMeshes[i]->mNumBones > 0) {
-            result.warnings.push_back("skinning (bones) in non-glTF files is not imported yet: meshes keep their bind pose");
-            break;
-        }
     if (images == ImageDecoding::Now)
         SceneImages::decodeAll(result.scene, &result.warnings);
     result.ok = true;

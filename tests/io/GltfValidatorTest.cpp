@@ -113,6 +113,8 @@ private slots:
         QTest::newRow("generated material extensions") << "generated:materials";
         QTest::newRow("generated specular-glossiness textures") << "generated:specgloss";
         QTest::newRow("obj through assimp (textured)") << assimpModel("OBJ/spider.obj");
+        QTest::newRow("fbx through assimp (bones as a skin)") << assimpModel("FBX/animation_with_skeleton.fbx");
+        QTest::newRow("x through assimp (bones, 3 meshes)") << assimpModel("X/BCN_Epileptic.X");
         QTest::newRow("bvh through assimp (node animation)") << assimpModel("BVH/01_01.bvh");
         QTest::newRow("collada through assimp (node animation)") << assimpModel("Collada/anims_with_full_rotations_between_keys.DAE");
     }
