@@ -6,7 +6,7 @@ add_library(lucent_renderer STATIC
   passes/DrawList.cpp passes/ForwardPass.cpp passes/GpuScene.cpp passes/OverlayPass.cpp
   passes/ShadowPass.cpp passes/TonemapPass.cpp
   scene/RenderScene.cpp
-  bvh/BinnedSahBuilder.cpp bvh/BvhBuilder.cpp bvh/BvhBuildTree.cpp bvh/BvhTraversal.cpp bvh/RadixSort.cpp
+  bvh/BinnedSahBuilder.cpp bvh/BvhBuilder.cpp bvh/BvhBuildTree.cpp bvh/BvhReinsertionOptimizer.cpp bvh/BvhTraversal.cpp bvh/RadixSort.cpp
   bvh/SweepSahBuilder.cpp bvh/TrianglePreSplitter.cpp)
 add_library(lucent::renderer ALIAS lucent_renderer)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scene

@@ -2,6 +2,7 @@
 
 #include "BinnedSahBuilder.h"
 #include "BvhBuildTree.h"
+#include "BvhReinsertionOptimizer.h"
 #include "SweepSahBuilder.h"
 #include "TrianglePreSplitter.h"
 
@@ -59,6 +60,14 @@ Bvh buildBvh(std::span<const BvhTriangle> triangles, const BvhBuildOptions& opti
         else
             triangleAt = SweepSahBuilder(refs, o, threads, tree).build();
         bvh = tree.compact(triangleAt);
+        if (o.quality == BvhQuality::High && o.reinsertion) {
+            BvhReinsertionReport r;
+            bvh = optimizeByReinsertion(bvh, {}, &r);
+            if (report) {
+                report->interiorAreaBeforeReinsertion = r.interiorAreaBefore;
+                report->interiorAreaAfterReinsertion = r.interiorAreaAfter;
+            }
+        }
     }
 
     if (report) {
