@@ -41,13 +41,19 @@ const BenchRecord* find(const std::vector<BenchRecord>& rows, const std::string&
 
 std::string BenchReport::table(const std::vector<BenchRecord>& rows)
 {
-    std::string out = format("%-28s %-14s %10s %8s %8s %9s %9s %6s %5s %9s %9s %8s\n", "scene", "builder", "build ms",
-                             "SAH", "EPO", "nodes", "refs", "B/tri", "depth", "prim Mr/s", "diff Mr/s", "agree");
-    for (const BenchRecord& r : rows)
-        out += format("%-28s %-14s %10.1f %8.2f %8.3f %9zu %9zu %6.1f %5u %9.3f %9.3f %7.3f%%\n", r.scene.c_str(),
-                      r.builder.c_str(), r.buildMs, r.sah, r.epo, r.nodes, r.references, r.bytesPerTriangle,
-                      r.maxDepth, r.primaryMrays, r.diffuseMrays, 100.0 * r.agreement);
-    return out;
+    std::string out = format("%-28s %-14s %10s %8s %8s %9s %9s %6s %5s %9s %9s %8s %6s %9s %9s %8s\n", "scene",
+                             "builder", "build ms", "SAH", "EPO", "nodes", "refs", "B/tri", "depth", "prim Mr/s",
+                             "diff Mr/s", "agree", "layout", "bin prim", "bin diff", "wide ms");
+    for (const BenchRecord& r : rows) {
+        const bool ours = !r.layout.empty();
+        out += format("%-28s %-14s %10.1f %8.2f %8.3f %9zu %9zu %6.1f %5u %9.3f %9.3f %7.3f%% %6s %9.3f %9.3f %8.1f\n",
+                      r.scene.c_str(), r.builder.c_str(), r.buildMs, r.sah, r.epo, r.nodes, r.references,
+                      r.bytesPerTriangle, r.maxDepth, r.primaryMrays, r.diffuseMrays, 100.0 * r.agreement,
+                      ours ? r.layout.c_str() : "-", ours ? r.binaryPrimaryMrays : r.treePrimaryMrays,
+                      ours ? r.binaryDiffuseMrays : r.treeDiffuseMrays, r.wideBuildMs);
+    }
+    return out + "(layout: ours in the faster of binary and wide, the prim/diff columns; bin prim/diff: the binary "
+                 "layout, for embree rows our binary traversal on Embree's tree; wide ms: buildWideBvh)\n";
 }
 
 std::string BenchReport::ratios(const std::vector<BenchRecord>& rows)
@@ -62,9 +68,10 @@ std::string BenchReport::ratios(const std::vector<BenchRecord>& rows)
         const BenchRecord* theirs = find(rows, row.scene, "embree-high");
         if (!ours || !theirs)
             continue;
-        out += format("%s: lucent-high / embree-high: build time %.2fx (goal <= 1), primary rays/s %.2fx, diffuse "
+        out += format("%s: lucent-high (%s) / embree-high: build time %.2fx (goal <= 1), primary rays/s %.2fx, diffuse "
                       "rays/s %.2fx (goals >= 1); SAH %.3fx, EPO %.3fx\n",
-                      row.scene.c_str(), ours->buildMs / theirs->buildMs, ours->primaryMrays / theirs->primaryMrays,
+                      row.scene.c_str(), ours->layout.c_str(), ours->buildMs / theirs->buildMs,
+                      ours->primaryMrays / theirs->primaryMrays,
                       ours->diffuseMrays / theirs->diffuseMrays, ours->sah / theirs->sah,
                       theirs->epo > 0 ? ours->epo / theirs->epo : 0.0);
         out += format("%s:   our traversal on embree-high's tree: %.3f / %.3f Mrays/s primary / diffuse (%.2fx / "
@@ -73,6 +80,12 @@ std::string BenchReport::ratios(const std::vector<BenchRecord>& rows)
                       row.scene.c_str(), theirs->treePrimaryMrays, theirs->treeDiffuseMrays,
                       theirs->treePrimaryMrays / theirs->primaryMrays, theirs->treeDiffuseMrays / theirs->diffuseMrays,
                       theirs->commitMs, ours->buildMs / theirs->commitMs);
+        out += format("%s:   lucent-high binary / wide: %.3f / %.3f Mrays/s primary, %.3f / %.3f diffuse; our wide "
+                      "traversal on embree-high's tree %.3f / %.3f (%.2fx / %.2fx rtcIntersect1)\n",
+                      row.scene.c_str(), ours->binaryPrimaryMrays, ours->widePrimaryMrays, ours->binaryDiffuseMrays,
+                      ours->wideDiffuseMrays, theirs->treeWidePrimaryMrays, theirs->treeWideDiffuseMrays,
+                      theirs->treeWidePrimaryMrays / theirs->primaryMrays,
+                      theirs->treeWideDiffuseMrays / theirs->diffuseMrays);
     }
     return out;
 }
@@ -86,12 +99,20 @@ std::string BenchReport::json(const std::vector<BenchRecord>& rows)
                       "\"nodes\": %zu, \"bytes_per_triangle\": %.4f, \"primary_mrays\": %.6f, \"diffuse_mrays\": %.6f, ",
                       escaped(r.scene).c_str(), r.builder.c_str(), r.buildMs, r.sah, r.epo, r.nodes, r.bytesPerTriangle,
                       r.primaryMrays, r.diffuseMrays);
-        out += format("\"leaves\": %zu, \"references\": %zu, \"triangles\": %zu, \"max_depth\": %u, \"agreement\": %.6f",
-                      r.leaves, r.references, r.triangles, r.maxDepth, r.agreement);
+        out += format("\"leaves\": %zu, \"references\": %zu, \"triangles\": %zu, \"max_depth\": %u, \"agreement\": %.6f, "
+                      "\"wide_build_ms\": %.4f",
+                      r.leaves, r.references, r.triangles, r.maxDepth, r.agreement, r.wideBuildMs);
+        if (!r.layout.empty())
+            out += format(", \"layout\": \"%s\", \"binary_primary_mrays\": %.6f, \"binary_diffuse_mrays\": %.6f, "
+                          "\"wide_primary_mrays\": %.6f, \"wide_diffuse_mrays\": %.6f",
+                          r.layout.c_str(), r.binaryPrimaryMrays, r.binaryDiffuseMrays, r.widePrimaryMrays,
+                          r.wideDiffuseMrays);
         if (r.builder.rfind("embree", 0) == 0)
             out += format(", \"lucent_traversal_primary_mrays\": %.6f, \"lucent_traversal_diffuse_mrays\": %.6f, "
+                          "\"lucent_wide_traversal_primary_mrays\": %.6f, \"lucent_wide_traversal_diffuse_mrays\": %.6f, "
                           "\"scene_commit_ms\": %.4f",
-                          r.treePrimaryMrays, r.treeDiffuseMrays, r.commitMs);
+                          r.treePrimaryMrays, r.treeDiffuseMrays, r.treeWidePrimaryMrays, r.treeWideDiffuseMrays,
+                          r.commitMs);
         out += i + 1 < rows.size() ? "},\n" : "}\n";
     }
     return out + "]\n";

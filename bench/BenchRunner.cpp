@@ -5,6 +5,7 @@
 #include "EmbreeRayTracer.h"
 #include "bvh/BvhStatistics.h"
 #include "bvh/BvhTraversal.h"
+#include "bvh/WideBvh.h"
 
 #include <algorithm>
 #include <chrono>
@@ -112,13 +113,17 @@ std::vector<BenchRecord> BenchRunner::run(const BenchScene& scene) const
         builds.push_back([&, es](double* ms) { return embreeBuilder.build(tris, es, ms); });
     }
     std::vector<Bvh> trees(rows.size());
+    std::vector<WideBvh> wideTrees(rows.size());
     for (BenchRecord& r : rows)
-        r.buildMs = std::numeric_limits<double>::max();
+        r.buildMs = r.wideBuildMs = std::numeric_limits<double>::max();
     for (int rep = 0; rep < std::max(1, settings_.buildRepetitions); ++rep)
         for (std::size_t i = 0; i < rows.size(); ++i) {
             double ms = 0;
             trees[i] = builds[i](&ms);
             rows[i].buildMs = std::min(rows[i].buildMs, ms);
+            const auto start = std::chrono::steady_clock::now();
+            wideTrees[i] = buildWideBvh(trees[i], tris);
+            rows[i].wideBuildMs = std::min(rows[i].wideBuildMs, elapsedMs(start));
         }
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const auto start = std::chrono::steady_clock::now();
@@ -139,6 +144,9 @@ std::vector<BenchRecord> BenchRunner::run(const BenchScene& scene) const
     auto ours = [tris](const Bvh& bvh) -> Trace {
         return [&bvh, tris](const BvhRay& ray, BvhHit& hit) { intersectClosest(bvh, tris, ray, hit); };
     };
+    auto oursWide = [](const WideBvh& bvh) -> Trace {
+        return [&bvh](const BvhRay& ray, BvhHit& hit) { intersectClosest(bvh, ray, hit); };
+    };
     const std::vector<BvhRay> primary = BenchRays::primary(scene.lo, scene.hi, settings_.side);
     std::vector<BvhHit> refPrimary, refDiffuse, hits;
     traceAll(primary, refPrimary, embree(embreeHigh));
@@ -146,12 +154,17 @@ std::vector<BenchRecord> BenchRunner::run(const BenchScene& scene) const
     traceAll(diffuse, refDiffuse, embree(embreeHigh));
 
     std::vector<Tracer> tracers;
-    for (std::size_t i = 0; i < 3; ++i)
-        tracers.push_back({ours(trees[i]), &rows[i].primaryMrays, &rows[i].diffuseMrays, &rows[i].agreement});
+    for (std::size_t i = 0; i < 3; ++i) {
+        tracers.push_back({ours(trees[i]), &rows[i].binaryPrimaryMrays, &rows[i].binaryDiffuseMrays, &rows[i].agreement});
+        tracers.push_back({oursWide(wideTrees[i]), &rows[i].widePrimaryMrays, &rows[i].wideDiffuseMrays, &rows[i].agreement});
+    }
     tracers.push_back({embree(embreeMedium), &mediumRow.primaryMrays, &mediumRow.diffuseMrays, &mediumRow.agreement});
     tracers.push_back({embree(embreeHigh), &highRow.primaryMrays, &highRow.diffuseMrays, &highRow.agreement});
-    for (std::size_t i = 3; i < 5; ++i)
+    for (std::size_t i = 3; i < 5; ++i) {
         tracers.push_back({ours(trees[i]), &rows[i].treePrimaryMrays, &rows[i].treeDiffuseMrays, &rows[i].agreement});
+        tracers.push_back({oursWide(wideTrees[i]), &rows[i].treeWidePrimaryMrays, &rows[i].treeWideDiffuseMrays,
+                           &rows[i].agreement});
+    }
     for (BenchRecord& r : rows)
         r.agreement = 1.0;
     const double totalRays = double(primary.size() + diffuse.size());
@@ -167,6 +180,18 @@ std::vector<BenchRecord> BenchRunner::run(const BenchScene& scene) const
     for (const Tracer& t : tracers) {
         *t.primaryMrays = primary.empty() ? 0.0 : double(primary.size()) / (t.bestPrimaryMs * 1e3);
         *t.diffuseMrays = diffuse.empty() ? 0.0 : double(diffuse.size()) / (t.bestDiffuseMs * 1e3);
+    }
+    // Our rows report the layout that traces both ray sets in less time.
+    auto seconds = [&](double primaryMrays, double diffuseMrays) {
+        return (primaryMrays > 0 ? double(primary.size()) / primaryMrays : 0.0) +
+               (diffuseMrays > 0 ? double(diffuse.size()) / diffuseMrays : 0.0);
+    };
+    for (std::size_t i = 0; i < 3; ++i) {
+        BenchRecord& r = rows[i];
+        const bool wide = seconds(r.widePrimaryMrays, r.wideDiffuseMrays) <= seconds(r.binaryPrimaryMrays, r.binaryDiffuseMrays);
+        r.layout = wide ? "wide" : "binary";
+        r.primaryMrays = wide ? r.widePrimaryMrays : r.binaryPrimaryMrays;
+        r.diffuseMrays = wide ? r.wideDiffuseMrays : r.binaryDiffuseMrays;
     }
     return rows;
 }

@@ -9,6 +9,8 @@ add_library(lucent_renderer STATIC
   bvh/BinnedSahBuilder.cpp bvh/BvhBuilder.cpp bvh/BvhBuildTree.cpp bvh/BvhReinsertionOptimizer.cpp bvh/BvhTraversal.cpp bvh/RadixSort.cpp
   bvh/SweepSahBuilder.cpp bvh/TrianglePreSplitter.cpp)
 add_library(lucent::renderer ALIAS lucent_renderer)
+# The CPU traversal's 4-wide layout (SSE2), collapsed from the binary tree.
+target_sources(lucent_renderer PRIVATE bvh/WideBvhBuilder.cpp bvh/WideBvhTraversal.cpp)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scene
                                                   ${PROJECT_SOURCE_DIR}/shaders/shared)
 target_compile_definitions(lucent_renderer PUBLIC GLM_ENABLE_EXPERIMENTAL

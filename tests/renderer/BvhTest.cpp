@@ -1,5 +1,6 @@
-// The BVH builders and CPU traversal: for every quality level the closest hit equals a brute-force
-// loop over all triangles on random rays, any-hit agrees with it, the tree is well formed and
+// The BVH builders and CPU traversal: for every quality level and layout (binary, and the wide one
+// collapsed from it) the closest hit equals a brute-force loop over all triangles on random rays,
+// any-hit agrees with it, the tree is well formed and
 // references every valid triangle, builds are byte-for-byte deterministic, and rays aimed at the
 // shared edges and vertices of a closed mesh never slip through. Real scenes (shared scenes,
 // Debian's assimp test models) and generated pathological meshes.
@@ -7,6 +8,7 @@
 #include "bvh/BvhBuilder.h"
 #include "bvh/BvhTraversal.h"
 #include "bvh/RayTriangle.h"
+#include "bvh/WideBvh.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -117,9 +119,26 @@ float tTolerance(const BvhRay& ray, float sceneSize)
     return 4e-6f * sceneSize / glm::length(ray.direction);
 }
 
+/// Both layouts behind one interface: the binary tree with its triangles, or the wide one.
+struct BinaryLayout
+{
+    const Bvh& bvh;
+    std::span<const BvhTriangle> tris;
+    bool closest(const BvhRay& ray, BvhHit& hit) const { return intersectClosest(bvh, tris, ray, hit); }
+    bool any(const BvhRay& ray) const { return intersectAny(bvh, tris, ray); }
+};
+
+struct WideLayout
+{
+    const WideBvh& bvh;
+    bool closest(const BvhRay& ray, BvhHit& hit) const { return intersectClosest(bvh, ray, hit); }
+    bool any(const BvhRay& ray) const { return intersectAny(bvh, ray); }
+};
+
 /// Empty when the tree answers every ray as the brute-force reference did: the same hit and
 /// distance, or (counted in `nearTies`) a genuine hit of another triangle within tTolerance.
-QString compareRays(const Bvh& bvh, std::span<const BvhTriangle> tris, std::span<const BvhRay> rays,
+template <typename Layout>
+QString compareRays(const Layout& layout, std::span<const BvhTriangle> tris, std::span<const BvhRay> rays,
                     std::span<const BvhHit> expected, std::size_t& nearTies)
 {
     glm::vec3 lo(INFINITY), hi(-INFINITY);
@@ -138,7 +157,7 @@ QString compareRays(const Bvh& bvh, std::span<const BvhTriangle> tris, std::span
         const BvhHit& want = expected[i];
         const float tolerance = tTolerance(ray, sceneSize);
         BvhHit got;
-        bool hit = intersectClosest(bvh, tris, ray, got);
+        bool hit = layout.closest(ray, got);
         bool ok = hit == got.hit();
         if (ok && hit && want.hit()) {
             // The tree's hit must be one the triangle test confirms, never nearer than the
@@ -156,7 +175,7 @@ QString compareRays(const Bvh& bvh, std::span<const BvhTriangle> tris, std::span
             ok = std::abs(edge - ray.tMin) <= tolerance || std::abs(edge - ray.tMax) <= tolerance;
             nearTies += ok;
         }
-        ok = ok && intersectAny(bvh, tris, ray) == hit;
+        ok = ok && layout.any(ray) == hit;
         if (!ok && wrong++ == 0)
             first = QStringLiteral("ray %1: tree %2 t=%3 tri %4, brute force %5 t=%6 tri %7")
                         .arg(i)
@@ -189,7 +208,7 @@ void checkAllQualities(const char* label, std::span<const BvhTriangle> tris, std
         Bvh bvh = buildBvh(tris, options, &report);
         timer.restart();
         std::size_t nearTies = 0;
-        QString wrong = compareRays(bvh, tris, rays, expected, nearTies);
+        QString wrong = compareRays(BinaryLayout{bvh, tris}, tris, rays, expected, nearTies);
         qInfo("  %-6s build %8.1f ms, %zu references, %zu nodes, rays checked in %.0f ms (%zu hits, %zu near ties)",
               name(q), report.buildMilliseconds, report.references, bvh.nodes.size(),
               double(timer.nsecsElapsed()) / 1e6, hits, nearTies);
@@ -197,6 +216,20 @@ void checkAllQualities(const char* label, std::span<const BvhTriangle> tris, std
         QVERIFY2(nearTies * 100 <= rays.size(), qPrintable(QStringLiteral("%1 %2: %3 near ties")
                                                                 .arg(label, name(q))
                                                                 .arg(nearTies)));
+        // The wide layout collapsed from this tree, against the same reference.
+        timer.restart();
+        const WideBvh wide = buildWideBvh(bvh, tris);
+        const double collapseMs = double(timer.nsecsElapsed()) / 1e6;
+        timer.restart();
+        std::size_t wideNearTies = 0;
+        QString wideWrong = compareRays(WideLayout{wide}, tris, rays, expected, wideNearTies);
+        qInfo("  %-6s wide: collapsed in %.1f ms, %zu nodes, %zu groups, rays checked in %.0f ms (%zu near ties)",
+              name(q), collapseMs, wide.nodes.size(), wide.groups.size(), double(timer.nsecsElapsed()) / 1e6,
+              wideNearTies);
+        QVERIFY2(wideNearTies * 100 <= rays.size(), qPrintable(QStringLiteral("%1 %2 wide: %3 near ties")
+                                                                    .arg(label, name(q))
+                                                                    .arg(wideNearTies)));
+        QVERIFY2(wideWrong.isEmpty(), qPrintable(QStringLiteral("%1 %2 wide: %3").arg(label, name(q), wideWrong)));
         QCOMPARE(report.inputTriangles, tris.size());
         std::size_t excluded = std::count_if(tris.begin(), tris.end(), [](const BvhTriangle& t) { return !finite(t); });
         QCOMPARE(report.excludedTriangles, excluded);
@@ -235,6 +268,9 @@ private slots:
             QVERIFY(!intersectAny(bvh, {}, ray));
             BvhRay nan{glm::vec3(NAN), glm::vec3(NAN)};
             QVERIFY(!intersectClosest(bvh, {}, nan, hit));
+            const WideBvh wide = buildWideBvh(bvh, {});
+            QVERIFY(!intersectClosest(wide, ray, hit));
+            QVERIFY(!intersectAny(wide, ray));
         }
     }
 
@@ -253,6 +289,15 @@ private slots:
             QCOMPARE(hit.v, 0.5f);
             QVERIFY(!intersectAny(bvh, tris, {glm::vec3(0.25f, 0.5f, 2.0f), glm::vec3(0, 0, -1), 0.0f, 1.5f}));
             QVERIFY(!intersectAny(bvh, tris, {glm::vec3(0.75f, 0.5f, 2.0f), glm::vec3(0, 0, -1)}));
+            const WideBvh wide = buildWideBvh(bvh, tris);
+            BvhHit wideHit;
+            QVERIFY(intersectClosest(wide, {glm::vec3(0.25f, 0.5f, 2.0f), glm::vec3(0, 0, -1)}, wideHit));
+            QCOMPARE(wideHit.t, 2.0f);
+            QCOMPARE(wideHit.triangle, 0u);
+            QCOMPARE(wideHit.u, 0.25f);
+            QCOMPARE(wideHit.v, 0.5f);
+            QVERIFY(!intersectAny(wide, {glm::vec3(0.25f, 0.5f, 2.0f), glm::vec3(0, 0, -1), 0.0f, 1.5f}));
+            QVERIFY(!intersectAny(wide, {glm::vec3(0.75f, 0.5f, 2.0f), glm::vec3(0, 0, -1)}));
         }
         checkAllQualities("single triangle", tris, 100000);
     }
@@ -275,6 +320,7 @@ private slots:
         QVERIFY(none.triangleRefs.empty());
         BvhHit hit;
         QVERIFY(!intersectClosest(none, allBad, {glm::vec3(0.0f), glm::vec3(1.0f)}, hit));
+        QVERIFY(!intersectClosest(buildWideBvh(none, allBad), {glm::vec3(0.0f), glm::vec3(1.0f)}, hit));
     }
 
     void pathologicalMeshes_data()
@@ -323,6 +369,7 @@ private slots:
                 targets.insert(targets.end(), {t.v0, (t.v0 + t.v1) * 0.5f, t.v1 * 0.5f + t.v2 * 0.5f});
             for (BvhQuality q : kQualities) {
                 Bvh bvh = buildBvh(sphere, {q});
+                const WideBvh wide = buildWideBvh(bvh, sphere);
                 std::size_t leaks = 0;
                 for (const glm::vec3& target : targets) {
                     // From inside every ray must hit; from outside, aimed through the surface.
@@ -332,6 +379,9 @@ private slots:
                     for (const BvhRay& ray : {out, in}) {
                         BvhHit hit;
                         if (!intersectClosest(bvh, sphere, ray, hit) || !intersectAny(bvh, sphere, ray))
+                            ++leaks;
+                        BvhHit wideHit;
+                        if (!intersectClosest(wide, ray, wideHit) || !intersectAny(wide, ray))
                             ++leaks;
                     }
                 }
