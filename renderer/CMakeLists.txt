@@ -9,6 +9,8 @@ add_library(lucent_renderer STATIC
   bvh/BinnedSahBuilder.cpp bvh/BvhBuilder.cpp bvh/BvhBuildTree.cpp bvh/BvhReinsertionOptimizer.cpp bvh/BvhTraversal.cpp bvh/RadixSort.cpp
   bvh/SweepSahBuilder.cpp bvh/TrianglePreSplitter.cpp)
 add_library(lucent::renderer ALIAS lucent_renderer)
+# Scene BVH (a BLAS per mesh, a TLAS over instances), the CPU refit and the GL compute refit.
+target_sources(lucent_renderer PRIVATE bvh/BvhRefit.cpp bvh/SceneBvh.cpp passes/BvhRefitPass.cpp)
 # The CPU traversal's 4-wide layout (SSE2), collapsed from the binary tree.
 target_sources(lucent_renderer PRIVATE bvh/WideBvhBuilder.cpp bvh/WideBvhTraversal.cpp)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scene

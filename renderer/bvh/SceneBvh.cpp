@@ -1,0 +1,366 @@
+#include "SceneBvh.h"
+
+#include "BvhBuildTree.h"
+#include "BvhRefit.h"
+#include "SweepSahBuilder.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <chrono>
+#include <cstring>
+#include <thread>
+#include <unordered_map>
+
+namespace lucent {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+bool finite(const glm::dmat4& m)
+{
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r]))
+                return false;
+    return true;
+}
+
+/// Slab distances carry rounding; the far side is widened as in BvhTraversal (Ize 2013).
+constexpr float kFarScale = 1.0f + 4.0f * 0x1.0p-24f;
+inline float minFirst(float slab, float acc) { return slab < acc ? slab : acc; }
+inline float maxFirst(float slab, float acc) { return slab > acc ? slab : acc; }
+
+struct BoxRay
+{
+    glm::vec3 origin, invDir;
+    bool negative[3];
+    float tMin;
+};
+
+/// Entry distance into the node's box within [tMin, tMax], or INFINITY when the ray misses it.
+inline float enterBox(const shared::GpuBvhNode& n, const BoxRay& r, float tMax)
+{
+    const float nx = r.negative[0] ? n.max.x : n.min.x, fx = r.negative[0] ? n.min.x : n.max.x;
+    const float ny = r.negative[1] ? n.max.y : n.min.y, fy = r.negative[1] ? n.min.y : n.max.y;
+    const float nz = r.negative[2] ? n.max.z : n.min.z, fz = r.negative[2] ? n.min.z : n.max.z;
+    float tNear = maxFirst((nx - r.origin.x) * r.invDir.x, r.tMin);
+    tNear = maxFirst((ny - r.origin.y) * r.invDir.y, tNear);
+    tNear = maxFirst((nz - r.origin.z) * r.invDir.z, tNear);
+    float tFar = minFirst((fx - r.origin.x) * r.invDir.x, tMax);
+    tFar = minFirst((fy - r.origin.y) * r.invDir.y, tFar);
+    tFar = minFirst((fz - r.origin.z) * r.invDir.z, tFar);
+    return tNear <= tFar * kFarScale ? tNear : INFINITY;
+}
+
+bool sameTriangles(const std::vector<BvhTriangle>& a, const std::vector<BvhTriangle>& b)
+{
+    // Bitwise: a NaN vertex that stayed NaN is no change.
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(BvhTriangle)) == 0);
+}
+
+} // namespace
+
+SceneBvh::SceneBvh(SceneBvhOptions options) : options_(options)
+{
+    tlas_.nodes.resize(2);
+    tlas_.nodes[0].min = glm::vec3(FLT_MAX);
+    tlas_.nodes[0].max = glm::vec3(-FLT_MAX);
+}
+
+SceneBvhReport SceneBvh::build(const RenderScene& scene)
+{
+    blases_.clear();
+    return update(scene, RenderChangeAll);
+}
+
+SceneBvhReport SceneBvh::update(const RenderScene& scene, unsigned changes)
+{
+    SceneBvhReport report;
+    const bool geometry = changes & RenderChangeGeometry;
+    if (!geometry && !(changes & RenderChangeInstances))
+        return report;
+    syncBlases(scene, geometry, report);
+    buildTlas(scene, report);
+    return report;
+}
+
+std::size_t SceneBvh::builtBlasCount() const
+{
+    return std::size_t(std::count_if(blases_.begin(), blases_.end(), [](const SceneBlas& b) { return b.built; }));
+}
+
+SceneBlas SceneBvh::extract(const RenderScene& scene, std::uint32_t mesh) const
+{
+    SceneBlas b;
+    const RenderMesh& m = scene.meshes[mesh];
+    b.firstPrimitive = m.firstPrimitive;
+    const std::uint32_t endPrimitive =
+        std::min<std::uint32_t>(m.firstPrimitive + m.primitiveCount, std::uint32_t(scene.primitives.size()));
+    std::size_t count = 0;
+    for (std::uint32_t p = m.firstPrimitive; p < endPrimitive; ++p)
+        count += scene.primitives[p].indexCount / 3;
+    b.triangles.reserve(count);
+    b.triangleVertices.reserve(count);
+    b.primitiveOf.reserve(count);
+    const glm::vec3 nan(NAN);
+    for (std::uint32_t p = m.firstPrimitive; p < endPrimitive; ++p) {
+        const RenderPrimitive& prim = scene.primitives[p];
+        b.firstTriangle.push_back(std::uint32_t(b.triangles.size()));
+        b.materials.push_back(prim.material);
+        for (std::uint32_t i = 0; i + 2 < prim.indexCount; i += 3) {
+            glm::uvec3 vertex;
+            glm::vec3 position[3];
+            for (int k = 0; k < 3; ++k) {
+                // An index outside the arrays makes a NaN triangle: in no leaf, never hit.
+                const std::size_t at = std::size_t(prim.firstIndex) + i + k;
+                const std::int64_t v = at < scene.indices.size() ? std::int64_t(prim.baseVertex) + scene.indices[at] : -1;
+                const bool valid = v >= 0 && std::size_t(v) < scene.vertices.size();
+                vertex[k] = valid ? std::uint32_t(v) : ~0u;
+                position[k] = valid ? scene.vertices[std::size_t(v)].position : nan;
+            }
+            b.triangles.push_back({position[0], position[1], position[2]});
+            b.triangleVertices.push_back(vertex);
+            b.primitiveOf.push_back(p);
+        }
+    }
+    return b;
+}
+
+void SceneBvh::buildBlas(SceneBlas& blas, SceneBvhReport& report) const
+{
+    BvhBuildOptions o;
+    o.quality = options_.quality;
+    o.threads = options_.threads;
+    o.allowSplits = !blas.refittable;
+    BvhBuildReport r;
+    blas.bvh = buildBvh(blas.triangles, o, &r);
+    blas.built = true;
+    report.blasMilliseconds += r.buildMilliseconds;
+    ++report.blasBuilt;
+}
+
+void SceneBvh::syncBlases(const RenderScene& scene, bool geometryChanged, SceneBvhReport& report)
+{
+    const std::size_t meshCount = scene.meshes.size();
+    std::vector<char> used(meshCount, 0);
+    for (const RenderInstance& inst : scene.instances)
+        if (inst.mesh < meshCount)
+            used[inst.mesh] = 1;
+    std::unordered_map<std::uint32_t, std::uint64_t> nodeOfCopy;
+    for (const auto& [node, mesh] : scene.nodeMeshes)
+        nodeOfCopy[mesh] = node;
+
+    std::vector<SceneBlas> old;
+    if (geometryChanged)
+        old = std::move(blases_);
+    blases_.resize(meshCount);
+    for (std::uint32_t m = 0; m < meshCount; ++m) {
+        if (!used[m] || (!geometryChanged && blases_[m].built))
+            continue; // unused meshes are built when an instance first needs them
+        SceneBlas fresh = extract(scene, m);
+        if (auto it = nodeOfCopy.find(m); it != nodeOfCopy.end()) {
+            fresh.refittable = true;
+            fresh.node = it->second;
+        }
+        if (m < old.size() && old[m].built && old[m].refittable == fresh.refittable) {
+            SceneBlas& before = old[m];
+            if (sameTriangles(before.triangles, fresh.triangles)) {
+                fresh.bvh = std::move(before.bvh);
+                fresh.built = true;
+                ++report.blasKept;
+            } else if (fresh.refittable && before.node == fresh.node &&
+                       before.triangles.size() == fresh.triangles.size()) {
+                // The same node's deformed copy: same triangles in the same order, moved.
+                const auto start = Clock::now();
+                fresh.bvh = std::move(before.bvh);
+                refitBvh(fresh.bvh, fresh.triangles);
+                fresh.built = true;
+                report.refitMilliseconds += millisecondsSince(start);
+                ++report.blasRefitted;
+            }
+        }
+        if (!fresh.built)
+            buildBlas(fresh, report);
+        blases_[m] = std::move(fresh);
+    }
+}
+
+void SceneBvh::buildTlas(const RenderScene& scene, SceneBvhReport& report)
+{
+    const auto start = Clock::now();
+    entries_.clear();
+    entryInstance_.clear();
+    std::vector<BvhReference> refs;
+    for (std::uint32_t i = 0; i < scene.instances.size(); ++i) {
+        const RenderInstance& inst = scene.instances[i];
+        if (inst.mesh >= blases_.size() || !blases_[inst.mesh].built || bvhIsEmpty(blases_[inst.mesh].bvh))
+            continue;
+        // A singular or non-finite matrix flattens the instance to nothing a ray can hit.
+        const glm::dmat4 world(inst.world);
+        const double det = glm::determinant(world);
+        if (!finite(world) || !std::isfinite(det) || det == 0.0)
+            continue;
+        const glm::dmat4 inverse = glm::inverse(world);
+        if (!finite(inverse))
+            continue;
+        const shared::GpuBvhNode& root = blases_[inst.mesh].bvh.nodes[0];
+        glm::dvec3 lo(INFINITY), hi(-INFINITY);
+        for (int c = 0; c < 8; ++c) {
+            glm::dvec3 corner((c & 1) ? root.max.x : root.min.x, (c & 2) ? root.max.y : root.min.y,
+                              (c & 4) ? root.max.z : root.min.z);
+            glm::dvec3 w = glm::dvec3(world * glm::dvec4(corner, 1.0));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+        // Rays reach the BLAS through a float inverse matrix, a few ulps away from the exact
+        // preimage of the world ray: the world box is padded by more than that.
+        const glm::dvec3 pad = (glm::abs(lo) + glm::abs(hi) + (hi - lo)) * 1e-6;
+        const glm::vec3 flo(lo - pad), fhi(hi + pad);
+        if (!finite(flo) || !finite(fhi))
+            continue;
+        const glm::mat4 toObject(inverse);
+        entries_.push_back({toObject, glm::transpose(glm::mat3(toObject)), i, inst.mesh});
+        entryInstance_.push_back(i);
+        refs.push_back({flo, std::uint32_t(refs.size()), fhi});
+    }
+
+    if (refs.empty()) {
+        tlas_ = Bvh{};
+        tlas_.nodes.resize(2);
+        tlas_.nodes[0].min = glm::vec3(FLT_MAX);
+        tlas_.nodes[0].max = glm::vec3(-FLT_MAX);
+    } else {
+        // The sweep builder over instance boxes, one instance per leaf: a leaf's cost is a ray
+        // transform and a BLAS traversal, far more than a box test, so every instance gets a box.
+        BvhBuildOptions o;
+        o.quality = BvhQuality::Medium;
+        o.allowSplits = false;
+        o.maxLeafTriangles = 1;
+        const int threads = options_.threads > 0 ? options_.threads
+                                                  : std::max(1, int(std::thread::hardware_concurrency()));
+        BvhBuildTree tree(refs.size());
+        std::vector<std::uint32_t> entryAt = SweepSahBuilder(refs, o, threads, tree).build();
+        tlas_ = tree.compact(entryAt);
+    }
+    report.tlasBuilt = true;
+    report.tlasInstances = entries_.size();
+    report.tlasMilliseconds = millisecondsSince(start);
+}
+
+template <bool AnyHit>
+bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit) const
+{
+    if (bvhIsEmpty(tlas_) || !finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
+        return false;
+    BoxRay r;
+    r.origin = ray.origin;
+    r.invDir = 1.0f / ray.direction;
+    for (int a = 0; a < 3; ++a)
+        r.negative[a] = std::signbit(r.invDir[a]);
+    r.tMin = ray.tMin;
+    const shared::GpuBvhNode* nodes = tlas_.nodes.data();
+    // The running nearest hit, shared by every BLAS query (t is world-space in all of them).
+    BvhHit best;
+    best.t = AnyHit ? ray.tMax : std::fmin(ray.tMax, hit.t);
+    if (enterBox(nodes[0], r, best.t) == INFINITY)
+        return false;
+
+    struct Pending
+    {
+        std::uint32_t node;
+        float t;
+    };
+    Pending stack[Bvh::maxDepth];
+    int top = 0;
+    std::uint32_t index = 0, bestEntry = ~0u;
+    for (;;) {
+        const shared::GpuBvhNode& n = nodes[index];
+        if (n.triangleCount > 0) {
+            for (std::uint32_t k = 0; k < n.triangleCount; ++k) {
+                const std::uint32_t id = tlas_.triangleRefs[n.firstChildOrTriangle + k];
+                const Entry& e = entries_[id];
+                const SceneBlas& blas = blases_[e.mesh];
+                // Not renormalised: a unit of t is the same length in world space here.
+                BvhRay local{glm::vec3(e.toObject * glm::vec4(ray.origin, 1.0f)),
+                             glm::mat3(e.toObject) * ray.direction, ray.tMin, ray.tMax};
+                if constexpr (AnyHit) {
+                    if (lucent::intersectAny(blas.bvh, blas.triangles, local))
+                        return true;
+                } else if (lucent::intersectClosest(blas.bvh, blas.triangles, local, best)) {
+                    bestEntry = id;
+                }
+            }
+        } else {
+            const std::uint32_t c = n.firstChildOrTriangle;
+            float d0 = enterBox(nodes[c], r, best.t), d1 = enterBox(nodes[c + 1], r, best.t);
+            std::uint32_t near = c, far = c + 1;
+            if (d1 < d0) {
+                std::swap(d0, d1);
+                std::swap(near, far);
+            }
+            if (d0 != INFINITY) {
+                if (d1 != INFINITY)
+                    stack[top++] = {far, d1};
+                index = near;
+                continue;
+            }
+        }
+        bool more = false;
+        while (top > 0) {
+            const Pending& p = stack[--top];
+            if (AnyHit || p.t <= best.t * kFarScale) {
+                index = p.node;
+                more = true;
+                break;
+            }
+        }
+        if (!more)
+            break;
+    }
+    if constexpr (!AnyHit) {
+        if (bestEntry == ~0u)
+            return false;
+        const Entry& e = entries_[bestEntry];
+        const SceneBlas& blas = blases_[e.mesh];
+        const std::uint32_t local = blas.primitiveOf[best.triangle] - blas.firstPrimitive;
+        hit.t = best.t;
+        hit.u = best.u;
+        hit.v = best.v;
+        hit.instance = e.instance;
+        hit.mesh = e.mesh;
+        hit.primitive = blas.primitiveOf[best.triangle];
+        hit.triangle = best.triangle - blas.firstTriangle[local];
+        hit.meshTriangle = best.triangle;
+        hit.material = blas.materials[local];
+        hit.position = ray.origin + best.t * ray.direction;
+        // In double: the cross product of large edges would overflow a float.
+        const BvhTriangle& tri = blas.triangles[best.triangle];
+        const glm::dvec3 objectNormal =
+            glm::cross(glm::dvec3(tri.v1) - glm::dvec3(tri.v0), glm::dvec3(tri.v2) - glm::dvec3(tri.v0));
+        const glm::dvec3 worldNormal = glm::dmat3(e.toNormal) * objectNormal;
+        const double length = glm::length(worldNormal);
+        hit.normal = length > 0.0 ? glm::vec3(worldNormal / length) : glm::vec3(0.0f);
+        return true;
+    }
+    return false;
+}
+
+bool SceneBvh::intersectClosest(const BvhRay& ray, SceneBvhHit& hit) const
+{
+    return traverse<false>(ray, hit);
+}
+
+bool SceneBvh::intersectAny(const BvhRay& ray) const
+{
+    SceneBvhHit unused;
+    return traverse<true>(ray, unused);
+}
+
+} // namespace lucent

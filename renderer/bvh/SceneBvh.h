@@ -1,0 +1,121 @@
+#pragma once
+// Ray queries over a whole RenderScene: one BLAS per mesh in object space (instances of one mesh,
+// EXT_mesh_gpu_instancing included, share it) and a TLAS over the instances' world boxes in the
+// same GpuBvhNode layout, its leaves naming instances. Rays enter an instance through its inverse
+// matrix without renormalising the direction, so t is the same world-space parameter in every
+// BLAS and one running nearest hit serves them all.
+//
+// update() follows RenderChange bits: moved instances rebuild only the TLAS (cheap: one box per
+// instance); a geometry change compares each mesh's triangles with the BLAS it had, keeps the
+// unchanged ones, refits the skinned and morphed per-node copies (RenderScene::nodeMeshes, built
+// without pre-splitting for this) and rebuilds the rest.
+//
+// An instance whose matrix is singular (a zero scale) has no instance space to trace in and is
+// left out; one flattened along a single axis still rasterises as a flat shape, which rays miss.
+
+#include "Bvh.h"
+#include "BvhBuilder.h"
+#include "BvhTraversal.h"
+#include "scene/RenderScene.h"
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace lucent {
+
+/// One mesh's bottom-level tree and what its triangles came from.
+struct SceneBlas
+{
+    Bvh bvh;
+    std::vector<BvhTriangle> triangles;       ///< object space, the primitives' triangles in order
+    std::vector<glm::uvec3> triangleVertices; ///< per triangle: indices into RenderScene::vertices
+    std::vector<std::uint32_t> primitiveOf;   ///< per triangle: index into RenderScene::primitives
+    std::vector<std::uint32_t> firstTriangle; ///< per primitive of the mesh: its first triangle here
+    std::vector<std::int32_t> materials;      ///< per primitive of the mesh
+    std::uint32_t firstPrimitive = 0;
+    bool built = false;                       ///< false for meshes no instance uses (not built)
+    bool refittable = false;                  ///< a nodeMeshes copy: built without pre-splitting
+    std::uint64_t node = 0;                   ///< for a refittable copy: the node it deforms
+};
+
+struct SceneBvhHit
+{
+    float t = INFINITY;
+    float u = 0, v = 0; ///< barycentric weights of the triangle's second and third vertex
+    std::uint32_t instance = ~0u;      ///< index into RenderScene::instances
+    std::uint32_t mesh = ~0u;          ///< index into RenderScene::meshes
+    std::uint32_t primitive = ~0u;     ///< index into RenderScene::primitives
+    std::uint32_t triangle = ~0u;      ///< within the primitive: indices firstIndex + 3 * triangle
+    std::uint32_t meshTriangle = ~0u;  ///< index into the mesh's SceneBlas::triangles
+    std::int32_t material = -1;        ///< the primitive's material
+    glm::vec3 position{0.0f};          ///< world space: origin + t * direction
+    glm::vec3 normal{0.0f};            ///< geometric, world space, unit; the front side of the
+                                       ///< object-space winding (inverse transpose: glTF mirroring)
+    bool hit() const { return instance != ~0u; }
+};
+
+struct SceneBvhOptions
+{
+    BvhQuality quality = BvhQuality::High; ///< for the BLASes (refittable ones skip pre-splitting)
+    int threads = 0;                       ///< 0: all hardware threads
+};
+
+/// What a build or update did, with times in milliseconds.
+struct SceneBvhReport
+{
+    std::size_t blasBuilt = 0, blasRefitted = 0, blasKept = 0;
+    bool tlasBuilt = false;
+    std::size_t tlasInstances = 0; ///< instances in the TLAS (those with geometry and an invertible matrix)
+    double blasMilliseconds = 0, refitMilliseconds = 0, tlasMilliseconds = 0;
+};
+
+class SceneBvh
+{
+public:
+    explicit SceneBvh(SceneBvhOptions options = {});
+
+    SceneBvhReport build(const RenderScene& scene);
+    /// Brings the trees up to date with `scene` after the changes named by `changes`
+    /// (RenderChange bits); bits other than geometry and instances change nothing here.
+    SceneBvhReport update(const RenderScene& scene, unsigned changes);
+
+    /// The nearest hit in (ray.tMin, min(ray.tMax, hit.t)); `hit` is updated only when found.
+    bool intersectClosest(const BvhRay& ray, SceneBvhHit& hit) const;
+    /// Whether anything lies in (ray.tMin, ray.tMax): shadow rays.
+    bool intersectAny(const BvhRay& ray) const;
+
+    const Bvh& tlas() const { return tlas_; }
+    /// By mesh index; entries of meshes no instance uses are not built.
+    const std::vector<SceneBlas>& blases() const { return blases_; }
+    std::size_t builtBlasCount() const;
+    /// TLAS leaves hold indices into this list: the instance each entry stands for.
+    std::span<const std::uint32_t> tlasInstances() const { return entryInstance_; }
+
+private:
+    struct Entry
+    {
+        glm::mat4 toObject;  ///< inverse of the world matrix (computed in double)
+        glm::mat3 toNormal;  ///< transpose of toObject's linear part
+        std::uint32_t instance, mesh;
+    };
+
+    /// The object-space triangles of one mesh, as a BLAS without its tree.
+    SceneBlas extract(const RenderScene& scene, std::uint32_t mesh) const;
+    void buildBlas(SceneBlas& blas, SceneBvhReport& report) const;
+    void syncBlases(const RenderScene& scene, bool geometryChanged, SceneBvhReport& report);
+    void buildTlas(const RenderScene& scene, SceneBvhReport& report);
+    template <bool AnyHit>
+    bool traverse(const BvhRay& ray, SceneBvhHit& hit) const;
+
+    SceneBvhOptions options_;
+    std::vector<SceneBlas> blases_;
+    Bvh tlas_;
+    std::vector<Entry> entries_;
+    std::vector<std::uint32_t> entryInstance_;
+};
+
+} // namespace lucent
