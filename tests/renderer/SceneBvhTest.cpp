@@ -332,7 +332,7 @@ void pose(SkinnedScene& s, float time)
     RenderSceneBuilder::refresh(s.file.scene, s.scene, RenderChangeGeometry | RenderChangeInstances, &p);
 }
 
-const char* kSkinned[] = {"cesium-man/CesiumMan.glb", "fox/Fox.glb"};
+const char* kSkinned[] = {"cesium-man/CesiumMan.glb", "fox/Fox.glb", "littlest-tokyo/LittlestTokyo.glb"};
 
 } // namespace
 
@@ -571,8 +571,10 @@ private slots:
             qInfo("%s: %zu skinned copies refitted in %.3f ms (rebuilt: %.2f ms), %zu kept, TLAS %.3f ms", file,
                   report.blasRefitted, report.refitMilliseconds, rebuilt.blasMilliseconds, report.blasKept,
                   report.tlasMilliseconds);
-            QCOMPARE(report.blasRefitted, s.scene.nodeMeshes.size());
+            // Copies the pose moved are refitted, the others kept as they were; nothing rebuilt.
+            QVERIFY(report.blasRefitted >= 1);
             QCOMPARE(report.blasBuilt, std::size_t(0));
+            QCOMPARE(report.blasRefitted + report.blasKept, bvh.builtBlasCount());
             for (const auto& [node, mesh] : s.scene.nodeMeshes)
                 QVERIFY(checkTight(bvh.blases()[mesh].bvh, bvh.blases()[mesh].triangles).isEmpty());
             checkScene(file, bvh, s.scene, 3000, 70);
@@ -627,6 +629,32 @@ private slots:
         }
         QCOMPARE(glGetError(), GLenum(GL_NO_ERROR));
 
+        // A large deforming mesh, for the timings.
+        RenderScene big;
+        const std::uint32_t sphere = addMesh(big, closedSphere(6, glm::vec3(0.0f), 1.0f), 1);
+        big.nodeMeshes[1] = sphere;
+        big.instances.push_back({glm::mat4(1.0f), sphere, 1});
+        SceneBvh bigBvh;
+        const double buildMs = bigBvh.build(big).blasMilliseconds;
+        GpuRefitTree bigTree = BvhRefitPass::upload(bigBvh.blases()[sphere].bvh, bigBvh.blases()[sphere].triangleVertices);
+        double cpuMs = 0, gpuMs = 0;
+        for (std::uint32_t frame = 0; frame < 3; ++frame) {
+            deformMesh(big, sphere, 0.01f, 200 + frame);
+            cpuMs += bigBvh.update(big, RenderChangeGeometry).refitMilliseconds;
+            gl::Buffer vertices;
+            vertices.upload(big.vertices);
+            glFinish();
+            const auto start = std::chrono::steady_clock::now();
+            pass->refit(bigTree, vertices.id(), int(big.vertices.size()), int(sizeof(RenderVertex) / sizeof(float)));
+            glFinish();
+            gpuMs += msSince(start);
+            const Bvh& want = bigBvh.blases()[sphere].bvh;
+            const QString wrong = compareNodes(BvhRefitPass::download(bigTree), {want.nodes.data(), want.nodes.size()});
+            QVERIFY2(wrong.isEmpty(), qPrintable(QStringLiteral("large mesh frame %1: %2").arg(frame).arg(wrong)));
+        }
+        qInfo("%zu-triangle mesh: build %.1f ms, refit per frame: CPU %.3f ms, GPU %.3f ms",
+              bigBvh.blases()[sphere].triangles.size(), buildMs, cpuMs / 3, gpuMs / 3);
+
         // Skinned shared scenes through an animation, with timings.
         for (const char* file : kSkinned) {
             SkinnedScene s = loadPosed(QStringLiteral(LUCENT_SCENES_DIR "/") + file);
@@ -643,7 +671,7 @@ private slots:
             for (int frame = 1; frame <= frames; ++frame) {
                 pose(s, 0.1f * float(frame));
                 const SceneBvhReport report = cpu.update(s.scene, RenderChangeGeometry);
-                QCOMPARE(report.blasRefitted, gpuTrees.size());
+                QCOMPARE(report.blasBuilt, std::size_t(0));
                 cpuMs += report.refitMilliseconds;
                 gl::Buffer vertices;
                 vertices.upload(s.scene.vertices);
