@@ -229,6 +229,16 @@ void MainWindow::createMenus()
         view->addAction(toggle);
     }
     view->addSeparator();
+    // The fly camera slides along walls instead of passing through them (remembered).
+    QAction* collision = view->addAction(tr("Camera &Collision"));
+    collision->setObjectName(QStringLiteral("cameraCollision"));
+    collision->setCheckable(true);
+    collision->setChecked(QSettings().value(QStringLiteral("viewport/cameraCollision"), true).toBool());
+    m_viewport->setCameraCollision(collision->isChecked());
+    connect(collision, &QAction::toggled, this, [this](bool on) {
+        m_viewport->setCameraCollision(on);
+        QSettings().setValue(QStringLiteral("viewport/cameraCollision"), on);
+    });
     view->addAction(m_resetLayout);
 
     m_animationMenu = menuBar()->addMenu(tr("&Animation"));
@@ -241,7 +251,8 @@ void MainWindow::createMenus()
             this, tr("Viewport Controls"),
             tr("<p><b>Select:</b> left click. <b>Frame selection:</b> F.</p>"
                "<p><b>Fly:</b> hold the right mouse button and move the mouse; W/A/S/D move, "
-               "Space rises, C sinks, Shift is faster, the wheel changes the speed.</p>"
+               "Space rises, C sinks, Shift is faster, the wheel changes the speed; with View &gt; "
+               "Camera Collision the camera slides along walls.</p>"
                "<p><b>Orbit:</b> middle drag or Alt + left drag. <b>Dolly:</b> mouse wheel.</p>"
                "<p><b>Gizmo:</b> W translate, E rotate, R scale; drag a handle.</p>"
                "<p><b>Animation:</b> P plays or pauses, Shift+P rewinds.</p>"));

@@ -9,6 +9,8 @@ add_library(lucent_renderer STATIC
   bvh/BinnedSahBuilder.cpp bvh/BvhBuilder.cpp bvh/BvhBuildTree.cpp bvh/BvhReinsertionOptimizer.cpp bvh/BvhTraversal.cpp bvh/RadixSort.cpp
   bvh/SweepSahBuilder.cpp bvh/TrianglePreSplitter.cpp)
 add_library(lucent::renderer ALIAS lucent_renderer)
+# Sphere collision for the fly camera, over the scene BVH.
+target_sources(lucent_renderer PRIVATE bvh/SceneCollider.cpp)
 # Scene BVH (a BLAS per mesh, a TLAS over instances), the CPU refit and the GL compute refit.
 target_sources(lucent_renderer PRIVATE bvh/BvhRefit.cpp bvh/SceneBvh.cpp passes/BvhRefitPass.cpp)
 # The CPU traversal's 4-wide layout (SSE2), collapsed from the binary tree.

@@ -132,8 +132,11 @@ bool CameraController::advance(float seconds)
         move -= up;
     if (glm::dot(move, move) < 1e-12f || seconds <= 0.0f)
         return false;
-    m_position += glm::normalize(move) * m_speed * (m_fast ? kFastFactor : 1.0f) * seconds;
-    return true;
+    const glm::vec3 delta = glm::normalize(move) * m_speed * (m_fast ? kFastFactor : 1.0f) * seconds;
+    const glm::vec3 to = m_moveFilter ? m_moveFilter(m_position, delta) : m_position + delta;
+    const bool moved = to != m_position;
+    m_position = to;
+    return moved;
 }
 
 void CameraController::scaleMoveSpeed(float factor)

@@ -9,6 +9,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <array>
+#include <functional>
 
 namespace lucent {
 
@@ -52,6 +53,9 @@ public:
     float moveSpeed() const { return m_speed; }
     /// Multiplies the fly speed (the wheel does this while flying).
     void scaleMoveSpeed(float factor);
+    /// Where a fly move from `from` by `delta` really ends (camera collision); none: it all goes.
+    using MoveFilter = std::function<glm::vec3(const glm::vec3& from, const glm::vec3& delta)>;
+    void setMoveFilter(MoveFilter filter) { m_moveFilter = std::move(filter); }
 
 private:
     glm::quat orientation() const;
@@ -67,6 +71,7 @@ private:
     std::array<bool, DirectionCount> m_held{};
     bool m_fast = false;
     RenderCamera m_lens; ///< projection parameters; its view is ignored
+    MoveFilter m_moveFilter;
 };
 
 } // namespace lucent

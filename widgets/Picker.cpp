@@ -1,5 +1,7 @@
 #include "Picker.h"
 
+#include "bvh/SceneBvh.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -86,6 +88,18 @@ PickHit Picker::pick(const RenderScene& scene, const Ray& ray)
         }
     }
     return best;
+}
+
+PickHit Picker::pick(const SceneBvh& bvh, const RenderScene& scene, const Ray& ray)
+{
+    SceneBvhHit hit;
+    if (!bvh.intersectClosest(BvhRay{ray.origin, ray.direction, 0.0f, INFINITY}, hit) ||
+        hit.instance >= scene.instances.size())
+        return {};
+    PickHit out;
+    out.node = scene.instances[hit.instance].node;
+    out.distance = hit.t;
+    return out;
 }
 
 } // namespace lucent

@@ -10,6 +10,8 @@
 
 namespace lucent {
 
+class SceneBvh;
+
 struct PickHit
 {
     std::uint64_t node = 0; ///< 0: nothing hit
@@ -20,8 +22,11 @@ struct PickHit
 class Picker
 {
 public:
-    /// Nearest triangle along the ray (either side faces count: a click selects what it shows).
+    /// Nearest triangle along the ray (either side faces count: a click selects what it shows),
+    /// every triangle tested: the reference the BVH pick is held to.
     static PickHit pick(const RenderScene& scene, const Ray& ray);
+    /// The same through the scene's BVH (built from `scene`).
+    static PickHit pick(const SceneBvh& bvh, const RenderScene& scene, const Ray& ray);
 };
 
 } // namespace lucent

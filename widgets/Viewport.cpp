@@ -3,6 +3,8 @@
 #include "Aabb.h"
 #include "Picker.h"
 #include "Renderer.h"
+#include "bvh/SceneBvh.h"
+#include "bvh/SceneCollider.h"
 #include "ShaderRoot.h"
 #include "document/RenderSceneBuilder.h"
 
@@ -29,6 +31,12 @@ Viewport::Viewport(Document* document, QWidget* parent)
     connect(document, &Document::changed, this, &Viewport::onDocumentChanged);
     connect(document, &Document::sceneReset, this, &Viewport::onSceneReset);
     connect(document, &Document::selectionChanged, this, [this] { update(); });
+    m_camera.setMoveFilter([this](const glm::vec3& from, const glm::vec3& delta) {
+        if (!m_cameraCollision)
+            return from + delta;
+        const SceneBvh& bvh = sceneBvh();
+        return SceneCollider(bvh, renderScene()).moveSphere(from, delta, collisionRadius());
+    });
 }
 
 Viewport::~Viewport()
@@ -51,6 +59,7 @@ void Viewport::onDocumentChanged(ChangeFlags what)
     if ((changes & RenderChangeInstances) && RenderSceneBuilder::deforms(m_document->scene()))
         changes |= RenderChangeGeometry;
     m_pendingChanges |= changes;
+    m_bvhChanges |= changes;
     m_cpuScene.reset();
     update();
 }
@@ -62,6 +71,7 @@ void Viewport::onSceneReset()
     if (m_renderer)
         m_renderer->settings() = m_document->scene().editor.render; // as saved with the file
     m_cameraNeedsReset = true;
+    m_sceneBvh.reset(); // another scene: built afresh on the next pick or fly step
     update();
 }
 
@@ -111,7 +121,8 @@ void Viewport::ensureCamera()
     else if (!RenderSceneBuilder::sceneCamera(m_document->scene(), std::string(), &camera))
         camera = RenderSceneBuilder::framingCamera(rs);
     Aabb bounds = Aabb::ofScene(rs);
-    m_camera.setCamera(camera, bounds.valid() ? bounds.radius() : 1.0f);
+    m_sceneRadius = bounds.valid() ? bounds.radius() : 1.0f;
+    m_camera.setCamera(camera, m_sceneRadius);
 }
 
 CameraController& Viewport::cameraController()
@@ -165,11 +176,34 @@ void Viewport::frameSelection()
     update();
 }
 
-// ---- picking ---------------------------------------------------------------------------------
+// ---- picking and collision -------------------------------------------------------------------
+
+const SceneBvh& Viewport::sceneBvh()
+{
+    const RenderScene& rs = renderScene();
+    // Medium quality: a click or the first fly step waits for the build; ray speed hardly
+    // matters for one ray per click.
+    if (!m_sceneBvh || m_bvhScene != &rs) {
+        m_sceneBvh = std::make_unique<SceneBvh>(SceneBvhOptions{BvhQuality::Medium});
+        m_sceneBvh->build(rs);
+        m_bvhScene = &rs;
+    } else if (m_bvhChanges) {
+        m_sceneBvh->update(rs, m_bvhChanges);
+    }
+    m_bvhChanges = 0;
+    return *m_sceneBvh;
+}
+
+float Viewport::collisionRadius() const
+{
+    return std::max(1.5f * m_camera.camera().znear, 0.005f * m_sceneRadius);
+}
 
 NodeId Viewport::pickAt(QPointF pixel)
 {
-    PickHit hit = Picker::pick(renderScene(), projection().ray(pixel));
+    const ScreenProjection view = projection();
+    const SceneBvh& bvh = sceneBvh();
+    PickHit hit = Picker::pick(bvh, renderScene(), view.ray(pixel));
     m_document->setSelectedNode(hit.node);
     return hit.node;
 }

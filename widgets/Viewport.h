@@ -23,6 +23,7 @@
 namespace lucent {
 
 class Renderer;
+class SceneBvh;
 
 class Viewport : public QOpenGLWidget
 {
@@ -44,6 +45,15 @@ public:
 
     /// Selects what is under a widget pixel (nothing hit: clears the selection).
     NodeId pickAt(QPointF pixel);
+    /// Ray queries over renderScene(): built on first use, then kept up to date (only the TLAS
+    /// rebuilt when instances move, deformed meshes refitted).
+    const SceneBvh& sceneBvh();
+    /// Fly-camera collision: the camera is a sphere that slides along what it meets.
+    void setCameraCollision(bool on) { m_cameraCollision = on; }
+    bool cameraCollision() const { return m_cameraCollision; }
+    /// The collision sphere's radius: a little beyond the near plane (no wall is clipped), at
+    /// least 0.5% of the scene's radius.
+    float collisionRadius() const;
     /// Frames the selection, or the whole scene when nothing is selected.
     void frameSelection();
 
@@ -87,6 +97,12 @@ private:
     unsigned m_pendingChanges = 0;         ///< RenderChange bits not yet uploaded
     std::optional<RenderScene> m_cpuScene; ///< only while there is no renderer
     bool m_cameraNeedsReset = true;
+
+    std::unique_ptr<SceneBvh> m_sceneBvh;
+    const RenderScene* m_bvhScene = nullptr; ///< the RenderScene m_sceneBvh was built from
+    unsigned m_bvhChanges = 0;               ///< RenderChange bits since its last update
+    bool m_cameraCollision = true;
+    float m_sceneRadius = 1.0f;
 
     CameraController m_camera;
     Gizmo m_gizmo;

@@ -17,6 +17,8 @@
 #include "TestScenes.h"
 #include "Viewport.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -393,6 +395,40 @@ private slots:
         m_window->viewport()->grabFramebuffer();
         QCOMPARE(int(m_window->viewport()->renderScene().textures.size()), int(scene.textures.size()));
         QVERIFY(m_window->viewport()->renderScene().textures[0].data != nullptr);
+    }
+
+    void flyCameraSlidesAlongWallsWithCollision()
+    {
+        // In the default room: flying forward and left from its middle ends in the back-left
+        // corner, a collision radius off both walls (inner faces at x = -4 and z = -4); with
+        // collision off the camera leaves the room.
+        Viewport* vp = m_window->viewport();
+        auto* toggle = m_window->findChild<QAction*>("cameraCollision");
+        QVERIFY(toggle && toggle->isCheckable());
+        toggle->setChecked(true);
+        auto fly = [&] {
+            CameraController& cam = vp->cameraController();
+            RenderCamera start = cam.camera();
+            start.view = glm::lookAt(glm::vec3(-2, 3, 0), glm::vec3(-2, 3, -1), glm::vec3(0, 1, 0));
+            cam.setCamera(start, 6.0f);
+            cam.setHeld(CameraController::Forward, true);
+            cam.setHeld(CameraController::Left, true);
+            for (int i = 0; i < 200; ++i)
+                cam.advance(0.05f);
+            cam.releaseAll();
+            return cam.position();
+        };
+        const glm::vec3 stopped = fly();
+        const float r = vp->collisionRadius();
+        QVERIFY2(std::abs(stopped.x - (-4.0f + r)) < 1e-3f && std::abs(stopped.z - (-4.0f + r)) < 1e-3f,
+                 qPrintable(QString("%1 %2 (radius %3)").arg(stopped.x).arg(stopped.z).arg(r)));
+        QVERIFY2(std::abs(stopped.y - 3.0f) < 1e-4f, qPrintable(QString::number(stopped.y)));
+        toggle->setChecked(false);
+        QVERIFY(!vp->cameraCollision());
+        const glm::vec3 free = fly();
+        QVERIFY(free.x < -5.0f && free.z < -5.0f);
+        toggle->setChecked(true);
+        QVERIFY(QSettings().value("viewport/cameraCollision").toBool());
     }
 
     void specularGlossinessRoughnessDerivedInTheBackground()

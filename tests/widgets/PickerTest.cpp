@@ -4,6 +4,8 @@
 #include "Aabb.h"
 #include "ScreenProjection.h"
 #include "TestScenes.h"
+#include "bvh/SceneBvh.h"
+#include "document/DefaultScene.h"
 #include "document/MeshShapes.h"
 #include "document/RenderSceneBuilder.h"
 
@@ -48,6 +50,39 @@ private slots:
         QCOMPARE(hit.node, far);
         hit = Picker::pick(rs, Ray{{0, 5, 0}, {0, 0, -1}});
         QVERIFY(!hit.hit());
+    }
+
+    void bvhPickAgreesWithTestingEveryTriangle()
+    {
+        // The editor picks through the scene BVH; this loop is the reference: the same node at
+        // the same distance for rays from all around the default scene (walls, boxes, rotated
+        // and scaled nodes) and from inside it.
+        const Scene s = makeDefaultScene();
+        const RenderScene rs = RenderSceneBuilder::build(s);
+        SceneBvh bvh(SceneBvhOptions{BvhQuality::Medium});
+        bvh.build(rs);
+        const Aabb box = Aabb::ofScene(rs);
+        std::uint32_t seed = 12345;
+        auto next = [&] {
+            seed = seed * 1664525u + 1013904223u;
+            return float(seed >> 8) / float(1u << 24);
+        };
+        int hits = 0;
+        for (int i = 0; i < 3000; ++i) {
+            const glm::vec3 from = box.center() + (glm::vec3(next(), next(), next()) * 2.0f - 1.0f) * box.radius() * 1.5f;
+            const glm::vec3 to = box.center() + (glm::vec3(next(), next(), next()) * 2.0f - 1.0f) * box.radius() * 0.5f;
+            const Ray ray{from, glm::normalize(to - from)};
+            const PickHit slow = Picker::pick(rs, ray), fast = Picker::pick(bvh, rs, ray);
+            QCOMPARE(fast.hit(), slow.hit());
+            if (!slow.hit())
+                continue;
+            ++hits;
+            QVERIFY(std::abs(fast.distance - slow.distance) <= 1e-4f * std::max(1.0f, slow.distance));
+            // Coplanar faces of two nodes (a box standing on the floor) tie up to rounding.
+            if (std::abs(fast.distance - slow.distance) > 1e-5f * std::max(1.0f, slow.distance))
+                QCOMPARE(fast.node, slow.node);
+        }
+        QVERIFY(hits > 1000);
     }
 
     void scaledAndChildInstances()
