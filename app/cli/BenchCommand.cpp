@@ -1,5 +1,6 @@
 #include "BenchCommand.h"
 
+#include "BvhStatsCommand.h"
 #include "SceneArgument.h"
 #include "document/DefaultScene.h"
 #include "document/RenderSceneBuilder.h"
@@ -93,7 +94,8 @@ double mib(long long bytes) { return double(bytes) / (1024.0 * 1024.0); }
 
 int usageError(const char* message)
 {
-    std::fprintf(stderr, "lucent bench: %s\nusage: lucent bench load [SCENE] [--repeat N] [--json]\n", message);
+    std::fprintf(stderr, "lucent bench: %s\nusage: lucent bench load [SCENE] [--repeat N] [--json]\n"
+                         "       lucent bench bvh [SCENE] [--quality fast|medium|high] [--json]\n", message);
     return 2;
 }
 
@@ -101,8 +103,10 @@ int usageError(const char* message)
 
 int runBenchCommand(const std::vector<std::string>& args)
 {
+    if (!args.empty() && args[0] == "bvh")
+        return runBvhStatsCommand(args);
     if (args.empty() || args[0] != "load")
-        return usageError("the only benchmark is `load`");
+        return usageError("the benchmarks are `load` and `bvh`");
     std::string path;
     int repeat = 1;
     bool json = false;

@@ -22,6 +22,7 @@ void printUsage()
               "                                    posed by animation N at a time\n"
               "  lucent info SCENE [--json]        print what the scene holds\n"
               "  lucent bench load [SCENE] [--repeat N] [--json]\n"
+              "  lucent bench bvh [SCENE] [--quality fast|medium|high] [--json]\n"
               "                                    time a load (import, image decoding, render\n"
               "                                    input) and report peak memory against the\n"
               "                                    decoded data size\n"

@@ -116,6 +116,34 @@ private slots:
         QVERIFY(QFileInfo::exists(dir.filePath("a.exr")));
     }
 
+    void benchBvhReportsEveryTree()
+    {
+        // The built-in scene: one BLAS per mesh in use, one TLAS leaf per instance, each tree
+        // with its statistics; the BLAS triangles add up to the scene's (no mesh is instanced).
+        Run r = lucent({"bench", "bvh", "--quality", "medium", "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["quality"].toString(), QStringLiteral("medium"));
+        const QJsonArray blas = o["blas"].toArray();
+        QCOMPARE(qint64(blas.size()), o["blasCount"].toInteger());
+        QVERIFY(blas.size() >= 5);
+        qint64 triangles = 0;
+        for (const QJsonValue& v : blas) {
+            const QJsonObject b = v.toObject();
+            QVERIFY(b["sah"].toDouble() > 0.0 && b["nodes"].toInteger() >= 1 && b["epo"].toDouble() >= 0.0);
+            QVERIFY(b["bytesPerTriangle"].toDouble() > 0.0 && b["buildMs"].toDouble() >= 0.0);
+            QCOMPARE(b["traversalStack"].toInt(), b["maxDepth"].toInt());
+            triangles += b["triangles"].toInteger();
+        }
+        QCOMPARE(triangles, o["blasTriangles"].toInteger());
+        Run load = lucent({"bench", "load", "--json"}); // the same scene's triangles, counted there
+        QCOMPARE(triangles, QJsonDocument::fromJson(load.out).object()["triangles"].toInteger());
+        QCOMPARE(o["tlas"].toObject()["instances"].toInteger(), qint64(blas.size()));
+        QCOMPARE(lucent({"bench", "bvh", "--quality", "best"}).code, 2);
+        Run text = lucent({"bench", "bvh"});
+        QVERIFY(text.out.contains("SAH cost") && text.out.contains("C_t = 1"));
+    }
+
     void editorWithoutADisplaySaysWhatToDo()
     {
         // Not Qt's plugin abort: a clear message naming the headless command, exit status 2.
