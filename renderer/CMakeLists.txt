@@ -13,7 +13,7 @@ add_library(lucent::renderer ALIAS lucent_renderer)
 target_sources(lucent_renderer PRIVATE bvh/SceneCollider.cpp)
 # Scene BVH (a BLAS per mesh, a TLAS over instances), the CPU refit and the GL compute refit.
 target_sources(lucent_renderer PRIVATE bvh/BvhRefit.cpp bvh/SceneBvh.cpp passes/BvhRefitPass.cpp)
-# The CPU traversal's 4-wide layout (SSE2), collapsed from the binary tree.
+# The CPU traversal's wide layout (4-wide SSE2, 8-wide AVX2), collapsed from the binary tree.
 target_sources(lucent_renderer PRIVATE bvh/WideBvhBuilder.cpp bvh/WideBvhTraversal.cpp)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scene
                                                   ${PROJECT_SOURCE_DIR}/shaders/shared)

@@ -1,8 +1,10 @@
 #pragma once
-// A 4-wide BVH for CPU ray queries, collapsed from a binary Bvh: one SSE slab test covers four
-// child boxes, and leaves hold their triangles' vertices in groups of four, so one SSE watertight
-// test covers four triangles without going through the reference list. SSE2 only, which every
-// x86-64 CPU has, so a packaged build runs anywhere. The binary Bvh stays the GPU's layout.
+// A wide BVH for CPU ray queries, collapsed from a binary Bvh: one SIMD slab test covers a node's
+// four (SSE2) or eight (AVX2) child boxes, and leaves hold their triangles' vertices in groups of
+// four, so one SSE watertight test covers four triangles without going through the reference
+// list. SSE2 is in every x86-64 CPU; the 8-wide code is compiled for AVX2 on its own and chosen at
+// run time where the CPU has it, so a packaged build runs anywhere. The binary Bvh stays the
+// GPU's layout.
 
 #include "Bvh.h"
 #include "BvhTraversal.h"
@@ -13,17 +15,17 @@
 
 namespace lucent {
 
-/// Four children's boxes in structure-of-arrays order, 128 bytes (two cache lines).
+/// N children's boxes in structure-of-arrays order, on cache lines of their own.
+template <int N>
 struct alignas(64) WideBvhNode
 {
     /// bounds[axis][lane] is the minimum, bounds[3 + axis][lane] the maximum. An empty lane has
     /// min +inf and max -inf, which no ray enters.
-    float bounds[6][4];
+    float bounds[6][N];
     /// Interior child: its node index. Leaf: kLeafBit | first group << kGroupShift | group count.
-    std::uint32_t child[4];
-    std::uint32_t unused[4];
+    std::uint32_t child[N];
 };
-static_assert(sizeof(WideBvhNode) == 128);
+static_assert(sizeof(WideBvhNode<4>) == 128 && sizeof(WideBvhNode<8>) == 256);
 
 /// Four triangles, v[vertex * 3 + axis][lane]: the watertight test reads the coordinates of the
 /// ray's permuted axes as whole vectors. Lanes past a leaf's last triangle are NaN (never hit).
@@ -42,16 +44,25 @@ struct WideBvh
     /// more than kMaxDepth, the traversal stack's bound).
     static constexpr std::uint32_t kMaxDepth = Bvh::maxDepth + 8;
     std::uint32_t depth = 0;
-    /// nodes[0] is the root; empty when the binary tree holds no triangles.
-    std::vector<WideBvhNode, CacheLineAllocator<WideBvhNode>> nodes;
+    /// 4 or 8: which of the node arrays is in use. nodes4[0] or nodes8[0] is the root; both are
+    /// empty when the binary tree holds no triangles.
+    int width = 4;
+    std::vector<WideBvhNode<4>, CacheLineAllocator<WideBvhNode<4>>> nodes4;
+    std::vector<WideBvhNode<8>, CacheLineAllocator<WideBvhNode<8>>> nodes8;
+    std::size_t nodeCount() const { return width == 8 ? nodes8.size() : nodes4.size(); }
     std::vector<WideTriangleGroup, CacheLineAllocator<WideTriangleGroup>> groups;
     /// triangle[group * 4 + lane]: the input index of that lane's triangle (BvhHit::triangle).
     std::vector<std::uint32_t> triangle;
 };
 
-/// Collapses `bvh` (built over `triangles`) into 4-wide nodes: each node takes its binary node's
-/// two children and keeps opening the interior child of largest surface area until it has four.
-WideBvh buildWideBvh(const Bvh& bvh, std::span<const BvhTriangle> triangles);
+/// The widest layout this CPU traverses: 8 where it has AVX2, else 4.
+int wideBvhNativeWidth();
+
+/// Collapses `bvh` (built over `triangles`) into `width`-wide nodes (0: wideBvhNativeWidth()):
+/// each node takes its binary node's two children and keeps opening the interior child of
+/// largest surface area until it has `width`. A subtree of at most 8 references becomes one leaf.
+/// Width 8 on a CPU without AVX2 throws std::invalid_argument.
+WideBvh buildWideBvh(const Bvh& bvh, std::span<const BvhTriangle> triangles, int width = 0);
 
 /// As the binary tree's intersectClosest and intersectAny, with the same watertight test, so the
 /// hits are those of intersectBruteForce up to ties (see BvhTraversal.h).

@@ -15,12 +15,15 @@ double halfArea(const shared::GpuBvhNode& n)
     return x * y + y * z + z * x;
 }
 
+template <int N>
 class WideBvhCollapser
 {
 public:
-    WideBvhCollapser(const Bvh& bvh, std::span<const BvhTriangle> triangles, WideBvh& out)
-        : bvh_(bvh), triangles_(triangles), out_(out)
+    WideBvhCollapser(const Bvh& bvh, std::span<const BvhTriangle> triangles, WideBvh& out,
+                     std::vector<WideBvhNode<N>, CacheLineAllocator<WideBvhNode<N>>>& nodes)
+        : bvh_(bvh), triangles_(triangles), out_(out), nodes_(nodes), subtreeRefs_(bvh.nodes.size(), 0)
     {
+        countRefs(0);
     }
 
     /// A wide node for the binary node `index` (a leaf becomes a node with one leaf child, so the
@@ -30,7 +33,7 @@ public:
         out_.depth = std::max(out_.depth, depth);
         const std::uint32_t self = newNode();
         const shared::GpuBvhNode& n = bvh_.nodes[index];
-        std::uint32_t children[4];
+        std::uint32_t children[N];
         int count = 0;
         if (n.triangleCount > 0) {
             children[count++] = index;
@@ -38,13 +41,13 @@ public:
             children[count++] = n.firstChildOrTriangle;
             children[count++] = n.firstChildOrTriangle + 1;
         }
-        // Open the largest interior child until four: big boxes are the ones rays enter most.
-        while (count < 4) {
+        // Open the largest interior child until N: big boxes are the ones rays enter most.
+        while (count < N) {
             int best = -1;
             double bestArea = -1.0;
             for (int i = 0; i < count; ++i) {
                 const shared::GpuBvhNode& c = bvh_.nodes[children[i]];
-                if (c.triangleCount == 0 && halfArea(c) > bestArea) {
+                if (!isLeaf(children[i]) && halfArea(c) > bestArea) {
                     best = i;
                     bestArea = halfArea(c);
                 }
@@ -58,33 +61,70 @@ public:
         for (int i = 0; i < count; ++i) {
             const shared::GpuBvhNode& c = bvh_.nodes[children[i]];
             setBox(self, i, c.min, c.max);
-            const std::uint32_t ref =
-                c.triangleCount > 0
-                    ? leaf(std::span(bvh_.triangleRefs).subspan(c.firstChildOrTriangle, c.triangleCount), c, depth + 1)
-                    : node(children[i], depth + 1);
-            out_.nodes[self].child[i] = ref; // by index: the recursion may have moved the array
+            std::uint32_t ref;
+            if (c.triangleCount > 0) {
+                ref = leaf(std::span(bvh_.triangleRefs).subspan(c.firstChildOrTriangle, c.triangleCount), c, depth + 1);
+            } else if (isLeaf(children[i])) {
+                std::vector<std::uint32_t> refs;
+                gatherRefs(children[i], refs);
+                std::sort(refs.begin(), refs.end()); // pre-split copies of one triangle once
+                refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
+                ref = leaf(refs, c, depth + 1);
+            } else {
+                ref = node(children[i], depth + 1);
+            }
+            nodes_[self].child[i] = ref; // by index: the recursion may have moved the array
         }
         return self;
     }
 
 private:
+    /// A subtree with no more references than two groups tests as one leaf: a triangle test or
+    /// two instead of a node and several mostly empty groups (the binary builder's leaves hold
+    /// 1 to 8 triangles, most of them few).
+    static constexpr std::uint32_t kMergeRefs = 8;
+
+    bool isLeaf(std::uint32_t index) const
+    {
+        return bvh_.nodes[index].triangleCount > 0 || subtreeRefs_[index] <= kMergeRefs;
+    }
+
+    std::uint32_t countRefs(std::uint32_t index)
+    {
+        const shared::GpuBvhNode& n = bvh_.nodes[index];
+        const std::uint32_t c = n.firstChildOrTriangle;
+        return subtreeRefs_[index] = n.triangleCount > 0 ? n.triangleCount : countRefs(c) + countRefs(c + 1);
+    }
+
+    void gatherRefs(std::uint32_t index, std::vector<std::uint32_t>& refs) const
+    {
+        const shared::GpuBvhNode& n = bvh_.nodes[index];
+        if (n.triangleCount > 0) {
+            refs.insert(refs.end(), bvh_.triangleRefs.begin() + n.firstChildOrTriangle,
+                        bvh_.triangleRefs.begin() + n.firstChildOrTriangle + n.triangleCount);
+            return;
+        }
+        gatherRefs(n.firstChildOrTriangle, refs);
+        gatherRefs(n.firstChildOrTriangle + 1, refs);
+    }
+
     std::uint32_t newNode()
     {
-        WideBvhNode n{};
-        for (int lane = 0; lane < 4; ++lane)
+        WideBvhNode<N> n{};
+        for (int lane = 0; lane < N; ++lane)
             for (int axis = 0; axis < 3; ++axis) {
                 n.bounds[axis][lane] = INFINITY;
                 n.bounds[3 + axis][lane] = -INFINITY;
             }
-        out_.nodes.push_back(n);
-        return std::uint32_t(out_.nodes.size() - 1);
+        nodes_.push_back(n);
+        return std::uint32_t(nodes_.size() - 1);
     }
 
     void setBox(std::uint32_t node, int lane, glm::vec3 min, glm::vec3 max)
     {
         for (int axis = 0; axis < 3; ++axis) {
-            out_.nodes[node].bounds[axis][lane] = min[axis];
-            out_.nodes[node].bounds[3 + axis][lane] = max[axis];
+            nodes_[node].bounds[axis][lane] = min[axis];
+            nodes_[node].bounds[3 + axis][lane] = max[axis];
         }
     }
 
@@ -96,12 +136,12 @@ private:
         if (groupCount > WideBvh::kMaxLeafGroups) {
             out_.depth = std::max(out_.depth, depth);
             const std::uint32_t self = newNode();
-            const std::size_t part = (groupCount + 3) / 4 * 4; // references per child, whole groups
-            for (int i = 0; i < 4 && std::size_t(i) * part < refs.size(); ++i) {
+            const std::size_t part = (groupCount + N - 1) / N * 4; // references per child, whole groups
+            for (int i = 0; i < N && std::size_t(i) * part < refs.size(); ++i) {
                 setBox(self, i, box.min, box.max);
                 const std::size_t begin = std::size_t(i) * part;
                 const std::uint32_t ref = leaf(refs.subspan(begin, std::min(part, refs.size() - begin)), box, depth + 1);
-                out_.nodes[self].child[i] = ref;
+                nodes_[self].child[i] = ref;
             }
             return self;
         }
@@ -130,20 +170,38 @@ private:
     const Bvh& bvh_;
     std::span<const BvhTriangle> triangles_;
     WideBvh& out_;
+    std::vector<WideBvhNode<N>, CacheLineAllocator<WideBvhNode<N>>>& nodes_;
+    std::vector<std::uint32_t> subtreeRefs_; ///< references under each binary node, copies counted
 };
 
 } // namespace
 
-WideBvh buildWideBvh(const Bvh& bvh, std::span<const BvhTriangle> triangles)
+int wideBvhNativeWidth()
+{
+    static const int width = __builtin_cpu_supports("avx2") ? 8 : 4;
+    return width;
+}
+
+WideBvh buildWideBvh(const Bvh& bvh, std::span<const BvhTriangle> triangles, int width)
 {
     WideBvh out;
+    out.width = width == 0 ? wideBvhNativeWidth() : width;
+    if (out.width != 4 && out.width != 8)
+        throw std::invalid_argument("buildWideBvh: width must be 4 or 8");
+    if (out.width > wideBvhNativeWidth())
+        throw std::invalid_argument("buildWideBvh: this CPU cannot traverse 8-wide nodes (no AVX2)");
     // An empty tree's root is interior with child index 0 (see buildBvh).
     if (bvh.nodes.empty() || (bvh.nodes[0].triangleCount == 0 && bvh.nodes[0].firstChildOrTriangle == 0))
         return out;
-    out.nodes.reserve(bvh.nodes.size() / 3 + 1);
     out.groups.reserve(bvh.triangleRefs.size() / 2 + 1);
     out.triangle.reserve(bvh.triangleRefs.size() * 2 + 4);
-    WideBvhCollapser(bvh, triangles, out).node(0, 0);
+    if (out.width == 8) {
+        out.nodes8.reserve(bvh.nodes.size() / 6 + 1);
+        WideBvhCollapser<8>(bvh, triangles, out, out.nodes8).node(0, 0);
+    } else {
+        out.nodes4.reserve(bvh.nodes.size() / 3 + 1);
+        WideBvhCollapser<4>(bvh, triangles, out, out.nodes4).node(0, 0);
+    }
     if (out.depth > WideBvh::kMaxDepth)
         throw std::length_error("buildWideBvh: leaves too large for the traversal stack");
     return out;

@@ -119,6 +119,12 @@ float tTolerance(const BvhRay& ray, float sceneSize)
     return 4e-6f * sceneSize / glm::length(ray.direction);
 }
 
+/// The wide layouts this CPU runs: 4 (SSE2) always, 8 where it has AVX2.
+std::vector<int> wideWidths()
+{
+    return wideBvhNativeWidth() == 8 ? std::vector<int>{4, 8} : std::vector<int>{4};
+}
+
 /// Both layouts behind one interface: the binary tree with its triangles, or the wide one.
 struct BinaryLayout
 {
@@ -216,20 +222,24 @@ void checkAllQualities(const char* label, std::span<const BvhTriangle> tris, std
         QVERIFY2(nearTies * 100 <= rays.size(), qPrintable(QStringLiteral("%1 %2: %3 near ties")
                                                                 .arg(label, name(q))
                                                                 .arg(nearTies)));
-        // The wide layout collapsed from this tree, against the same reference.
-        timer.restart();
-        const WideBvh wide = buildWideBvh(bvh, tris);
-        const double collapseMs = double(timer.nsecsElapsed()) / 1e6;
-        timer.restart();
-        std::size_t wideNearTies = 0;
-        QString wideWrong = compareRays(WideLayout{wide}, tris, rays, expected, wideNearTies);
-        qInfo("  %-6s wide: collapsed in %.1f ms, %zu nodes, %zu groups, rays checked in %.0f ms (%zu near ties)",
-              name(q), collapseMs, wide.nodes.size(), wide.groups.size(), double(timer.nsecsElapsed()) / 1e6,
-              wideNearTies);
-        QVERIFY2(wideNearTies * 100 <= rays.size(), qPrintable(QStringLiteral("%1 %2 wide: %3 near ties")
-                                                                    .arg(label, name(q))
-                                                                    .arg(wideNearTies)));
-        QVERIFY2(wideWrong.isEmpty(), qPrintable(QStringLiteral("%1 %2 wide: %3").arg(label, name(q), wideWrong)));
+        // The wide layouts collapsed from this tree, against the same reference.
+        for (int width : wideWidths()) {
+            timer.restart();
+            const WideBvh wide = buildWideBvh(bvh, tris, width);
+            const double collapseMs = double(timer.nsecsElapsed()) / 1e6;
+            timer.restart();
+            std::size_t wideNearTies = 0;
+            QString wideWrong = compareRays(WideLayout{wide}, tris, rays, expected, wideNearTies);
+            qInfo("  %-6s %d-wide: collapsed in %.1f ms, %zu nodes, %zu groups, rays checked in %.0f ms (%zu near ties)",
+                  name(q), width, collapseMs, wide.nodeCount(), wide.groups.size(), double(timer.nsecsElapsed()) / 1e6,
+                  wideNearTies);
+            QVERIFY2(wideNearTies * 100 <= rays.size(), qPrintable(QStringLiteral("%1 %2 %3-wide: %4 near ties")
+                                                                        .arg(label, name(q))
+                                                                        .arg(width)
+                                                                        .arg(wideNearTies)));
+            QVERIFY2(wideWrong.isEmpty(),
+                     qPrintable(QStringLiteral("%1 %2 %3-wide: %4").arg(label, name(q)).arg(width).arg(wideWrong)));
+        }
         QCOMPARE(report.inputTriangles, tris.size());
         std::size_t excluded = std::count_if(tris.begin(), tris.end(), [](const BvhTriangle& t) { return !finite(t); });
         QCOMPARE(report.excludedTriangles, excluded);
@@ -268,9 +278,11 @@ private slots:
             QVERIFY(!intersectAny(bvh, {}, ray));
             BvhRay nan{glm::vec3(NAN), glm::vec3(NAN)};
             QVERIFY(!intersectClosest(bvh, {}, nan, hit));
-            const WideBvh wide = buildWideBvh(bvh, {});
-            QVERIFY(!intersectClosest(wide, ray, hit));
-            QVERIFY(!intersectAny(wide, ray));
+            for (int width : wideWidths()) {
+                const WideBvh wide = buildWideBvh(bvh, {}, width);
+                QVERIFY(!intersectClosest(wide, ray, hit));
+                QVERIFY(!intersectAny(wide, ray));
+            }
         }
     }
 
@@ -289,15 +301,17 @@ private slots:
             QCOMPARE(hit.v, 0.5f);
             QVERIFY(!intersectAny(bvh, tris, {glm::vec3(0.25f, 0.5f, 2.0f), glm::vec3(0, 0, -1), 0.0f, 1.5f}));
             QVERIFY(!intersectAny(bvh, tris, {glm::vec3(0.75f, 0.5f, 2.0f), glm::vec3(0, 0, -1)}));
-            const WideBvh wide = buildWideBvh(bvh, tris);
-            BvhHit wideHit;
-            QVERIFY(intersectClosest(wide, {glm::vec3(0.25f, 0.5f, 2.0f), glm::vec3(0, 0, -1)}, wideHit));
-            QCOMPARE(wideHit.t, 2.0f);
-            QCOMPARE(wideHit.triangle, 0u);
-            QCOMPARE(wideHit.u, 0.25f);
-            QCOMPARE(wideHit.v, 0.5f);
-            QVERIFY(!intersectAny(wide, {glm::vec3(0.25f, 0.5f, 2.0f), glm::vec3(0, 0, -1), 0.0f, 1.5f}));
-            QVERIFY(!intersectAny(wide, {glm::vec3(0.75f, 0.5f, 2.0f), glm::vec3(0, 0, -1)}));
+            for (int width : wideWidths()) {
+                const WideBvh wide = buildWideBvh(bvh, tris, width);
+                BvhHit wideHit;
+                QVERIFY(intersectClosest(wide, {glm::vec3(0.25f, 0.5f, 2.0f), glm::vec3(0, 0, -1)}, wideHit));
+                QCOMPARE(wideHit.t, 2.0f);
+                QCOMPARE(wideHit.triangle, 0u);
+                QCOMPARE(wideHit.u, 0.25f);
+                QCOMPARE(wideHit.v, 0.5f);
+                QVERIFY(!intersectAny(wide, {glm::vec3(0.25f, 0.5f, 2.0f), glm::vec3(0, 0, -1), 0.0f, 1.5f}));
+                QVERIFY(!intersectAny(wide, {glm::vec3(0.75f, 0.5f, 2.0f), glm::vec3(0, 0, -1)}));
+            }
         }
         checkAllQualities("single triangle", tris, 100000);
     }
@@ -320,7 +334,8 @@ private slots:
         QVERIFY(none.triangleRefs.empty());
         BvhHit hit;
         QVERIFY(!intersectClosest(none, allBad, {glm::vec3(0.0f), glm::vec3(1.0f)}, hit));
-        QVERIFY(!intersectClosest(buildWideBvh(none, allBad), {glm::vec3(0.0f), glm::vec3(1.0f)}, hit));
+        for (int width : wideWidths())
+            QVERIFY(!intersectClosest(buildWideBvh(none, allBad, width), {glm::vec3(0.0f), glm::vec3(1.0f)}, hit));
     }
 
     void pathologicalMeshes_data()
@@ -369,7 +384,7 @@ private slots:
                 targets.insert(targets.end(), {t.v0, (t.v0 + t.v1) * 0.5f, t.v1 * 0.5f + t.v2 * 0.5f});
             for (BvhQuality q : kQualities) {
                 Bvh bvh = buildBvh(sphere, {q});
-                const WideBvh wide = buildWideBvh(bvh, sphere);
+                const WideBvh wide4 = buildWideBvh(bvh, sphere, 4), wideNative = buildWideBvh(bvh, sphere);
                 std::size_t leaks = 0;
                 for (const glm::vec3& target : targets) {
                     // From inside every ray must hit; from outside, aimed through the surface.
@@ -380,14 +395,16 @@ private slots:
                         BvhHit hit;
                         if (!intersectClosest(bvh, sphere, ray, hit) || !intersectAny(bvh, sphere, ray))
                             ++leaks;
-                        BvhHit wideHit;
-                        if (!intersectClosest(wide, ray, wideHit) || !intersectAny(wide, ray))
-                            ++leaks;
+                        for (const WideBvh* wide : {&wide4, &wideNative}) {
+                            BvhHit wideHit;
+                            if (!intersectClosest(*wide, ray, wideHit) || !intersectAny(*wide, ray))
+                                ++leaks;
+                        }
                     }
                 }
-                QVERIFY2(leaks == 0, qPrintable(QStringLiteral("%1 of %2 rays leaked (%3)")
+                QVERIFY2(leaks == 0, qPrintable(QStringLiteral("%1 of %2 tests leaked (%3)")
                                                     .arg(leaks)
-                                                    .arg(2 * targets.size())
+                                                    .arg(6 * targets.size())
                                                     .arg(name(q))));
             }
         }
