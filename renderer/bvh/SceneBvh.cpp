@@ -158,8 +158,10 @@ void SceneBvh::syncBlases(const RenderScene& scene, bool geometryChanged, SceneB
         nodeOfCopy[mesh] = node;
 
     std::vector<SceneBlas> old;
-    if (geometryChanged)
+    if (geometryChanged) {
         old = std::move(blases_);
+        blases_.clear();
+    }
     blases_.resize(meshCount);
     for (std::uint32_t m = 0; m < meshCount; ++m) {
         if (!used[m] || (!geometryChanged && blases_[m].built))

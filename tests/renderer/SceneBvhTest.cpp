@@ -99,9 +99,10 @@ QString compareWithInstances(const SceneBvh& bvh, const RenderScene& scene, std:
     std::size_t wrong = 0;
     nearTies = hits = 0;
     QString first;
+    const std::vector<glm::mat4> inverses = instanceInverses(scene);
     for (std::size_t i = 0; i < rays.size(); ++i) {
         const BvhRay& ray = rays[i];
-        const SceneBvhHit want = bruteForceInstances(bvh, scene, ray);
+        const SceneBvhHit want = bruteForceInstances(bvh, scene, inverses, ray);
         const float tolerance = tTolerance(ray, size);
         SceneBvhHit got;
         const bool hit = bvh.intersectClosest(ray, got);
@@ -427,6 +428,32 @@ private slots:
         checkScene("moved instances", bvh, scene, 3000, 22);
     }
 
+    void manyInstances()
+    {
+        // 20,000 instances of two small meshes scattered in a cube: the TLAS does the work.
+        RenderScene scene;
+        const std::uint32_t a = addMesh(scene, closedSphere(1, glm::vec3(0.0f), 1.0f), 1);
+        const std::uint32_t b = addMesh(scene, triangleSoup(40, glm::vec3(-1.0f), 2.0f, 8), 2);
+        std::mt19937 rng(6);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        for (std::uint64_t i = 0; i < 20000; ++i) {
+            glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(unit(rng), unit(rng), unit(rng)) * 200.0f);
+            m = glm::rotate(m, 6.28f * unit(rng), glm::vec3(0.3f, 0.9f, 0.1f));
+            scene.instances.push_back({glm::scale(m, glm::vec3(0.3f + unit(rng))), i % 2 ? a : b, i});
+        }
+        SceneBvh bvh;
+        const SceneBvhReport built = bvh.build(scene);
+        for (RenderInstance& inst : scene.instances)
+            inst.world = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.0f, 0.0f)) * inst.world;
+        const SceneBvhReport moved = bvh.update(scene, RenderChangeInstances);
+        qInfo("%zu instances, %zu BLAS: TLAS build %.2f ms, after moving them all %.2f ms (%zu TLAS nodes)",
+              scene.instances.size(), bvh.builtBlasCount(), built.tlasMilliseconds, moved.tlasMilliseconds,
+              bvh.tlas().nodes.size());
+        QCOMPARE(moved.blasBuilt, std::size_t(0));
+        QCOMPARE(bvh.tlas().nodes.size(), 2 * scene.instances.size()); // one instance per leaf
+        checkScene("many instances", bvh, scene, 150, 80); // the brute force is the slow part
+    }
+
     void geometryChangesRebuildOrRefitOnlyTheirMeshes()
     {
         RenderScene scene = syntheticScene(9);
@@ -577,9 +604,11 @@ private slots:
             QCOMPARE(report.blasRefitted + report.blasKept, bvh.builtBlasCount());
             for (const auto& [node, mesh] : s.scene.nodeMeshes)
                 QVERIFY(checkTight(bvh.blases()[mesh].bvh, bvh.blases()[mesh].triangles).isEmpty());
-            checkScene(file, bvh, s.scene, 3000, 70);
+            // Brute-force tests per scene kept to about 3e8.
+            const std::size_t rays = std::clamp<std::size_t>(std::size_t(3e8 / double(s.scene.triangleCount() + 1)), 500, 3000);
+            checkScene(file, bvh, s.scene, rays, 70);
             std::size_t ties = 0;
-            const QString wrong = compareTrees(bvh, fresh, s.scene, sceneRays(s.scene, 3000, 71), ties);
+            const QString wrong = compareTrees(bvh, fresh, s.scene, sceneRays(s.scene, rays, 71), ties);
             QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
         }
         if (!found)

@@ -124,18 +124,28 @@ std::vector<BvhRay> sceneRays(const RenderScene& scene, std::size_t count, std::
     return randomRays(worldTriangles(scene), count, seed);
 }
 
-SceneBvhHit bruteForceInstances(const SceneBvh& bvh, const RenderScene& scene, const BvhRay& ray)
+std::vector<glm::mat4> instanceInverses(const RenderScene& scene)
+{
+    std::vector<glm::mat4> out;
+    for (const RenderInstance& inst : scene.instances) {
+        const glm::dmat4 world(inst.world);
+        const double det = glm::determinant(world);
+        out.push_back(std::isfinite(det) && det != 0.0 ? glm::mat4(glm::inverse(world)) : glm::mat4(NAN));
+    }
+    return out;
+}
+
+SceneBvhHit bruteForceInstances(const SceneBvh& bvh, const RenderScene& scene, std::span<const glm::mat4> inverses,
+                                const BvhRay& ray)
 {
     SceneBvhHit best;
     BvhHit running;
     running.t = ray.tMax;
     for (std::uint32_t i = 0; i < scene.instances.size(); ++i) {
         const RenderInstance& inst = scene.instances[i];
-        const glm::dmat4 world(inst.world);
-        const double det = glm::determinant(world);
-        if (!std::isfinite(det) || det == 0.0)
+        const glm::mat4& toObject = inverses[i];
+        if (std::isnan(toObject[0][0]))
             continue;
-        const glm::mat4 toObject(glm::inverse(world));
         const SceneBlas& blas = bvh.blases()[inst.mesh];
         BvhRay local{glm::vec3(toObject * glm::vec4(ray.origin, 1.0f)), glm::mat3(toObject) * ray.direction,
                      ray.tMin, ray.tMax};

@@ -33,8 +33,13 @@ std::vector<BvhTriangle> worldTriangles(const RenderScene& scene, std::vector<gl
 /// Random rays about the scene's world triangles (BvhTestMeshes::randomRays).
 std::vector<BvhRay> sceneRays(const RenderScene& scene, std::size_t count, std::uint32_t seed);
 
+/// Per instance, the inverse of its world matrix as SceneBvh computes it (in double, then
+/// float); a NaN matrix for a singular one.
+std::vector<glm::mat4> instanceInverses(const RenderScene& scene);
+
 /// The nearest hit over all instances (in index order, the lowest winning exact ties), each
 /// tested by intersectBruteForce on the SceneBvh's BLAS triangles with the ray in instance space.
-SceneBvhHit bruteForceInstances(const SceneBvh& bvh, const RenderScene& scene, const BvhRay& ray);
+SceneBvhHit bruteForceInstances(const SceneBvh& bvh, const RenderScene& scene,
+                                std::span<const glm::mat4> inverses, const BvhRay& ray);
 
 } // namespace lucent::scenebvhtest
