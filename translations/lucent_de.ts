@@ -42,7 +42,7 @@
 <context>
     <name>GltfpackOptimizer</name>
     <message>
-        <location filename="../app/GltfpackOptimizer.cpp" line="+44"/>
+        <location filename="../app/GltfpackOptimizer.cpp" line="+49"/>
         <source>gltfpack is not installed (Debian package &quot;gltfpack&quot;).</source>
         <translation>gltfpack ist nicht installiert (Debian-Paket &quot;gltfpack&quot;).</translation>
     </message>
@@ -147,7 +147,7 @@
         <translation>Der Wiederherstellungsordner „%1“ kann nicht angelegt werden.</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
@@ -313,7 +313,12 @@
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+9"/>
+        <source>Camera &amp;Collision</source>
+        <translation>Kamera-&amp;Kollision</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -326,6 +331,11 @@
         <location line="+2"/>
         <source>Viewport Controls</source>
         <translation>Steuerung der Ansicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;p&gt;&lt;b&gt;Select:&lt;/b&gt; left click. &lt;b&gt;Frame selection:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fly:&lt;/b&gt; hold the right mouse button and move the mouse; W/A/S/D move, Space rises, C sinks, Shift is faster, the wheel changes the speed; with View &amp;gt; Camera Collision the camera slides along walls.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Orbit:&lt;/b&gt; middle drag or Alt + left drag. &lt;b&gt;Dolly:&lt;/b&gt; mouse wheel.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W translate, E rotate, R scale; drag a handle.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Animation:&lt;/b&gt; P plays or pauses, Shift+P rewinds.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Auswählen:&lt;/b&gt; Linksklick. &lt;b&gt;Auswahl einpassen:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fliegen:&lt;/b&gt; rechte Maustaste gedrückt halten und die Maus bewegen; W/A/S/D bewegen, Leertaste steigt, C sinkt, Umschalt ist schneller, das Mausrad ändert das Tempo; mit Ansicht &amp;gt; Kamera-Kollision gleitet die Kamera an Wänden entlang.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Umkreisen:&lt;/b&gt; mit der mittleren Maustaste oder Alt + linker Maustaste ziehen. &lt;b&gt;Heranfahren:&lt;/b&gt; Mausrad.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W verschieben, E drehen, R skalieren; einen Griff ziehen.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Animation:&lt;/b&gt; P spielt ab oder hält an, Umschalt+P spult zurück.&lt;/p&gt;</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -365,12 +375,12 @@
     <message>
         <location line="+13"/>
         <location line="+198"/>
-        <location line="+67"/>
+        <location line="+68"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location line="-260"/>
+        <location line="-261"/>
         <source>%1[*] - Lucent</source>
         <translation>%1[*] – Lucent</translation>
     </message>
@@ -397,22 +407,17 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-246"/>
+        <location line="-257"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+103"/>
         <source>&amp;Animation</source>
         <translation>Ani&amp;mation</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>&lt;p&gt;&lt;b&gt;Select:&lt;/b&gt; left click. &lt;b&gt;Frame selection:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fly:&lt;/b&gt; hold the right mouse button and move the mouse; W/A/S/D move, Space rises, C sinks, Shift is faster, the wheel changes the speed.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Orbit:&lt;/b&gt; middle drag or Alt + left drag. &lt;b&gt;Dolly:&lt;/b&gt; mouse wheel.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W translate, E rotate, R scale; drag a handle.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Animation:&lt;/b&gt; P plays or pauses, Shift+P rewinds.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;&lt;b&gt;Auswählen:&lt;/b&gt; Linksklick. &lt;b&gt;Auswahl einpassen:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fliegen:&lt;/b&gt; rechte Maustaste gedrückt halten und die Maus bewegen; W/A/S/D bewegen, Leertaste steigt, C sinkt, Umschalt ist schneller, das Mausrad ändert das Tempo.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Umkreisen:&lt;/b&gt; mit der mittleren Maustaste oder Alt + linker Maustaste ziehen. &lt;b&gt;Heranfahren:&lt;/b&gt; Mausrad.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W verschieben, E drehen, R skalieren; einen Griff ziehen.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Animation:&lt;/b&gt; P spielt ab oder hält an, Umschalt+P spult zurück.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location line="+144"/>
+        <location line="+153"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
@@ -496,7 +501,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>„%1“ gespeichert.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Restore Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
@@ -681,7 +686,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+187"/>
+        <location filename="../widgets/Viewport.cpp" line="+221"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>
