@@ -11,6 +11,8 @@ add_library(lucent_renderer STATIC
 add_library(lucent::renderer ALIAS lucent_renderer)
 # Sphere collision for the fly camera, over the scene BVH.
 target_sources(lucent_renderer PRIVATE bvh/SceneCollider.cpp)
+# GPU ray queries over the same trees (the path tracer's intersection kernel).
+target_sources(lucent_renderer PRIVATE passes/BvhTracePass.cpp)
 # Scene BVH (a BLAS per mesh, a TLAS over instances), the CPU refit and the GL compute refit.
 target_sources(lucent_renderer PRIVATE bvh/BvhRefit.cpp bvh/SceneBvh.cpp passes/BvhRefitPass.cpp)
 # The CPU traversal's wide layout (4-wide SSE2, 8-wide AVX2), collapsed from the binary tree.

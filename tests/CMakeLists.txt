@@ -49,6 +49,8 @@ lucent_test(test_scene_bvh renderer/SceneBvhTest.cpp renderer/SceneBvhTestScenes
 target_link_libraries(test_scene_bvh PRIVATE lucent_renderer)
 lucent_test(test_bvh_reinsertion renderer/BvhReinsertionTest.cpp renderer/BvhTestMeshes.cpp)
 target_link_libraries(test_bvh_reinsertion PRIVATE lucent_renderer)
+lucent_test(test_gpu_bvh_traversal renderer/GpuBvhTraversalTest.cpp renderer/BvhTestMeshes.cpp)
+target_link_libraries(test_gpu_bvh_traversal PRIVATE lucent_renderer)
 lucent_test(test_scene_collider renderer/SceneColliderTest.cpp)
 target_link_libraries(test_scene_collider PRIVATE lucent_renderer)
 lucent_test(test_shaders renderer/ShaderSourceTest.cpp)
