@@ -1,4 +1,4 @@
-// buildWideBvh: the binary tree collapsed into 4-wide nodes, leaves copied into triangle groups.
+// buildWideBvh: the binary tree collapsed into 4- or 8-wide nodes, leaves copied into triangle groups.
 #include "WideBvh.h"
 
 #include <algorithm>
@@ -20,8 +20,10 @@ class WideBvhCollapser
 {
 public:
     WideBvhCollapser(const Bvh& bvh, std::span<const BvhTriangle> triangles, WideBvh& out,
-                     std::vector<WideBvhNode<N>, CacheLineAllocator<WideBvhNode<N>>>& nodes)
-        : bvh_(bvh), triangles_(triangles), out_(out), nodes_(nodes), subtreeRefs_(bvh.nodes.size(), 0)
+                     std::vector<WideBvhNode<N>, CacheLineAllocator<WideBvhNode<N>>>& nodes,
+                     std::vector<WideTriangleGroup<N>, CacheLineAllocator<WideTriangleGroup<N>>>& groups)
+        : bvh_(bvh), triangles_(triangles), out_(out), nodes_(nodes), groups_(groups),
+          subtreeRefs_(bvh.nodes.size(), 0)
     {
         countRefs(0);
     }
@@ -79,9 +81,9 @@ public:
     }
 
 private:
-    /// A subtree with no more references than two groups tests as one leaf: a triangle test or
-    /// two instead of a node and several mostly empty groups (the binary builder's leaves hold
-    /// 1 to 8 triangles, most of them few).
+    /// A subtree of at most 8 references tests as one leaf: one 8-wide triangle test (two 4-wide)
+    /// instead of a node and several mostly empty groups (the binary builder's leaves hold 1 to 8
+    /// triangles, most of them few).
     static constexpr std::uint32_t kMergeRefs = 8;
 
     bool isLeaf(std::uint32_t index) const
@@ -132,11 +134,11 @@ private:
     /// under a node of their own whose children share the leaf's box.
     std::uint32_t leaf(std::span<const std::uint32_t> refs, const shared::GpuBvhNode& box, std::uint32_t depth)
     {
-        const std::size_t groupCount = (refs.size() + 3) / 4;
+        const std::size_t groupCount = (refs.size() + N - 1) / N;
         if (groupCount > WideBvh::kMaxLeafGroups) {
             out_.depth = std::max(out_.depth, depth);
             const std::uint32_t self = newNode();
-            const std::size_t part = (groupCount + N - 1) / N * 4; // references per child, whole groups
+            const std::size_t part = (groupCount + N - 1) / N * N; // references per child, whole groups
             for (int i = 0; i < N && std::size_t(i) * part < refs.size(); ++i) {
                 setBox(self, i, box.min, box.max);
                 const std::size_t begin = std::size_t(i) * part;
@@ -145,15 +147,15 @@ private:
             }
             return self;
         }
-        const std::size_t first = out_.groups.size();
+        const std::size_t first = groups_.size();
         if (first + groupCount > (WideBvh::kLeafBit >> WideBvh::kGroupShift))
             throw std::length_error("buildWideBvh: too many triangles for the leaf encoding");
         for (std::size_t g = 0; g < groupCount; ++g) {
-            WideTriangleGroup group;
+            WideTriangleGroup<N> group;
             for (auto& row : group.v)
                 std::fill(std::begin(row), std::end(row), NAN);
-            for (int lane = 0; lane < 4; ++lane) {
-                const std::size_t k = g * 4 + std::size_t(lane);
+            for (int lane = 0; lane < N; ++lane) {
+                const std::size_t k = g * N + std::size_t(lane);
                 const std::uint32_t id = k < refs.size() ? refs[k] : ~0u;
                 out_.triangle.push_back(id);
                 if (id == ~0u)
@@ -162,7 +164,7 @@ private:
                 for (int c = 0; c < 9; ++c)
                     group.v[c][lane] = p[c];
             }
-            out_.groups.push_back(group);
+            groups_.push_back(group);
         }
         return WideBvh::kLeafBit | std::uint32_t(first) << WideBvh::kGroupShift | std::uint32_t(groupCount);
     }
@@ -171,6 +173,7 @@ private:
     std::span<const BvhTriangle> triangles_;
     WideBvh& out_;
     std::vector<WideBvhNode<N>, CacheLineAllocator<WideBvhNode<N>>>& nodes_;
+    std::vector<WideTriangleGroup<N>, CacheLineAllocator<WideTriangleGroup<N>>>& groups_;
     std::vector<std::uint32_t> subtreeRefs_; ///< references under each binary node, copies counted
 };
 
@@ -193,14 +196,15 @@ WideBvh buildWideBvh(const Bvh& bvh, std::span<const BvhTriangle> triangles, int
     // An empty tree's root is interior with child index 0 (see buildBvh).
     if (bvh.nodes.empty() || (bvh.nodes[0].triangleCount == 0 && bvh.nodes[0].firstChildOrTriangle == 0))
         return out;
-    out.groups.reserve(bvh.triangleRefs.size() / 2 + 1);
-    out.triangle.reserve(bvh.triangleRefs.size() * 2 + 4);
+    out.triangle.reserve(bvh.triangleRefs.size() * 2 + 8);
     if (out.width == 8) {
         out.nodes8.reserve(bvh.nodes.size() / 6 + 1);
-        WideBvhCollapser<8>(bvh, triangles, out, out.nodes8).node(0, 0);
+        out.groups8.reserve(bvh.triangleRefs.size() / 4 + 1);
+        WideBvhCollapser<8>(bvh, triangles, out, out.nodes8, out.groups8).node(0, 0);
     } else {
         out.nodes4.reserve(bvh.nodes.size() / 3 + 1);
-        WideBvhCollapser<4>(bvh, triangles, out, out.nodes4).node(0, 0);
+        out.groups4.reserve(bvh.triangleRefs.size() / 2 + 1);
+        WideBvhCollapser<4>(bvh, triangles, out, out.nodes4, out.groups4).node(0, 0);
     }
     if (out.depth > WideBvh::kMaxDepth)
         throw std::length_error("buildWideBvh: leaves too large for the traversal stack");

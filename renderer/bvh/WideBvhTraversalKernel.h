@@ -1,20 +1,56 @@
 // The wide traversal for one node width, included by WideBvhTraversal.cpp once per width inside
 // a namespace of its own (the 8-wide copy under an AVX2 target): LUCENT_WIDE_N is 4 or 8.
-// Closest and any hit: N slab tests per SIMD instruction, children visited nearest first, four
-// watertight triangle tests per SSE instruction with the scalar test's arithmetic.
+// Closest and any hit: N slab tests per SIMD instruction, children visited nearest first, N
+// watertight triangle tests per SIMD instruction with the scalar test's arithmetic.
 // No include guard and no includes: WideBvhTraversal.cpp includes what this needs first.
 
 /// As in the binary traversal (BvhTraversal.cpp): the far distance widened by 1 + 2*gamma(3).
 constexpr float kFarScale = 1.0f + 4.0f * 0x1.0p-24f;
 
 constexpr int N = LUCENT_WIDE_N;
+// The few SIMD operations the kernel uses, on N lanes. Comparisons are ordered (false on NaN).
 #if LUCENT_WIDE_N == 8
 using Lanes = __m256;
-inline Lanes broadcast(float x) { return _mm256_set1_ps(x); }
+inline Lanes set1(float x) { return _mm256_set1_ps(x); }
+inline Lanes load(const float* p) { return _mm256_load_ps(p); }
+inline void store(float* p, Lanes a) { _mm256_store_ps(p, a); }
+inline Lanes add(Lanes a, Lanes b) { return _mm256_add_ps(a, b); }
+inline Lanes sub(Lanes a, Lanes b) { return _mm256_sub_ps(a, b); }
+inline Lanes mul(Lanes a, Lanes b) { return _mm256_mul_ps(a, b); }
+inline Lanes div(Lanes a, Lanes b) { return _mm256_div_ps(a, b); }
+inline Lanes max(Lanes a, Lanes b) { return _mm256_max_ps(a, b); }
+inline Lanes min(Lanes a, Lanes b) { return _mm256_min_ps(a, b); }
+inline Lanes bitOr(Lanes a, Lanes b) { return _mm256_or_ps(a, b); }
+inline Lanes bitAnd(Lanes a, Lanes b) { return _mm256_and_ps(a, b); }
+inline Lanes andNot(Lanes a, Lanes b) { return _mm256_andnot_ps(a, b); }
+inline Lanes equal(Lanes a, Lanes b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
+inline Lanes less(Lanes a, Lanes b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+inline Lanes lessEqual(Lanes a, Lanes b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
+inline Lanes greater(Lanes a, Lanes b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+inline int bits(Lanes a) { return _mm256_movemask_ps(a); }
+inline const WideTriangleGroup<N>* groups_(const WideBvh& bvh) { return bvh.groups8.data(); }
 #else
 using Lanes = __m128;
-inline Lanes broadcast(float x) { return _mm_set1_ps(x); }
+inline Lanes set1(float x) { return _mm_set1_ps(x); }
+inline Lanes load(const float* p) { return _mm_load_ps(p); }
+inline void store(float* p, Lanes a) { _mm_store_ps(p, a); }
+inline Lanes add(Lanes a, Lanes b) { return _mm_add_ps(a, b); }
+inline Lanes sub(Lanes a, Lanes b) { return _mm_sub_ps(a, b); }
+inline Lanes mul(Lanes a, Lanes b) { return _mm_mul_ps(a, b); }
+inline Lanes div(Lanes a, Lanes b) { return _mm_div_ps(a, b); }
+inline Lanes max(Lanes a, Lanes b) { return _mm_max_ps(a, b); }
+inline Lanes min(Lanes a, Lanes b) { return _mm_min_ps(a, b); }
+inline Lanes bitOr(Lanes a, Lanes b) { return _mm_or_ps(a, b); }
+inline Lanes bitAnd(Lanes a, Lanes b) { return _mm_and_ps(a, b); }
+inline Lanes andNot(Lanes a, Lanes b) { return _mm_andnot_ps(a, b); }
+inline Lanes equal(Lanes a, Lanes b) { return _mm_cmpeq_ps(a, b); }
+inline Lanes less(Lanes a, Lanes b) { return _mm_cmplt_ps(a, b); }
+inline Lanes lessEqual(Lanes a, Lanes b) { return _mm_cmple_ps(a, b); }
+inline Lanes greater(Lanes a, Lanes b) { return _mm_cmpgt_ps(a, b); }
+inline int bits(Lanes a) { return _mm_movemask_ps(a); }
+inline const WideTriangleGroup<N>* groups_(const WideBvh& bvh) { return bvh.groups4.data(); }
 #endif
+constexpr int kAllLanes = (1 << N) - 1;
 
 inline bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
@@ -25,23 +61,21 @@ struct WideRay
     /// Rows of WideBvhNode::bounds holding the near and far planes per axis, by direction sign.
     int nearX, nearY, nearZ, farX, farY, farZ;
     Lanes tMin;
-    __m128 tMin4;
     // The watertight test's constants (see makeWatertightRay), broadcast.
     int kx, ky, kz;
-    __m128 wx, wy, wz, sx, sy, sz;
-    WatertightRay scalar;
+    Lanes wx, wy, wz, sx, sy, sz;
 };
 
 inline WideRay prepare(const BvhRay& ray)
 {
     WideRay r;
     const glm::vec3 inv = 1.0f / ray.direction;
-    r.ox = broadcast(ray.origin.x);
-    r.oy = broadcast(ray.origin.y);
-    r.oz = broadcast(ray.origin.z);
-    r.ix = broadcast(inv.x);
-    r.iy = broadcast(inv.y);
-    r.iz = broadcast(inv.z);
+    r.ox = set1(ray.origin.x);
+    r.oy = set1(ray.origin.y);
+    r.oz = set1(ray.origin.z);
+    r.ix = set1(inv.x);
+    r.iy = set1(inv.y);
+    r.iz = set1(inv.z);
     // min rows 0-2, max rows 3-5; a negative direction enters through the maximum.
     r.nearX = std::signbit(inv.x) ? 3 : 0;
     r.nearY = std::signbit(inv.y) ? 4 : 1;
@@ -49,110 +83,90 @@ inline WideRay prepare(const BvhRay& ray)
     r.farX = 3 - r.nearX;
     r.farY = 5 - r.nearY;
     r.farZ = 7 - r.nearZ;
-    r.tMin = broadcast(ray.tMin);
-    r.tMin4 = _mm_set1_ps(ray.tMin);
-    r.scalar = makeWatertightRay(ray.origin, ray.direction);
-    r.kx = r.scalar.kx;
-    r.ky = r.scalar.ky;
-    r.kz = r.scalar.kz;
-    r.wx = _mm_set1_ps(r.scalar.ox);
-    r.wy = _mm_set1_ps(r.scalar.oy);
-    r.wz = _mm_set1_ps(r.scalar.oz);
-    r.sx = _mm_set1_ps(r.scalar.sx);
-    r.sy = _mm_set1_ps(r.scalar.sy);
-    r.sz = _mm_set1_ps(r.scalar.sz);
+    r.tMin = set1(ray.tMin);
+    const WatertightRay w = makeWatertightRay(ray.origin, ray.direction);
+    r.kx = w.kx;
+    r.ky = w.ky;
+    r.kz = w.kz;
+    r.wx = set1(w.ox);
+    r.wy = set1(w.oy);
+    r.wz = set1(w.oz);
+    r.sx = set1(w.sx);
+    r.sy = set1(w.sy);
+    r.sz = set1(w.sz);
     return r;
 }
 
 /// Bit i set when the ray enters child i within [tMin, tMax]; the entry distances in `tNear`.
 /// max(slab, acc) returns acc when slab is NaN, as the binary traversal's maxFirst does: a NaN
 /// slab (a ray in a box face, parallel to it) counts as inside.
-#if LUCENT_WIDE_N == 8
-inline int enterChildren(const WideBvhNode<8>& n, const WideRay& r, float tMax, float* tNear)
+inline int enterChildren(const WideBvhNode<N>& n, const WideRay& r, float tMax, float* tNear)
 {
-    const __m256 nx = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.bounds[r.nearX]), r.ox), r.ix);
-    const __m256 ny = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.bounds[r.nearY]), r.oy), r.iy);
-    const __m256 nz = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.bounds[r.nearZ]), r.oz), r.iz);
-    const __m256 fx = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.bounds[r.farX]), r.ox), r.ix);
-    const __m256 fy = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.bounds[r.farY]), r.oy), r.iy);
-    const __m256 fz = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.bounds[r.farZ]), r.oz), r.iz);
-    const __m256 near = _mm256_max_ps(nz, _mm256_max_ps(ny, _mm256_max_ps(nx, r.tMin)));
-    const __m256 tFar = _mm256_min_ps(fz, _mm256_min_ps(fy, _mm256_min_ps(fx, _mm256_set1_ps(tMax))));
-    _mm256_store_ps(tNear, near);
-    return _mm256_movemask_ps(_mm256_cmp_ps(near, _mm256_mul_ps(tFar, _mm256_set1_ps(kFarScale)), _CMP_LE_OQ));
+    const Lanes nx = mul(sub(load(n.bounds[r.nearX]), r.ox), r.ix);
+    const Lanes ny = mul(sub(load(n.bounds[r.nearY]), r.oy), r.iy);
+    const Lanes nz = mul(sub(load(n.bounds[r.nearZ]), r.oz), r.iz);
+    const Lanes fx = mul(sub(load(n.bounds[r.farX]), r.ox), r.ix);
+    const Lanes fy = mul(sub(load(n.bounds[r.farY]), r.oy), r.iy);
+    const Lanes fz = mul(sub(load(n.bounds[r.farZ]), r.oz), r.iz);
+    const Lanes near = max(nz, max(ny, max(nx, r.tMin)));
+    const Lanes far = min(fz, min(fy, min(fx, set1(tMax))));
+    store(tNear, near);
+    return bits(lessEqual(near, mul(far, set1(kFarScale))));
 }
-#else
-inline int enterChildren(const WideBvhNode<4>& n, const WideRay& r, float tMax, float* tNear)
-{
-    const __m128 nx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.bounds[r.nearX]), r.ox), r.ix);
-    const __m128 ny = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.bounds[r.nearY]), r.oy), r.iy);
-    const __m128 nz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.bounds[r.nearZ]), r.oz), r.iz);
-    const __m128 fx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.bounds[r.farX]), r.ox), r.ix);
-    const __m128 fy = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.bounds[r.farY]), r.oy), r.iy);
-    const __m128 fz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.bounds[r.farZ]), r.oz), r.iz);
-    const __m128 near = _mm_max_ps(nz, _mm_max_ps(ny, _mm_max_ps(nx, r.tMin)));
-    const __m128 tFar = _mm_min_ps(fz, _mm_min_ps(fy, _mm_min_ps(fx, _mm_set1_ps(tMax))));
-    _mm_store_ps(tNear, near);
-    return _mm_movemask_ps(_mm_cmple_ps(near, _mm_mul_ps(tFar, _mm_set1_ps(kFarScale))));
-}
-#endif
 
-/// The watertight test (RayTriangle.h) on four triangles: the same operations in the same order,
-/// so each lane's result is bit for bit the scalar one. Returns the mask of lanes hit within
+/// The watertight test (RayTriangle.h) on N triangles: the same operations in the same order, so
+/// each lane's result is bit for bit the scalar one. Returns the mask of lanes hit within
 /// (tMin, tMax) with their distances in `t`, and the edge functions for the barycentrics.
-inline int intersectGroup(const WideTriangleGroup& g, const WideRay& r, float tMax, __m128& t, __m128& eu,
-                          __m128& ev, __m128& ew, __m128& det)
+inline int intersectGroup(const WideTriangleGroup<N>& g, const WideRay& r, float tMax, Lanes& t, Lanes& eu,
+                          Lanes& ev, Lanes& ew, Lanes& det)
 {
     const float* p = g.v[0];
-    const __m128 az0 = _mm_sub_ps(_mm_load_ps(p + 4 * r.kz), r.wz);
-    const __m128 bz0 = _mm_sub_ps(_mm_load_ps(p + 4 * (3 + r.kz)), r.wz);
-    const __m128 cz0 = _mm_sub_ps(_mm_load_ps(p + 4 * (6 + r.kz)), r.wz);
-    const __m128 ax = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(p + 4 * r.kx), r.wx), _mm_mul_ps(r.sx, az0));
-    const __m128 ay = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(p + 4 * r.ky), r.wy), _mm_mul_ps(r.sy, az0));
-    const __m128 bx = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(p + 4 * (3 + r.kx)), r.wx), _mm_mul_ps(r.sx, bz0));
-    const __m128 by = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(p + 4 * (3 + r.ky)), r.wy), _mm_mul_ps(r.sy, bz0));
-    const __m128 cx = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(p + 4 * (6 + r.kx)), r.wx), _mm_mul_ps(r.sx, cz0));
-    const __m128 cy = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(p + 4 * (6 + r.ky)), r.wy), _mm_mul_ps(r.sy, cz0));
-    eu = _mm_sub_ps(_mm_mul_ps(cx, by), _mm_mul_ps(cy, bx));
-    ev = _mm_sub_ps(_mm_mul_ps(ax, cy), _mm_mul_ps(ay, cx));
-    ew = _mm_sub_ps(_mm_mul_ps(bx, ay), _mm_mul_ps(by, ax));
-    const __m128 zero = _mm_setzero_ps();
-    const int onEdge = _mm_movemask_ps(
-        _mm_or_ps(_mm_or_ps(_mm_cmpeq_ps(eu, zero), _mm_cmpeq_ps(ev, zero)), _mm_cmpeq_ps(ew, zero)));
+    const Lanes az0 = sub(load(p + N * r.kz), r.wz);
+    const Lanes bz0 = sub(load(p + N * (3 + r.kz)), r.wz);
+    const Lanes cz0 = sub(load(p + N * (6 + r.kz)), r.wz);
+    const Lanes ax = sub(sub(load(p + N * r.kx), r.wx), mul(r.sx, az0));
+    const Lanes ay = sub(sub(load(p + N * r.ky), r.wy), mul(r.sy, az0));
+    const Lanes bx = sub(sub(load(p + N * (3 + r.kx)), r.wx), mul(r.sx, bz0));
+    const Lanes by = sub(sub(load(p + N * (3 + r.ky)), r.wy), mul(r.sy, bz0));
+    const Lanes cx = sub(sub(load(p + N * (6 + r.kx)), r.wx), mul(r.sx, cz0));
+    const Lanes cy = sub(sub(load(p + N * (6 + r.ky)), r.wy), mul(r.sy, cz0));
+    eu = sub(mul(cx, by), mul(cy, bx));
+    ev = sub(mul(ax, cy), mul(ay, cx));
+    ew = sub(mul(bx, ay), mul(by, ax));
+    const Lanes zero = set1(0.0f);
+    const int onEdge = bits(bitOr(bitOr(equal(eu, zero), equal(ev, zero)), equal(ew, zero)));
     if (onEdge) {
         // Rare (a ray through an edge or vertex, or a degenerate triangle): those lanes in double.
-        alignas(16) float e[3][4], x[6][4];
-        _mm_store_ps(e[0], eu);
-        _mm_store_ps(e[1], ev);
-        _mm_store_ps(e[2], ew);
-        _mm_store_ps(x[0], ax);
-        _mm_store_ps(x[1], ay);
-        _mm_store_ps(x[2], bx);
-        _mm_store_ps(x[3], by);
-        _mm_store_ps(x[4], cx);
-        _mm_store_ps(x[5], cy);
-        for (int i = 0; i < 4; ++i)
+        alignas(32) float e[3][N], x[6][N];
+        store(e[0], eu);
+        store(e[1], ev);
+        store(e[2], ew);
+        store(x[0], ax);
+        store(x[1], ay);
+        store(x[2], bx);
+        store(x[3], by);
+        store(x[4], cx);
+        store(x[5], cy);
+        for (int i = 0; i < N; ++i)
             if (onEdge & (1 << i)) {
                 e[0][i] = float(double(x[4][i]) * x[3][i] - double(x[5][i]) * x[2][i]);
                 e[1][i] = float(double(x[0][i]) * x[5][i] - double(x[1][i]) * x[4][i]);
                 e[2][i] = float(double(x[2][i]) * x[1][i] - double(x[3][i]) * x[0][i]);
             }
-        eu = _mm_load_ps(e[0]);
-        ev = _mm_load_ps(e[1]);
-        ew = _mm_load_ps(e[2]);
+        eu = load(e[0]);
+        ev = load(e[1]);
+        ew = load(e[2]);
     }
-    const __m128 negative = _mm_or_ps(_mm_or_ps(_mm_cmplt_ps(eu, zero), _mm_cmplt_ps(ev, zero)), _mm_cmplt_ps(ew, zero));
-    const __m128 positive = _mm_or_ps(_mm_or_ps(_mm_cmpgt_ps(eu, zero), _mm_cmpgt_ps(ev, zero)), _mm_cmpgt_ps(ew, zero));
-    int valid = ~_mm_movemask_ps(_mm_and_ps(negative, positive)) & 0xf;
+    const Lanes negative = bitOr(bitOr(less(eu, zero), less(ev, zero)), less(ew, zero));
+    const Lanes positive = bitOr(bitOr(greater(eu, zero), greater(ev, zero)), greater(ew, zero));
+    int valid = ~bits(bitAnd(negative, positive)) & kAllLanes;
     if (!valid)
         return 0;
-    det = _mm_add_ps(_mm_add_ps(eu, ev), ew);
-    t = _mm_div_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(eu, _mm_mul_ps(r.sz, az0)), _mm_mul_ps(ev, _mm_mul_ps(r.sz, bz0))),
-                              _mm_mul_ps(ew, _mm_mul_ps(r.sz, cz0))),
-                   det);
+    det = add(add(eu, ev), ew);
+    t = div(add(add(mul(eu, mul(r.sz, az0)), mul(ev, mul(r.sz, bz0))), mul(ew, mul(r.sz, cz0))), det);
     // NaN distances (NaN padding lanes, det 0 giving 0/0) fail both comparisons.
-    const __m128 inside = _mm_and_ps(_mm_cmpgt_ps(t, r.tMin4), _mm_cmplt_ps(t, _mm_set1_ps(tMax)));
-    valid &= _mm_movemask_ps(_mm_andnot_ps(_mm_cmpeq_ps(det, zero), inside));
+    const Lanes inside = bitAnd(greater(t, r.tMin), less(t, set1(tMax)));
+    valid &= bits(andNot(equal(det, zero), inside));
     return valid;
 }
 
@@ -169,7 +183,7 @@ bool traverse(const WideBvhNode<N>* nodes, const WideBvh& bvh, const BvhRay& ray
     if (!finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
         return false;
     const WideRay r = prepare(ray);
-    const WideTriangleGroup* groups = bvh.groups.data();
+    const WideTriangleGroup<N>* groups = groups_(bvh);
     float tMax = AnyHit ? ray.tMax : std::fmin(ray.tMax, hit.t);
 
     // Each level pushes at most N - 1 siblings.
@@ -218,29 +232,29 @@ bool traverse(const WideBvhNode<N>* nodes, const WideBvh& bvh, const BvhRay& ray
             const std::uint32_t first = (ref & ~WideBvh::kLeafBit) >> WideBvh::kGroupShift;
             const std::uint32_t end = first + (ref & WideBvh::kMaxLeafGroups);
             for (std::uint32_t gi = first; gi < end; ++gi) {
-                __m128 t, eu, ev, ew, det;
+                Lanes t, eu, ev, ew, det;
                 int valid = intersectGroup(groups[gi], r, tMax, t, eu, ev, ew, det);
                 if (!valid)
                     continue;
                 if constexpr (AnyHit)
                     return true;
-                alignas(16) float ts[4], us[4], vs[4], ds[4];
-                _mm_store_ps(ts, t);
+                alignas(32) float ts[N], us[N], vs[N], ds[N];
+                store(ts, t);
                 int best = __builtin_ctz(unsigned(valid));
                 for (valid &= valid - 1; valid; valid &= valid - 1) {
                     const int i = __builtin_ctz(unsigned(valid));
                     if (ts[i] < ts[best])
                         best = i;
                 }
-                _mm_store_ps(us, ev);
-                _mm_store_ps(vs, ew);
-                _mm_store_ps(ds, det);
+                store(us, ev);
+                store(vs, ew);
+                store(ds, det);
                 const float inv = 1.0f / ds[best];
                 tMax = ts[best];
                 hit.t = ts[best];
                 hit.u = us[best] * inv;
                 hit.v = vs[best] * inv;
-                hit.triangle = bvh.triangle[gi * 4 + std::uint32_t(best)];
+                hit.triangle = bvh.triangle[gi * N + std::uint32_t(best)];
                 found = true;
             }
         }

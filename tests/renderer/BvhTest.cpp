@@ -231,7 +231,7 @@ void checkAllQualities(const char* label, std::span<const BvhTriangle> tris, std
             std::size_t wideNearTies = 0;
             QString wideWrong = compareRays(WideLayout{wide}, tris, rays, expected, wideNearTies);
             qInfo("  %-6s %d-wide: collapsed in %.1f ms, %zu nodes, %zu groups, rays checked in %.0f ms (%zu near ties)",
-                  name(q), width, collapseMs, wide.nodeCount(), wide.groups.size(), double(timer.nsecsElapsed()) / 1e6,
+                  name(q), width, collapseMs, wide.nodeCount(), wide.groupCount(), double(timer.nsecsElapsed()) / 1e6,
                   wideNearTies);
             QVERIFY2(wideNearTies * 100 <= rays.size(), qPrintable(QStringLiteral("%1 %2 %3-wide: %4 near ties")
                                                                         .arg(label, name(q))
