@@ -181,8 +181,12 @@ private:
 
 int wideBvhNativeWidth()
 {
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__)
     static const int width = __builtin_cpu_supports("avx2") ? 8 : 4;
     return width;
+#else
+    return 4;
+#endif
 }
 
 WideBvh buildWideBvh(const Bvh& bvh, std::span<const BvhTriangle> triangles, int width)

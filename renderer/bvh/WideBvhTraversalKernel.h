@@ -29,7 +29,7 @@ inline Lanes lessEqual(Lanes a, Lanes b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ
 inline Lanes greater(Lanes a, Lanes b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
 inline int bits(Lanes a) { return _mm256_movemask_ps(a); }
 inline const WideTriangleGroup<N>* groups_(const WideBvh& bvh) { return bvh.groups8.data(); }
-#else
+#elif defined(LUCENT_WIDE_SSE2)
 using Lanes = __m128;
 inline Lanes set1(float x) { return _mm_set1_ps(x); }
 inline Lanes load(const float* p) { return _mm_load_ps(p); }
@@ -48,6 +48,53 @@ inline Lanes less(Lanes a, Lanes b) { return _mm_cmplt_ps(a, b); }
 inline Lanes lessEqual(Lanes a, Lanes b) { return _mm_cmple_ps(a, b); }
 inline Lanes greater(Lanes a, Lanes b) { return _mm_cmpgt_ps(a, b); }
 inline int bits(Lanes a) { return _mm_movemask_ps(a); }
+inline const WideTriangleGroup<N>* groups_(const WideBvh& bvh) { return bvh.groups4.data(); }
+#else
+// Without SSE (not x86): the same operations a lane at a time, comparisons as all-ones masks,
+// max and min as SSE defines them (the second operand where either is NaN).
+struct Lanes
+{
+    float v[4];
+};
+template <typename F>
+inline Lanes each(Lanes a, Lanes b, F f)
+{
+    Lanes r;
+    for (int i = 0; i < 4; ++i)
+        r.v[i] = f(a.v[i], b.v[i]);
+    return r;
+}
+inline float maskOf(bool b) { return std::bit_cast<float>(b ? ~0u : 0u); }
+template <typename F>
+inline Lanes bitwise(Lanes a, Lanes b, F f)
+{
+    return each(a, b, [f](float x, float y) {
+        return std::bit_cast<float>(f(std::bit_cast<std::uint32_t>(x), std::bit_cast<std::uint32_t>(y)));
+    });
+}
+inline Lanes set1(float x) { return {{x, x, x, x}}; }
+inline Lanes load(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+inline void store(float* p, Lanes a) { std::copy(a.v, a.v + 4, p); }
+inline Lanes add(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return x + y; }); }
+inline Lanes sub(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return x - y; }); }
+inline Lanes mul(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return x * y; }); }
+inline Lanes div(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return x / y; }); }
+inline Lanes max(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return x > y ? x : y; }); }
+inline Lanes min(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return x < y ? x : y; }); }
+inline Lanes bitOr(Lanes a, Lanes b) { return bitwise(a, b, [](std::uint32_t x, std::uint32_t y) { return x | y; }); }
+inline Lanes bitAnd(Lanes a, Lanes b) { return bitwise(a, b, [](std::uint32_t x, std::uint32_t y) { return x & y; }); }
+inline Lanes andNot(Lanes a, Lanes b) { return bitwise(a, b, [](std::uint32_t x, std::uint32_t y) { return ~x & y; }); }
+inline Lanes equal(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return maskOf(x == y); }); }
+inline Lanes less(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return maskOf(x < y); }); }
+inline Lanes lessEqual(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return maskOf(x <= y); }); }
+inline Lanes greater(Lanes a, Lanes b) { return each(a, b, [](float x, float y) { return maskOf(x > y); }); }
+inline int bits(Lanes a)
+{
+    int m = 0;
+    for (int i = 0; i < 4; ++i)
+        m |= int(std::bit_cast<std::uint32_t>(a.v[i]) >> 31) << i;
+    return m;
+}
 inline const WideTriangleGroup<N>* groups_(const WideBvh& bvh) { return bvh.groups4.data(); }
 #endif
 constexpr int kAllLanes = (1 << N) - 1;
