@@ -17,6 +17,8 @@ target_sources(lucent_renderer PRIVATE passes/BvhTracePass.cpp)
 target_sources(lucent_renderer PRIVATE bvh/BvhRefit.cpp bvh/SceneBvh.cpp passes/BvhRefitPass.cpp)
 # The CPU traversal's wide layout (4-wide SSE2, 8-wide AVX2), collapsed from the binary tree.
 target_sources(lucent_renderer PRIVATE bvh/WideBvhBuilder.cpp bvh/WideBvhTraversal.cpp)
+# Denoising: the built-in edge-avoiding filter; OIDN loaded at run time (library or oidnDenoise).
+target_sources(lucent_renderer PRIVATE denoise/DenoiseImage.cpp denoise/EdgeAvoidingDenoiser.cpp denoise/PfmFile.cpp)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scene
                                                   ${PROJECT_SOURCE_DIR}/shaders/shared)
 target_compile_definitions(lucent_renderer PUBLIC GLM_ENABLE_EXPERIMENTAL

@@ -53,6 +53,8 @@ lucent_test(test_gpu_bvh_traversal renderer/GpuBvhTraversalTest.cpp renderer/Bvh
 target_link_libraries(test_gpu_bvh_traversal PRIVATE lucent_renderer)
 lucent_test(test_scene_collider renderer/SceneColliderTest.cpp)
 target_link_libraries(test_scene_collider PRIVATE lucent_renderer)
+lucent_test(test_denoiser renderer/DenoiserTest.cpp renderer/DenoiserTestImages.cpp)
+target_link_libraries(test_denoiser PRIVATE lucent_renderer)
 lucent_test(test_shaders renderer/ShaderSourceTest.cpp)
 target_link_libraries(test_shaders PRIVATE Qt6::Core)
 target_compile_definitions(test_shaders PRIVATE LUCENT_GLSLANG="${GLSLANG_VALIDATOR}")
