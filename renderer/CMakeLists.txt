@@ -19,6 +19,8 @@ target_sources(lucent_renderer PRIVATE bvh/BvhRefit.cpp bvh/SceneBvh.cpp passes/
 target_sources(lucent_renderer PRIVATE bvh/WideBvhBuilder.cpp bvh/WideBvhTraversal.cpp)
 # Denoising: the built-in edge-avoiding filter; OIDN loaded at run time (library or oidnDenoise).
 target_sources(lucent_renderer PRIVATE denoise/DenoiseImage.cpp denoise/EdgeAvoidingDenoiser.cpp denoise/PfmFile.cpp)
+# The path tracer's CPU backend (shared BSDF and sampling code in shaders/shared).
+target_sources(lucent_renderer PRIVATE pathtrace/CpuPathTracer.cpp pathtrace/Film.cpp pathtrace/FilmFile.cpp pathtrace/PathTraceScene.cpp)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scene
                                                   ${PROJECT_SOURCE_DIR}/shaders/shared)
 target_compile_definitions(lucent_renderer PUBLIC GLM_ENABLE_EXPERIMENTAL

@@ -1,6 +1,7 @@
 #include "HeadlessRender.h"
 
 #include "ImageFile.h"
+#include "PathTraceRender.h"
 #include "Renderer.h"
 #include "ShaderRoot.h"
 #include "context/EglContext.h"
@@ -14,6 +15,10 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
 {
     if (req.width <= 0 || req.height <= 0 || req.width > 16384 || req.height > 16384)
         return "width and height must be between 1 and 16384";
+    if (req.method == "pt")
+        return renderPathTracedToFile(scene, req);
+    if (req.method != "raster")
+        return "unknown render method \"" + req.method + "\" (raster or pt)";
     try {
         EglContext context;
         Renderer renderer(findShaderRoot());

@@ -16,6 +16,14 @@ struct HeadlessRenderRequest
     std::string output;     ///< .exr: linear radiance; anything else: tonemapped sRGB
     int animation = -1;     ///< index of the animation to pose the scene with, -1: none
     float time = 0.0f;      ///< seconds into that animation
+    /// "raster" (default) or "pt" (path traced on the CPU; see PathTraceRender.h).
+    std::string method = "raster";
+    int samples = 64;          ///< pt: samples per pixel, unless seconds > 0
+    double seconds = 0.0;      ///< pt: render passes until this much time has passed
+    int maxBounces = 8;        ///< pt: bounces after the first hit, 0 = direct light only
+    unsigned seed = 0;         ///< pt
+    bool hasEnvironment = false;
+    float environment[3] = {0, 0, 0}; ///< pt: constant environment radiance instead of the sky colour
 };
 
 /// Returns an empty string on success, else the error.

@@ -57,6 +57,54 @@ int runRenderCommand(const std::vector<std::string>& args)
             if (!v)
                 return 2;
             req.cameraName = *v;
+        } else if (a == "--method" || a == "--backend") {
+            const std::string* v = value(a.c_str());
+            if (!v)
+                return 2;
+            if (a == "--method" && *v != "raster" && *v != "pt") {
+                std::fprintf(stderr, "lucent render: --method is raster or pt\n");
+                return 2;
+            }
+            if (a == "--backend" && *v != "cpu") {
+                std::fprintf(stderr, "lucent render: --backend %s is not available (cpu)\n", v->c_str());
+                return 2;
+            }
+            if (a == "--method")
+                req.method = *v;
+        } else if (a == "--spp" || a == "--max-bounces" || a == "--seed") {
+            const std::string* v = value(a.c_str());
+            int n = 0;
+            if (!v || !(parsePositive(*v, &n) || (*v == "0" && a != "--spp"))) {
+                std::fprintf(stderr, "lucent render: %s needs a %s integer\n", a.c_str(), a == "--spp" ? "positive" : "non-negative");
+                return 2;
+            }
+            if (a == "--spp")
+                req.samples = n;
+            else if (a == "--seed")
+                req.seed = unsigned(n);
+            else
+                req.maxBounces = n;
+        } else if (a == "--time-limit") {
+            const std::string* v = value("--time-limit");
+            char* end = nullptr;
+            req.seconds = v ? std::strtod(v->c_str(), &end) : 0.0;
+            if (!v || end == v->c_str() || *end != '\0' || !(req.seconds > 0.0) || !std::isfinite(req.seconds)) {
+                std::fprintf(stderr, "lucent render: --time-limit needs seconds\n");
+                return 2;
+            }
+        } else if (a == "--environment") {
+            const std::string* v = value("--environment");
+            float c[3] = {0, 0, 0};
+            int got = v ? std::sscanf(v->c_str(), "%f,%f,%f", &c[0], &c[1], &c[2]) : 0;
+            if (got == 1)
+                c[1] = c[2] = c[0];
+            if ((got != 1 && got != 3) || !(c[0] >= 0 && c[1] >= 0 && c[2] >= 0)) {
+                std::fprintf(stderr, "lucent render: --environment needs R,G,B (or one value)\n");
+                return 2;
+            }
+            req.hasEnvironment = true;
+            for (int k = 0; k < 3; ++k)
+                req.environment[k] = c[k];
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "lucent render: unknown option %s\n", a.c_str());
             return 2;

@@ -34,6 +34,7 @@ shared::GpuMaterial toGpu(const Material& m)
     glm::vec3 specular = m.specular ? m.specular->colorFactor * m.specular->factor : glm::vec3(1.0f);
     g.specularIor = glm::vec4(specular, m.ior.value_or(1.5f));
     g.specularWeight = m.specular ? m.specular->factor : 1.0f;
+    g.transmission = m.transmission ? m.transmission->factor : 0.0f;
     const TextureRef* refs[TEXTURE_SLOT_COUNT] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
                                                     &m.occlusionTexture, &m.emissiveTexture};
     for (int i = 0; i < TEXTURE_SLOT_COUNT; ++i) {

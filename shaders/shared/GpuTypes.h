@@ -41,7 +41,7 @@ struct GpuMaterial
     int uvSets;   // bit i set: texture slot i samples TEXCOORD_1, else TEXCOORD_0
     int unlit;    // KHR_materials_unlit: output the base colour as is
     float specularWeight; // KHR_materials_specular factor: the dielectric lobe's F90
-    int pad2;
+    float transmission; // KHR_materials_transmission factor (the path tracer refracts by it)
     // KHR_texture_transform per slot: rows of the 2x3 affine map, uv' = (dot(r0.xyz, uv1), dot(r1.xyz, uv1))
     vec4 uvTransform[TEXTURE_SLOT_COUNT * 2];
     vec4 specularIor; // rgb = KHR_materials_specular colour * factor, a = KHR_materials_ior

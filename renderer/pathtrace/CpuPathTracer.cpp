@@ -1,0 +1,271 @@
+#include "CpuPathTracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+namespace lucent {
+
+namespace {
+
+using namespace lucent::shared;
+
+constexpr int kFilterTable = 256;
+/// Alpha-blended and masked surfaces a ray may pass through before it counts as absorbed.
+constexpr int kMaxTransparentHits = 64;
+
+/// A point just off the surface on the side `n` points to: far enough not to hit the same
+/// triangle again, scaled with the coordinates' magnitude (float spacing grows with it).
+glm::vec3 offsetRay(const glm::vec3& p, const glm::vec3& n)
+{
+    float m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), 1.0f});
+    return p + n * (1e-4f * m);
+}
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+} // namespace
+
+CpuPathTracer::CpuPathTracer(const PathTraceScene& scene, const RenderCamera& camera, int width, int height,
+                             const PathTraceSettings& settings)
+    : scene_(scene), camera_(camera), cameraToWorld_(glm::inverse(camera.view)), settings_(settings), film_(width, height)
+{
+    settings_.tileSize = std::max(settings_.tileSize, 1);
+    tilesX_ = (width + settings_.tileSize - 1) / settings_.tileSize;
+    tilesY_ = (height + settings_.tileSize - 1) / settings_.tileSize;
+    pass_.resize(std::size_t(width) * height);
+    // Tabulated CDF of the Blackman-Harris window for filter importance sampling: each sample
+    // lands where the filter puts it with weight 1, so pixels stay plain averages.
+    filterCdf_.resize(kFilterTable);
+    double sum = 0.0;
+    for (int i = 0; i < kFilterTable; ++i) {
+        double t = (i + 0.5) / kFilterTable;
+        double w = 0.35875 - 0.48829 * std::cos(2 * M_PI * t) + 0.14128 * std::cos(4 * M_PI * t) - 0.01168 * std::cos(6 * M_PI * t);
+        sum += w;
+        filterCdf_[i] = float(sum);
+    }
+    for (float& c : filterCdf_)
+        c /= float(sum);
+}
+
+float CpuPathTracer::sampleFilter(float u) const
+{
+    if (settings_.filter == PixelFilter::Box)
+        return u - 0.5f;
+    auto it = std::lower_bound(filterCdf_.begin(), filterCdf_.end(), u);
+    int i = std::min(int(it - filterCdf_.begin()), kFilterTable - 1);
+    float lo = i ? filterCdf_[i - 1] : 0.0f;
+    float span = filterCdf_[i] - lo;
+    float f = span > 0.0f ? (u - lo) / span : 0.5f;
+    return ((float(i) + f) / kFilterTable - 0.5f) * settings_.filterWidth;
+}
+
+bool CpuPathTracer::renderPass()
+{
+    cancelled_.store(false, std::memory_order_relaxed);
+    nextTile_.store(0);
+    const std::uint32_t pass = std::uint32_t(film_.samples());
+    int threads = settings_.threads > 0 ? settings_.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    threads = std::min(threads, tilesX_ * tilesY_);
+    std::vector<std::uint64_t> rays(threads, 0);
+    auto work = [&](int t) {
+        for (int tile; (tile = nextTile_.fetch_add(1)) < tilesX_ * tilesY_;) {
+            if (cancelled_.load(std::memory_order_relaxed))
+                return;
+            renderTile(tile, pass, rays[t]);
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t)
+        pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& th : pool)
+        th.join();
+    if (cancelled_.load(std::memory_order_relaxed))
+        return false;
+    for (int y = 0; y < film_.height(); ++y)
+        for (int x = 0; x < film_.width(); ++x) {
+            const PixelSample& s = pass_[std::size_t(y) * film_.width() + x];
+            film_.add(x, y, s.radiance, s.albedo, s.normal, s.depth);
+        }
+    film_.finishPass();
+    for (std::uint64_t r : rays)
+        rays_ += r;
+    return true;
+}
+
+void CpuPathTracer::renderTile(int tile, std::uint32_t pass, std::uint64_t& rays)
+{
+    int ts = settings_.tileSize;
+    int x0 = (tile % tilesX_) * ts, y0 = (tile / tilesX_) * ts;
+    int x1 = std::min(x0 + ts, film_.width()), y1 = std::min(y0 + ts, film_.height());
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            pass_[std::size_t(y) * film_.width() + x] = tracePixel(x, y, pass, rays);
+}
+
+CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t pass, std::uint64_t& rays) const
+{
+    const int width = film_.width(), height = film_.height();
+    const std::uint32_t pixel = std::uint32_t(y) * std::uint32_t(width) + std::uint32_t(x);
+    PixelSample out;
+
+    // Camera ray: filter offset, then pinhole or thin lens in camera space (looking down -z).
+    Rng rng = rngSeed(pixel, pass, 0xffffu, settings_.seed);
+    float fx = float(x) + 0.5f + sampleFilter(rngNext(rng));
+    float fy = float(y) + 0.5f + sampleFilter(rngNext(rng));
+    float aspect = float(width) / float(height);
+    float ndcX = 2.0f * fx / float(width) - 1.0f;
+    float ndcY = 1.0f - 2.0f * fy / float(height);
+    glm::vec3 origin(0.0f), dir;
+    if (camera_.orthographic) {
+        origin = glm::vec3(ndcX * camera_.ymag * aspect, ndcY * camera_.ymag, 0.0f);
+        dir = glm::vec3(0.0f, 0.0f, -1.0f);
+    } else {
+        float th = std::tan(0.5f * camera_.yfov);
+        dir = glm::normalize(glm::vec3(ndcX * th * aspect, ndcY * th, -1.0f));
+        if (settings_.apertureRadius > 0.0f) {
+            glm::vec2 lens = sampleDisk(rngNext2(rng)) * settings_.apertureRadius;
+            glm::vec3 focus = dir * (settings_.focusDistance / -dir.z);
+            origin = glm::vec3(lens, 0.0f);
+            dir = glm::normalize(focus - origin);
+        }
+    }
+    BvhRay ray;
+    ray.origin = glm::vec3(cameraToWorld_ * glm::vec4(origin, 1.0f));
+    ray.direction = glm::normalize(glm::mat3(cameraToWorld_) * dir);
+
+    const SceneBvh& bvh = scene_.bvh();
+    glm::vec3 L(0.0f), throughput(1.0f);
+    float prevPdf = 0.0f;
+    bool prevDelta = true; // the camera ray: emission it hits is not light sampled
+    int transparentHits = 0;
+    auto contribute = [&](const glm::vec3& c, bool indirect) {
+        glm::vec3 v = c;
+        if (!finite(v))
+            return;
+        if (indirect && settings_.clampIndirect > 0.0f) {
+            float m = maxComponent(v);
+            if (m > settings_.clampIndirect)
+                v *= settings_.clampIndirect / m;
+        }
+        L += v;
+    };
+
+    for (int depth = 0;;) {
+        rng = rngSeed(pixel, pass, std::uint32_t(depth), settings_.seed);
+        SceneBvhHit hit;
+        ++rays;
+        if (!bvh.intersectClosest(ray, hit)) {
+            const glm::vec3& env = scene_.environment();
+            if (maxComponent(env) > 0.0f) {
+                float w = prevDelta ? 1.0f : powerHeuristic(prevPdf, scene_.environmentPdf());
+                contribute(throughput * env * w, depth >= 2);
+            }
+            break;
+        }
+        PathTraceSurface s;
+        scene_.surface(hit, s);
+        if (s.opacity < 1.0f && rngNext(rng) >= s.opacity) {
+            // Stochastic transparency: pass straight through; not a bounce.
+            if (++transparentHits > kMaxTransparentHits)
+                break;
+            ray.origin = offsetRay(hit.position, glm::dot(ray.direction, hit.normal) > 0.0f ? hit.normal : -hit.normal);
+            continue;
+        }
+        glm::vec3 wo = -ray.direction;
+        bool front = glm::dot(wo, hit.normal) > 0.0f;
+        glm::vec3 ng = front ? hit.normal : -hit.normal;
+        glm::vec3 ns = front ? s.shadingNormal : -s.shadingNormal;
+        if (depth == 0) {
+            out.albedo = s.baseColor;
+            out.normal = ns;
+            out.depth = hit.t;
+        }
+        if (maxComponent(s.emission) > 0.0f && (front || s.doubleSided)) {
+            float w = 1.0f;
+            if (!prevDelta)
+                w = powerHeuristic(prevPdf, scene_.emissivePdf(hit.material, hit.t, glm::dot(wo, ng)));
+            contribute(throughput * s.emission * w, depth >= 2);
+        }
+        if (s.unlit) {
+            // KHR_materials_unlit: the base colour is what the surface shows, whatever lights it.
+            contribute(throughput * s.baseColor, depth >= 2);
+            break;
+        }
+        if (depth > settings_.maxBounces)
+            break;
+
+        // Shading frame on wo's side. A normal map or interpolated normal may tilt the shading
+        // normal away from wo: bend it back just enough that wo is above it.
+        float won = glm::dot(wo, ns);
+        if (won < 0.01f)
+            ns = glm::normalize(ns + wo * (0.01f - won));
+        glm::vec3 tx, ty;
+        orthonormalBasis(ns, tx, ty);
+        auto toLocal = [&](const glm::vec3& v) { return glm::vec3(glm::dot(v, tx), glm::dot(v, ty), glm::dot(v, ns)); };
+        BsdfInputs m;
+        m.baseColor = s.baseColor;
+        m.metallic = s.metallic;
+        m.alpha = std::max(s.roughness * s.roughness, BSDF_MIN_ALPHA);
+        m.eta = s.transmission > 0.0f && !front ? 1.0f / s.ior : s.ior;
+        m.specularColor = s.specularColor;
+        m.specularWeight = s.specularWeight;
+        m.transmission = s.transmission;
+        glm::vec3 woL = toLocal(wo);
+
+        // Next-event estimation.
+        PathTraceLightSample ls;
+        glm::vec3 u3(rngNext(rng), rngNext(rng), rngNext(rng));
+        if (scene_.sampleLight(hit.position, u3, ls)) {
+            glm::vec3 wiL = toLocal(ls.direction);
+            float cosGeo = glm::dot(ls.direction, ng);
+            // The shading and the geometric normal must agree on the side wi leaves from, or
+            // light would leak through the surface.
+            if ((wiL.z > 0.0f) == (cosGeo > 0.0f) && cosGeo != 0.0f) {
+                float bsdfPdf = 0.0f;
+                glm::vec3 f = bsdfEval(m, woL, wiL, bsdfPdf);
+                if (maxComponent(f) > 0.0f) {
+                    glm::vec3 c = throughput * f * std::abs(wiL.z) * ls.radiance;
+                    if (!ls.delta)
+                        c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
+                    BvhRay shadow;
+                    shadow.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng);
+                    shadow.direction = ls.direction;
+                    shadow.tMax = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
+                    ++rays;
+                    if (!bvh.intersectAny(shadow))
+                        contribute(c, depth >= 1);
+                }
+            }
+        }
+
+        // Continue by sampling the BSDF.
+        glm::vec3 wiL;
+        float pdf = 0.0f;
+        glm::vec3 weight = bsdfSample(m, woL, glm::vec3(rngNext(rng), rngNext(rng), rngNext(rng)), wiL, pdf);
+        if (!(pdf > 0.0f) || !(maxComponent(weight) > 0.0f) || !finite(weight))
+            break;
+        glm::vec3 wi = glm::normalize(tx * wiL.x + ty * wiL.y + ns * wiL.z);
+        float cosGeo = glm::dot(wi, ng);
+        if ((wiL.z > 0.0f) != (cosGeo > 0.0f) || cosGeo == 0.0f)
+            break;
+        throughput *= weight;
+        prevPdf = pdf;
+        prevDelta = false;
+        ray.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng);
+        ray.direction = wi;
+        ++depth;
+        if (settings_.russianRouletteDepth >= 0 && depth > settings_.russianRouletteDepth) {
+            float p = std::min(maxComponent(throughput), 0.95f);
+            if (rngNext(rng) >= p)
+                break;
+            throughput /= p;
+        }
+    }
+    out.radiance = glm::max(L, glm::vec3(0.0f));
+    return out;
+}
+
+} // namespace lucent

@@ -1,0 +1,61 @@
+#include "Film.h"
+
+#include <stdexcept>
+
+namespace lucent {
+
+Film::Film(int width, int height) : width_(width), height_(height)
+{
+    if (width <= 0 || height <= 0)
+        throw std::invalid_argument("film size must be positive");
+    clear();
+}
+
+void Film::clear()
+{
+    std::size_t n = std::size_t(width_) * height_;
+    samples_ = 0;
+    radiance_.assign(n, glm::vec3(0.0f));
+    albedo_.assign(n, glm::vec3(0.0f));
+    normal_.assign(n, glm::vec3(0.0f));
+    depth_.assign(n, 0.0f);
+}
+
+glm::vec3 Film::radiance(int x, int y) const
+{
+    return samples_ ? radiance_[std::size_t(y) * width_ + x] / float(samples_) : glm::vec3(0.0f);
+}
+
+std::vector<float> Film::mean(const std::vector<glm::vec3>& sums, bool normalise) const
+{
+    std::vector<float> out(sums.size() * 3, 0.0f);
+    if (!samples_)
+        return out;
+    float inv = 1.0f / float(samples_);
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+        glm::vec3 v = sums[i] * inv;
+        // Averaged normals of a pixel's samples are shorter than 1 at edges: the denoiser wants
+        // directions.
+        if (normalise && glm::dot(v, v) > 1e-12f)
+            v = glm::normalize(v);
+        out[i * 3] = v.x;
+        out[i * 3 + 1] = v.y;
+        out[i * 3 + 2] = v.z;
+    }
+    return out;
+}
+
+std::vector<float> Film::radianceImage() const { return mean(radiance_, false); }
+std::vector<float> Film::albedoImage() const { return mean(albedo_, false); }
+std::vector<float> Film::normalImage() const { return mean(normal_, true); }
+
+std::vector<float> Film::depthImage() const
+{
+    std::vector<float> out(depth_.size(), 0.0f);
+    if (samples_)
+        for (std::size_t i = 0; i < depth_.size(); ++i)
+            out[i] = depth_[i] / float(samples_);
+    return out;
+}
+
+} // namespace lucent

@@ -1,0 +1,49 @@
+#pragma once
+// Progressive accumulation of a path-traced image: the linear radiance sum per pixel and the
+// auxiliary images a denoiser wants (first-hit albedo, shading normal, camera distance), all
+// plain float RGB (depth: one float), rows top-down. Every pixel has the same sample count.
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace lucent {
+
+class Film
+{
+public:
+    Film(int width, int height);
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    int samples() const { return samples_; }
+    void clear();
+
+    /// Adds one sample to pixel (x, y): called once per pixel per pass, then finishPass().
+    void add(int x, int y, const glm::vec3& radiance, const glm::vec3& albedo, const glm::vec3& normal, float depth)
+    {
+        std::size_t i = std::size_t(y) * width_ + x;
+        radiance_[i] += radiance;
+        albedo_[i] += albedo;
+        normal_[i] += normal;
+        depth_[i] += depth;
+    }
+    void finishPass() { ++samples_; }
+
+    glm::vec3 radiance(int x, int y) const;
+    /// Means over the samples so far, interleaved RGB floats (depth: one float per pixel).
+    std::vector<float> radianceImage() const;
+    std::vector<float> albedoImage() const;
+    std::vector<float> normalImage() const; ///< world space, unit where a surface was hit, else 0
+    std::vector<float> depthImage() const;  ///< distance along the camera ray; 0 where nothing was hit
+
+private:
+    std::vector<float> mean(const std::vector<glm::vec3>& sums, bool normalise) const;
+
+    int width_, height_;
+    int samples_ = 0;
+    std::vector<glm::vec3> radiance_, albedo_, normal_;
+    std::vector<float> depth_;
+};
+
+} // namespace lucent

@@ -1,0 +1,94 @@
+#include "FilmFile.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace lucent {
+
+namespace {
+
+void writeTopDown(const std::string& path, int width, int height, int channels, OIIO::TypeDesc type, const void* data,
+                  const std::vector<std::string>& names)
+{
+    // A temporary name renamed at the end: a failed write never leaves a half file.
+    std::string tmp = path + ".partial";
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out)
+        throw std::runtime_error("cannot write " + path + ": unsupported image format");
+    OIIO::ImageSpec spec(width, height, channels, type);
+    if (!names.empty())
+        spec.channelnames = names;
+    if (!out->open(tmp, spec))
+        throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+    bool ok = out->write_image(type, data);
+    ok = out->close() && ok;
+    if (!ok) {
+        std::filesystem::remove(tmp);
+        throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+float acesFitted(float x)
+{
+    const float a = 2.51f, b = 0.03f, c = 2.43f, d = 0.59f, e = 0.14f;
+    return std::clamp((x * (a * x + b)) / (x * (c * x + d) + e), 0.0f, 1.0f);
+}
+
+float linearToSrgb(float c)
+{
+    return c < 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+} // namespace
+
+void writeFilmExr(const std::string& path, const Film& film, bool withAovs)
+{
+    const std::size_t n = std::size_t(film.width()) * film.height();
+    std::vector<float> rgb = film.radianceImage();
+    if (!withAovs) {
+        writeTopDown(path, film.width(), film.height(), 3, OIIO::TypeDesc::FLOAT, rgb.data(), {"R", "G", "B"});
+        return;
+    }
+    std::vector<float> albedo = film.albedoImage(), normal = film.normalImage(), depth = film.depthImage();
+    std::vector<float> all(n * 10);
+    for (std::size_t i = 0; i < n; ++i) {
+        float* p = &all[i * 10];
+        for (int c = 0; c < 3; ++c) {
+            p[c] = rgb[i * 3 + c];
+            p[3 + c] = albedo[i * 3 + c];
+            p[6 + c] = normal[i * 3 + c];
+        }
+        p[9] = depth[i];
+    }
+    writeTopDown(path, film.width(), film.height(), 10, OIIO::TypeDesc::FLOAT, all.data(),
+                 {"R", "G", "B", "albedo.R", "albedo.G", "albedo.B", "normal.X", "normal.Y", "normal.Z", "depth.Z"});
+}
+
+std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure)
+{
+    std::vector<float> rgb = film.radianceImage();
+    const std::size_t n = std::size_t(film.width()) * film.height();
+    std::vector<std::uint8_t> out(n * 4, 255);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) {
+            float v = rgb[i * 3 + c] * exposure;
+            if (!std::isfinite(v))
+                v = 0.0f; // as the rasterizer's tonemap: a bad value shows black, never spreads
+            float s = linearToSrgb(acesFitted(std::max(v, 0.0f)));
+            out[i * 4 + c] = std::uint8_t(std::clamp(int(std::lround(s * 255.0f)), 0, 255));
+        }
+    return out;
+}
+
+void writeFilmDisplay(const std::string& path, const Film& film, float exposure)
+{
+    std::vector<std::uint8_t> rgba = tonemapFilm(film, exposure);
+    writeTopDown(path, film.width(), film.height(), 4, OIIO::TypeDesc::UINT8, rgba.data(), {});
+}
+
+} // namespace lucent

@@ -1,0 +1,107 @@
+#pragma once
+// A RenderScene and its SceneBvh as the path tracer reads them: surface points with their
+// material looked up (textures sampled bilinearly, sRGB decoded, KHR_texture_transform, normal
+// maps in the tangent frame), the emissive triangles in a table for power-proportional sampling,
+// the punctual lights and a constant environment. Both references must outlive this object.
+
+#include "Bsdf.h"
+#include "PathTraceSettings.h"
+#include "bvh/SceneBvh.h"
+#include "scene/RenderScene.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace lucent {
+
+/// Everything the integrator needs about one hit, in world space.
+struct PathTraceSurface
+{
+    glm::vec3 position{0.0f};
+    glm::vec3 geometricNormal{0.0f}; ///< unit, the front side of the triangle (glTF winding)
+    glm::vec3 shadingNormal{0.0f};   ///< unit, interpolated and normal-mapped, on the front side
+    glm::vec3 baseColor{1.0f};
+    float opacity = 1.0f; ///< base colour alpha for ALPHA_BLEND, 0 or 1 after the MASK cutoff
+    float metallic = 0.0f;
+    float roughness = 1.0f;
+    glm::vec3 emission{0.0f};
+    float ior = 1.5f;
+    glm::vec3 specularColor{1.0f};
+    float specularWeight = 1.0f;
+    float transmission = 0.0f;
+    bool doubleSided = false;
+    bool unlit = false;
+};
+
+struct PathTraceLightSample
+{
+    glm::vec3 direction{0.0f}; ///< unit, from the shaded point towards the light
+    float distance = 0.0f;     ///< to the light point; INFINITY for the sun and the environment
+    glm::vec3 radiance{0.0f};  ///< arriving along direction, before the BSDF and the cosine
+    float pdf = 0.0f;          ///< solid angle, selection included; 0 for delta lights
+    bool delta = false;        ///< punctual: no BSDF ray can hit it, no MIS
+};
+
+class PathTraceScene
+{
+public:
+    PathTraceScene(const RenderScene& scene, const SceneBvh& bvh, const PathTraceSettings& settings);
+
+    const RenderScene& scene() const { return scene_; }
+    const SceneBvh& bvh() const { return bvh_; }
+    const glm::vec3& environment() const { return environment_; }
+    bool hasAlphaMaterials() const { return hasAlpha_; }
+    std::size_t emissiveTriangleCount() const { return emissive_.size(); }
+    std::size_t punctualLightCount() const { return lights_.size(); }
+
+    /// Fills `surface` for a hit of the scene BVH; rng draws nothing here.
+    void surface(const SceneBvhHit& hit, PathTraceSurface& surface) const;
+    /// Linear RGBA of texture `index` at uv (bilinear, the sampler's wrap modes, sRGB decoded).
+    glm::vec4 sampleTexture(int index, glm::vec2 uv) const;
+
+    /// Picks one light for next-event estimation from the point p, with three uniform numbers.
+    bool sampleLight(const glm::vec3& p, const glm::vec3& u, PathTraceLightSample& out) const;
+    /// The solid-angle pdf with which sampleLight would have chosen the emissive hit point
+    /// seen from a distance `distance` at cosine `cosLight` on a triangle of `material`.
+    float emissivePdf(int material, float distance, float cosLight) const;
+    /// The pdf with which sampleLight would have chosen an environment direction.
+    float environmentPdf() const;
+
+private:
+    struct EmissiveTriangle
+    {
+        glm::vec3 p0, e1, e2; ///< world space
+        glm::vec3 normal;     ///< unit, front side
+        std::uint32_t instance, mesh, meshTriangle;
+        std::int32_t material;
+    };
+    struct InstanceFrame
+    {
+        glm::mat3 linear, normal; ///< world matrix's linear part and its inverse transpose
+    };
+
+    /// Surface attributes at barycentrics (u, v) of triangle meshTriangle of mesh in instance.
+    void interpolate(std::uint32_t instance, std::uint32_t mesh, std::uint32_t meshTriangle, float u, float v,
+                     PathTraceSurface& s, glm::vec3 geometricNormal) const;
+    glm::vec3 emissionAt(const EmissiveTriangle& t, glm::vec2 barycentric) const;
+    glm::vec2 slotUv(const shared::GpuMaterial& m, int slot, glm::vec2 uv0, glm::vec2 uv1) const;
+    float materialEmissionWeight(int material) const;
+
+    const RenderScene& scene_;
+    const SceneBvh& bvh_;
+    glm::vec3 environment_{0.0f};
+    bool hasAlpha_ = false;
+    std::vector<InstanceFrame> frames_;
+    std::vector<shared::GpuLight> lights_;
+    std::vector<EmissiveTriangle> emissive_;
+    std::vector<float> emissiveCdf_;        ///< inclusive prefix sums of triangle power, last = 1
+    std::vector<float> emissionWeight_;     ///< per material: luminance of emission (texture mean)
+    float emissiveTotal_ = 0.0f;            ///< sum of weight * area over emissive triangles
+    float srgbToLinear_[256];
+    // Light categories for selection: punctual lights, then the emissive set, then the environment.
+    int categoryCount_ = 0;
+};
+
+} // namespace lucent

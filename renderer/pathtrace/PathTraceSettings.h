@@ -1,0 +1,40 @@
+#pragma once
+// What a path-traced image is computed with. Shared by the backends and the headless command.
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+
+namespace lucent {
+
+enum class PixelFilter {
+    Box,            ///< uniform over the pixel
+    BlackmanHarris, ///< separable Blackman-Harris window of filterWidth pixels, importance sampled
+};
+
+struct PathTraceSettings
+{
+    /// Bounces after the first hit: 0 = direct light only (camera -> surface -> light).
+    int maxBounces = 8;
+    /// Bounces after which Russian roulette may end a path (by its throughput); < 0: never.
+    int russianRouletteDepth = 3;
+    /// Largest luminance one sample may add through an indirect bounce (firefly clamp); 0: off,
+    /// which keeps the estimate unbiased.
+    float clampIndirect = 0.0f;
+    PixelFilter filter = PixelFilter::BlackmanHarris;
+    float filterWidth = 1.5f; ///< pixels, for Blackman-Harris
+    /// Thin lens: radius of the aperture in scene units (0 = pinhole) and the distance in focus.
+    float apertureRadius = 0.0f;
+    float focusDistance = 1.0f;
+    std::uint32_t seed = 0;
+    int threads = 0;      ///< 0: all hardware threads
+    int tileSize = 16;    ///< pixels per tile side
+    /// Constant environment radiance; unset: the scene's sky colour (RenderScene::skyAmbient).
+    std::optional<glm::vec3> environment;
+    /// The builder's default sun stands in for missing lights. A scene lit by its own emissive
+    /// surfaces has lights, so the sun is left out there unless this is set.
+    bool defaultLightWithEmission = false;
+};
+
+} // namespace lucent
