@@ -81,10 +81,10 @@ public:
     }
 
 private:
-    /// A subtree of at most 8 references tests as one leaf: one 8-wide triangle test (two 4-wide)
-    /// instead of a node and several mostly empty groups (the binary builder's leaves hold 1 to 8
-    /// triangles, most of them few).
-    static constexpr std::uint32_t kMergeRefs = 8;
+    /// A subtree of at most two groups' worth of references tests as one leaf: two triangle
+    /// tests at most instead of a node and several mostly empty groups (the binary builder's
+    /// leaves hold 1 to 8 triangles, most of them few). One group or three measured slower.
+    static constexpr std::uint32_t kMergeRefs = 2 * N;
 
     bool isLeaf(std::uint32_t index) const
     {
