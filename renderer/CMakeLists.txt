@@ -18,7 +18,9 @@ target_sources(lucent_renderer PRIVATE bvh/BvhRefit.cpp bvh/SceneBvh.cpp passes/
 # The CPU traversal's wide layout (4-wide SSE2, 8-wide AVX2), collapsed from the binary tree.
 target_sources(lucent_renderer PRIVATE bvh/WideBvhBuilder.cpp bvh/WideBvhTraversal.cpp)
 # Denoising: the built-in edge-avoiding filter; OIDN loaded at run time (library or oidnDenoise).
-target_sources(lucent_renderer PRIVATE denoise/DenoiseImage.cpp denoise/EdgeAvoidingDenoiser.cpp denoise/PfmFile.cpp)
+target_sources(lucent_renderer PRIVATE denoise/DenoiseImage.cpp denoise/EdgeAvoidingDenoiser.cpp denoise/PfmFile.cpp
+               denoise/Denoiser.cpp denoise/OidnDenoiser.cpp denoise/OidnExecutable.cpp denoise/OidnLibrary.cpp)
+target_link_libraries(lucent_renderer PRIVATE ${CMAKE_DL_LIBS})
 # The path tracer's CPU backend (shared BSDF and sampling code in shaders/shared).
 target_sources(lucent_renderer PRIVATE pathtrace/CpuPathTracer.cpp pathtrace/Film.cpp pathtrace/FilmFile.cpp pathtrace/PathTraceScene.cpp)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scene
