@@ -68,6 +68,12 @@ lucent_test(test_shaders renderer/ShaderSourceTest.cpp)
 target_link_libraries(test_shaders PRIVATE Qt6::Core)
 target_compile_definitions(test_shaders PRIVATE LUCENT_GLSLANG="${GLSLANG_VALIDATOR}")
 
+# Path tracer accuracy (furnaces, analytic light, convergence, determinism, shared scenes, GLSL).
+lucent_test(test_path_tracer renderer/PathTracerTest.cpp renderer/PathTracerTestScenes.cpp)
+target_link_libraries(test_path_tracer PRIVATE lucent_renderer)
+target_compile_definitions(test_path_tracer PRIVATE LUCENT_GLSLANG="${GLSLANG_VALIDATOR}"
+                           LUCENT_SHARED_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/shared")
+
 add_subdirectory(widgets)
 if(LUCENT_FUZZ)
   add_subdirectory(fuzz)

@@ -1,0 +1,463 @@
+// Accuracy of the path tracer: the shared BSDF against its own integral, white furnaces,
+// analytic direct light, convergence on the Cornell box, determinism across thread counts,
+// finite non-negative images on the shared scenes, and the shared headers as GLSL.
+#include "PathTracerTestScenes.h"
+
+#include "Bsdf.h"
+#include "bvh/SceneBvh.h"
+#include "document/RenderSceneBuilder.h"
+#include "gl/ShaderSource.h"
+#include "io/GltfImporter.h"
+#include "pathtrace/CpuPathTracer.h"
+#include "pathtrace/PathTraceScene.h"
+
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+using namespace lucent;
+using namespace lucent::pttest;
+
+namespace {
+
+shared::BsdfInputs inputs(glm::vec3 base, float metallic, float roughness, float transmission = 0.0f,
+                          float specularWeight = 1.0f)
+{
+    shared::BsdfInputs m;
+    m.baseColor = base;
+    m.metallic = metallic;
+    m.alpha = std::max(roughness * roughness, BSDF_MIN_ALPHA);
+    m.eta = 1.5f;
+    m.specularColor = glm::vec3(1.0f);
+    m.specularWeight = specularWeight;
+    m.transmission = transmission;
+    return m;
+}
+
+glm::vec3 directionFromCos(float mu) { return glm::vec3(std::sqrt(std::max(0.0f, 1.0f - mu * mu)), 0.0f, mu); }
+
+/// Integral of f * |cos| over the whole sphere by the midpoint rule in (cos theta, phi), and of
+/// the pdf (into pdfIntegral): the reference the sampler is held to.
+glm::vec3 quadratureAlbedo(const shared::BsdfInputs& m, glm::vec3 wo, double* pdfIntegral, int n = 1024)
+{
+    glm::dvec3 sum(0.0);
+    double pdfSum = 0.0;
+    const int nPhi = n / 2;
+    for (int i = 0; i < n; ++i) {
+        double mu = -1.0 + 2.0 * (i + 0.5) / n;
+        double s = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+        for (int j = 0; j < nPhi; ++j) {
+            double phi = 2.0 * M_PI * (j + 0.5) / nPhi;
+            glm::vec3 wi(float(s * std::cos(phi)), float(s * std::sin(phi)), float(mu));
+            float pdf = 0.0f;
+            glm::vec3 f = shared::bsdfEval(m, wo, wi, pdf);
+            sum += glm::dvec3(f) * std::abs(mu);
+            pdfSum += pdf;
+        }
+    }
+    double dw = (2.0 / n) * (2.0 * M_PI / nPhi);
+    if (pdfIntegral)
+        *pdfIntegral = pdfSum * dw;
+    return glm::vec3(sum * dw);
+}
+
+/// Monte Carlo estimate of the same integral through bsdfSample.
+glm::vec3 sampledAlbedo(const shared::BsdfInputs& m, glm::vec3 wo, int n, int* bad)
+{
+    shared::Rng rng = shared::rngSeed(7u, 11u, 13u, 17u);
+    glm::dvec3 sum(0.0);
+    for (int i = 0; i < n; ++i) {
+        glm::vec3 wi;
+        float pdf = 0.0f;
+        glm::vec3 u(shared::rngNext(rng), shared::rngNext(rng), shared::rngNext(rng));
+        glm::vec3 w = shared::bsdfSample(m, wo, u, wi, pdf);
+        if (!std::isfinite(w.x + w.y + w.z) || w.x < 0 || w.y < 0 || w.z < 0)
+            ++*bad;
+        else
+            sum += glm::dvec3(w);
+    }
+    return glm::vec3(sum / double(n));
+}
+
+RenderCamera lookAt(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float yfov)
+{
+    RenderCamera c;
+    c.view = glm::lookAt(eye, target, up);
+    c.yfov = yfov;
+    return c;
+}
+
+PathTraceSettings testSettings()
+{
+    PathTraceSettings s;
+    s.environment = glm::vec3(0.0f);
+    s.filter = PixelFilter::Box;
+    return s;
+}
+
+QString scenePath(const char* relative) { return QStringLiteral(LUCENT_SCENES_DIR "/") + relative; }
+
+bool loadRenderScene(const QString& path, RenderScene& out, RenderCamera* camera = nullptr)
+{
+    ImportResult r = GltfImporter::load(path.toStdString());
+    if (!r.ok)
+        return false;
+    out = RenderSceneBuilder::build(r.scene);
+    if (camera && !RenderSceneBuilder::sceneCamera(r.scene, "", camera))
+        *camera = RenderSceneBuilder::framingCamera(out);
+    return true;
+}
+
+RenderCamera cornellCamera()
+{
+    // The box spans x -556..0, y 0..549, z -559..0 with the open side at z = 0: the classic
+    // view from 800 mm in front of the opening.
+    return lookAt({-278.0f, 273.0f, 800.0f}, {-278.0f, 273.0f, -279.6f}, {0, 1, 0}, 0.6858f);
+}
+
+double rmse(const std::vector<float>& a, const std::vector<float>& b)
+{
+    double s = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        s += double(a[i] - b[i]) * double(a[i] - b[i]);
+    return std::sqrt(s / double(a.size()));
+}
+
+} // namespace
+
+class PathTracerTest : public QObject
+{
+    Q_OBJECT
+private slots:
+    void bsdfSamplingMatchesItsIntegral_data()
+    {
+        QTest::addColumn<float>("metallic");
+        QTest::addColumn<float>("roughness");
+        QTest::addColumn<float>("transmission");
+        QTest::addColumn<float>("mu");
+        for (float mu : {0.95f, 0.5f, 0.15f}) {
+            QByteArray m = QByteArray::number(mu);
+            QTest::newRow("dielectric r0.5 mu" + m) << 0.0f << 0.5f << 0.0f << mu;
+            QTest::newRow("metal r0.3 mu" + m) << 1.0f << 0.3f << 0.0f << mu;
+            QTest::newRow("metal r1 mu" + m) << 1.0f << 1.0f << 0.0f << mu;
+            QTest::newRow("half metal r0.7 mu" + m) << 0.5f << 0.7f << 0.0f << mu;
+            QTest::newRow("glass r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu;
+        }
+    }
+
+    /// The sampler, eval and pdf agree: the Monte Carlo estimate through bsdfSample equals the
+    /// quadrature of bsdfEval * cos, the pdf integrates to at most 1, and no sample is bad.
+    void bsdfSamplingMatchesItsIntegral()
+    {
+        QFETCH(float, metallic);
+        QFETCH(float, roughness);
+        QFETCH(float, transmission);
+        QFETCH(float, mu);
+        shared::BsdfInputs m = inputs(glm::vec3(0.9f, 0.6f, 0.3f), metallic, roughness, transmission);
+        glm::vec3 wo = directionFromCos(mu);
+        double pdfIntegral = 0.0;
+        glm::vec3 q = quadratureAlbedo(m, wo, &pdfIntegral);
+        int bad = 0;
+        glm::vec3 s = sampledAlbedo(m, wo, 400000, &bad);
+        QCOMPARE(bad, 0);
+        QVERIFY2(pdfIntegral <= 1.01 && pdfIntegral > 0.5, qPrintable(QString::number(pdfIntegral)));
+        for (int c = 0; c < 3; ++c)
+            QVERIFY2(std::abs(s[c] - q[c]) <= 0.01f + 0.01f * q[c],
+                     qPrintable(QString("channel %1: sampled %2, quadrature %3").arg(c).arg(s[c]).arg(q[c])));
+        // Energy is never created.
+        QVERIFY2(shared::maxComponent(q) <= 1.005f, qPrintable(QString::number(shared::maxComponent(q))));
+    }
+
+    /// White furnace for the lobes alone: Lambert returns all its energy, smooth GGX nearly all,
+    /// rough GGX loses what single scattering misses (the numbers are printed for the record).
+    void bsdfFurnace()
+    {
+        for (float mu : {1.0f, 0.5f, 0.1f}) {
+            glm::vec3 wo = directionFromCos(mu);
+            glm::vec3 lam = quadratureAlbedo(inputs(glm::vec3(1.0f), 0.0f, 1.0f, 0.0f, 0.0f), wo, nullptr);
+            QVERIFY2(std::abs(lam.x - 1.0f) < 2e-3f, qPrintable(QString::number(lam.x)));
+            int bad = 0;
+            // Narrow lobes fall between quadrature nodes: the sampler (checked above) integrates them.
+            float smooth = sampledAlbedo(inputs(glm::vec3(1.0f), 1.0f, 0.2f), wo, 400000, &bad).x;
+            float rough = quadratureAlbedo(inputs(glm::vec3(1.0f), 1.0f, 1.0f), wo, nullptr).x;
+            std::printf("GGX metal furnace mu %.1f: roughness 0.2 albedo %.4f, roughness 1 albedo %.4f (loss %.1f%%)\n",
+                        mu, smooth, rough, 100.0 * (1.0 - rough));
+            // Even a narrow lobe loses some energy at grazing view (masking), ~7% at mu 0.1.
+            QVERIFY2(smooth > (mu < 0.2f ? 0.9f : 0.97f) && smooth <= 1.002f, qPrintable(QString::number(smooth)));
+            // At alpha 1 the GGX distribution is 1/pi and, seen along the normal, the albedo of
+            // single scattering is the integral of mu / (1 + mu): 1 - ln 2 (a 69% loss). Off the
+            // normal less is lost (the masking of wo is no worse, wi sees more of the lobe).
+            if (mu == 1.0f)
+                QVERIFY2(std::abs(rough - (1.0f - std::log(2.0f))) < 2e-3f, qPrintable(QString::number(rough)));
+            else
+                QVERIFY2(rough > 1.0f - std::log(2.0f) && rough < 0.9f, qPrintable(QString::number(rough)));
+            // A dielectric over white Lambert. glTF's fresnel_mix weights the diffuse base by
+            // 1 - F at the half vector of wo and wi, not by what the specular layer reflects
+            // towards wo, so towards grazing view it returns more than arrives: measured 1.011
+            // at mu 0.5 and 1.110 at mu 0.1 (roughness 0.5), as the specification's formula does.
+            float dielectric = quadratureAlbedo(inputs(glm::vec3(1.0f), 0.0f, 0.5f), wo, nullptr).x;
+            std::printf("dielectric (roughness 0.5) over white Lambert, mu %.1f: albedo %.4f\n", mu, dielectric);
+            QVERIFY2(dielectric > 0.95f && dielectric <= (mu < 0.2f ? 1.12f : 1.015f), qPrintable(QString::number(dielectric)));
+        }
+    }
+
+    /// A convex white Lambert sphere under a uniform environment shows the environment: every
+    /// pixel, sphere or background, equals its radiance.
+    void furnaceLambertSphere()
+    {
+        RenderScene scene = emptyScene();
+        scene.materials.push_back(lambert(glm::vec3(1.0f)));
+        addSphere(scene, glm::vec3(0.0f), 1.0f, 0);
+        PathTraceSettings s = testSettings();
+        s.environment = glm::vec3(0.5f);
+        Film film = render(scene, lookAt({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 0.7f), 48, 48, s, 64);
+        double sum = 0.0, worst = 0.0;
+        for (float v : film.radianceImage()) {
+            sum += v;
+            worst = std::max(worst, std::abs(double(v) - 0.5));
+        }
+        double mean = sum / (48.0 * 48.0 * 3.0);
+        std::printf("Lambert furnace (exterior, env 0.5): mean %.5f, worst pixel off by %.4f\n", mean, worst);
+        QVERIFY2(std::abs(mean - 0.5) < 0.0025, qPrintable(QString::number(mean)));
+        QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
+    }
+
+    /// Inside a closed emissive sphere of albedo a with emission E, every point sees
+    /// E / (1 - a) after infinitely many bounces: tests bounces, MIS against emissive triangles
+    /// and Russian roulette together.
+    void furnaceInsideEmissiveSphere()
+    {
+        RenderScene scene = emptyScene();
+        shared::GpuMaterial m = lambert(glm::vec3(0.8f));
+        m.emissive = glm::vec4(0.2f, 0.2f, 0.2f, 0.0f);
+        m.doubleSided = 1;
+        scene.materials.push_back(m);
+        addSphere(scene, glm::vec3(0.0f), 1.0f, 0, 16, 32);
+        PathTraceSettings s = testSettings();
+        s.maxBounces = 200;
+        Film film = render(scene, lookAt({0, 0, 0.3f}, {0, 0, -1}, {0, 1, 0}, 1.2f), 32, 32, s, 32);
+        double sum = 0.0;
+        for (float v : film.radianceImage())
+            sum += v;
+        double mean = sum / (32.0 * 32.0 * 3.0);
+        std::printf("Emissive sphere furnace (albedo 0.8, E 0.2, expected 1): mean %.5f\n", mean);
+        QVERIFY2(std::abs(mean - 1.0) < 0.01, qPrintable(QString::number(mean)));
+    }
+
+    /// A rough white metal sphere under a uniform environment shows the GGX directional albedo:
+    /// the centre of the sphere (view along the normal) matches the quadrature of the BSDF, and
+    /// the measured loss is what single scattering loses.
+    void furnaceGgxSphere()
+    {
+        RenderScene scene = emptyScene();
+        scene.materials.push_back(plainMaterial(glm::vec3(1.0f), 1.0f, 1.0f));
+        addSphere(scene, glm::vec3(0.0f), 1.0f, 0);
+        PathTraceSettings s = testSettings();
+        s.environment = glm::vec3(1.0f);
+        const int n = 49;
+        // The centre 5 x 5 pixels see the sphere within 1 degree of its normal.
+        auto centre = [&](const Film& film) {
+            double c = 0.0;
+            for (int y = n / 2 - 2; y <= n / 2 + 2; ++y)
+                for (int x = n / 2 - 2; x <= n / 2 + 2; ++x)
+                    c += film.radiance(x, y).x / 25.0;
+            return c;
+        };
+        double rough = centre(render(scene, lookAt({0, 0, 6}, {0, 0, 0}, {0, 1, 0}, 0.45f), n, n, s, 256));
+        double expected = 1.0 - std::log(2.0);
+        std::printf("GGX furnace sphere (metal, roughness 1): centre %.4f, analytic albedo at normal view %.4f (loss %.1f%%)\n",
+                    rough, expected, 100.0 * (1.0 - rough));
+        QVERIFY2(std::abs(rough - expected) < 0.01, qPrintable(QString::number(rough)));
+        // Smooth metal keeps nearly everything.
+        scene.materials[0].roughness = 0.2f;
+        double smooth = centre(render(scene, lookAt({0, 0, 6}, {0, 0, 0}, {0, 1, 0}, 0.45f), n, n, s, 256));
+        int bad = 0;
+        double sampled = sampledAlbedo(inputs(glm::vec3(1.0f), 1.0f, 0.2f), glm::vec3(0, 0, 1), 400000, &bad).x;
+        std::printf("GGX furnace sphere (metal, roughness 0.2): centre %.4f, BSDF albedo %.4f\n", smooth, sampled);
+        QVERIFY2(std::abs(smooth - sampled) < 0.01, qPrintable(QString::number(smooth)));
+    }
+
+    /// A 0.5-albedo Lambert plane 1 m under a 1 cd point light: L = albedo / pi * I cos / d^2
+    /// at every pixel (0.159155 straight below); and under a 2 lux sun at 60 degrees.
+    void lambertPlaneUnderPunctualLights()
+    {
+        for (int type : {LIGHT_POINT, LIGHT_DIRECTIONAL}) {
+            RenderScene scene = emptyScene();
+            scene.materials.push_back(lambert(glm::vec3(0.5f)));
+            addQuad(scene, {-10, 0, 10}, {10, 0, 10}, {10, 0, -10}, {-10, 0, -10}, 0);
+            shared::GpuLight l{};
+            glm::vec3 sunDir = glm::normalize(glm::vec3(std::sin(1.0471976f), -std::cos(1.0471976f), 0.0f));
+            l.positionType = glm::vec4(0, 1, 0, float(type));
+            l.directionRange = glm::vec4(type == LIGHT_POINT ? glm::vec3(0, -1, 0) : sunDir, 0.0f);
+            l.colorIntensity = glm::vec4(glm::vec3(type == LIGHT_POINT ? 1.0f : 2.0f), 0.0f);
+            l.cone = glm::vec4(-1.0f, 1.0f, 1.0f, 0.0f);
+            scene.lights.push_back(l);
+            PathTraceSettings s = testSettings();
+            s.maxBounces = 0;
+            const int n = 65;
+            const float yfov = 1.0f;
+            glm::vec3 eye(0, 3, 0);
+            Film film = render(scene, lookAt(eye, {0, 0, 0}, {0, 0, -1}, yfov), n, n, s, 64);
+            double worst = 0.0, meanError = 0.0;
+            for (int y = 0; y < n; ++y)
+                for (int x = 0; x < n; ++x) {
+                    // The analytic radiance averaged over the pixel's footprint (box filter).
+                    double expected = 0.0;
+                    for (int sy = 0; sy < 8; ++sy)
+                        for (int sx = 0; sx < 8; ++sx) {
+                            float th = std::tan(0.5f * yfov);
+                            float px = (2.0f * (x + (sx + 0.5f) / 8) / n - 1.0f) * th;
+                            float pz = (2.0f * (y + (sy + 0.5f) / 8) / n - 1.0f) * th;
+                            glm::vec3 p = eye + 3.0f * glm::vec3(px, -1.0f, pz);
+                            glm::vec3 to = glm::vec3(0, 1, 0) - p;
+                            double d2 = glm::dot(to, to);
+                            expected += (type == LIGHT_POINT ? 0.5 / M_PI * (to.y / std::sqrt(d2)) / d2 : 0.5 / M_PI * 2.0 * 0.5) / 64.0;
+                        }
+                    double got = film.radiance(x, y).y;
+                    worst = std::max(worst, std::abs(got - expected) / expected);
+                    meanError += std::abs(got - expected) / expected / (n * n);
+                    if (x == n / 2 && y == n / 2 && type == LIGHT_POINT)
+                        std::printf("point light plane, below the light: %.6f (analytic 0.159155 at the centre, %.6f over the pixel)\n",
+                                    got, expected);
+                }
+            std::printf("%s: relative error mean %.4f%%, worst %.4f%%\n", type == LIGHT_POINT ? "point light" : "sun",
+                        100.0 * meanError, 100.0 * worst);
+            // What is left is the noise of where in its footprint each sample landed.
+            QVERIFY2(worst < 0.015, qPrintable(QString::number(worst)));
+            QVERIFY2(meanError < 0.003, qPrintable(QString::number(meanError)));
+        }
+    }
+
+    /// Error against a high-sample reference falls about as 1/sqrt(spp).
+    void cornellBoxConverges()
+    {
+        RenderScene scene;
+        if (!loadRenderScene(scenePath("cornell-box/CornellBox.glb"), scene))
+            QSKIP("shared Cornell box not found");
+        PathTraceSettings s = testSettings();
+        s.seed = 1;
+        const int n = 40;
+        SceneBvh bvh;
+        bvh.build(scene);
+        PathTraceScene pts(scene, bvh, s);
+        CpuPathTracer reference(pts, cornellCamera(), n, n, s);
+        for (int i = 0; i < 1024; ++i)
+            reference.renderPass();
+        std::vector<float> ref = reference.film().radianceImage();
+        double mean = 0.0;
+        for (float v : ref)
+            mean += v / ref.size();
+        s.seed = 2;
+        CpuPathTracer tracer(pts, cornellCamera(), n, n, s);
+        std::vector<double> errors;
+        int spp = 0;
+        for (int target : {16, 64, 256}) {
+            while (spp < target) {
+                tracer.renderPass();
+                ++spp;
+            }
+            errors.push_back(rmse(tracer.film().radianceImage(), ref));
+            std::printf("Cornell %dx%d: %d spp RMSE %.5f (image mean %.4f, reference 1024 spp)\n", n, n, spp, errors.back(), mean);
+        }
+        // Factor 4 in samples halves the error; the reference's own noise (1/32 of one sample's)
+        // shrinks the last ratio to about 1.84.
+        double r1 = errors[0] / errors[1], r2 = errors[1] / errors[2];
+        std::printf("Cornell error ratios per 4x spp: %.3f, %.3f (ideal 2, with reference noise 1.97 and 1.84)\n", r1, r2);
+        QVERIFY2(r1 > 1.6 && r1 < 2.4, qPrintable(QString::number(r1)));
+        QVERIFY2(r2 > 1.5 && r2 < 2.3, qPrintable(QString::number(r2)));
+        QVERIFY(mean > 0.01);
+    }
+
+    /// The same seed gives the same image on one thread and on two; another seed does not.
+    void deterministicAcrossThreads()
+    {
+        RenderScene scene;
+        if (!loadRenderScene(scenePath("cornell-box/CornellBox.glb"), scene))
+            QSKIP("shared Cornell box not found");
+        PathTraceSettings s;
+        s.seed = 42;
+        s.tileSize = 8;
+        std::vector<float> images[3];
+        for (int i = 0; i < 3; ++i) {
+            s.threads = i == 0 ? 1 : 2;
+            if (i == 2)
+                s.seed = 43;
+            images[i] = render(scene, cornellCamera(), 37, 29, s, 4).radianceImage();
+        }
+        QVERIFY(images[0] == images[1]);
+        QVERIFY(images[0] != images[2]);
+    }
+
+    void sharedScenesFiniteAndNonNegative_data()
+    {
+        QTest::addColumn<QString>("file");
+        for (const char* f : {"cornell-box/CornellBox.glb", "flight-helmet/FlightHelmet.gltf", "sponza-dabrovic/sponza.gltf",
+                              "fox/Fox.glb", "cesium-man/CesiumMan.glb", "iridescent-dish/IridescentDishWithOlives.glb",
+                              "littlest-tokyo/LittlestTokyo.glb"})
+            QTest::newRow(f) << scenePath(f);
+    }
+
+    void sharedScenesFiniteAndNonNegative()
+    {
+        QFETCH(QString, file);
+        RenderScene scene;
+        RenderCamera camera;
+        if (!QFile::exists(file))
+            QSKIP("shared scene not found");
+        QVERIFY(loadRenderScene(file, scene, &camera));
+        PathTraceSettings s;
+        s.maxBounces = 6;
+        Film film = render(scene, camera, 40, 30, s, 4);
+        int bad = 0;
+        double sum = 0.0;
+        for (const std::vector<float>& image : {film.radianceImage(), film.albedoImage(), film.normalImage(), film.depthImage()})
+            for (float v : image)
+                if (!std::isfinite(v))
+                    ++bad;
+        for (float v : film.radianceImage()) {
+            bad += v < 0.0f;
+            sum += v;
+        }
+        QCOMPARE(bad, 0);
+        QVERIFY2(sum > 0.0, "image is black");
+    }
+
+    /// The shared headers compile as GLSL 4.50 (the GPU backend's half of the contract).
+    void sharedHeadersAreGlsl()
+    {
+        QString validator = QStringLiteral(LUCENT_GLSLANG);
+        if (validator.isEmpty() || validator.endsWith("NOTFOUND"))
+            QSKIP("glslangValidator not installed");
+        QTemporaryDir dir;
+        QDir(dir.path()).mkdir("shared");
+        for (const char* h : {"Prelude.h", "Sampling.h", "Bsdf.h"})
+            QVERIFY(QFile::copy(QStringLiteral(LUCENT_SHARED_SHADER_DIR "/") + h, dir.filePath(QString("shared/") + h)));
+        std::ofstream(dir.filePath("check.comp").toStdString())
+            << "#version 450 core\n#include \"shared/Bsdf.h\"\nlayout(local_size_x = 1) in;\n"
+               "layout(std430, binding = 0) buffer Out { vec4 o[]; };\n"
+               "void main() {\n BsdfInputs m; m.baseColor = vec3(0.8); m.metallic = 0.2; m.alpha = 0.3; m.eta = 1.5;\n"
+               " m.specularColor = vec3(1); m.specularWeight = 1.0; m.transmission = 0.5;\n"
+               " Rng r = rngSeed(gl_GlobalInvocationID.x, 1u, 2u, 3u); vec3 wi; float pdf;\n"
+               " vec3 w = bsdfSample(m, vec3(0, 0, 1), vec3(rngNext(r), rngNext2(r)), wi, pdf);\n"
+               " vec3 t, b; orthonormalBasis(wi, t, b);\n"
+               " o[0] = vec4(w + t + b + sampleUniformSphere(rngNext2(r)), pdf + powerHeuristic(1.0, 2.0) + sampleTriangle(vec2(0.5)).x);\n}\n";
+        gl::ShaderSource src = gl::ShaderSource::load(dir.path().toStdString(), "check.comp");
+        QString flat = dir.filePath("flat.comp");
+        std::ofstream(flat.toStdString()) << src.text();
+        QProcess p;
+        p.start(validator, {flat});
+        QVERIFY(p.waitForFinished(60000));
+        QVERIFY2(p.exitCode() == 0, qPrintable(QString::fromStdString(src.describeLog(p.readAllStandardOutput().toStdString()))));
+    }
+};
+
+QTEST_GUILESS_MAIN(PathTracerTest)
+#include "PathTracerTest.moc"
