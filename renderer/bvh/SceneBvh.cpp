@@ -141,6 +141,7 @@ void SceneBvh::buildBlas(SceneBlas& blas, SceneBvhReport& report) const
     o.allowSplits = !blas.refittable;
     BvhBuildReport r;
     blas.bvh = buildBvh(blas.triangles, o, &r);
+    blas.wide = buildWideBvh(blas.bvh, blas.triangles);
     blas.built = true;
     report.blasMilliseconds += r.buildMilliseconds;
     ++report.blasBuilt;
@@ -175,6 +176,7 @@ void SceneBvh::syncBlases(const RenderScene& scene, bool geometryChanged, SceneB
             SceneBlas& before = old[m];
             if (sameTriangles(before.triangles, fresh.triangles)) {
                 fresh.bvh = std::move(before.bvh);
+                fresh.wide = std::move(before.wide);
                 fresh.built = true;
                 ++report.blasKept;
             } else if (fresh.refittable && before.node == fresh.node &&
@@ -183,6 +185,9 @@ void SceneBvh::syncBlases(const RenderScene& scene, bool geometryChanged, SceneB
                 const auto start = Clock::now();
                 fresh.bvh = std::move(before.bvh);
                 refitBvh(fresh.bvh, fresh.triangles);
+                // The wide layout copies the boxes and the triangles: collapsed again (a few
+                // milliseconds per 100k triangles, far below a rebuild).
+                fresh.wide = buildWideBvh(fresh.bvh, fresh.triangles);
                 fresh.built = true;
                 report.refitMilliseconds += millisecondsSince(start);
                 ++report.blasRefitted;
@@ -293,9 +298,9 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit) const
                 BvhRay local{glm::vec3(e.toObject * glm::vec4(ray.origin, 1.0f)),
                              glm::mat3(e.toObject) * ray.direction, ray.tMin, ray.tMax};
                 if constexpr (AnyHit) {
-                    if (lucent::intersectAny(blas.bvh, blas.triangles, local))
+                    if (lucent::intersectAny(blas.wide, local))
                         return true;
-                } else if (lucent::intersectClosest(blas.bvh, blas.triangles, local, best)) {
+                } else if (lucent::intersectClosest(blas.wide, local, best)) {
                     bestEntry = id;
                 }
             }

@@ -16,6 +16,7 @@
 #include "Bvh.h"
 #include "BvhBuilder.h"
 #include "BvhTraversal.h"
+#include "WideBvh.h"
 #include "scene/RenderScene.h"
 
 #include <glm/glm.hpp>
@@ -30,7 +31,8 @@ namespace lucent {
 /// One mesh's bottom-level tree and what its triangles came from.
 struct SceneBlas
 {
-    Bvh bvh;
+    Bvh bvh;     ///< the binary tree: what the GPU traverses and the refit updates
+    WideBvh wide; ///< the same tree collapsed for the CPU's SIMD traversal (what queries here use)
     std::vector<BvhTriangle> triangles;       ///< object space, the primitives' triangles in order
     std::vector<glm::uvec3> triangleVertices; ///< per triangle: indices into RenderScene::vertices
     std::vector<std::uint32_t> primitiveOf;   ///< per triangle: index into RenderScene::primitives
