@@ -73,6 +73,7 @@ lucent_test(test_path_tracer renderer/PathTracerTest.cpp renderer/PathTracerTest
 target_link_libraries(test_path_tracer PRIVATE lucent_renderer)
 target_compile_definitions(test_path_tracer PRIVATE LUCENT_GLSLANG="${GLSLANG_VALIDATOR}"
                            LUCENT_SHARED_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/shared")
+add_dependencies(test_path_tracer lucent)
 
 add_subdirectory(widgets)
 if(LUCENT_FUZZ)

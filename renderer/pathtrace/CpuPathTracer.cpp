@@ -95,6 +95,36 @@ bool CpuPathTracer::renderPass()
     return true;
 }
 
+float CpuPathTracer::transmittance(BvhRay ray, std::uint64_t& rays) const
+{
+    ++rays;
+    if (!scene_.hasAlphaMaterials())
+        return scene_.bvh().intersectAny(ray) ? 0.0f : 1.0f;
+    // Alpha-blended and masked surfaces let the shadow ray through by their opacity (the
+    // expectation of the camera rays' stochastic pass-through, without its noise).
+    float t = 1.0f;
+    for (int i = 0; i <= kMaxTransparentHits; ++i) {
+        SceneBvhHit hit;
+        if (!scene_.bvh().intersectClosest(ray, hit))
+            return t;
+        PathTraceSurface s;
+        scene_.surface(hit, s);
+        t *= 1.0f - s.opacity;
+        if (t <= 0.0f)
+            return 0.0f;
+        // Continue from just past the hit: the remaining distance shrinks accordingly.
+        glm::vec3 side = glm::dot(ray.direction, hit.normal) > 0.0f ? hit.normal : -hit.normal;
+        glm::vec3 next = offsetRay(hit.position, side);
+        if (std::isfinite(ray.tMax))
+            ray.tMax -= glm::dot(next - ray.origin, ray.direction);
+        ray.origin = next;
+        ++rays;
+        if (!(ray.tMax > 0.0f))
+            return t;
+    }
+    return 0.0f;
+}
+
 void CpuPathTracer::renderTile(int tile, std::uint32_t pass, std::uint64_t& rays)
 {
     int ts = settings_.tileSize;
@@ -234,9 +264,9 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
                     shadow.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng);
                     shadow.direction = ls.direction;
                     shadow.tMax = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
-                    ++rays;
-                    if (!bvh.intersectAny(shadow))
-                        contribute(c, depth >= 1);
+                    float visible = transmittance(shadow, rays);
+                    if (visible > 0.0f)
+                        contribute(c * visible, depth >= 1);
                 }
             }
         }

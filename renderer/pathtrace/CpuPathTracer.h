@@ -43,6 +43,8 @@ private:
     void renderTile(int tile, std::uint32_t pass, std::uint64_t& rays);
     PixelSample tracePixel(int x, int y, std::uint32_t pass, std::uint64_t& rays) const;
     float sampleFilter(float u) const;
+    /// Fraction of light that gets through along a shadow ray (alpha-blended surfaces let part of it).
+    float transmittance(BvhRay ray, std::uint64_t& rays) const;
 
     const PathTraceScene& scene_;
     RenderCamera camera_;

@@ -19,9 +19,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <OpenImageIO/imageio.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <thread>
 
 using namespace lucent;
 using namespace lucent::pttest;
@@ -224,6 +228,15 @@ private slots:
             sum += v;
             worst = std::max(worst, std::abs(double(v) - 0.5));
         }
+        // The auxiliary images: albedo 1 and a unit normal facing the camera on the sphere, the
+        // distance to it; zero where the ray escapes.
+        std::vector<float> albedo = film.albedoImage(), normal = film.normalImage(), depth = film.depthImage();
+        const int c = 24 * 48 + 24;
+        QCOMPARE(albedo[c * 3], 1.0f);
+        QVERIFY(std::abs(normal[c * 3 + 2] - 1.0f) < 1e-3f);
+        QVERIFY(std::abs(depth[c] - 3.0f) < 0.01f);
+        QCOMPARE(albedo[0], 0.0f);
+        QCOMPARE(depth[0], 0.0f);
         double mean = sum / (48.0 * 48.0 * 3.0);
         std::printf("Lambert furnace (exterior, env 0.5): mean %.5f, worst pixel off by %.4f\n", mean, worst);
         QVERIFY2(std::abs(mean - 0.5) < 0.0025, qPrintable(QString::number(mean)));
@@ -394,6 +407,70 @@ private slots:
         }
         QVERIFY(images[0] == images[1]);
         QVERIFY(images[0] != images[2]);
+    }
+
+    /// cancel() from another thread ends the pass early and leaves the film as it was; the
+    /// next pass runs normally.
+    void cancelLeavesFilmUnchanged()
+    {
+        RenderScene scene;
+        if (!loadRenderScene(scenePath("cornell-box/CornellBox.glb"), scene))
+            QSKIP("shared Cornell box not found");
+        PathTraceSettings s;
+        SceneBvh bvh;
+        bvh.build(scene);
+        PathTraceScene pts(scene, bvh, s);
+        // About a second per pass on two cores: the cancel lands well inside it.
+        CpuPathTracer tracer(pts, cornellCamera(), 1024, 1024, s);
+        bool finished = true;
+        std::thread worker([&] { finished = tracer.renderPass(); });
+        std::this_thread::sleep_for(std::chrono::milliseconds(30));
+        tracer.cancel();
+        worker.join();
+        QVERIFY(!finished);
+        QCOMPARE(tracer.film().samples(), 0);
+        for (float v : tracer.film().radianceImage())
+            QCOMPARE(v, 0.0f);
+        CpuPathTracer small(pts, cornellCamera(), 16, 16, s);
+        small.cancel();
+        QVERIFY(small.renderPass());
+        QCOMPARE(small.film().samples(), 1);
+    }
+
+    /// `lucent render --method pt` end to end: linear EXR with the AOV channels, and a PNG.
+    void headlessRender()
+    {
+        QTemporaryDir dir;
+        QString exr = dir.filePath("pt.exr"), png = dir.filePath("pt.png");
+        for (const QString& out : {exr, png}) {
+            QProcess p;
+            p.start(QStringLiteral(LUCENT_BINARY), {"render", "--method", "pt", "--backend", "cpu", "--spp", "2",
+                                                     "--max-bounces", "2", "--width", "24", "--height", "16", "-o", out});
+            QVERIFY(p.waitForFinished(120000));
+            QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+            QVERIFY(p.readAllStandardOutput().contains("path traced 2 spp"));
+        }
+        auto in = OIIO::ImageInput::open(exr.toStdString());
+        QVERIFY(in);
+        const OIIO::ImageSpec& spec = in->spec();
+        QCOMPARE(spec.width, 24);
+        QCOMPARE(spec.nchannels, 10);
+        QVERIFY(spec.channelindex("albedo.R") >= 0 && spec.channelindex("normal.Z") >= 0 && spec.channelindex("depth.Z") >= 0);
+        std::vector<float> pixels(std::size_t(spec.width) * spec.height * spec.nchannels);
+        QVERIFY(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()));
+        double sum = 0.0;
+        for (float v : pixels) {
+            QVERIFY(std::isfinite(v));
+            sum += std::abs(v);
+        }
+        QVERIFY(sum > 0.0);
+        auto pin = OIIO::ImageInput::open(png.toStdString());
+        QVERIFY(pin);
+        QCOMPARE(pin->spec().height, 16);
+        QProcess bad;
+        bad.start(QStringLiteral(LUCENT_BINARY), {"render", "--method", "pt", "--backend", "gpu", "-o", png});
+        QVERIFY(bad.waitForFinished(60000));
+        QCOMPARE(bad.exitCode(), 2);
     }
 
     void sharedScenesFiniteAndNonNegative_data()
