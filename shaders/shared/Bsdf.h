@@ -93,7 +93,9 @@ FN vec3 bsdfLobeProbabilities(BsdfInputs m, vec3 wo)
 {
     float w = schlickWeight(wo.z, m.eta);
     vec3 f0 = dielectricF0(m);
-    float fo = m.specularWeight * maxComponent(f0 + (vec3(1.0f) - f0) * w);
+    // Capped below 1: beyond the critical angle of the mean surface some microfacets still
+    // refract, and the refraction lobe must keep a chance to sample them.
+    float fo = min(m.specularWeight * maxComponent(f0 + (vec3(1.0f) - f0) * w), 0.9f);
     float metalF = luminance(m.baseColor + (vec3(1.0f) - m.baseColor) * w);
     float albedo = luminance(m.baseColor);
     float pSpec = (1.0f - m.metallic) * fo + m.metallic * metalF;

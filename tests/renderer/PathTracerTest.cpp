@@ -147,13 +147,16 @@ private slots:
         QTest::addColumn<float>("roughness");
         QTest::addColumn<float>("transmission");
         QTest::addColumn<float>("mu");
+        QTest::addColumn<float>("eta");
         for (float mu : {0.95f, 0.5f, 0.15f}) {
             QByteArray m = QByteArray::number(mu);
-            QTest::newRow("dielectric r0.5 mu" + m) << 0.0f << 0.5f << 0.0f << mu;
-            QTest::newRow("metal r0.3 mu" + m) << 1.0f << 0.3f << 0.0f << mu;
-            QTest::newRow("metal r1 mu" + m) << 1.0f << 1.0f << 0.0f << mu;
-            QTest::newRow("half metal r0.7 mu" + m) << 0.5f << 0.7f << 0.0f << mu;
-            QTest::newRow("glass r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu;
+            QTest::newRow("dielectric r0.5 mu" + m) << 0.0f << 0.5f << 0.0f << mu << 1.5f;
+            QTest::newRow("metal r0.3 mu" + m) << 1.0f << 0.3f << 0.0f << mu << 1.5f;
+            QTest::newRow("metal r1 mu" + m) << 1.0f << 1.0f << 0.0f << mu << 1.5f;
+            QTest::newRow("half metal r0.7 mu" + m) << 0.5f << 0.7f << 0.0f << mu << 1.5f;
+            QTest::newRow("glass r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu << 1.5f;
+            // From inside the glass: beyond the critical angle everything reflects.
+            QTest::newRow("glass inside r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu << 1.0f / 1.5f;
         }
     }
 
@@ -165,10 +168,13 @@ private slots:
         QFETCH(float, roughness);
         QFETCH(float, transmission);
         QFETCH(float, mu);
+        QFETCH(float, eta);
         shared::BsdfInputs m = inputs(glm::vec3(0.9f, 0.6f, 0.3f), metallic, roughness, transmission);
+        m.eta = eta;
         glm::vec3 wo = directionFromCos(mu);
         double pdfIntegral = 0.0;
-        glm::vec3 q = quadratureAlbedo(m, wo, &pdfIntegral);
+        // Narrow lobes need a finer grid.
+        glm::vec3 q = quadratureAlbedo(m, wo, &pdfIntegral, roughness < 0.1f ? 4096 : 1024);
         int bad = 0;
         glm::vec3 s = sampledAlbedo(m, wo, 400000, &bad);
         QCOMPARE(bad, 0);
@@ -176,8 +182,10 @@ private slots:
         for (int c = 0; c < 3; ++c)
             QVERIFY2(std::abs(s[c] - q[c]) <= 0.01f + 0.01f * q[c],
                      qPrintable(QString("channel %1: sampled %2, quadrature %3").arg(c).arg(s[c]).arg(q[c])));
-        // Energy is never created.
-        QVERIFY2(shared::maxComponent(q) <= 1.005f, qPrintable(QString::number(shared::maxComponent(q))));
+        // Energy is never created; radiance leaving a denser medium grows by 1 / eta^2 (it is
+        // spread over a narrower cone), so that is the bound from inside glass.
+        float bound = 1.005f / std::min(eta * eta, 1.0f);
+        QVERIFY2(shared::maxComponent(q) <= bound, qPrintable(QString::number(shared::maxComponent(q))));
     }
 
     /// White furnace for the lobes alone: Lambert returns all its energy, smooth GGX nearly all,
@@ -296,6 +304,84 @@ private slots:
         double sampled = sampledAlbedo(inputs(glm::vec3(1.0f), 1.0f, 0.2f), glm::vec3(0, 0, 1), 400000, &bad).x;
         std::printf("GGX furnace sphere (metal, roughness 0.2): centre %.4f, BSDF albedo %.4f\n", smooth, sampled);
         QVERIFY2(std::abs(smooth - sampled) < 0.01, qPrintable(QString::number(smooth)));
+    }
+
+    /// A clear glass sphere under a uniform environment disappears: refraction in and out,
+    /// total internal reflection inside and the radiance scaling by eta^2 must all balance.
+    /// What remains is rough-microfacet single-scattering loss (printed).
+    void furnaceGlassSphere()
+    {
+        RenderScene scene = emptyScene();
+        shared::GpuMaterial glass = plainMaterial(glm::vec3(1.0f), 0.0f, 0.1f);
+        glass.transmission = 1.0f;
+        scene.materials.push_back(glass);
+        addSphere(scene, glm::vec3(0.0f), 1.0f, 0);
+        PathTraceSettings s = testSettings();
+        s.environment = glm::vec3(1.0f);
+        s.maxBounces = 64;
+        const int n = 32;
+        Film film = render(scene, lookAt({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 0.6f), n, n, s, 64);
+        double sum = 0.0;
+        int count = 0;
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                float dx = (x + 0.5f) / n - 0.5f, dy = (y + 0.5f) / n - 0.5f;
+                if (dx * dx + dy * dy < 0.3f * 0.3f) { // well inside the silhouette
+                    sum += film.radiance(x, y).y;
+                    ++count;
+                }
+            }
+        double mean = sum / count;
+        std::printf("Glass sphere furnace (roughness 0.1, ior 1.5, env 1): mean %.4f over %d pixels\n", mean, count);
+        QVERIFY2(std::abs(mean - 1.0) < 0.03, qPrintable(QString::number(mean)));
+    }
+
+    /// Texture lookups: sRGB decoded before bilinear filtering, wrap modes.
+    void textureSampling()
+    {
+        RenderScene scene = emptyScene();
+        auto texels = std::make_shared<std::vector<std::uint8_t>>(std::vector<std::uint8_t>{0, 0, 0, 255, 255, 188, 255, 0});
+        RenderTexture t;
+        t.width = 2;
+        t.height = 1;
+        t.rgba = texels;
+        t.data = texels->data();
+        t.srgb = true;
+        scene.textures.push_back(t);
+        t.srgb = false;
+        t.wrapS = 0x812F; // clamp to edge
+        scene.textures.push_back(t);
+        SceneBvh bvh;
+        bvh.build(scene);
+        PathTraceScene pts(scene, bvh, testSettings());
+        QCOMPARE(pts.sampleTexture(0, {0.25f, 0.5f}).x, 0.0f);
+        QCOMPARE(pts.sampleTexture(0, {0.75f, 0.5f}).x, 1.0f);
+        QVERIFY(std::abs(pts.sampleTexture(0, {0.75f, 0.5f}).y - 0.5029f) < 1e-3f); // sRGB 188
+        QVERIFY(std::abs(pts.sampleTexture(0, {0.5f, 0.5f}).x - 0.5f) < 1e-6f);     // linear halfway
+        QVERIFY(std::abs(pts.sampleTexture(0, {0.5f, 0.5f}).w - 0.5f) < 1e-2f);     // alpha stays linear
+        QVERIFY(std::abs(pts.sampleTexture(0, {1.0f, 0.5f}).x - 0.5f) < 1e-6f);     // repeat wraps to texel 0
+        QCOMPARE(pts.sampleTexture(1, {1.0f, 0.5f}).x, 1.0f);                        // clamp does not
+        QCOMPARE(pts.sampleTexture(1, {-3.0f, 0.5f}).x, 0.0f);
+        QCOMPARE(pts.sampleTexture(5, {0.0f, 0.0f}), glm::vec4(1.0f));               // no texture: white
+    }
+
+    /// The firefly clamp limits what one indirect sample adds, and only darkens.
+    void fireflyClamp()
+    {
+        RenderScene scene;
+        if (!loadRenderScene(scenePath("cornell-box/CornellBox.glb"), scene))
+            QSKIP("shared Cornell box not found");
+        PathTraceSettings s = testSettings();
+        std::vector<float> plain = render(scene, cornellCamera(), 24, 24, s, 4).radianceImage();
+        s.clampIndirect = 0.5f;
+        std::vector<float> clamped = render(scene, cornellCamera(), 24, 24, s, 4).radianceImage();
+        double a = 0.0, b = 0.0;
+        for (std::size_t i = 0; i < plain.size(); ++i) {
+            a += plain[i];
+            b += clamped[i];
+        }
+        QVERIFY2(b < a, qPrintable(QString("%1 %2").arg(a).arg(b)));
+        QVERIFY(b > 0.3 * a);
     }
 
     /// A 0.5-albedo Lambert plane 1 m under a 1 cd point light: L = albedo / pi * I cos / d^2
