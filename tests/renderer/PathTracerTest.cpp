@@ -388,19 +388,27 @@ private slots:
     /// at every pixel (0.159155 straight below); and under a 2 lux sun at 60 degrees.
     void lambertPlaneUnderPunctualLights()
     {
-        for (int type : {LIGHT_POINT, LIGHT_DIRECTIONAL}) {
+        // Cases: point light, sun, spot light (cone 0.3 to 0.6 rad), point light seen through a
+        // thin lens focused on the plane (in focus, so the same image).
+        for (int kind = 0; kind < 4; ++kind) {
+            const int type = kind == 1 ? LIGHT_DIRECTIONAL : kind == 2 ? LIGHT_SPOT : LIGHT_POINT;
+            const float cosOuter = std::cos(0.6f), cosInner = std::cos(0.3f);
             RenderScene scene = emptyScene();
             scene.materials.push_back(lambert(glm::vec3(0.5f)));
             addQuad(scene, {-10, 0, 10}, {10, 0, 10}, {10, 0, -10}, {-10, 0, -10}, 0);
             shared::GpuLight l{};
             glm::vec3 sunDir = glm::normalize(glm::vec3(std::sin(1.0471976f), -std::cos(1.0471976f), 0.0f));
             l.positionType = glm::vec4(0, 1, 0, float(type));
-            l.directionRange = glm::vec4(type == LIGHT_POINT ? glm::vec3(0, -1, 0) : sunDir, 0.0f);
-            l.colorIntensity = glm::vec4(glm::vec3(type == LIGHT_POINT ? 1.0f : 2.0f), 0.0f);
-            l.cone = glm::vec4(-1.0f, 1.0f, 1.0f, 0.0f);
+            l.directionRange = glm::vec4(type == LIGHT_DIRECTIONAL ? sunDir : glm::vec3(0, -1, 0), 0.0f);
+            l.colorIntensity = glm::vec4(glm::vec3(type == LIGHT_DIRECTIONAL ? 2.0f : 1.0f), 0.0f);
+            l.cone = type == LIGHT_SPOT ? glm::vec4(cosOuter, 1.0f / (cosInner - cosOuter), 1.0f, 0.0f) : glm::vec4(-1.0f, 1.0f, 1.0f, 0.0f);
             scene.lights.push_back(l);
             PathTraceSettings s = testSettings();
             s.maxBounces = 0;
+            if (kind == 3) {
+                s.apertureRadius = 0.2f;
+                s.focusDistance = 3.0f;
+            }
             const int n = 65;
             const float yfov = 1.0f;
             glm::vec3 eye(0, 3, 0);
@@ -418,21 +426,60 @@ private slots:
                             glm::vec3 p = eye + 3.0f * glm::vec3(px, -1.0f, pz);
                             glm::vec3 to = glm::vec3(0, 1, 0) - p;
                             double d2 = glm::dot(to, to);
-                            expected += (type == LIGHT_POINT ? 0.5 / M_PI * (to.y / std::sqrt(d2)) / d2 : 0.5 / M_PI * 2.0 * 0.5) / 64.0;
+                            double spot = 1.0;
+                            if (type == LIGHT_SPOT) {
+                                double t = std::clamp((to.y / std::sqrt(d2) - cosOuter) / (cosInner - cosOuter), 0.0, 1.0);
+                                spot = t * t;
+                            }
+                            expected += (type == LIGHT_DIRECTIONAL ? 0.5 / M_PI * 2.0 * 0.5 : 0.5 / M_PI * (to.y / std::sqrt(d2)) / d2 * spot) / 64.0;
                         }
                     double got = film.radiance(x, y).y;
-                    worst = std::max(worst, std::abs(got - expected) / expected);
-                    meanError += std::abs(got - expected) / expected / (n * n);
-                    if (x == n / 2 && y == n / 2 && type == LIGHT_POINT)
+                    // Relative error, against a tenth of the peak where the spot fades to zero.
+                    double scale = std::max(expected, 0.1 * 0.159155);
+                    worst = std::max(worst, std::abs(got - expected) / scale);
+                    meanError += std::abs(got - expected) / scale / (n * n);
+                    if (x == n / 2 && y == n / 2 && kind == 0)
                         std::printf("point light plane, below the light: %.6f (analytic 0.159155 at the centre, %.6f over the pixel)\n",
                                     got, expected);
                 }
-            std::printf("%s: relative error mean %.4f%%, worst %.4f%%\n", type == LIGHT_POINT ? "point light" : "sun",
+            const char* names[] = {"point light", "sun", "spot light", "point light, thin lens in focus"};
+            std::printf("%s: relative error mean %.4f%%, worst %.4f%%\n", names[kind],
                         100.0 * meanError, 100.0 * worst);
             // What is left is the noise of where in its footprint each sample landed.
-            QVERIFY2(worst < 0.015, qPrintable(QString::number(worst)));
+            // (the spot's cone edge is steep within a pixel: its jitter noise is larger there)
+            QVERIFY2(worst < (type == LIGHT_SPOT ? 0.1 : 0.015), qPrintable(QString::number(worst)));
             QVERIFY2(meanError < 0.003, qPrintable(QString::number(meanError)));
         }
+    }
+
+    /// Out of focus, the thin lens blurs: the peak under the point light drops, its total stays.
+    void thinLensBlursOutOfFocus()
+    {
+        RenderScene scene = emptyScene();
+        scene.materials.push_back(lambert(glm::vec3(0.5f)));
+        addQuad(scene, {-10, 0, 10}, {10, 0, 10}, {10, 0, -10}, {-10, 0, -10}, 0);
+        shared::GpuLight l{};
+        l.positionType = glm::vec4(0, 0.3f, 0, float(LIGHT_POINT));
+        l.colorIntensity = glm::vec4(1.0f);
+        scene.lights.push_back(l);
+        PathTraceSettings s = testSettings();
+        s.maxBounces = 0;
+        RenderCamera camera = lookAt({0, 3, 0}, {0, 0, 0}, {0, 0, -1}, 0.5f);
+        const int n = 33;
+        Film sharp = render(scene, camera, n, n, s, 64);
+        s.apertureRadius = 0.3f;
+        s.focusDistance = 1.5f;
+        Film blurred = render(scene, camera, n, n, s, 64);
+        double a = 0.0, b = 0.0;
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                a += sharp.radiance(x, y).x;
+                b += blurred.radiance(x, y).x;
+            }
+        std::printf("thin lens: peak %.4f in focus, %.4f out of focus; sums %.2f and %.2f\n", sharp.radiance(n / 2, n / 2).x,
+                    blurred.radiance(n / 2, n / 2).x, a, b);
+        QVERIFY(blurred.radiance(n / 2, n / 2).x < 0.8f * sharp.radiance(n / 2, n / 2).x);
+        QVERIFY(std::abs(a - b) < 0.1 * a);
     }
 
     /// Error against a high-sample reference falls about as 1/sqrt(spp).
