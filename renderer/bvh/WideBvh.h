@@ -66,9 +66,9 @@ struct WideBvh
 int wideBvhNativeWidth();
 
 /// Collapses `bvh` (built over `triangles`) into `width`-wide nodes (0: wideBvhNativeWidth()):
-/// each node takes its binary node's two children and keeps opening the interior child of
-/// largest surface area until it has `width`. A subtree of at most 2 x width references becomes one leaf;
-/// leaves hold their triangles in groups of `width`.
+/// which binary nodes become wide nodes, which are opened into their parent's slots and which
+/// subtrees (of at most 4 x width references) become one leaf is chosen for the least SAH cost of
+/// the wide tree. Leaves hold their triangles in groups of `width`.
 /// Width 8 on a CPU without AVX2 throws std::invalid_argument.
 WideBvh buildWideBvh(const Bvh& bvh, std::span<const BvhTriangle> triangles, int width = 0);
 

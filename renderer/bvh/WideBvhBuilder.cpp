@@ -23,9 +23,11 @@ public:
                      std::vector<WideBvhNode<N>, CacheLineAllocator<WideBvhNode<N>>>& nodes,
                      std::vector<WideTriangleGroup<N>, CacheLineAllocator<WideTriangleGroup<N>>>& groups)
         : bvh_(bvh), triangles_(triangles), out_(out), nodes_(nodes), groups_(groups),
-          subtreeRefs_(bvh.nodes.size(), 0)
+          subtreeRefs_(bvh.nodes.size(), 0), cost_(bvh.nodes.size() * N), slotSplit_(bvh.nodes.size() * N),
+          split_(bvh.nodes.size()), asLeaf_(bvh.nodes.size())
     {
         countRefs(0);
+        computeCosts(0);
     }
 
     /// A wide node for the binary node `index` (a leaf becomes a node with one leaf child, so the
@@ -40,25 +42,9 @@ public:
         if (n.triangleCount > 0) {
             children[count++] = index;
         } else {
-            children[count++] = n.firstChildOrTriangle;
-            children[count++] = n.firstChildOrTriangle + 1;
-        }
-        // Open the largest interior child until N: big boxes are the ones rays enter most.
-        while (count < N) {
-            int best = -1;
-            double bestArea = -1.0;
-            for (int i = 0; i < count; ++i) {
-                const shared::GpuBvhNode& c = bvh_.nodes[children[i]];
-                if (!isLeaf(children[i]) && halfArea(c) > bestArea) {
-                    best = i;
-                    bestArea = halfArea(c);
-                }
-            }
-            if (best < 0)
-                break;
-            const std::uint32_t first = bvh_.nodes[children[best]].firstChildOrTriangle;
-            children[best] = first;
-            children[count++] = first + 1;
+            const int k = split_[index];
+            collect(n.firstChildOrTriangle, k, children, count);
+            collect(n.firstChildOrTriangle + 1, N - k, children, count);
         }
         for (int i = 0; i < count; ++i) {
             const shared::GpuBvhNode& c = bvh_.nodes[children[i]];
@@ -66,7 +52,7 @@ public:
             std::uint32_t ref;
             if (c.triangleCount > 0) {
                 ref = leaf(std::span(bvh_.triangleRefs).subspan(c.firstChildOrTriangle, c.triangleCount), c, depth + 1);
-            } else if (isLeaf(children[i])) {
+            } else if (asLeaf_[children[i]]) {
                 std::vector<std::uint32_t> refs;
                 gatherRefs(children[i], refs);
                 std::sort(refs.begin(), refs.end()); // pre-split copies of one triangle once
@@ -81,14 +67,77 @@ public:
     }
 
 private:
-    /// A subtree of at most two groups' worth of references tests as one leaf: two triangle
-    /// tests at most instead of a node and several mostly empty groups (the binary builder's
-    /// leaves hold 1 to 8 triangles, most of them few). One group or three measured slower.
-    static constexpr std::uint32_t kMergeRefs = 2 * N;
+    // The collapse minimises the SAH cost of the wide tree (the dynamic programme of Ylitie,
+    // Karras and Laine, "Efficient incoherent ray traversal on GPUs through compressed wide
+    // BVHs", 2017): cost(n, i) is the least cost of the subtree under binary node n spread over
+    // at most i slots of its parent; one slot holds n as a leaf or as a wide node of its own,
+    // more slots split n's two children between them. Rays enter a box in proportion to its
+    // area; a wide node costs one slab test, a leaf one triangle test per group.
+    static constexpr float kNodeCost = 1.0f;
+    /// An N-wide watertight test costs about as much as a node's slab test and child ordering.
+    static constexpr float kGroupCost = 1.0f;
+    /// Subtrees of at most this many references may become one leaf (binary leaves always do).
+    static constexpr std::uint32_t kMaxMergedRefs = 4 * N;
 
-    bool isLeaf(std::uint32_t index) const
+    float& cost(std::uint32_t index, int slots) { return cost_[std::size_t(index) * N + std::size_t(slots - 1)]; }
+
+    void computeCosts(std::uint32_t index)
     {
-        return bvh_.nodes[index].triangleCount > 0 || subtreeRefs_[index] <= kMergeRefs;
+        const shared::GpuBvhNode& n = bvh_.nodes[index];
+        const float area = float(halfArea(n));
+        const float leafCost = area * kGroupCost * float((subtreeRefs_[index] + N - 1) / N);
+        if (n.triangleCount > 0) {
+            asLeaf_[index] = 1;
+            for (int i = 1; i <= N; ++i)
+                cost(index, i) = leafCost;
+            return;
+        }
+        const std::uint32_t l = n.firstChildOrTriangle, r = l + 1;
+        computeCosts(l);
+        computeCosts(r);
+        // distribute(j): both children over j slots, the best split stored for j >= 2.
+        float distribute[N + 1];
+        for (int j = 2; j <= N; ++j) {
+            float best = INFINITY;
+            int bestK = 1;
+            for (int k = 1; k < j; ++k) {
+                const float c = cost(l, k) + cost(r, j - k);
+                if (c < best) {
+                    best = c;
+                    bestK = k;
+                }
+            }
+            distribute[j] = best;
+            slotSplit_[std::size_t(index) * N + std::size_t(j - 1)] = std::uint8_t(bestK);
+        }
+        split_[index] = slotSplit_[std::size_t(index) * N + std::size_t(N - 1)];
+        const float internal = area * kNodeCost + distribute[N];
+        const bool leafAllowed = subtreeRefs_[index] <= kMaxMergedRefs;
+        asLeaf_[index] = leafAllowed && leafCost <= internal;
+        cost(index, 1) = asLeaf_[index] ? leafCost : internal;
+        for (int j = 2; j <= N; ++j) {
+            if (distribute[j] < cost(index, j - 1)) {
+                cost(index, j) = distribute[j];
+            } else {
+                cost(index, j) = cost(index, j - 1);
+                slotSplit_[std::size_t(index) * N + std::size_t(j - 1)] = 0; // fewer slots do as well
+            }
+        }
+    }
+
+    /// Appends the wide children binary node `index` becomes in at most `slots` slots.
+    void collect(std::uint32_t index, int slots, std::uint32_t* children, int& count) const
+    {
+        while (slots > 1 && slotSplit_[std::size_t(index) * N + std::size_t(slots - 1)] == 0)
+            --slots;
+        if (slots == 1) {
+            children[count++] = index;
+            return;
+        }
+        const int k = slotSplit_[std::size_t(index) * N + std::size_t(slots - 1)];
+        const std::uint32_t l = bvh_.nodes[index].firstChildOrTriangle;
+        collect(l, k, children, count);
+        collect(l + 1, slots - k, children, count);
     }
 
     std::uint32_t countRefs(std::uint32_t index)
@@ -175,6 +224,11 @@ private:
     std::vector<WideBvhNode<N>, CacheLineAllocator<WideBvhNode<N>>>& nodes_;
     std::vector<WideTriangleGroup<N>, CacheLineAllocator<WideTriangleGroup<N>>>& groups_;
     std::vector<std::uint32_t> subtreeRefs_; ///< references under each binary node, copies counted
+    std::vector<float> cost_;                ///< cost(n, slots), N per binary node
+    /// Per binary node and slot count j >= 2: the slots its left child gets, 0 where j - 1 slots do as well.
+    std::vector<std::uint8_t> slotSplit_;
+    std::vector<std::uint8_t> split_;  ///< the left child's slots when the node opens into all N
+    std::vector<std::uint8_t> asLeaf_; ///< the node, given one slot, is a leaf
 };
 
 } // namespace
