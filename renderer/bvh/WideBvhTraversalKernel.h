@@ -113,6 +113,8 @@ struct WideRay
     Lanes wx, wy, wz, sx, sy, sz;
 };
 
+/// The slab test's constants; the watertight test's come with the first leaf (prepareTriangles):
+/// many rays, incoherent ones above all, leave the tree before reaching one.
 inline WideRay prepare(const BvhRay& ray)
 {
     WideRay r;
@@ -131,6 +133,11 @@ inline WideRay prepare(const BvhRay& ray)
     r.farY = 5 - r.nearY;
     r.farZ = 7 - r.nearZ;
     r.tMin = set1(ray.tMin);
+    return r;
+}
+
+inline void prepareTriangles(WideRay& r, const BvhRay& ray)
+{
     const WatertightRay w = makeWatertightRay(ray.origin, ray.direction);
     r.kx = w.kx;
     r.ky = w.ky;
@@ -141,7 +148,6 @@ inline WideRay prepare(const BvhRay& ray)
     r.sx = set1(w.sx);
     r.sy = set1(w.sy);
     r.sz = set1(w.sz);
-    return r;
 }
 
 /// Bit i set when the ray enters child i within [tMin, tMax]; the entry distances in `tNear`.
@@ -223,21 +229,29 @@ struct StackEntry
     float t;
 };
 
-template <bool AnyHit>
-bool traverse(const WideBvhNode<N>* nodes, const WideBvh& bvh, const BvhRay& ray, BvhHit& hit)
+/// Where a traversal stands: the pending subtrees, the next reference, the closest hit so far.
+struct Traversal
 {
-    // Non-finite rays would enter every box (NaN slabs are ignored) and can hit nothing.
-    if (!finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
-        return false;
-    const WideRay r = prepare(ray);
-    const WideTriangleGroup<N>* groups = groups_(bvh);
-    float tMax = AnyHit ? ray.tMax : std::fmin(ray.tMax, hit.t);
-
-    // Each level pushes at most N - 1 siblings.
+    /// Each level pushes at most N - 1 siblings.
     StackEntry stack[(N - 1) * WideBvh::kMaxDepth + 1];
     int top = 0;
     std::uint32_t ref = 0;
+    float tMax;
     bool found = false;
+};
+
+/// Runs the traversal `s` to its end (true). Without Triangles it stops (false) at the first
+/// leaf instead, with s.ref that leaf: the caller prepares the triangle test and goes on with
+/// Triangles, so rays that meet no leaf never pay for that preparation and the loop keeps
+/// its registers.
+template <bool AnyHit, bool Triangles>
+inline bool walk(const WideBvhNode<N>* nodes, const WideBvh& bvh, const WideRay& r, Traversal& s, BvhHit& hit)
+{
+    const WideTriangleGroup<N>* groups = groups_(bvh);
+    std::uint32_t ref = s.ref;
+    int top = s.top;
+    float tMax = s.tMax;
+    StackEntry* stack = s.stack;
     for (;;) {
         if (!(ref & WideBvh::kLeafBit)) {
             const WideBvhNode<N>& n = nodes[ref];
@@ -275,6 +289,10 @@ bool traverse(const WideBvhNode<N>* nodes, const WideBvh& bvh, const BvhRay& ray
                 ref = e[count - 1].ref;
                 continue;
             }
+        } else if constexpr (!Triangles) {
+            s.ref = ref;
+            s.top = top;
+            return false;
         } else {
             const std::uint32_t first = (ref & ~WideBvh::kLeafBit) >> WideBvh::kGroupShift;
             const std::uint32_t end = first + (ref & WideBvh::kMaxLeafGroups);
@@ -283,8 +301,10 @@ bool traverse(const WideBvhNode<N>* nodes, const WideBvh& bvh, const BvhRay& ray
                 int valid = intersectGroup(groups[gi], r, tMax, t, eu, ev, ew, det);
                 if (!valid)
                     continue;
-                if constexpr (AnyHit)
+                if constexpr (AnyHit) {
+                    s.found = true;
                     return true;
+                }
                 alignas(32) float ts[N], us[N], vs[N], ds[N];
                 store(ts, t);
                 int best = __builtin_ctz(unsigned(valid));
@@ -302,13 +322,13 @@ bool traverse(const WideBvhNode<N>* nodes, const WideBvh& bvh, const BvhRay& ray
                 hit.u = us[best] * inv;
                 hit.v = vs[best] * inv;
                 hit.triangle = bvh.triangle[gi * N + std::uint32_t(best)];
-                found = true;
+                s.found = true;
             }
         }
         // Pop the nearest pending subtree that can still hold a closer hit.
         for (;;) {
             if (top == 0)
-                return found;
+                return true;
             const StackEntry& e = stack[--top];
             if (AnyHit || e.t <= tMax * kFarScale) {
                 ref = e.ref;
@@ -318,3 +338,18 @@ bool traverse(const WideBvhNode<N>* nodes, const WideBvh& bvh, const BvhRay& ray
     }
 }
 
+template <bool AnyHit>
+bool traverse(const WideBvhNode<N>* nodes, const WideBvh& bvh, const BvhRay& ray, BvhHit& hit)
+{
+    // Non-finite rays would enter every box (NaN slabs are ignored) and can hit nothing.
+    if (!finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
+        return false;
+    WideRay r = prepare(ray);
+    Traversal s;
+    s.tMax = AnyHit ? ray.tMax : std::fmin(ray.tMax, hit.t);
+    if (walk<AnyHit, false>(nodes, bvh, r, s, hit))
+        return false; // no leaf reached, so no hit
+    prepareTriangles(r, ray);
+    walk<AnyHit, true>(nodes, bvh, r, s, hit);
+    return s.found;
+}
