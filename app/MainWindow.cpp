@@ -6,6 +6,7 @@
 #include "ImageDecodeQueue.h"
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
+#include "PathTraceDock.h"
 #include "RecentFiles.h"
 #include "SceneLoadTask.h"
 #include "Renderer.h"
@@ -125,6 +126,8 @@ void MainWindow::createDocks()
     m_undoDock->setWidget(m_undoView);
     // Files dropped on the tree should open, not be refused as foreign node drags.
     m_outliner->treeView()->viewport()->installEventFilter(this);
+    // Hidden until asked for: it keeps both cores busy while shown.
+    m_pathTraceDock = new PathTraceDock(m_viewport, m_document, this);
 }
 
 void MainWindow::createActions()
@@ -222,12 +225,13 @@ void MainWindow::createMenus()
     edit->addAction(m_delete);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    for (QDockWidget* dock : {static_cast<QDockWidget*>(m_outliner),
-                              static_cast<QDockWidget*>(m_inspector), m_undoDock}) {
+    for (QDockWidget* dock : {static_cast<QDockWidget*>(m_outliner), static_cast<QDockWidget*>(m_inspector),
+                              m_undoDock, static_cast<QDockWidget*>(m_pathTraceDock)}) {
         QAction* toggle = dock->toggleViewAction();
         toggle->setObjectName(QStringLiteral("toggle_") + dock->objectName());
         view->addAction(toggle);
     }
+    m_pathTraceDock->toggleViewAction()->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
     view->addSeparator();
     // The fly camera slides along walls instead of passing through them (remembered).
     QAction* collision = view->addAction(tr("Camera &Collision"));
@@ -645,6 +649,9 @@ void MainWindow::resetLayout()
     addDockWidget(Qt::RightDockWidgetArea, m_inspector);
     addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
     splitDockWidget(m_inspector, m_undoDock, Qt::Vertical);
+    m_pathTraceDock->setFloating(false);
+    addDockWidget(Qt::BottomDockWidgetArea, m_pathTraceDock);
+    m_pathTraceDock->hide();
     resizeDocks({m_outliner, m_inspector}, {260, 360}, Qt::Horizontal);
     resizeDocks({m_inspector, m_undoDock}, {480, 200}, Qt::Vertical);
 }

@@ -21,6 +21,7 @@ class Autosave;
 class ImageDecodeQueue;
 class InspectorDock;
 class OutlinerDock;
+class PathTraceDock;
 class RecentFiles;
 class Viewport;
 
@@ -37,6 +38,7 @@ public:
     OutlinerDock* outlinerDock() const { return m_outliner; }
     InspectorDock* inspectorDock() const { return m_inspector; }
     QDockWidget* undoDock() const { return m_undoDock; }
+    PathTraceDock* pathTraceDock() const { return m_pathTraceDock; }
     RecentFiles* recentFiles() const { return m_recent; }
     Autosave* autosave() const { return m_autosave; }
     ImageDecodeQueue* imageDecodeQueue() const { return m_imageQueue; }
@@ -123,6 +125,7 @@ private:
     OutlinerDock* m_outliner = nullptr;
     InspectorDock* m_inspector = nullptr;
     QDockWidget* m_undoDock = nullptr;
+    PathTraceDock* m_pathTraceDock = nullptr;
     QUndoView* m_undoView = nullptr;
     RecentFiles* m_recent = nullptr;
     Autosave* m_autosave = nullptr;

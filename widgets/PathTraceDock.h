@@ -1,0 +1,101 @@
+#pragma once
+// The path-trace dock: a converging, physically based image of the viewport's view, traced on the
+// CPU (PathTraceSession) while the user works. It starts over exactly when the scene or the
+// camera changes, shows samples, samples per second and time, stops at a target sample count or
+// time limit, pauses and resumes, shows the albedo, normal and depth images the denoiser uses,
+// denoises on request (OIDN when installed, else the edge-avoiding filter) and saves EXR or PNG.
+
+#include "PathTraceDisplay.h"
+#include "PathTraceSession.h"
+
+#include <QDockWidget>
+#include <QImage>
+#include <QThreadPool>
+#include <QTimer>
+
+#include <optional>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QToolButton;
+
+namespace lucent {
+
+class Document;
+class Viewport;
+class PathTraceImageView;
+
+class PathTraceDock : public QDockWidget
+{
+    Q_OBJECT
+public:
+    PathTraceDock(Viewport* viewport, Document* document, QWidget* parent = nullptr);
+    ~PathTraceDock() override;
+
+    PathTraceSession& session() { return m_session; }
+    /// Tracing wanted (the Run button); it only traces while the dock is visible too.
+    void setRunning(bool run);
+    bool isRunning() const;
+    void restart();
+    void setTargetSamples(int samples);
+    void setView(PathTraceLayer layer);
+    void setDenoise(bool on);
+    /// The image size traced: the view's size in pixels, at most `maxWidth` wide (0: no cap).
+    void setMaxWidth(int pixels);
+    /// The image on screen (tonemapped beauty, denoised or an AOV).
+    QImage displayedImage() const { return m_displayed; }
+    /// EXR: the linear radiance (denoised when Denoise is on), exposure 1, no tonemapping; other
+    /// extensions: the displayed image. Returns an error message, empty on success.
+    QString saveImage(const QString& path) const;
+    /// Samples in the last frame shown.
+    int shownSamples() const { return m_frame.samples; }
+    QString statusText() const;
+
+signals:
+    void imageUpdated();
+
+protected:
+    void showEvent(QShowEvent* event) override;
+    void hideEvent(QHideEvent* event) override;
+
+private:
+    void scheduleRestart();
+    void startNow();
+    void pollCamera();
+    void onFrame();
+    void refreshDisplay();
+    void requestDenoise();
+    QSize traceSize() const;
+
+    Viewport* m_viewport;
+    Document* m_document;
+    PathTraceSession m_session;
+    PathTraceImageView* m_image = nullptr;
+    QToolButton* m_run = nullptr;
+    QPushButton* m_restart = nullptr;
+    QPushButton* m_save = nullptr;
+    QSpinBox* m_target = nullptr;
+    QDoubleSpinBox* m_timeLimit = nullptr;
+    QComboBox* m_viewBox = nullptr;
+    QCheckBox* m_denoise = nullptr;
+    QLabel* m_status = nullptr;
+    QTimer m_restartTimer, m_cameraTimer;
+    std::optional<RenderCamera> m_tracedCamera, m_polledCamera;
+    QSize m_tracedSize, m_polledSize;
+    int m_maxWidth = 960;
+    PathTraceFrame m_frame;
+    std::vector<float> m_denoised; ///< for m_denoisedSamples of m_frame's generation
+    int m_denoisedSamples = -1;
+    std::uint64_t m_denoisedGeneration = 0;
+    bool m_denoiseBusy = false;
+    QString m_denoiseMethod;
+    QThreadPool m_pool; ///< the denoiser's thread: ours, so it ends before the dock does
+    QImage m_displayed;
+    bool m_finished = false;
+};
+
+} // namespace lucent
