@@ -12,6 +12,7 @@ namespace {
 using namespace lucent::shared;
 
 constexpr int kFilterTable = 256;
+constexpr int kFilterInverse = 1024;
 /// Alpha-blended and masked surfaces a ray may pass through before it counts as absorbed.
 constexpr int kMaxTransparentHits = 64;
 
@@ -47,18 +48,26 @@ CpuPathTracer::CpuPathTracer(const PathTraceScene& scene, const RenderCamera& ca
     }
     for (float& c : filterCdf_)
         c /= float(sum);
+    // Inverted once into a table read by linear interpolation: no search per camera ray.
+    filterInverse_.resize(kFilterInverse + 1);
+    for (int k = 0; k <= kFilterInverse; ++k) {
+        float u = float(k) / kFilterInverse;
+        auto it = std::lower_bound(filterCdf_.begin(), filterCdf_.end(), u);
+        int i = std::min(int(it - filterCdf_.begin()), kFilterTable - 1);
+        float lo = i ? filterCdf_[i - 1] : 0.0f;
+        float span = filterCdf_[i] - lo;
+        float f = span > 0.0f ? std::clamp((u - lo) / span, 0.0f, 1.0f) : 0.5f;
+        filterInverse_[k] = ((float(i) + f) / kFilterTable - 0.5f) * settings_.filterWidth;
+    }
 }
 
 float CpuPathTracer::sampleFilter(float u) const
 {
     if (settings_.filter == PixelFilter::Box)
         return u - 0.5f;
-    auto it = std::lower_bound(filterCdf_.begin(), filterCdf_.end(), u);
-    int i = std::min(int(it - filterCdf_.begin()), kFilterTable - 1);
-    float lo = i ? filterCdf_[i - 1] : 0.0f;
-    float span = filterCdf_[i] - lo;
-    float f = span > 0.0f ? (u - lo) / span : 0.5f;
-    return ((float(i) + f) / kFilterTable - 0.5f) * settings_.filterWidth;
+    float x = u * kFilterInverse;
+    int k = std::min(int(x), kFilterInverse - 1);
+    return glm::mix(filterInverse_[k], filterInverse_[k + 1], x - float(k));
 }
 
 bool CpuPathTracer::renderPass()

@@ -53,6 +53,7 @@ private:
     Film film_;
     std::vector<PixelSample> pass_;
     std::vector<float> filterCdf_; ///< Blackman-Harris over [-width/2, width/2], inclusive sums
+    std::vector<float> filterInverse_; ///< pixel offset at evenly spaced CDF values
     int tilesX_ = 0, tilesY_ = 0;
     std::atomic<int> nextTile_{0};
     std::atomic<bool> cancelled_{false};

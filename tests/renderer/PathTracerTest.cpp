@@ -365,6 +365,58 @@ private slots:
         QCOMPARE(pts.sampleTexture(5, {0.0f, 0.0f}), glm::vec4(1.0f));               // no texture: white
     }
 
+    /// surface(): the base colour texture through KHR_texture_transform and a normal map
+    /// through the vertex tangent frame.
+    void surfaceMaterialLookups()
+    {
+        RenderScene scene = emptyScene();
+        // Left texel black, right texel white; a normal map tilted towards +u (tangent space x).
+        auto colour = std::make_shared<std::vector<std::uint8_t>>(std::vector<std::uint8_t>{0, 0, 0, 255, 255, 255, 255, 255});
+        glm::vec3 tilted = glm::normalize(glm::vec3(0.5f, 0.0f, 1.0f));
+        auto toByte = [](float v) { return std::uint8_t(std::lround((v * 0.5f + 0.5f) * 255.0f)); };
+        auto normals = std::make_shared<std::vector<std::uint8_t>>(
+            std::vector<std::uint8_t>{toByte(tilted.x), toByte(tilted.y), toByte(tilted.z), 255});
+        RenderTexture t;
+        t.width = 2;
+        t.height = 1;
+        t.rgba = colour;
+        t.data = colour->data();
+        t.magFilter = 0x2600; // nearest: one texel or the other
+        scene.textures.push_back(t);
+        t.width = 1;
+        t.rgba = normals;
+        t.data = normals->data();
+        scene.textures.push_back(t);
+        shared::GpuMaterial m = lambert(glm::vec3(1.0f));
+        m.baseColorTexture = 0;
+        m.normalTexture = 1;
+        // Shift u by half: uv 0.25 reads the right (white) texel.
+        m.uvTransform[TEXTURE_SLOT_BASE_COLOR * 2] = glm::vec4(1, 0, 0.5f, 0);
+        scene.materials.push_back(m);
+        // A quad in the xz plane facing +y, u along +x.
+        addQuad(scene, {0, 0, 0}, {1, 0, 0}, {1, 0, -1}, {0, 0, -1}, 0);
+        for (RenderVertex& v : scene.vertices)
+            v.tangent = glm::vec4(1, 0, 0, 1);
+        SceneBvh bvh;
+        bvh.build(scene);
+        PathTraceScene pts(scene, bvh, testSettings());
+        BvhRay ray{{0.25f, 1.0f, -0.5f}, {0, -1, 0}};
+        SceneBvhHit hit;
+        QVERIFY(bvh.intersectClosest(ray, hit));
+        PathTraceSurface surface;
+        pts.surface(hit, surface);
+        QCOMPARE(surface.baseColor, glm::vec3(1.0f));
+        QVERIFY(glm::length(surface.geometricNormal - glm::vec3(0, 1, 0)) < 1e-5f);
+        glm::vec3 expected = glm::normalize(glm::vec3(tilted.x, tilted.z, 0.0f));
+        QVERIFY2(glm::length(surface.shadingNormal - expected) < 0.02f,
+                 qPrintable(QString("%1 %2 %3").arg(surface.shadingNormal.x).arg(surface.shadingNormal.y).arg(surface.shadingNormal.z)));
+        ray.origin.x = 0.75f; // reads the left texel after the shift
+        hit = SceneBvhHit{};
+        QVERIFY(bvh.intersectClosest(ray, hit));
+        pts.surface(hit, surface);
+        QCOMPARE(surface.baseColor, glm::vec3(0.0f));
+    }
+
     /// The firefly clamp limits what one indirect sample adds, and only darkens.
     void fireflyClamp()
     {
