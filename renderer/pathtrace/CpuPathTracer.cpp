@@ -179,6 +179,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
     glm::vec3 L(0.0f), throughput(1.0f);
     float prevPdf = 0.0f;
     bool prevDelta = true; // the camera ray: emission it hits is not light sampled
+    glm::vec3 prevNormal(0.0f); // the normal light sampling used at the previous vertex
     int transparentHits = 0;
     auto contribute = [&](const glm::vec3& c, bool indirect) {
         glm::vec3 v = c;
@@ -199,7 +200,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         if (!bvh.intersectClosest(ray, hit)) {
             const glm::vec3& env = scene_.environment();
             if (maxComponent(env) > 0.0f) {
-                float w = prevDelta ? 1.0f : powerHeuristic(prevPdf, scene_.environmentPdf());
+                float w = prevDelta ? 1.0f : powerHeuristic(prevPdf, scene_.environmentPdf(prevNormal, ray.direction));
                 contribute(throughput * env * w, depth >= 2);
             }
             break;
@@ -257,7 +258,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         // Next-event estimation.
         PathTraceLightSample ls;
         glm::vec3 u3(rngNext(rng), rngNext(rng), rngNext(rng));
-        if (scene_.sampleLight(hit.position, u3, ls)) {
+        if (scene_.sampleLight(hit.position, ns, u3, ls)) {
             glm::vec3 wiL = toLocal(ls.direction);
             float cosGeo = glm::dot(ls.direction, ng);
             // The shading and the geometric normal must agree on the side wi leaves from, or
@@ -293,6 +294,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         throughput *= weight;
         prevPdf = pdf;
         prevDelta = false;
+        prevNormal = ns;
         ray.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng);
         ray.direction = wi;
         ++depth;

@@ -269,7 +269,7 @@ float PathTraceScene::materialEmissionWeight(int material) const
     return material >= 0 && material < int(emissionWeight_.size()) ? emissionWeight_[material] : 0.0f;
 }
 
-bool PathTraceScene::sampleLight(const glm::vec3& p, const glm::vec3& u, PathTraceLightSample& out) const
+bool PathTraceScene::sampleLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& u, PathTraceLightSample& out) const
 {
     if (categoryCount_ == 0)
         return false;
@@ -335,11 +335,16 @@ bool PathTraceScene::sampleLight(const glm::vec3& p, const glm::vec3& u, PathTra
         out.radiance = emissionAt(t, b);
         return true;
     }
-    out.direction = shared::sampleUniformSphere(glm::vec2(u.y, u.z));
+    // The environment by the cosine about the normal: what a diffuse surface weighs it by. Light
+    // from below (through transmissive surfaces) is left to BSDF sampling.
+    glm::vec3 local = shared::sampleCosineHemisphere(glm::vec2(u.y, u.z));
+    glm::vec3 t, b;
+    shared::orthonormalBasis(n, t, b);
+    out.direction = glm::normalize(t * local.x + b * local.y + n * local.z);
     out.distance = INFINITY;
     out.radiance = environment_;
-    out.pdf = environmentPdf();
-    return true;
+    out.pdf = environmentPdf(n, out.direction);
+    return out.pdf > 0.0f;
 }
 
 float PathTraceScene::emissivePdf(int material, float distance, float cosLight) const
@@ -351,11 +356,11 @@ float PathTraceScene::emissivePdf(int material, float distance, float cosLight) 
     return w / emissiveTotal_ * distance * distance / c / float(categoryCount_);
 }
 
-float PathTraceScene::environmentPdf() const
+float PathTraceScene::environmentPdf(const glm::vec3& n, const glm::vec3& dir) const
 {
     if (!(shared::maxComponent(environment_) > 0.0f))
         return 0.0f;
-    return 1.0f / (4.0f * PT_PI * float(categoryCount_));
+    return std::max(glm::dot(n, dir), 0.0f) * PT_INV_PI / float(categoryCount_);
 }
 
 } // namespace lucent

@@ -61,13 +61,15 @@ public:
     /// Linear RGBA of texture `index` at uv (bilinear, the sampler's wrap modes, sRGB decoded).
     glm::vec4 sampleTexture(int index, glm::vec2 uv) const;
 
-    /// Picks one light for next-event estimation from the point p, with three uniform numbers.
-    bool sampleLight(const glm::vec3& p, const glm::vec3& u, PathTraceLightSample& out) const;
+    /// Picks one light for next-event estimation from the point p with unit normal n (on the
+    /// side the path continues), with three uniform numbers.
+    bool sampleLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& u, PathTraceLightSample& out) const;
     /// The solid-angle pdf with which sampleLight would have chosen the emissive hit point
     /// seen from a distance `distance` at cosine `cosLight` on a triangle of `material`.
     float emissivePdf(int material, float distance, float cosLight) const;
-    /// The pdf with which sampleLight would have chosen an environment direction.
-    float environmentPdf() const;
+    /// The pdf with which sampleLight at a point with normal n would have chosen the
+    /// environment direction dir: cosine-weighted about n (none below it).
+    float environmentPdf(const glm::vec3& n, const glm::vec3& dir) const;
 
 private:
     struct EmissiveTriangle

@@ -248,7 +248,8 @@ private slots:
         double mean = sum / (48.0 * 48.0 * 3.0);
         std::printf("Lambert furnace (exterior, env 0.5): mean %.5f, worst pixel off by %.4f\n", mean, worst);
         QVERIFY2(std::abs(mean - 0.5) < 0.0025, qPrintable(QString::number(mean)));
-        QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
+        // Light sampling by the cosine matches Lambert exactly: hardly any noise is left.
+        QVERIFY2(worst < 0.02, qPrintable(QString::number(worst)));
     }
 
     /// Inside a closed emissive sphere of albedo a with emission E, every point sees
