@@ -203,7 +203,7 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+86"/>
+        <location filename="../app/MainWindow.cpp" line="+87"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
@@ -218,7 +218,7 @@
         <translation>&lt;Original&gt;</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
@@ -313,7 +313,7 @@
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Camera &amp;Collision</source>
         <translation>Kamera-&amp;Kollision</translation>
     </message>
@@ -407,12 +407,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-257"/>
+        <location line="-258"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+103"/>
+        <location line="+104"/>
         <source>&amp;Animation</source>
         <translation>Ani&amp;mation</translation>
     </message>
@@ -645,6 +645,160 @@ Möchten Sie die Änderungen speichern?</translation>
         <location line="+69"/>
         <source>Move nodes</source>
         <translation>Knoten verschieben</translation>
+    </message>
+</context>
+<context>
+    <name>lucent::PathTraceDock</name>
+    <message>
+        <location filename="../widgets/PathTraceDock.cpp" line="+48"/>
+        <source>Path Tracing</source>
+        <translation>Pfadverfolgung</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <location line="+87"/>
+        <source>Pause</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <location line="-86"/>
+        <source>Pause or resume tracing</source>
+        <translation>Verfolgung anhalten oder fortsetzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Restart</source>
+        <translation>Neu starten</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no limit</source>
+        <translation>ohne Grenze</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> spp</source>
+        <translation> spp</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop after this many samples per pixel</source>
+        <translation>Nach so vielen Samples pro Pixel aufhören</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>no time limit</source>
+        <translation>ohne Zeitgrenze</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Beauty</source>
+        <translation>Bild</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Albedo</source>
+        <translation>Albedo</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Normal</source>
+        <translation>Normale</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Depth</source>
+        <translation>Tiefe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Denoise</source>
+        <translation>Entrauschen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save...</source>
+        <translation>Speichern...</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Save Path-Traced Image</source>
+        <translation>Pfadverfolgtes Bild speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OpenEXR (*.exr);;PNG (*.png)</source>
+        <translation>OpenEXR (*.exr);;PNG (*.png)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Path tracing failed: %1</source>
+        <translation>Die Pfadverfolgung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+    <message>
+        <location line="+77"/>
+        <source>Preparing the scene...</source>
+        <translation>Die Szene wird vorbereitet...</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Tracing...</source>
+        <translation>Verfolgung läuft...</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Paused</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 spp, %2 spp/s, %3 s, %4 Mrays/s</source>
+        <translation>%1 spp, %2 spp/s, %3 s, %4 MStrahlen/s</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> (done)</source>
+        <translation> (fertig)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (paused)</source>
+        <translation> (angehalten)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>; denoised with %1</source>
+        <translation>; entrauscht mit %1</translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>Nothing traced yet.</source>
+        <translation>Noch nichts verfolgt.</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Could not write %1.</source>
+        <translation>%1 konnte nicht geschrieben werden.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Could not write %1: %2</source>
+        <translation>%1 konnte nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>
