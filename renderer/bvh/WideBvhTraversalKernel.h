@@ -105,6 +105,9 @@ struct WideRay
 {
     Lanes ox, oy, oz;
     Lanes ix, iy, iz; ///< 1 / direction, +-inf on zero components
+    /// The same times kFarScale, for the far planes: the widening costs no multiplication per
+    /// node (and none in series after the minimum); as many roundings as widening the minimum.
+    Lanes fx, fy, fz;
     /// Rows of WideBvhNode::bounds holding the near and far planes per axis, by direction sign.
     int nearX, nearY, nearZ, farX, farY, farZ;
     Lanes tMin;
@@ -125,6 +128,9 @@ inline WideRay prepare(const BvhRay& ray)
     r.ix = set1(inv.x);
     r.iy = set1(inv.y);
     r.iz = set1(inv.z);
+    r.fx = set1(inv.x * kFarScale);
+    r.fy = set1(inv.y * kFarScale);
+    r.fz = set1(inv.z * kFarScale);
     // min rows 0-2, max rows 3-5; a negative direction enters through the maximum.
     r.nearX = std::signbit(inv.x) ? 3 : 0;
     r.nearY = std::signbit(inv.y) ? 4 : 1;
@@ -158,13 +164,13 @@ inline int enterChildren(const WideBvhNode<N>& n, const WideRay& r, float tMax, 
     const Lanes nx = mul(sub(load(n.bounds[r.nearX]), r.ox), r.ix);
     const Lanes ny = mul(sub(load(n.bounds[r.nearY]), r.oy), r.iy);
     const Lanes nz = mul(sub(load(n.bounds[r.nearZ]), r.oz), r.iz);
-    const Lanes fx = mul(sub(load(n.bounds[r.farX]), r.ox), r.ix);
-    const Lanes fy = mul(sub(load(n.bounds[r.farY]), r.oy), r.iy);
-    const Lanes fz = mul(sub(load(n.bounds[r.farZ]), r.oz), r.iz);
+    const Lanes fx = mul(sub(load(n.bounds[r.farX]), r.ox), r.fx);
+    const Lanes fy = mul(sub(load(n.bounds[r.farY]), r.oy), r.fy);
+    const Lanes fz = mul(sub(load(n.bounds[r.farZ]), r.oz), r.fz);
     const Lanes near = max(nz, max(ny, max(nx, r.tMin)));
-    const Lanes far = min(fz, min(fy, min(fx, set1(tMax))));
+    const Lanes far = min(fz, min(fy, min(fx, set1(tMax * kFarScale))));
     store(tNear, near);
-    return bits(lessEqual(near, mul(far, set1(kFarScale))));
+    return bits(lessEqual(near, far));
 }
 
 /// The watertight test (RayTriangle.h) on N triangles: the same operations in the same order, so
