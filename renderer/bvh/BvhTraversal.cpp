@@ -1,56 +1,24 @@
 #include "BvhTraversal.h"
 
+#include "BvhSlabTest.h"
 #include "RayTriangle.h"
 
 namespace lucent {
 
 namespace {
-/// Slab distances carry rounding; widening the far side by 1 + 2*gamma(3) (Ize 2013, "Robust
-/// BVH Ray Traversal") keeps every box a hit whose exact interval is a hit.
-constexpr float kFarScale = 1.0f + 4.0f * 0x1.0p-24f;
-
-// Minimum and maximum that return the second argument when the first is NaN: a slab distance is
-// NaN only for a ray lying in a box face and parallel to it (0 * inf), and ignoring that slab
-// counts the ray as inside it.
-inline float minFirst(float slab, float acc) { return slab < acc ? slab : acc; }
-inline float maxFirst(float slab, float acc) { return slab > acc ? slab : acc; }
-
 bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-struct TraversalRay
+struct TraversalRay : BvhBoxRay
 {
-    glm::vec3 origin;
-    glm::vec3 invDir;
-    bool negative[3];
-    float tMin;
     WatertightRay watertight;
 };
 
 TraversalRay prepare(const BvhRay& ray)
 {
     TraversalRay r;
-    r.origin = ray.origin;
-    r.invDir = 1.0f / ray.direction; // +-inf on zero components
-    for (int a = 0; a < 3; ++a)
-        r.negative[a] = std::signbit(r.invDir[a]);
-    r.tMin = ray.tMin;
+    static_cast<BvhBoxRay&>(r) = makeBoxRay(ray.origin, ray.direction, ray.tMin);
     r.watertight = makeWatertightRay(ray.origin, ray.direction);
     return r;
-}
-
-/// Entry distance into the node's box within [tMin, tMax], or INFINITY when the ray misses it.
-inline float enterBox(const shared::GpuBvhNode& n, const TraversalRay& r, float tMax)
-{
-    const float nx = r.negative[0] ? n.max.x : n.min.x, fx = r.negative[0] ? n.min.x : n.max.x;
-    const float ny = r.negative[1] ? n.max.y : n.min.y, fy = r.negative[1] ? n.min.y : n.max.y;
-    const float nz = r.negative[2] ? n.max.z : n.min.z, fz = r.negative[2] ? n.min.z : n.max.z;
-    float tNear = maxFirst((nx - r.origin.x) * r.invDir.x, r.tMin);
-    tNear = maxFirst((ny - r.origin.y) * r.invDir.y, tNear);
-    tNear = maxFirst((nz - r.origin.z) * r.invDir.z, tNear);
-    float tFar = minFirst((fx - r.origin.x) * r.invDir.x, tMax);
-    tFar = minFirst((fy - r.origin.y) * r.invDir.y, tFar);
-    tFar = minFirst((fz - r.origin.z) * r.invDir.z, tFar);
-    return tNear <= tFar * kFarScale ? tNear : INFINITY;
 }
 
 template <bool AnyHit>
@@ -117,7 +85,7 @@ bool traverse(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhR
             if (top == 0)
                 return found;
             const Entry& e = stack[--top];
-            if (AnyHit || e.t <= tMax * kFarScale) {
+            if (AnyHit || e.t <= tMax * kBvhFarScale) {
                 index = e.node;
                 break;
             }

@@ -2,6 +2,7 @@
 
 #include "BvhBuildTree.h"
 #include "BvhRefit.h"
+#include "BvhSlabTest.h"
 #include "SweepSahBuilder.h"
 
 #include <algorithm>
@@ -30,33 +31,6 @@ bool finite(const glm::dmat4& m)
             if (!std::isfinite(m[c][r]))
                 return false;
     return true;
-}
-
-/// Slab distances carry rounding; the far side is widened as in BvhTraversal (Ize 2013).
-constexpr float kFarScale = 1.0f + 4.0f * 0x1.0p-24f;
-inline float minFirst(float slab, float acc) { return slab < acc ? slab : acc; }
-inline float maxFirst(float slab, float acc) { return slab > acc ? slab : acc; }
-
-struct BoxRay
-{
-    glm::vec3 origin, invDir;
-    bool negative[3];
-    float tMin;
-};
-
-/// Entry distance into the node's box within [tMin, tMax], or INFINITY when the ray misses it.
-inline float enterBox(const shared::GpuBvhNode& n, const BoxRay& r, float tMax)
-{
-    const float nx = r.negative[0] ? n.max.x : n.min.x, fx = r.negative[0] ? n.min.x : n.max.x;
-    const float ny = r.negative[1] ? n.max.y : n.min.y, fy = r.negative[1] ? n.min.y : n.max.y;
-    const float nz = r.negative[2] ? n.max.z : n.min.z, fz = r.negative[2] ? n.min.z : n.max.z;
-    float tNear = maxFirst((nx - r.origin.x) * r.invDir.x, r.tMin);
-    tNear = maxFirst((ny - r.origin.y) * r.invDir.y, tNear);
-    tNear = maxFirst((nz - r.origin.z) * r.invDir.z, tNear);
-    float tFar = minFirst((fx - r.origin.x) * r.invDir.x, tMax);
-    tFar = minFirst((fy - r.origin.y) * r.invDir.y, tFar);
-    tFar = minFirst((fz - r.origin.z) * r.invDir.z, tFar);
-    return tNear <= tFar * kFarScale ? tNear : INFINITY;
 }
 
 bool sameTriangles(const std::vector<BvhTriangle>& a, const std::vector<BvhTriangle>& b)
@@ -266,12 +240,7 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit) const
 {
     if (bvhIsEmpty(tlas_) || !finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
         return false;
-    BoxRay r;
-    r.origin = ray.origin;
-    r.invDir = 1.0f / ray.direction;
-    for (int a = 0; a < 3; ++a)
-        r.negative[a] = std::signbit(r.invDir[a]);
-    r.tMin = ray.tMin;
+    const BvhBoxRay r = makeBoxRay(ray.origin, ray.direction, ray.tMin);
     const shared::GpuBvhNode* nodes = tlas_.nodes.data();
     // The running nearest hit, shared by every BLAS query (t is world-space in all of them).
     BvhHit best;
@@ -322,7 +291,7 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit) const
         bool more = false;
         while (top > 0) {
             const Pending& p = stack[--top];
-            if (AnyHit || p.t <= best.t * kFarScale) {
+            if (AnyHit || p.t <= best.t * kBvhFarScale) {
                 index = p.node;
                 more = true;
                 break;
