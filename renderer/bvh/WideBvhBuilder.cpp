@@ -72,10 +72,14 @@ private:
     // BVHs", 2017): cost(n, i) is the least cost of the subtree under binary node n spread over
     // at most i slots of its parent; one slot holds n as a leaf or as a wide node of its own,
     // more slots split n's two children between them. Rays enter a box in proportion to its
-    // area; a wide node costs one slab test, a leaf one triangle test per group.
+    // area; a wide node costs one slab test, a leaf one triangle test per group, and entering
+    // either (a child of the node above) costs kChildCost.
     static constexpr float kNodeCost = 1.0f;
     /// An N-wide watertight test costs about as much as a node's slab test and child ordering.
     static constexpr float kGroupCost = 1.0f;
+    /// Taking a child: ordering it, the stack push and pop, and fetching new memory. Against 0,
+    /// fewer and fuller nodes and leaves, which measured 0-3% faster.
+    static constexpr float kChildCost = 0.6f;
     /// Subtrees of at most this many references may become one leaf (binary leaves always do).
     static constexpr std::uint32_t kMaxMergedRefs = 4 * N;
 
@@ -85,7 +89,7 @@ private:
     {
         const shared::GpuBvhNode& n = bvh_.nodes[index];
         const float area = float(halfArea(n));
-        const float leafCost = area * kGroupCost * float((subtreeRefs_[index] + N - 1) / N);
+        const float leafCost = area * (kChildCost + kGroupCost * float((subtreeRefs_[index] + N - 1) / N));
         if (n.triangleCount > 0) {
             asLeaf_[index] = 1;
             for (int i = 1; i <= N; ++i)
@@ -111,7 +115,7 @@ private:
             slotSplit_[std::size_t(index) * N + std::size_t(j - 1)] = std::uint8_t(bestK);
         }
         split_[index] = slotSplit_[std::size_t(index) * N + std::size_t(N - 1)];
-        const float internal = area * kNodeCost + distribute[N];
+        const float internal = area * (kChildCost + kNodeCost) + distribute[N];
         const bool leafAllowed = subtreeRefs_[index] <= kMaxMergedRefs;
         asLeaf_[index] = leafAllowed && leafCost <= internal;
         cost(index, 1) = asLeaf_[index] ? leafCost : internal;
