@@ -13,6 +13,8 @@ add_library(lucent::renderer ALIAS lucent_renderer)
 target_sources(lucent_renderer PRIVATE bvh/SceneCollider.cpp)
 # GPU ray queries over the same trees (the path tracer's intersection kernel).
 target_sources(lucent_renderer PRIVATE passes/BvhTracePass.cpp)
+# The same over the scene BVH (TLAS and BLASes in one set of buffers).
+target_sources(lucent_renderer PRIVATE pathtrace/GpuSceneBvh.cpp passes/SceneTracePass.cpp)
 # Scene BVH (a BLAS per mesh, a TLAS over instances), the CPU refit and the GL compute refit.
 target_sources(lucent_renderer PRIVATE bvh/BvhRefit.cpp bvh/SceneBvh.cpp passes/BvhRefitPass.cpp)
 # The CPU traversal's wide layout (4-wide SSE2, 8-wide AVX2), collapsed from the binary tree.

@@ -51,6 +51,9 @@ lucent_test(test_bvh_reinsertion renderer/BvhReinsertionTest.cpp renderer/BvhTes
 target_link_libraries(test_bvh_reinsertion PRIVATE lucent_renderer)
 lucent_test(test_gpu_bvh_traversal renderer/GpuBvhTraversalTest.cpp renderer/BvhTestMeshes.cpp)
 target_link_libraries(test_gpu_bvh_traversal PRIVATE lucent_renderer)
+lucent_test(test_gpu_scene_traversal renderer/GpuSceneTraversalTest.cpp renderer/SceneBvhTestScenes.cpp
+            renderer/BvhTestMeshes.cpp)
+target_link_libraries(test_gpu_scene_traversal PRIVATE lucent_renderer)
 lucent_test(test_scene_collider renderer/SceneColliderTest.cpp)
 target_link_libraries(test_scene_collider PRIVATE lucent_renderer)
 lucent_test(test_denoiser renderer/DenoiserTest.cpp renderer/DenoiserTestImages.cpp)
