@@ -89,7 +89,15 @@ private:
     {
         const shared::GpuBvhNode& n = bvh_.nodes[index];
         const float area = float(halfArea(n));
-        const float leafCost = area * (kChildCost + kGroupCost * float((subtreeRefs_[index] + N - 1) / N));
+        std::uint32_t refs = subtreeRefs_[index];
+        if (n.triangleCount == 0 && refs <= kMaxMergedRefs) {
+            // A merged leaf holds pre-split copies of one triangle once.
+            scratch_.clear();
+            gatherRefs(index, scratch_);
+            std::sort(scratch_.begin(), scratch_.end());
+            refs = std::uint32_t(std::unique(scratch_.begin(), scratch_.end()) - scratch_.begin());
+        }
+        const float leafCost = area * (kChildCost + kGroupCost * float((refs + N - 1) / N));
         if (n.triangleCount > 0) {
             asLeaf_[index] = 1;
             for (int i = 1; i <= N; ++i)
@@ -233,6 +241,7 @@ private:
     std::vector<std::uint8_t> slotSplit_;
     std::vector<std::uint8_t> split_;  ///< the left child's slots when the node opens into all N
     std::vector<std::uint8_t> asLeaf_; ///< the node, given one slot, is a leaf
+    std::vector<std::uint32_t> scratch_;
 };
 
 } // namespace
