@@ -15,6 +15,8 @@ target_sources(lucent_renderer PRIVATE bvh/SceneCollider.cpp)
 target_sources(lucent_renderer PRIVATE passes/BvhTracePass.cpp)
 # The same over the scene BVH (TLAS and BLASes in one set of buffers).
 target_sources(lucent_renderer PRIVATE pathtrace/GpuSceneBvh.cpp passes/SceneTracePass.cpp)
+# The path tracer's GPU backend: a compute wavefront over the same scene and BSDF.
+target_sources(lucent_renderer PRIVATE pathtrace/GpuPathTracer.cpp)
 # Scene BVH (a BLAS per mesh, a TLAS over instances), the CPU refit and the GL compute refit.
 target_sources(lucent_renderer PRIVATE bvh/BvhRefit.cpp bvh/SceneBvh.cpp passes/BvhRefitPass.cpp)
 # The CPU traversal's wide layout (4-wide SSE2, 8-wide AVX2), collapsed from the binary tree.

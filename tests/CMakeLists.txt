@@ -77,6 +77,9 @@ target_link_libraries(test_path_tracer PRIVATE lucent_renderer)
 target_compile_definitions(test_path_tracer PRIVATE LUCENT_GLSLANG="${GLSLANG_VALIDATOR}"
                            LUCENT_SHARED_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/shared")
 add_dependencies(test_path_tracer lucent)
+# The GPU backend against the CPU one (llvmpipe in CI).
+lucent_test(test_gpu_path_tracer renderer/GpuPathTracerTest.cpp renderer/PathTracerTestScenes.cpp)
+target_link_libraries(test_gpu_path_tracer PRIVATE lucent_renderer)
 
 add_subdirectory(widgets)
 if(LUCENT_FUZZ)

@@ -56,6 +56,21 @@ public:
     std::size_t emissiveTriangleCount() const { return emissive_.size(); }
     std::size_t punctualLightCount() const { return lights_.size(); }
 
+    struct EmissiveTriangle
+    {
+        glm::vec3 p0, e1, e2; ///< world space
+        glm::vec3 normal;     ///< unit, front side
+        std::uint32_t instance, mesh, meshTriangle;
+        std::int32_t material;
+    };
+    // What light selection reads, for backends that mirror sampleLight (GpuPathTracer).
+    const std::vector<shared::GpuLight>& lights() const { return lights_; }
+    const std::vector<EmissiveTriangle>& emissiveTriangles() const { return emissive_; }
+    const std::vector<float>& emissiveCdf() const { return emissiveCdf_; }
+    const std::vector<float>& emissionWeights() const { return emissionWeight_; }
+    float emissiveTotal() const { return emissiveTotal_; }
+    int lightCategoryCount() const { return categoryCount_; }
+
     /// Fills `surface` for a hit of the scene BVH; rng draws nothing here.
     void surface(const SceneBvhHit& hit, PathTraceSurface& surface) const;
     /// Linear RGBA of texture `index` at uv (bilinear, the sampler's wrap modes, sRGB decoded).
@@ -72,13 +87,6 @@ public:
     float environmentPdf(const glm::vec3& n, const glm::vec3& dir) const;
 
 private:
-    struct EmissiveTriangle
-    {
-        glm::vec3 p0, e1, e2; ///< world space
-        glm::vec3 normal;     ///< unit, front side
-        std::uint32_t instance, mesh, meshTriangle;
-        std::int32_t material;
-    };
     struct InstanceFrame
     {
         glm::mat3 linear, normal; ///< world matrix's linear part and its inverse transpose

@@ -1,0 +1,266 @@
+#include "GpuPathTracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace lucent {
+
+namespace {
+
+constexpr int kGroupSize = 64; // local_size_x of the per-pixel and per-ray kernels
+constexpr int kFilterTable = 256;
+constexpr int kFilterInverse = 1024;
+constexpr GLuint kQueueHeaderWords = 8; // QUEUE_HEADER_WORDS in pathtrace_state.glsl
+constexpr int kPathStateBytes = 7 * 16; // PathState in pathtrace_state.glsl
+
+/// The Blackman-Harris window's inverse CDF at evenly spaced values, built as CpuPathTracer
+/// builds its table, so camera rays land where the CPU backend puts them.
+std::vector<float> blackmanHarrisInverse(float width)
+{
+    std::vector<float> cdf(kFilterTable);
+    double sum = 0.0;
+    for (int i = 0; i < kFilterTable; ++i) {
+        double t = (i + 0.5) / kFilterTable;
+        sum += 0.35875 - 0.48829 * std::cos(2 * M_PI * t) + 0.14128 * std::cos(4 * M_PI * t) - 0.01168 * std::cos(6 * M_PI * t);
+        cdf[i] = float(sum);
+    }
+    for (float& c : cdf)
+        c /= float(sum);
+    std::vector<float> inverse(kFilterInverse + 1);
+    for (int k = 0; k <= kFilterInverse; ++k) {
+        float u = float(k) / kFilterInverse;
+        auto it = std::lower_bound(cdf.begin(), cdf.end(), u);
+        int i = std::min(int(it - cdf.begin()), kFilterTable - 1);
+        float lo = i ? cdf[i - 1] : 0.0f;
+        float span = cdf[i] - lo;
+        float f = span > 0.0f ? std::clamp((u - lo) / span, 0.0f, 1.0f) : 0.5f;
+        inverse[k] = ((float(i) + f) / kFilterTable - 0.5f) * width;
+    }
+    return inverse;
+}
+
+/// One entry when `v` is empty: an empty buffer cannot be bound.
+template <class T>
+void uploadNonEmpty(gl::Buffer& b, std::vector<T> v)
+{
+    if (v.empty())
+        v.emplace_back();
+    b.upload(v);
+}
+
+struct EmissiveRecord
+{
+    glm::vec4 p0, e1, e2, normal;
+    glm::ivec4 owner; // entry, triangle in the concatenated order, material, 0
+};
+static_assert(sizeof(EmissiveRecord) == 80);
+
+} // namespace
+
+GpuPathTracer::GpuPathTracer(const PathTraceScene& scene, const RenderCamera& camera, int width, int height,
+                             const PathTraceSettings& settings, const std::filesystem::path& shaderRoot)
+    : m_settings(settings), m_camera(camera), m_width(std::max(width, 1)), m_height(std::max(height, 1)),
+      m_bvh(scene.scene(), scene.bvh()),
+      m_cameraRays(gl::Program::compute(shaderRoot, "pathtrace_camera.comp")),
+      m_bounce(gl::Program::compute(shaderRoot, "pathtrace_bounce.comp")),
+      m_prepare(gl::Program::compute(shaderRoot, "pathtrace_prepare.comp")),
+      m_accumulate(gl::Program::compute(shaderRoot, "pathtrace_accumulate.comp"))
+{
+    uploadScene(scene);
+    const std::size_t pixels = std::size_t(m_width) * m_height;
+    m_paths.upload(std::vector<std::uint8_t>(pixels * kPathStateBytes));
+    m_queues.upload(std::vector<std::uint32_t>(kQueueHeaderWords + 2 * pixels));
+    m_filter.upload(blackmanHarrisInverse(m_settings.filterWidth));
+    restart();
+}
+
+void GpuPathTracer::uploadScene(const PathTraceScene& pts)
+{
+    const RenderScene& scene = pts.scene();
+    const SceneBvh& bvh = pts.bvh();
+
+    std::vector<float> vertices;
+    vertices.reserve(scene.vertices.size() * 18);
+    for (const RenderVertex& v : scene.vertices) {
+        const float f[18] = {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z,
+                             v.uv.x, v.uv.y, v.tangent.x, v.tangent.y, v.tangent.z, v.tangent.w,
+                             v.uv1.x, v.uv1.y, v.color.x, v.color.y, v.color.z, v.color.w};
+        vertices.insert(vertices.end(), f, f + 18);
+    }
+    uploadNonEmpty(m_vertices, std::move(vertices));
+
+    // Per triangle in GpuSceneBvh's concatenated order: its vertices and material as
+    // PathTraceScene::interpolate finds them.
+    std::vector<glm::ivec4> triangles(std::max<std::size_t>(m_bvh.triangleCount(), 1), glm::ivec4(0, 0, 0, -1));
+    for (std::size_t m = 0; m < bvh.blases().size(); ++m) {
+        const SceneBlas& b = bvh.blases()[m];
+        const std::uint32_t base = m_bvh.meshTriangleBase()[m];
+        if (!b.built || base == ~0u)
+            continue;
+        for (std::size_t t = 0; t < b.triangles.size(); ++t) {
+            const glm::uvec3 vi = b.triangleVertices[t];
+            const std::int32_t material = b.materials.empty() ? -1 : scene.primitives[b.primitiveOf[t]].material;
+            triangles[base + t] = glm::ivec4(int(vi.x), int(vi.y), int(vi.z), material);
+        }
+    }
+    m_triangles.upload(triangles);
+
+    m_materialCount = int(scene.materials.size());
+    uploadNonEmpty(m_materials, scene.materials);
+
+    std::vector<glm::ivec4> textures;
+    std::vector<std::uint32_t> texels;
+    for (const RenderTexture& t : scene.textures) {
+        const bool valid = t.data && t.width > 0 && t.height > 0;
+        textures.emplace_back(int(texels.size()), valid ? t.width : 0, valid ? t.height : 0, t.srgb ? 1 : 0);
+        textures.emplace_back(t.wrapS, t.wrapT, t.magFilter, 0);
+        if (!valid)
+            continue;
+        const std::size_t n = std::size_t(t.width) * t.height;
+        const std::size_t at = texels.size();
+        texels.resize(at + n);
+        std::memcpy(texels.data() + at, t.data, n * 4); // RGBA8 bytes: unpackUnorm4x8 reads r first
+    }
+    m_textureCount = int(scene.textures.size());
+    uploadNonEmpty(m_textures, std::move(textures));
+    uploadNonEmpty(m_texels, std::move(texels));
+
+    m_lightCount = int(pts.lights().size());
+    uploadNonEmpty(m_lights, pts.lights());
+
+    // Emissive triangles with the TLAS entry whose frame interpolate() uses.
+    std::vector<std::uint32_t> entryOf(scene.instances.size(), 0);
+    const auto tlasInstances = bvh.tlasInstances();
+    for (std::size_t e = 0; e < tlasInstances.size(); ++e)
+        entryOf[tlasInstances[e]] = std::uint32_t(e);
+    std::vector<EmissiveRecord> emissive;
+    for (const PathTraceScene::EmissiveTriangle& t : pts.emissiveTriangles())
+        emissive.push_back({glm::vec4(t.p0, 0.0f), glm::vec4(t.e1, 0.0f), glm::vec4(t.e2, 0.0f), glm::vec4(t.normal, 0.0f),
+                            glm::ivec4(int(entryOf[t.instance]), int(m_bvh.meshTriangleBase()[t.mesh] + t.meshTriangle),
+                                       t.material, 0)});
+    m_emissiveCount = int(emissive.size());
+    uploadNonEmpty(m_emissive, std::move(emissive));
+
+    std::vector<float> tables = pts.emissiveCdf();
+    tables.insert(tables.end(), pts.emissionWeights().begin(), pts.emissionWeights().end());
+    uploadNonEmpty(m_tables, std::move(tables));
+
+    m_categoryCount = pts.lightCategoryCount();
+    m_emissiveTotal = pts.emissiveTotal();
+    m_environment = pts.environment();
+    m_hasAlpha = pts.hasAlphaMaterials();
+}
+
+void GpuPathTracer::restart()
+{
+    m_samples = 0;
+    m_film.upload(std::vector<glm::vec4>(std::size_t(m_width) * m_height * 3, glm::vec4(0.0f)));
+}
+
+void GpuPathTracer::bindAll() const
+{
+    m_bvh.bind(0);
+    m_vertices.bindBase(GL_SHADER_STORAGE_BUFFER, 4);
+    m_triangles.bindBase(GL_SHADER_STORAGE_BUFFER, 5);
+    m_materials.bindBase(GL_SHADER_STORAGE_BUFFER, 6);
+    m_textures.bindBase(GL_SHADER_STORAGE_BUFFER, 7);
+    m_texels.bindBase(GL_SHADER_STORAGE_BUFFER, 8);
+    m_lights.bindBase(GL_SHADER_STORAGE_BUFFER, 9);
+    m_emissive.bindBase(GL_SHADER_STORAGE_BUFFER, 10);
+    m_tables.bindBase(GL_SHADER_STORAGE_BUFFER, 11);
+    m_paths.bindBase(GL_SHADER_STORAGE_BUFFER, 12);
+    m_queues.bindBase(GL_SHADER_STORAGE_BUFFER, 13);
+    m_film.bindBase(GL_SHADER_STORAGE_BUFFER, 14);
+    m_filter.bindBase(GL_SHADER_STORAGE_BUFFER, 15);
+}
+
+void GpuPathTracer::renderPass()
+{
+    const int pixels = m_width * m_height;
+    const GLuint groups = GLuint((pixels + kGroupSize - 1) / kGroupSize);
+    bindAll();
+    constexpr GLbitfield kBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT;
+
+    // Queue A holds every pixel's camera ray; queue B collects the first bounce's survivors.
+    const std::uint32_t headers[8] = {groups, 1, 1, std::uint32_t(pixels), 0, 1, 1, 0};
+    glNamedBufferSubData(m_queues.id(), 0, sizeof headers, headers);
+    glMemoryBarrier(kBarrier);
+
+    const gl::Program& cam = m_cameraRays;
+    cam.set("width", m_width);
+    cam.set("height", m_height);
+    cam.set("pass", m_samples);
+    cam.set("seed", int(m_settings.seed));
+    cam.set("boxFilter", m_settings.filter == PixelFilter::Box ? 1 : 0);
+    cam.set("filterTableSize", kFilterInverse);
+    cam.set("cameraToWorld", glm::inverse(m_camera.view));
+    cam.set("orthographic", m_camera.orthographic ? 1 : 0);
+    cam.set("ymag", m_camera.ymag);
+    cam.set("tanHalfFov", std::tan(0.5f * m_camera.yfov));
+    cam.set("apertureRadius", m_settings.apertureRadius);
+    cam.set("focusDistance", m_settings.focusDistance);
+    cam.use();
+    glDispatchCompute(groups, 1, 1);
+    glMemoryBarrier(kBarrier);
+
+    const gl::Program& b = m_bounce;
+    b.set("materialCount", m_materialCount);
+    b.set("textureCount", m_textureCount);
+    b.set("lightCount", m_lightCount);
+    b.set("emissiveCount", m_emissiveCount);
+    b.set("categoryCount", m_categoryCount);
+    b.set("emissiveTotal", m_emissiveTotal);
+    b.set("environment", m_environment);
+    b.set("hasAlpha", m_hasAlpha ? 1 : 0);
+    b.set("pass", m_samples);
+    b.set("seed", int(m_settings.seed));
+    b.set("maxBounces", m_settings.maxBounces);
+    b.set("russianRouletteDepth", m_settings.russianRouletteDepth);
+    b.set("clampIndirect", m_settings.clampIndirect);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_queues.id());
+    // Every live path has the same depth, so bounce k runs the loop body at depth k; at depth
+    // maxBounces + 1 a path only collects the emission it hits and ends.
+    const int iterations = std::max(m_settings.maxBounces, 0) + 2;
+    for (int k = 0; k < iterations; ++k) {
+        const int in = k % 2, out = 1 - in;
+        b.set("inHeader", 4 * in);
+        b.set("outHeader", 4 * out);
+        b.set("inQueue", int(kQueueHeaderWords) + in * pixels);
+        b.set("outQueue", int(kQueueHeaderWords) + out * pixels);
+        b.use();
+        glDispatchComputeIndirect(GLintptr(in * 16));
+        glMemoryBarrier(kBarrier);
+        m_prepare.set("consumedHeader", 4 * in);
+        m_prepare.set("nextHeader", 4 * out);
+        m_prepare.use();
+        glDispatchCompute(1, 1, 1);
+        glMemoryBarrier(kBarrier);
+    }
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+
+    m_accumulate.set("pixelCount", pixels);
+    m_accumulate.use();
+    glDispatchCompute(groups, 1, 1);
+    glMemoryBarrier(kBarrier);
+    ++m_samples;
+}
+
+Film GpuPathTracer::film() const
+{
+    Film f(m_width, m_height);
+    const std::size_t pixels = std::size_t(m_width) * m_height;
+    std::vector<glm::vec4> sums(pixels * 3);
+    glGetNamedBufferSubData(m_film.id(), 0, GLsizeiptr(sums.size() * sizeof(glm::vec4)), sums.data());
+    for (int y = 0; y < m_height; ++y)
+        for (int x = 0; x < m_width; ++x) {
+            const std::size_t i = (std::size_t(y) * m_width + x) * 3;
+            f.add(x, y, glm::vec3(sums[i]), glm::vec3(sums[i + 1]), glm::vec3(sums[i + 2]), sums[i + 1].w);
+        }
+    // Film keeps sums and divides by its pass count: the sums above hold m_samples passes.
+    for (int s = 0; s < m_samples; ++s)
+        f.finishPass();
+    return f;
+}
+
+} // namespace lucent

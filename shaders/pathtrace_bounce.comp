@@ -1,0 +1,172 @@
+#version 450
+// Wavefront path tracer, per bounce: each alive path of the input queue is intersected and
+// shaded (CpuPathTracer::tracePixel's loop body: emission with MIS, next-event estimation with a
+// shadow ray, BSDF sampling, Russian roulette); a path that goes on is appended to the output
+// queue through its atomic counter (stream compaction), so the next bounce's indirect dispatch
+// covers only live paths. Random numbers come per (pixel, pass, bounce, seed) as on the CPU.
+layout(local_size_x = 64) in;
+
+#include "pathtrace_scene.glsl"
+#include "pathtrace_state.glsl"
+
+uniform int inHeader;   // word offset of the input queue's header
+uniform int outHeader;  // of the output queue's
+uniform int inQueue;    // word offset of the input queue
+uniform int outQueue;   // of the output queue
+uniform int pass;
+uniform int seed;
+uniform int maxBounces;
+uniform int russianRouletteDepth;
+uniform float clampIndirect;
+
+bool finite3(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
+
+void contribute(inout vec3 L, vec3 c, bool indirect)
+{
+    if (!finite3(c))
+        return;
+    if (indirect && clampIndirect > 0.0) {
+        float m = maxComponent(c);
+        if (m > clampIndirect)
+            c *= clampIndirect / m;
+    }
+    L += c;
+}
+
+void main()
+{
+    uint slot = gl_GlobalInvocationID.x;
+    if (slot >= queues[inHeader + 3])
+        return;
+    uint pixel = queues[inQueue + slot];
+    PathState st = paths[pixel];
+    const float inf = uintBitsToFloat(0x7f800000u);
+    vec3 origin = st.origin.xyz, direction = st.direction.xyz;
+    vec3 throughput = st.throughput.xyz, L = st.radiance.xyz;
+    float prevPdf = st.origin.w;
+    bool prevDelta = st.direction.w != 0.0;
+    vec3 prevNormal = st.prevNormal.xyz;
+    int depth = int(st.throughput.w);
+    int transparentHits = int(st.prevNormal.w);
+    bool alive = false;
+
+    for (;;) {
+        Rng rng = rngSeed(pixel, uint(pass), uint(depth), uint(seed));
+        SceneHitInfo hit = sceneTrace(origin, direction, 0.0, inf, false);
+        if (hit.entry == BVH_NO_HIT) {
+            if (maxComponent(environment) > 0.0) {
+                float w = prevDelta ? 1.0 : powerHeuristic(prevPdf, environmentPdf(prevNormal, direction));
+                contribute(L, throughput * environment * w, depth >= 2);
+            }
+            break;
+        }
+        int material;
+        Surface s = surfaceAt(hit, origin, direction, material);
+        if (s.opacity < 1.0 && rngNext(rng) >= s.opacity) {
+            // Stochastic transparency: pass straight through; not a bounce.
+            if (++transparentHits > MAX_TRANSPARENT_HITS)
+                break;
+            origin = offsetRay(s.position, dot(direction, s.geometricNormal) > 0.0 ? s.geometricNormal : -s.geometricNormal);
+            continue;
+        }
+        vec3 wo = -direction;
+        bool front = dot(wo, s.geometricNormal) > 0.0;
+        vec3 ng = front ? s.geometricNormal : -s.geometricNormal;
+        vec3 ns = front ? s.shadingNormal : -s.shadingNormal;
+        if (depth == 0) {
+            st.albedo = vec4(s.baseColor, hit.t);
+            st.normal = vec4(ns, 0.0);
+        }
+        if (maxComponent(s.emission) > 0.0 && (front || s.doubleSided)) {
+            float w = 1.0;
+            if (!prevDelta)
+                w = powerHeuristic(prevPdf, emissivePdf(material, hit.t, dot(wo, ng)));
+            contribute(L, throughput * s.emission * w, depth >= 2);
+        }
+        if (s.unlit) {
+            contribute(L, throughput * s.baseColor, depth >= 2);
+            break;
+        }
+        if (depth > maxBounces)
+            break;
+
+        float won = dot(wo, ns);
+        if (won < 0.01)
+            ns = normalize(ns + wo * (0.01 - won));
+        vec3 tx, ty;
+        orthonormalBasis(ns, tx, ty);
+        BsdfInputs m;
+        m.baseColor = s.baseColor;
+        m.metallic = s.metallic;
+        m.alpha = max(s.roughness * s.roughness, BSDF_MIN_ALPHA);
+        m.eta = s.transmission > 0.0 && !front ? 1.0 / s.ior : s.ior;
+        m.specularColor = s.specularColor;
+        m.specularWeight = s.specularWeight;
+        m.transmission = s.transmission;
+        vec3 woL = vec3(dot(wo, tx), dot(wo, ty), dot(wo, ns));
+
+        // Next-event estimation.
+        LightSample ls;
+        float u0 = rngNext(rng);
+        float u1 = rngNext(rng);
+        float u2 = rngNext(rng);
+        if (sampleLight(s.position, ns, vec3(u0, u1, u2), ls)) {
+            vec3 wiL = vec3(dot(ls.direction, tx), dot(ls.direction, ty), dot(ls.direction, ns));
+            float cosGeo = dot(ls.direction, ng);
+            if ((wiL.z > 0.0) == (cosGeo > 0.0) && cosGeo != 0.0) {
+                float bsdfPdf = 0.0;
+                vec3 f = bsdfEval(m, woL, wiL, bsdfPdf);
+                if (maxComponent(f) > 0.0) {
+                    vec3 c = throughput * f * abs(wiL.z) * ls.radiance;
+                    if (!ls.delta)
+                        c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
+                    vec3 so = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng);
+                    float tMax = isinf(ls.distance) ? inf : ls.distance * (1.0 - 1e-4);
+                    float visible = transmittance(so, ls.direction, tMax);
+                    if (visible > 0.0)
+                        contribute(L, c * visible, depth >= 1);
+                }
+            }
+        }
+
+        // Continue by sampling the BSDF.
+        vec3 wiL;
+        float pdf = 0.0;
+        float v0 = rngNext(rng);
+        float v1 = rngNext(rng);
+        float v2 = rngNext(rng);
+        vec3 weight = bsdfSample(m, woL, vec3(v0, v1, v2), wiL, pdf);
+        if (!(pdf > 0.0) || !(maxComponent(weight) > 0.0) || !finite3(weight))
+            break;
+        vec3 wi = normalize(tx * wiL.x + ty * wiL.y + ns * wiL.z);
+        float cosGeo = dot(wi, ng);
+        if ((wiL.z > 0.0) != (cosGeo > 0.0) || cosGeo == 0.0)
+            break;
+        throughput *= weight;
+        prevPdf = pdf;
+        prevDelta = false;
+        prevNormal = ns;
+        origin = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng);
+        direction = wi;
+        ++depth;
+        if (russianRouletteDepth >= 0 && depth > russianRouletteDepth) {
+            float p = min(maxComponent(throughput), 0.95);
+            if (rngNext(rng) >= p)
+                break;
+            throughput /= p;
+        }
+        alive = true;
+        break;
+    }
+
+    st.origin = vec4(origin, prevPdf);
+    st.direction = vec4(direction, prevDelta ? 1.0 : 0.0);
+    st.throughput = vec4(throughput, float(depth));
+    st.prevNormal = vec4(prevNormal, float(transparentHits));
+    st.radiance = vec4(L, alive ? 0.0 : 1.0);
+    paths[pixel] = st;
+    if (alive) {
+        uint at = atomicAdd(queues[outHeader + 3], 1u);
+        queues[outQueue + at] = pixel;
+    }
+}

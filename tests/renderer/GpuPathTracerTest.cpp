@@ -1,0 +1,272 @@
+// The GPU wavefront path tracer against the CPU backend: at equal samples their images differ by
+// noise only (whole-image and per-region means within a few standard errors, the errors measured
+// from the spread of CPU renders of different seeds), furnaces give the analytic radiance, no pixel is NaN
+// or negative, and a seed gives the same image twice. Runs on the headless EGL context (Mesa
+// llvmpipe in CI), at small resolutions.
+#include "PathTracerTestScenes.h"
+#include "ShaderRoot.h"
+#include "bvh/SceneBvh.h"
+#include "context/EglContext.h"
+#include "document/RenderSceneBuilder.h"
+#include "io/GltfImporter.h"
+#include "pathtrace/CpuPathTracer.h"
+#include "pathtrace/GpuPathTracer.h"
+#include "pathtrace/PathTraceScene.h"
+
+#include <QElapsedTimer>
+#include <QTest>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <memory>
+
+using namespace lucent;
+using namespace lucent::pttest;
+
+namespace {
+
+RenderCamera lookAt(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float yfov)
+{
+    RenderCamera c;
+    c.view = glm::lookAt(eye, target, up);
+    c.yfov = yfov;
+    return c;
+}
+
+PathTraceSettings testSettings(std::uint32_t seed)
+{
+    PathTraceSettings s;
+    s.environment = glm::vec3(0.0f);
+    s.seed = seed;
+    return s;
+}
+
+/// Mean radiance (all channels) over each of n x n regions of the image.
+std::vector<double> regionMeans(const std::vector<float>& image, int width, int height, int n)
+{
+    std::vector<double> sums(std::size_t(n) * n, 0.0);
+    std::vector<int> counts(sums.size(), 0);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const std::size_t r = std::size_t(y * n / height) * n + std::size_t(x * n / width);
+            const std::size_t i = (std::size_t(y) * width + x) * 3;
+            sums[r] += double(image[i]) + image[i + 1] + image[i + 2];
+            counts[r] += 3;
+        }
+    for (std::size_t r = 0; r < sums.size(); ++r)
+        sums[r] /= counts[r];
+    return sums;
+}
+
+double imageMean(const std::vector<float>& image)
+{
+    double s = 0.0;
+    for (float v : image)
+        s += v;
+    return s / double(image.size());
+}
+
+} // namespace
+
+class GpuPathTracerTest : public QObject
+{
+    Q_OBJECT
+    std::unique_ptr<EglContext> m_context;
+
+    Film renderGpu(const PathTraceScene& pts, const RenderCamera& camera, int width, int height,
+                   const PathTraceSettings& s, int spp, double* seconds = nullptr)
+    {
+        GpuPathTracer tracer(pts, camera, width, height, s, findShaderRoot());
+        // The driver compiles the kernels at their first dispatch: one pass outside the timing.
+        tracer.renderPass();
+        tracer.film();
+        tracer.restart();
+        QElapsedTimer timer;
+        timer.start();
+        for (int i = 0; i < spp; ++i)
+            tracer.renderPass();
+        Film film = tracer.film(); // waits for the GPU
+        if (seconds)
+            *seconds = timer.nsecsElapsed() * 1e-9;
+        return film;
+    }
+
+    Film renderCpu(const PathTraceScene& pts, const RenderCamera& camera, int width, int height,
+                   const PathTraceSettings& s, int spp, double* seconds = nullptr)
+    {
+        CpuPathTracer tracer(pts, camera, width, height, s);
+        QElapsedTimer timer;
+        timer.start();
+        for (int i = 0; i < spp; ++i)
+            tracer.renderPass();
+        if (seconds)
+            *seconds = timer.nsecsElapsed() * 1e-9;
+        return tracer.film();
+    }
+
+    static void checkFinite(const Film& film)
+    {
+        for (float v : film.radianceImage())
+            QVERIFY2(std::isfinite(v) && v >= 0.0f, qPrintable(QString::number(v)));
+    }
+
+    /// CPU (kCpuSeeds seeds) and GPU at equal samples: per region of the image, the GPU's mean
+    /// against the CPU images' mean in units of the standard error the CPU images' spread gives.
+    void agree(const char* name, const RenderScene& scene, const RenderCamera& camera, int width, int height,
+               PathTraceSettings s, int spp)
+    {
+        constexpr int kCpuSeeds = 16;
+        constexpr int kRegions = 4;
+        SceneBvh bvh;
+        bvh.build(scene);
+        const PathTraceScene pts(scene, bvh, s);
+        double cpuSeconds = 0.0, gpuSeconds = 0.0;
+        const Film gpu = renderGpu(pts, camera, width, height, s, spp, &gpuSeconds);
+        checkFinite(gpu);
+        const std::vector<float> g = gpu.radianceImage();
+        const std::vector<double> rg = regionMeans(g, width, height, kRegions);
+        std::vector<std::vector<double>> rc;
+        std::vector<double> whole;
+        for (int k = 0; k < kCpuSeeds; ++k) {
+            double seconds = 0.0;
+            const Film cpu = renderCpu(pts, camera, width, height, s, spp, &seconds);
+            cpuSeconds += seconds;
+            const std::vector<float> c = cpu.radianceImage();
+            rc.push_back(regionMeans(c, width, height, kRegions));
+            whole.push_back(imageMean(c));
+            s.seed += 1000;
+        }
+        // z of the GPU's value against K CPU values: (g - mean) / (sd * sqrt(1 + 1/K)).
+        auto zScore = [&](double gv, auto cpuValue) {
+            double mean = 0.0, var = 0.0;
+            for (int k = 0; k < kCpuSeeds; ++k)
+                mean += cpuValue(k);
+            mean /= kCpuSeeds;
+            for (int k = 0; k < kCpuSeeds; ++k)
+                var += (cpuValue(k) - mean) * (cpuValue(k) - mean);
+            var /= kCpuSeeds - 1;
+            return (gv - mean) / std::sqrt(std::max(var, 1e-20) * (1.0 + 1.0 / kCpuSeeds));
+        };
+        double chi2 = 0.0, worst = 0.0;
+        for (std::size_t r = 0; r < rg.size(); ++r) {
+            const double z = zScore(rg[r], [&](int k) { return rc[k][r]; });
+            chi2 += z * z;
+            if (std::getenv("LUCENT_PRINT_REGIONS")) // for a look at where the backends differ
+                std::printf("  region %zu: GPU %.5f CPU %.5f z %.2f\n", r, rg[r], rc[0][r], z);
+            worst = std::max(worst, std::abs(z));
+        }
+        chi2 /= double(rg.size());
+        double cpuMean = 0.0;
+        for (double w : whole)
+            cpuMean += w / kCpuSeeds;
+        const double zAll = zScore(imageMean(g), [&](int k) { return whole[k]; });
+        const double samples = double(width) * height * spp;
+        std::printf("%s %dx%d, %d spp: mean CPU %.5f (%d seeds), GPU %.5f (z %.2f); %d regions: mean z^2 %.2f, worst |z| %.2f;"
+                    " CPU %.0f samples/s, GPU %.0f samples/s\n",
+                    name, width, height, spp, cpuMean, kCpuSeeds, imageMean(g), zAll, kRegions * kRegions, chi2, worst,
+                    samples * kCpuSeeds / cpuSeconds, samples / gpuSeconds);
+        QVERIFY2(std::abs(zAll) < 4.0, qPrintable(QString::number(zAll)));
+        QVERIFY2(chi2 < 2.5, qPrintable(QString::number(chi2)));
+        QVERIFY2(worst < 5.0, qPrintable(QString::number(worst)));
+    }
+
+private slots:
+    void initTestCase()
+    {
+        try {
+            m_context = std::make_unique<EglContext>();
+        } catch (const std::exception& e) {
+            QFAIL(e.what());
+        }
+        qInfo("GL: %s", m_context->description().c_str());
+    }
+
+    void cornellBoxAgreesWithCpu()
+    {
+        ImportResult r = GltfImporter::load(LUCENT_SCENES_DIR "/cornell-box/CornellBox.glb");
+        if (!r.ok)
+            QSKIP("shared Cornell box not found");
+        const RenderScene scene = RenderSceneBuilder::build(r.scene);
+        const RenderCamera camera = lookAt({-278.0f, 273.0f, 800.0f}, {-278.0f, 273.0f, -279.6f}, {0, 1, 0}, 0.6858f);
+        PathTraceSettings s = testSettings(1);
+        // Rare long paths to the small light make the per-region means heavy-tailed at 16 spp;
+        // the firefly clamp (the same on both backends) keeps the comparison about the bulk.
+        s.clampIndirect = 4.0f;
+        agree("Cornell box", scene, camera, 32, 32, s, 16);
+    }
+
+    /// Inside a closed emissive Lambert sphere (albedo 0.8, emission 0.2) every pixel sees
+    /// E / (1 - a) = 1: emissive triangles, MIS and Russian roulette on the GPU.
+    void furnaceInsideEmissiveSphere()
+    {
+        RenderScene scene = emptyScene();
+        shared::GpuMaterial m = lambert(glm::vec3(0.8f));
+        m.emissive = glm::vec4(0.2f, 0.2f, 0.2f, 0.0f);
+        m.doubleSided = 1;
+        scene.materials.push_back(m);
+        addSphere(scene, glm::vec3(0.0f), 1.0f, 0, 16, 32);
+        PathTraceSettings s = testSettings(3);
+        s.maxBounces = 200;
+        SceneBvh bvh;
+        bvh.build(scene);
+        const PathTraceScene pts(scene, bvh, s);
+        const Film film = renderGpu(pts, lookAt({0, 0, 0.3f}, {0, 0, -1}, {0, 1, 0}, 1.2f), 32, 32, s, 32);
+        checkFinite(film);
+        const double mean = imageMean(film.radianceImage());
+        std::printf("GPU emissive sphere furnace (expected 1): mean %.5f\n", mean);
+        QVERIFY2(std::abs(mean - 1.0) < 0.01, qPrintable(QString::number(mean)));
+    }
+
+    /// A glossy metal and a textureless glass sphere on a Lambert floor under a point light, a sun
+    /// and the environment: every light category and the BSDF's lobes on both backends.
+    void mixedScenesAgreeWithCpu()
+    {
+        RenderScene scene = emptyScene();
+        scene.materials.push_back(lambert(glm::vec3(0.7f, 0.6f, 0.5f)));
+        scene.materials.push_back(plainMaterial(glm::vec3(0.9f, 0.7f, 0.3f), 1.0f, 0.3f));
+        shared::GpuMaterial glass = plainMaterial(glm::vec3(1.0f), 0.0f, 0.1f);
+        glass.transmission = 1.0f;
+        scene.materials.push_back(glass);
+        addQuad(scene, {-4, 0, 4}, {4, 0, 4}, {4, 0, -4}, {-4, 0, -4}, 0);
+        addSphere(scene, {-1.1f, 1, 0}, 1.0f, 1, 24, 48);
+        addSphere(scene, {1.1f, 1, 0}, 1.0f, 2, 24, 48);
+        shared::GpuLight point{};
+        point.positionType = glm::vec4(0, 4, 2, float(LIGHT_POINT));
+        point.colorIntensity = glm::vec4(20, 20, 20, 0);
+        scene.lights.push_back(point);
+        shared::GpuLight sun{};
+        sun.positionType = glm::vec4(0, 0, 0, float(LIGHT_DIRECTIONAL));
+        sun.directionRange = glm::vec4(-0.3f, -1.0f, -0.5f, 0.0f);
+        sun.colorIntensity = glm::vec4(1.5f, 1.4f, 1.2f, 0);
+        scene.lights.push_back(sun);
+        PathTraceSettings s = testSettings(5);
+        s.environment = glm::vec3(0.3f, 0.35f, 0.4f);
+        agree("Spheres", scene, lookAt({0, 2, 6}, {0, 0.8f, 0}, {0, 1, 0}, 0.8f), 32, 24, s, 16);
+    }
+
+    void deterministicForASeed()
+    {
+        RenderScene scene = emptyScene();
+        shared::GpuMaterial m = lambert(glm::vec3(0.8f));
+        m.emissive = glm::vec4(0.2f, 0.2f, 0.2f, 0.0f);
+        m.doubleSided = 1;
+        scene.materials.push_back(m);
+        addSphere(scene, glm::vec3(0.0f), 1.0f, 0, 16, 32);
+        PathTraceSettings s = testSettings(9);
+        SceneBvh bvh;
+        bvh.build(scene);
+        const PathTraceScene pts(scene, bvh, s);
+        const RenderCamera camera = lookAt({0, 0, 0.3f}, {0, 0, -1}, {0, 1, 0}, 1.2f);
+        const std::vector<float> a = renderGpu(pts, camera, 20, 16, s, 3).radianceImage();
+        const std::vector<float> b = renderGpu(pts, camera, 20, 16, s, 3).radianceImage();
+        QVERIFY(a == b);
+        s.seed = 10;
+        const std::vector<float> c = renderGpu(pts, camera, 20, 16, s, 3).radianceImage();
+        QVERIFY(a != c);
+    }
+};
+
+QTEST_GUILESS_MAIN(GpuPathTracerTest)
+#include "GpuPathTracerTest.moc"
