@@ -112,6 +112,29 @@ class GpuPathTracerTest : public QObject
             QVERIFY2(std::isfinite(v) && v >= 0.0f, qPrintable(QString::number(v)));
     }
 
+    /// At the same seed both backends shoot the same camera rays, so the first-hit images
+    /// (albedo through the base colour textures, normal-mapped shading normal, distance) agree
+    /// but at the few pixels where rounding picks another triangle on an edge.
+    static void sameFirstHits(const Film& cpu, const Film& gpu)
+    {
+        const std::vector<float> ca = cpu.albedoImage(), ga = gpu.albedoImage();
+        const std::vector<float> cn = cpu.normalImage(), gn = gpu.normalImage();
+        const std::vector<float> cd = cpu.depthImage(), gd = gpu.depthImage();
+        std::size_t differ = 0;
+        double worst = 0.0;
+        for (std::size_t p = 0; p < cd.size(); ++p) {
+            double d = std::abs(cd[p] - gd[p]) / std::max(1.0f, std::abs(cd[p]));
+            for (int c = 0; c < 3; ++c)
+                d = std::max({d, double(std::abs(ca[p * 3 + c] - ga[p * 3 + c])), double(std::abs(cn[p * 3 + c] - gn[p * 3 + c]))});
+            if (d > 1e-3)
+                ++differ;
+            else
+                worst = std::max(worst, d);
+        }
+        std::printf("  first hits: %zu of %zu pixels differ, the others within %.2g\n", differ, cd.size(), worst);
+        QVERIFY2(differ <= cd.size() / 100 + 1, qPrintable(QString::number(differ)));
+    }
+
     /// CPU (kCpuSeeds seeds) and GPU at equal samples: per region of the image, the GPU's mean
     /// against the CPU images' mean in units of the standard error the CPU images' spread gives.
     void agree(const char* name, const RenderScene& scene, const RenderCamera& camera, int width, int height,
@@ -134,6 +157,8 @@ class GpuPathTracerTest : public QObject
             const Film cpu = renderCpu(pts, camera, width, height, s, spp, &seconds);
             cpuSeconds += seconds;
             const std::vector<float> c = cpu.radianceImage();
+            if (k == 0)
+                sameFirstHits(cpu, gpu);
             rc.push_back(regionMeans(c, width, height, kRegions));
             whole.push_back(imageMean(c));
             s.seed += 1000;
@@ -147,25 +172,34 @@ class GpuPathTracerTest : public QObject
             for (int k = 0; k < kCpuSeeds; ++k)
                 var += (cpuValue(k) - mean) * (cpuValue(k) - mean);
             var /= kCpuSeeds - 1;
-            return (gv - mean) / std::sqrt(std::max(var, 1e-20) * (1.0 + 1.0 / kCpuSeeds));
+            if (var == 0.0) // noise-free (only sky): the GPU must give the same value
+                return std::abs(gv - mean) <= 1e-4 * std::max(1.0, std::abs(mean)) ? 0.0 : INFINITY;
+            return (gv - mean) / std::sqrt(var * (1.0 + 1.0 / kCpuSeeds));
         };
         double chi2 = 0.0, worst = 0.0;
+        int noisy = 0;
         for (std::size_t r = 0; r < rg.size(); ++r) {
             const double z = zScore(rg[r], [&](int k) { return rc[k][r]; });
-            chi2 += z * z;
+            bool constant = true;
+            for (int k = 1; k < kCpuSeeds; ++k)
+                constant = constant && rc[k][r] == rc[0][r];
+            if (!constant) {
+                chi2 += z * z;
+                ++noisy;
+            }
             if (std::getenv("LUCENT_PRINT_REGIONS")) // for a look at where the backends differ
                 std::printf("  region %zu: GPU %.5f CPU %.5f z %.2f\n", r, rg[r], rc[0][r], z);
             worst = std::max(worst, std::abs(z));
         }
-        chi2 /= double(rg.size());
+        chi2 /= std::max(noisy, 1);
         double cpuMean = 0.0;
         for (double w : whole)
             cpuMean += w / kCpuSeeds;
         const double zAll = zScore(imageMean(g), [&](int k) { return whole[k]; });
         const double samples = double(width) * height * spp;
-        std::printf("%s %dx%d, %d spp: mean CPU %.5f (%d seeds), GPU %.5f (z %.2f); %d regions: mean z^2 %.2f, worst |z| %.2f;"
+        std::printf("%s %dx%d, %d spp: mean CPU %.5f (%d seeds), GPU %.5f (z %.2f); %d noisy regions: mean z^2 %.2f, worst |z| %.2f;"
                     " CPU %.0f samples/s, GPU %.0f samples/s\n",
-                    name, width, height, spp, cpuMean, kCpuSeeds, imageMean(g), zAll, kRegions * kRegions, chi2, worst,
+                    name, width, height, spp, cpuMean, kCpuSeeds, imageMean(g), zAll, noisy, chi2, worst,
                     samples * kCpuSeeds / cpuSeconds, samples / gpuSeconds);
         QVERIFY2(std::abs(zAll) < 4.0, qPrintable(QString::number(zAll)));
         QVERIFY2(chi2 < 2.5, qPrintable(QString::number(chi2)));
@@ -195,6 +229,31 @@ private slots:
         // the firefly clamp (the same on both backends) keeps the comparison about the bulk.
         s.clampIndirect = 4.0f;
         agree("Cornell box", scene, camera, 32, 32, s, 16);
+    }
+
+    /// Shared scenes with textures (sRGB base colour, metallic-roughness, normal maps), alpha
+    /// masks (shadow rays through them) and the default sun and sky.
+    void texturedScenesAgreeWithCpu_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("sponza") << "sponza-dabrovic/sponza.gltf";
+        QTest::newRow("flight-helmet") << "flight-helmet/FlightHelmet.gltf";
+    }
+
+    void texturedScenesAgreeWithCpu()
+    {
+        QFETCH(QString, file);
+        ImportResult r = GltfImporter::load(std::string(LUCENT_SCENES_DIR "/") + file.toStdString());
+        if (!r.ok)
+            QSKIP("shared scene not found");
+        const RenderScene scene = RenderSceneBuilder::build(r.scene);
+        RenderCamera camera;
+        if (!RenderSceneBuilder::sceneCamera(r.scene, "", &camera))
+            camera = RenderSceneBuilder::framingCamera(scene);
+        PathTraceSettings s;
+        s.seed = 11;
+        s.maxBounces = 4;
+        agree(qPrintable(file), scene, camera, 40, 40, s, 8);
     }
 
     /// Inside a closed emissive Lambert sphere (albedo 0.8, emission 0.2) every pixel sees
