@@ -80,6 +80,7 @@ add_dependencies(test_path_tracer lucent)
 # The GPU backend against the CPU one (llvmpipe in CI).
 lucent_test(test_gpu_path_tracer renderer/GpuPathTracerTest.cpp renderer/PathTracerTestScenes.cpp)
 target_link_libraries(test_gpu_path_tracer PRIVATE lucent_renderer)
+add_dependencies(test_gpu_path_tracer lucent)
 
 add_subdirectory(widgets)
 if(LUCENT_FUZZ)

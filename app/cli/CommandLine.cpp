@@ -20,7 +20,7 @@ void printUsage()
               "                 [--animation N] [--time SECONDS]\n"
               "                                    render a frame headless (.png sRGB, .exr linear),\n"
               "                                    posed by animation N at a time\n"
-              "               [--method raster|pt] [--backend cpu] [--spp N | --time-limit S]\n"
+              "               [--method raster|pt] [--backend cpu|gpu] [--spp N | --time-limit S]\n"
               "               [--max-bounces B] [--seed N] [--environment R,G,B]\n"
               "                                    pt: path traced (EXR adds albedo, normal and\n"
               "                                    depth channels; B = 0: direct light only)\n"

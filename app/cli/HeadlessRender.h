@@ -18,6 +18,7 @@ struct HeadlessRenderRequest
     float time = 0.0f;      ///< seconds into that animation
     /// "raster" (default) or "pt" (path traced on the CPU; see PathTraceRender.h).
     std::string method = "raster";
+    std::string backend = "cpu"; ///< pt: "cpu" or "gpu" (the GL 4.5 compute wavefront)
     int samples = 64;          ///< pt: samples per pixel, unless seconds > 0
     double seconds = 0.0;      ///< pt: render passes until this much time has passed
     int maxBounces = 8;        ///< pt: bounces after the first hit, 0 = direct light only

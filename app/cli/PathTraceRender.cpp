@@ -1,16 +1,55 @@
 #include "PathTraceRender.h"
 
+#include "ShaderRoot.h"
 #include "bvh/SceneBvh.h"
+#include "context/EglContext.h"
 #include "document/AnimationEvaluator.h"
 #include "document/RenderSceneBuilder.h"
 #include "pathtrace/CpuPathTracer.h"
 #include "pathtrace/FilmFile.h"
+#include "pathtrace/GpuPathTracer.h"
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <type_traits>
 
 namespace lucent {
+
+namespace {
+
+/// Passes until the sample count or the time budget is reached; the film written to `output`.
+template <class Tracer>
+void runPasses(Tracer& tracer, const HeadlessRenderRequest& req, double bvhSeconds)
+{
+    auto t1 = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(); };
+    int samples = 0;
+    do {
+        tracer.renderPass();
+        ++samples;
+        if constexpr (std::is_same_v<Tracer, GpuPathTracer>) {
+            if (req.seconds > 0.0)
+                glFinish(); // passes are queued: wait for them to measure the time spent
+        }
+    } while (req.seconds > 0.0 ? elapsed() < req.seconds : samples < req.samples);
+    const Film film = tracer.film();
+    double s = elapsed();
+    double pixelSamples = double(film.samples()) * req.width * req.height;
+    if constexpr (std::is_same_v<Tracer, CpuPathTracer>)
+        std::printf("path traced %d spp in %.2f s (BVH %.2f s): %.3g samples/s, %.3g rays/s\n", film.samples(), s,
+                    bvhSeconds, pixelSamples / s, double(tracer.rayCount()) / s);
+    else
+        std::printf("path traced %d spp on the GPU in %.2f s (BVH %.2f s): %.3g samples/s\n", film.samples(), s,
+                    bvhSeconds, pixelSamples / s);
+    std::string ext = std::filesystem::path(req.output).extension().string();
+    if (ext == ".exr" || ext == ".EXR")
+        writeFilmExr(req.output, film);
+    else
+        writeFilmDisplay(req.output, film);
+}
+
+} // namespace
 
 std::string renderPathTracedToFile(const Scene& scene, const HeadlessRenderRequest& req)
 {
@@ -38,22 +77,15 @@ std::string renderPathTracedToFile(const Scene& scene, const HeadlessRenderReque
         if (req.hasEnvironment)
             settings.environment = glm::vec3(req.environment[0], req.environment[1], req.environment[2]);
         PathTraceScene pts(rs, bvh, settings);
-        CpuPathTracer tracer(pts, camera, req.width, req.height, settings);
-        auto t1 = std::chrono::steady_clock::now();
-        auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(); };
-        do {
-            tracer.renderPass();
-        } while (req.seconds > 0.0 ? elapsed() < req.seconds : tracer.film().samples() < req.samples);
-        double s = elapsed();
-        double bvhSeconds = std::chrono::duration<double>(t1 - t0).count();
-        double pixelSamples = double(tracer.film().samples()) * req.width * req.height;
-        std::printf("path traced %d spp in %.2f s (BVH %.2f s): %.3g samples/s, %.3g rays/s\n", tracer.film().samples(), s,
-                    bvhSeconds, pixelSamples / s, double(tracer.rayCount()) / s);
-        std::string ext = std::filesystem::path(req.output).extension().string();
-        if (ext == ".exr" || ext == ".EXR")
-            writeFilmExr(req.output, tracer.film());
-        else
-            writeFilmDisplay(req.output, tracer.film());
+        double bvhSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (req.backend == "gpu") {
+            EglContext context;
+            GpuPathTracer tracer(pts, camera, req.width, req.height, settings, findShaderRoot());
+            runPasses(tracer, req, bvhSeconds);
+        } else {
+            CpuPathTracer tracer(pts, camera, req.width, req.height, settings);
+            runPasses(tracer, req, bvhSeconds);
+        }
     } catch (const std::exception& e) {
         return e.what();
     }

@@ -1,5 +1,5 @@
 #pragma once
-// `lucent render --method pt`: the CPU path tracer run headless for a sample count or a time
+// `lucent render --method pt [--backend cpu|gpu]`: the CPU or the GPU path tracer run headless for a sample count or a time
 // budget, written as linear EXR (with AOV channels) or a tonemapped display image.
 
 #include "HeadlessRender.h"

@@ -65,12 +65,14 @@ int runRenderCommand(const std::vector<std::string>& args)
                 std::fprintf(stderr, "lucent render: --method is raster or pt\n");
                 return 2;
             }
-            if (a == "--backend" && *v != "cpu") {
-                std::fprintf(stderr, "lucent render: --backend %s is not available (cpu)\n", v->c_str());
+            if (a == "--backend" && *v != "cpu" && *v != "gpu") {
+                std::fprintf(stderr, "lucent render: --backend is cpu or gpu, not %s\n", v->c_str());
                 return 2;
             }
             if (a == "--method")
                 req.method = *v;
+            else
+                req.backend = *v;
         } else if (a == "--spp" || a == "--max-bounces" || a == "--seed") {
             const std::string* v = value(a.c_str());
             int n = 0;

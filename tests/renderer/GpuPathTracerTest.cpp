@@ -14,7 +14,10 @@
 #include "pathtrace/PathTraceScene.h"
 
 #include <QElapsedTimer>
+#include <QProcess>
+#include <QTemporaryDir>
 #include <QTest>
+#include <OpenImageIO/imageio.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
@@ -303,6 +306,32 @@ private slots:
         PathTraceSettings s = testSettings(5);
         s.environment = glm::vec3(0.3f, 0.35f, 0.4f);
         agree("Spheres", scene, lookAt({0, 2, 6}, {0, 0.8f, 0}, {0, 1, 0}, 0.8f), 32, 24, s, 16);
+    }
+
+    /// `lucent render --method pt --backend gpu` end to end: a linear EXR with finite pixels.
+    void headlessRender()
+    {
+        QTemporaryDir dir;
+        const QString exr = dir.filePath("gpu.exr");
+        QProcess p;
+        p.start(QStringLiteral(LUCENT_BINARY), {"render", QStringLiteral(LUCENT_SCENES_DIR "/cornell-box/CornellBox.glb"),
+                                                 "--method", "pt", "--backend", "gpu", "--spp", "2", "--max-bounces", "2",
+                                                 "--width", "24", "--height", "16", "-o", exr});
+        QVERIFY(p.waitForFinished(120000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        QVERIFY(p.readAllStandardOutput().contains("path traced 2 spp on the GPU"));
+        auto in = OIIO::ImageInput::open(exr.toStdString());
+        QVERIFY(in);
+        const OIIO::ImageSpec& spec = in->spec();
+        QCOMPARE(spec.width, 24);
+        std::vector<float> pixels(std::size_t(spec.width) * spec.height * spec.nchannels);
+        QVERIFY(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()));
+        double sum = 0.0;
+        for (float v : pixels) {
+            QVERIFY(std::isfinite(v) && v >= -1.0f); // normals may be negative, radiance not NaN
+            sum += std::abs(v);
+        }
+        QVERIFY(sum > 0.0);
     }
 
     void deterministicForASeed()

@@ -654,7 +654,7 @@ private slots:
         QVERIFY(pin);
         QCOMPARE(pin->spec().height, 16);
         QProcess bad;
-        bad.start(QStringLiteral(LUCENT_BINARY), {"render", "--method", "pt", "--backend", "gpu", "-o", png});
+        bad.start(QStringLiteral(LUCENT_BINARY), {"render", "--method", "pt", "--backend", "quantum", "-o", png});
         QVERIFY(bad.waitForFinished(60000));
         QCOMPARE(bad.exitCode(), 2);
     }
