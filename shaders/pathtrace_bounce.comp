@@ -121,8 +121,18 @@ void main()
                     if (!ls.delta)
                         c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
                     vec3 so = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng);
-                    float tMax = isinf(ls.distance) ? inf : ls.distance * (1.0 - 1e-4);
-                    float visible = transmittance(so, ls.direction, tMax);
+                    vec3 sd = ls.direction;
+                    float tMax = inf;
+                    if (!isinf(ls.distance)) {
+                        // As CpuPathTracer: aimed from the moved origin at the light point, stopped
+                        // short of it by the light's own offset.
+                        vec3 target = s.position + ls.direction * ls.distance;
+                        vec3 toLight = target - so;
+                        float len = length(toLight);
+                        sd = toLight / len;
+                        tMax = len - distance(offsetRay(target, sd), target);
+                    }
+                    float visible = tMax > 0.0 ? transmittance(so, sd, tMax) : 1.0;
                     if (visible > 0.0)
                         contribute(L, c * visible, depth >= 1);
                 }

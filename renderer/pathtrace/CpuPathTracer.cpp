@@ -273,8 +273,18 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
                     BvhRay shadow;
                     shadow.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng);
                     shadow.direction = ls.direction;
-                    shadow.tMax = std::isinf(ls.distance) ? INFINITY : ls.distance * (1.0f - 1e-4f);
-                    float visible = transmittance(shadow, rays);
+                    shadow.tMax = INFINITY;
+                    if (!std::isinf(ls.distance)) {
+                        // Aimed from the moved origin at the light point and stopped short of it
+                        // by the light's own offset: from the unmoved point, a ray starting close
+                        // to the light's plane would run past the light and hit the light itself.
+                        const glm::vec3 target = hit.position + ls.direction * ls.distance;
+                        const glm::vec3 toLight = target - shadow.origin;
+                        const float length = glm::length(toLight);
+                        shadow.direction = toLight / length;
+                        shadow.tMax = length - glm::distance(offsetRay(target, shadow.direction), target);
+                    }
+                    float visible = shadow.tMax > 0.0f ? transmittance(shadow, rays) : 1.0f;
                     if (visible > 0.0f)
                         contribute(c * visible, depth >= 1);
                 }
