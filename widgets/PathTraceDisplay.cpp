@@ -1,21 +1,12 @@
 #include "PathTraceDisplay.h"
 
+#include "pathtrace/DisplayTransform.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace lucent {
 namespace {
-
-float acesFitted(float x)
-{
-    const float a = 2.51f, b = 0.03f, c = 2.43f, d = 0.59f, e = 0.14f;
-    return std::clamp((x * (a * x + b)) / (x * (c * x + d) + e), 0.0f, 1.0f);
-}
-
-float linearToSrgb(float c)
-{
-    return c < 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
 
 int byte(float v)
 {
@@ -44,10 +35,8 @@ QImage pathTraceDisplayImage(const std::vector<float>& data, int width, int heig
             float c[3];
             switch (layer) {
             case PathTraceLayer::Radiance:
-                for (int k = 0; k < 3; ++k) {
-                    const float v = data[i + std::size_t(k)] * exposure;
-                    c[k] = std::isfinite(v) ? linearToSrgb(acesFitted(std::max(v, 0.0f))) : 0.0f;
-                }
+                for (int k = 0; k < 3; ++k)
+                    c[k] = displayValue(data[i + std::size_t(k)], exposure);
                 break;
             case PathTraceLayer::Albedo:
                 for (int k = 0; k < 3; ++k)

@@ -275,8 +275,10 @@ void PathTraceDock::requestDenoise()
     m_denoiseBusy = true;
     const PathTraceFrame frame = m_frame;
     m_pool.start([this, frame] {
-        Denoiser denoiser;
-        DenoiseResult result = denoiser.denoise(toDenoiseImage(frame.radiance, frame.width, frame.height),
+        // Made once, on the pool's one thread (looking for OIDN loads a library or searches PATH).
+        if (!m_denoiser)
+            m_denoiser = std::make_unique<Denoiser>();
+        DenoiseResult result = m_denoiser->denoise(toDenoiseImage(frame.radiance, frame.width, frame.height),
                                                 toDenoiseImage(frame.albedo, frame.width, frame.height),
                                                 toDenoiseImage(frame.normal, frame.width, frame.height));
         QMetaObject::invokeMethod(

@@ -13,6 +13,7 @@
 #include <QThreadPool>
 #include <QTimer>
 
+#include <memory>
 #include <optional>
 
 class QCheckBox;
@@ -25,6 +26,7 @@ class QToolButton;
 
 namespace lucent {
 
+class Denoiser;
 class Document;
 class Viewport;
 class PathTraceImageView;
@@ -93,6 +95,7 @@ private:
     std::uint64_t m_denoisedGeneration = 0;
     bool m_denoiseBusy = false;
     QString m_denoiseMethod;
+    std::unique_ptr<Denoiser> m_denoiser; ///< used on m_pool's thread only
     QThreadPool m_pool; ///< the denoiser's thread: ours, so it ends before the dock does
     QImage m_displayed;
     bool m_finished = false;

@@ -28,8 +28,13 @@ PathTraceSession::PathTraceSession(QObject* parent) : QObject(parent)
 PathTraceSession::~PathTraceSession()
 {
     m_quit.store(true);
-    m_cancel.store(true);
-    wake();
+    {
+        std::lock_guard lock(m_mutex);
+        m_cancel.store(true);
+        if (m_active)
+            m_active->cancel();
+        m_wake.notify_all();
+    }
     m_worker.join();
 }
 
@@ -52,7 +57,9 @@ void PathTraceSession::start(RenderScene scene, const RenderCamera& camera, int 
     {
         std::lock_guard lock(m_mutex);
         m_pending = std::move(job);
-        m_cancel.store(true); // the running pass ends early; the worker then takes this job
+        m_cancel.store(true); // the worker takes this job next
+        if (m_active)
+            m_active->cancel(); // the running pass ends early
         m_wake.notify_all();
     }
 }
@@ -68,6 +75,8 @@ void PathTraceSession::stop()
     std::lock_guard lock(m_mutex);
     m_pending.reset();
     m_cancel.store(true);
+    if (m_active)
+        m_active->cancel();
     m_wake.notify_all();
 }
 
@@ -92,24 +101,22 @@ void PathTraceSession::run()
             // Sleep while there is nothing new and the current job is paused, finished or absent.
             m_wake.wait(lock, [&] {
                 const bool canTrace = tracer && !done && !m_paused.load();
-                return m_quit.load() || m_pending || canTrace;
+                return m_quit.load() || m_pending || m_cancel.load() || canTrace;
             });
             if (m_quit.load())
                 break;
-            if (m_pending) {
-                job = std::move(m_pending);
+            // A new job, or stop() (cancel without one): the current job goes either way; the
+            // tracer is dropped under the lock, so start() and stop() never cancel a dead one.
+            if (m_pending || m_cancel.load()) {
                 m_cancel.store(false);
+                m_active = nullptr;
                 tracer.reset();
                 prepared.reset();
                 bvh.reset();
+                job = std::move(m_pending);
                 traced = 0.0;
                 done = false;
-            } else if (m_cancel.load() && !m_pending) {
-                // stop(): drop the job, keep the last frame.
-                m_cancel.store(false);
-                if (tracer && m_busy.load()) {
-                    tracer.reset();
-                    job.reset();
+                if (!job) {
                     m_busy.store(false);
                     continue;
                 }
@@ -124,6 +131,10 @@ void PathTraceSession::run()
                 bvh->build(job->scene);
                 prepared = std::make_unique<PathTraceScene>(job->scene, *bvh, job->settings);
                 tracer = std::make_unique<CpuPathTracer>(*prepared, job->camera, job->width, job->height, job->settings);
+                std::lock_guard lock(m_mutex);
+                m_active = tracer.get();
+                if (m_cancel.load()) // start() or stop() came while the scene was prepared
+                    continue;
             }
             const auto start = Clock::now();
             const bool complete = tracer->renderPass();

@@ -19,6 +19,8 @@
 
 namespace lucent {
 
+class CpuPathTracer;
+
 /// One published state of the film: means so far, rows top-down, interleaved RGB floats.
 struct PathTraceFrame
 {
@@ -69,6 +71,7 @@ private:
     mutable std::mutex m_mutex;
     std::condition_variable m_wake;
     std::unique_ptr<Job> m_pending; ///< the next job the worker takes (guarded by m_mutex)
+    CpuPathTracer* m_active = nullptr; ///< the worker's tracer, to cancel its pass (guarded by m_mutex)
     PathTraceFrame m_frame;         ///< guarded by m_mutex
     std::atomic<bool> m_quit{false}, m_paused{false}, m_busy{false}, m_cancel{false};
     std::atomic<int> m_targetSamples{0};

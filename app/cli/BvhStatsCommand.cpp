@@ -10,7 +10,6 @@
 #include <QJsonObject>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -81,8 +80,7 @@ int runBvhStatsCommand(const std::vector<std::string>& args)
     SceneBvh bvh(SceneBvhOptions{quality});
     const SceneBvhReport report = bvh.build(rs);
 
-    // Per BLAS: built again alone for its own build time (builds are deterministic, so it is
-    // the same tree), then measured. Largest first.
+    // Per BLAS, largest first, with the build time SceneBvh recorded.
     struct Row
     {
         std::uint32_t mesh;
@@ -96,16 +94,10 @@ int runBvhStatsCommand(const std::vector<std::string>& args)
         const SceneBlas& blas = bvh.blases()[m];
         if (!blas.built)
             continue;
-        BvhBuildOptions o;
-        o.quality = quality;
-        o.allowSplits = !blas.refittable;
-        const auto start = std::chrono::steady_clock::now();
-        const Bvh again = buildBvh(blas.triangles, o);
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        (void)again;
         const std::size_t uses = std::size_t(std::count_if(rs.instances.begin(), rs.instances.end(),
                                                            [&](const RenderInstance& in) { return in.mesh == m; }));
-        rows.push_back({m, uses, blas.refittable, ms, BvhStatistics::compute(blas.bvh, blas.triangles, 1.0f, 1.0f)});
+        rows.push_back({m, uses, blas.refittable, blas.buildMilliseconds,
+                        BvhStatistics::compute(blas.bvh, blas.triangles, 1.0f, 1.0f)});
     }
     std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
         return a.stats.triangles != b.stats.triangles ? a.stats.triangles > b.stats.triangles : a.mesh < b.mesh;

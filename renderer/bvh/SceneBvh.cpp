@@ -113,11 +113,12 @@ void SceneBvh::buildBlas(SceneBlas& blas, SceneBvhReport& report) const
     o.quality = options_.quality;
     o.threads = options_.threads;
     o.allowSplits = !blas.refittable;
-    BvhBuildReport r;
-    blas.bvh = buildBvh(blas.triangles, o, &r);
+    const auto start = Clock::now();
+    blas.bvh = buildBvh(blas.triangles, o);
     blas.wide = buildWideBvh(blas.bvh, blas.triangles);
     blas.built = true;
-    report.blasMilliseconds += r.buildMilliseconds;
+    blas.buildMilliseconds = millisecondsSince(start);
+    report.blasMilliseconds += blas.buildMilliseconds;
     ++report.blasBuilt;
 }
 

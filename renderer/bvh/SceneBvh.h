@@ -41,6 +41,7 @@ struct SceneBlas
     std::uint32_t firstPrimitive = 0;
     bool built = false;                       ///< false for meshes no instance uses (not built)
     bool refittable = false;                  ///< a nodeMeshes copy: built without pre-splitting
+    double buildMilliseconds = 0;             ///< its last full build (binary tree and wide layout)
     std::uint64_t node = 0;                   ///< for a refittable copy: the node it deforms
 };
 

@@ -15,6 +15,17 @@ struct TraceHit
 static_assert(sizeof(TraceHit) == 16);
 } // namespace
 
+std::vector<glm::vec4> packTraceRays(std::span<const BvhRay> rays)
+{
+    std::vector<glm::vec4> packed;
+    packed.reserve(rays.size() * 2);
+    for (const BvhRay& r : rays) {
+        packed.emplace_back(r.origin, r.tMin);
+        packed.emplace_back(r.direction, r.tMax);
+    }
+    return packed;
+}
+
 BvhTracePass::BvhTracePass(const std::filesystem::path& shaderRoot)
     : m_program(gl::Program::compute(shaderRoot, "bvh_trace.comp"))
 {
@@ -59,14 +70,8 @@ std::vector<BvhHit> BvhTracePass::trace(const GpuTraceTree& tree, std::span<cons
     std::vector<BvhHit> out(rays.size());
     if (rays.empty())
         return out;
-    std::vector<glm::vec4> packed;
-    packed.reserve(rays.size() * 2);
-    for (const BvhRay& r : rays) {
-        packed.emplace_back(r.origin, r.tMin);
-        packed.emplace_back(r.direction, r.tMax);
-    }
     gl::Buffer rayBuffer, hitBuffer;
-    rayBuffer.upload(packed);
+    rayBuffer.upload(packTraceRays(rays));
     hitBuffer.upload(std::vector<TraceHit>(rays.size()));
     dispatch(tree, rayBuffer.id(), hitBuffer.id(), int(rays.size()), anyHit);
     std::vector<TraceHit> hits(rays.size());

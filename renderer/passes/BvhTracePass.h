@@ -20,6 +20,9 @@ struct GpuTraceTree
     gl::Buffer nodes, refs, triangles;
 };
 
+/// Rays as the trace kernels read them: per ray origin.xyz + tMin, then direction.xyz + tMax.
+std::vector<glm::vec4> packTraceRays(std::span<const BvhRay> rays);
+
 class BvhTracePass
 {
 public:

@@ -1,5 +1,7 @@
 #include "SceneTracePass.h"
 
+#include "BvhTracePass.h"
+
 #include "gl/Buffer.h"
 
 namespace lucent {
@@ -25,14 +27,8 @@ std::vector<GpuSceneHit> SceneTracePass::trace(const GpuSceneBvh& bvh, std::span
     std::vector<GpuSceneHit> out(rays.size());
     if (rays.empty())
         return out;
-    std::vector<glm::vec4> packed;
-    packed.reserve(rays.size() * 2);
-    for (const BvhRay& r : rays) {
-        packed.emplace_back(r.origin, r.tMin);
-        packed.emplace_back(r.direction, r.tMax);
-    }
     gl::Buffer rayBuffer, hitBuffer;
-    rayBuffer.upload(packed);
+    rayBuffer.upload(packTraceRays(rays));
     hitBuffer.upload(std::vector<TraceHit>(rays.size()));
     bvh.bind(0);
     rayBuffer.bindBase(GL_SHADER_STORAGE_BUFFER, 4);

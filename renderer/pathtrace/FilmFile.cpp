@@ -1,5 +1,7 @@
 #include "FilmFile.h"
 
+#include "DisplayTransform.h"
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -31,17 +33,6 @@ void writeTopDown(const std::string& path, int width, int height, int channels, 
         throw std::runtime_error("cannot write " + path + ": " + out->geterror());
     }
     std::filesystem::rename(tmp, path);
-}
-
-float acesFitted(float x)
-{
-    const float a = 2.51f, b = 0.03f, c = 2.43f, d = 0.59f, e = 0.14f;
-    return std::clamp((x * (a * x + b)) / (x * (c * x + d) + e), 0.0f, 1.0f);
-}
-
-float linearToSrgb(float c)
-{
-    return c < 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
 } // namespace
@@ -76,10 +67,7 @@ std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure)
     std::vector<std::uint8_t> out(n * 4, 255);
     for (std::size_t i = 0; i < n; ++i)
         for (int c = 0; c < 3; ++c) {
-            float v = rgb[i * 3 + c] * exposure;
-            if (!std::isfinite(v))
-                v = 0.0f; // as the rasterizer's tonemap: a bad value shows black, never spreads
-            float s = linearToSrgb(acesFitted(std::max(v, 0.0f)));
+            const float s = displayValue(rgb[i * 3 + c], exposure);
             out[i * 4 + c] = std::uint8_t(std::clamp(int(std::lround(s * 255.0f)), 0, 255));
         }
     return out;
