@@ -34,3 +34,5 @@ target_compile_definitions(lucent_renderer PUBLIC GLM_ENABLE_EXPERIMENTAL
 target_link_libraries(lucent_renderer PUBLIC lucent_glad glm::glm OpenGL::EGL OpenImageIO::OpenImageIO
                       PRIVATE lucent_warnings)
 set_target_properties(lucent_renderer PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The path tracer's HDR environment: equirectangular, importance sampled (arithmetic shared with GLSL).
+target_sources(lucent_renderer PRIVATE pathtrace/EnvironmentMap.cpp)
