@@ -139,6 +139,7 @@ void EnvironmentMap::buildDistribution()
             row[i] = luminanceAt(std::size_t(j) * w + i);
     };
     std::vector<double> above(w), here(w), below(w), column(w), rowTotal(h, 0.0);
+    glm::dvec3 mean(0.0);
     loadRow(0, here);
     above = here;
     for (int j = 0; j < h; ++j) {
@@ -146,6 +147,10 @@ void EnvironmentMap::buildDistribution()
         for (int i = 0; i < w; ++i)
             column[i] = (above[i] + 6.0 * here[i] + below[i]) * 0.125;
         const double omega = texelSolidAngle(j, w, h);
+        for (int i = 0; i < w; ++i) {
+            const float* t = rgb + (std::size_t(j) * w + i) * 3;
+            mean += glm::dvec3(t[0], t[1], t[2]) * (omega / (4.0 * M_PI));
+        }
         float* cdf = conditional + std::size_t(j) * w;
         std::vector<double>& sums = above; // the row above is no longer needed
         double run = 0.0;
@@ -162,6 +167,7 @@ void EnvironmentMap::buildDistribution()
         above.swap(here);
         here.swap(below);
     }
+    mean_ = glm::vec3(mean);
     double total = 0.0;
     for (double r : rowTotal)
         total += r;

@@ -60,6 +60,9 @@ public:
     glm::vec3 constantRadiance() const;
     /// No texel emits: nothing to sample, radiance 0 everywhere.
     bool isBlack() const { return black_; }
+    /// The radiance averaged over the sphere (texels by their solid angle), strength applied:
+    /// what a constant environment of the same power would be.
+    glm::vec3 meanRadiance() const { return mean_ * params_.strength; }
 
     /// Radiance arriving from the unit world direction `direction`, strength applied.
     glm::vec3 radiance(const glm::vec3& direction) const;
@@ -79,6 +82,7 @@ private:
 
     shared::EnvironmentParams params_{1, 1, 1.0f, 1.0f, 0.0f};
     std::vector<float> table_;
+    glm::vec3 mean_{0.0f};
     bool constant_ = false;
     bool black_ = true;
 };

@@ -300,6 +300,10 @@ private slots:
         QCOMPARE(c.constantRadiance(), glm::vec3(0.5f, 1.0f, 2.0f));
         QCOMPARE(c.radiance(glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f))), glm::vec3(0.5f, 1.0f, 2.0f));
         QVERIFY(std::abs(c.pdf(glm::vec3(0, 0, 1)) * 4.0 * M_PI - 1.0) < 1e-5);
+        QVERIFY(glm::all(glm::lessThan(glm::abs(c.meanRadiance() - glm::vec3(0.5f, 1.0f, 2.0f)), glm::vec3(1e-6f))));
+        // Half the sphere at 2, half at 0: the mean is 1.
+        const EnvironmentMap half = makeMap(8, 4, [](int, int j) { return glm::vec3(j < 2 ? 2.0f : 0.0f); });
+        QVERIFY(std::abs(half.meanRadiance().y - 1.0f) < 1e-5f);
         QVERIFY(makeMap(6, 3, [](int, int) { return glm::vec3(0.7f); }).isConstant());
         QVERIFY(!skyMap(6, 3).isConstant());
 
