@@ -3,7 +3,7 @@
 // shaded (CpuPathTracer::tracePixel's loop body: emission with MIS, next-event estimation with a
 // shadow ray, BSDF sampling, Russian roulette); a path that goes on is appended to the output
 // queue through its atomic counter (stream compaction), so the next bounce's indirect dispatch
-// covers only live paths. Random numbers come per (pixel, pass, bounce, seed) as on the CPU.
+// covers only live paths. Random numbers are the CPU's stratified samples, per (pixel, pass, bounce, pair, seed).
 layout(local_size_x = 64) in;
 
 #include "pathtrace_scene.glsl"
@@ -18,6 +18,12 @@ uniform int seed;
 uniform int maxBounces;
 uniform int russianRouletteDepth;
 uniform float clampIndirect;
+
+// The stratified 2D sample `pair` of this pass at path vertex `depth` (as CpuPathTracer).
+vec2 vertexSample(uint pixel, int depth, uint pair)
+{
+    return stratified2D(uint(pass), sampleKey(pixel, uint(depth), pair, uint(seed)));
+}
 
 bool finite3(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
 
@@ -51,8 +57,18 @@ void main()
     bool alive = false;
 
     for (;;) {
-        Rng rng = rngSeed(pixel, uint(pass), uint(depth), uint(seed));
+#ifdef SCENE_TRAVERSAL_COUNT
+        sceneNodesEntered = sceneTrianglesTested = 0u;
+#endif
         SceneHitInfo hit = sceneTrace(origin, direction, 0.0, inf, false);
+#ifdef SCENE_TRAVERSAL_COUNT
+        // The heat AOV (GpuPathTracer runs this variant for the first bounce only): the camera
+        // ray's closest-hit queries, through transparent surfaces too, summed in the film's w.
+        if (depth == 0) {
+            film[3u * pixel].w += float(sceneNodesEntered);
+            film[3u * pixel + 2u].w += float(sceneTrianglesTested);
+        }
+#endif
         if (hit.entry == BVH_NO_HIT) {
             if (maxComponent(environment) > 0.0) {
                 float w = prevDelta ? 1.0 : powerHeuristic(prevPdf, environmentPdf(prevNormal, direction));
@@ -62,7 +78,7 @@ void main()
         }
         int material;
         Surface s = surfaceAt(hit, origin, direction, material);
-        if (s.opacity < 1.0 && rngNext(rng) >= s.opacity) {
+        if (s.opacity < 1.0 && vertexSample(pixel, depth, PT_PAIR_OPACITY + uint(transparentHits)).x >= s.opacity) {
             // Stochastic transparency: pass straight through; not a bounce.
             if (++transparentHits > MAX_TRANSPARENT_HITS)
                 break;
@@ -105,47 +121,50 @@ void main()
         m.transmission = s.transmission;
         vec3 woL = vec3(dot(wo, tx), dot(wo, ty), dot(wo, ns));
 
-        // Next-event estimation.
+        // Next-event estimation: every punctual light (or one of many), then one area light.
+        vec2 select = vertexSample(pixel, depth, PT_PAIR_SELECT);
+        vec2 lightPoint = vertexSample(pixel, depth, PT_PAIR_LIGHT);
+        float punctualU = vertexSample(pixel, depth, PT_PAIR_PUNCTUAL).x;
         LightSample ls;
-        float u0 = rngNext(rng);
-        float u1 = rngNext(rng);
-        float u2 = rngNext(rng);
-        if (sampleLight(s.position, ns, vec3(u0, u1, u2), ls)) {
+        for (int k = 0, n = punctualSampleCount(); k <= n; ++k) {
+            // k < n: punctual light k; k == n: the area light.
+            bool found = k < n ? samplePunctualLight(k, punctualU, s.position, ls)
+                               : sampleAreaLight(s.position, ns, vec3(select.x, lightPoint), ls);
+            if (!found)
+                continue;
             vec3 wiL = vec3(dot(ls.direction, tx), dot(ls.direction, ty), dot(ls.direction, ns));
             float cosGeo = dot(ls.direction, ng);
-            if ((wiL.z > 0.0) == (cosGeo > 0.0) && cosGeo != 0.0) {
-                float bsdfPdf = 0.0;
-                vec3 f = bsdfEval(m, woL, wiL, bsdfPdf);
-                if (maxComponent(f) > 0.0) {
-                    vec3 c = throughput * f * abs(wiL.z) * ls.radiance;
-                    if (!ls.delta)
-                        c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
-                    vec3 so = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng);
-                    vec3 sd = ls.direction;
-                    float tMax = inf;
-                    if (!isinf(ls.distance)) {
-                        // As CpuPathTracer: aimed from the moved origin at the light point, stopped
-                        // short of it by the light's own offset.
-                        vec3 target = s.position + ls.direction * ls.distance;
-                        vec3 toLight = target - so;
-                        float len = length(toLight);
-                        sd = toLight / len;
-                        tMax = len - distance(offsetRay(target, sd), target);
-                    }
-                    float visible = tMax > 0.0 ? transmittance(so, sd, tMax) : 1.0;
-                    if (visible > 0.0)
-                        contribute(L, c * visible, depth >= 1);
-                }
+            if ((wiL.z > 0.0) != (cosGeo > 0.0) || cosGeo == 0.0)
+                continue;
+            float bsdfPdf = 0.0;
+            vec3 f = bsdfEval(m, woL, wiL, bsdfPdf);
+            if (!(maxComponent(f) > 0.0))
+                continue;
+            vec3 c = throughput * f * abs(wiL.z) * ls.radiance;
+            if (!ls.delta)
+                c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
+            vec3 so = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng);
+            vec3 sd = ls.direction;
+            float tMax = inf;
+            if (!isinf(ls.distance)) {
+                // As CpuPathTracer: aimed from the moved origin at the light point, stopped
+                // short of it by the light's own offset.
+                vec3 target = s.position + ls.direction * ls.distance;
+                vec3 toLight = target - so;
+                float len = length(toLight);
+                sd = toLight / len;
+                tMax = len - distance(offsetRay(target, sd), target);
             }
+            float visible = tMax > 0.0 ? transmittance(so, sd, tMax) : 1.0;
+            if (visible > 0.0)
+                contribute(L, c * visible, depth >= 1);
         }
 
         // Continue by sampling the BSDF.
         vec3 wiL;
         float pdf = 0.0;
-        float v0 = rngNext(rng);
-        float v1 = rngNext(rng);
-        float v2 = rngNext(rng);
-        vec3 weight = bsdfSample(m, woL, vec3(v0, v1, v2), wiL, pdf);
+        vec2 bsdfU = vertexSample(pixel, depth, PT_PAIR_BSDF);
+        vec3 weight = bsdfSample(m, woL, vec3(select.y, bsdfU), wiL, pdf);
         if (!(pdf > 0.0) || !(maxComponent(weight) > 0.0) || !finite3(weight))
             break;
         vec3 wi = normalize(tx * wiL.x + ty * wiL.y + ns * wiL.z);
@@ -161,7 +180,7 @@ void main()
         ++depth;
         if (russianRouletteDepth >= 0 && depth > russianRouletteDepth) {
             float p = min(maxComponent(throughput), 0.95);
-            if (rngNext(rng) >= p)
+            if (vertexSample(pixel, depth, PT_PAIR_ROULETTE).x >= p)
                 break;
             throughput /= p;
         }

@@ -35,9 +35,9 @@ void main()
     if (pixel >= uint(width * height))
         return;
     int x = int(pixel % uint(width)), y = int(pixel / uint(width));
-    Rng rng = rngSeed(pixel, uint(pass), 0xffffu, uint(seed));
-    float fx = float(x) + 0.5 + sampleFilter(rngNext(rng));
-    float fy = float(y) + 0.5 + sampleFilter(rngNext(rng));
+    vec2 filterU = stratified2D(uint(pass), sampleKey(pixel, PT_CAMERA_BOUNCE, PT_PAIR_FILTER, uint(seed)));
+    float fx = float(x) + 0.5 + sampleFilter(filterU.x);
+    float fy = float(y) + 0.5 + sampleFilter(filterU.y);
     float aspect = float(width) / float(height);
     float ndcX = 2.0 * fx / float(width) - 1.0;
     float ndcY = 1.0 - 2.0 * fy / float(height);
@@ -48,7 +48,7 @@ void main()
     } else {
         dir = normalize(vec3(ndcX * tanHalfFov * aspect, ndcY * tanHalfFov, -1.0));
         if (apertureRadius > 0.0) {
-            vec2 lens = sampleDisk(rngNext2(rng)) * apertureRadius;
+            vec2 lens = sampleDisk(stratified2D(uint(pass), sampleKey(pixel, PT_CAMERA_BOUNCE, PT_PAIR_LENS, uint(seed)))) * apertureRadius;
             vec3 focus = dir * (focusDistance / -dir.z);
             origin = vec3(lens, 0.0);
             dir = normalize(focus - origin);

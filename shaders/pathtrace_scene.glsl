@@ -37,7 +37,7 @@ uniform int materialCount;
 uniform int textureCount;
 uniform int lightCount;
 uniform int emissiveCount;
-uniform int categoryCount;
+uniform float emissiveSelect; // PathTraceScene::emissiveSelectProbability
 uniform float emissiveTotal;
 uniform vec3 environment;
 uniform int hasAlpha;
@@ -253,14 +253,14 @@ float emissivePdf(int material, float distance, float cosLight)
     float c = abs(cosLight);
     if (emissiveCount == 0 || w <= 0.0 || c <= 0.0)
         return 0.0;
-    return w / emissiveTotal * distance * distance / c / float(categoryCount);
+    return emissiveSelect * w / emissiveTotal * distance * distance / c;
 }
 
 float environmentPdf(vec3 n, vec3 dir)
 {
     if (!(maxComponent(environment) > 0.0))
         return 0.0;
-    return max(dot(n, dir), 0.0) * PT_INV_PI / float(categoryCount);
+    return (1.0 - emissiveSelect) * max(dot(n, dir), 0.0) * PT_INV_PI;
 }
 
 struct LightSample
@@ -272,67 +272,84 @@ struct LightSample
     bool delta;
 };
 
-// PathTraceScene::sampleLight.
-bool sampleLight(vec3 p, vec3 n, vec3 u, out LightSample ls)
+const int ALL_PUNCTUAL_LIGHTS = 8; // PathTraceScene::kAllPunctualLights
+
+int punctualSampleCount()
 {
-    const float inf = uintBitsToFloat(0x7f800000u);
+    return lightCount <= ALL_PUNCTUAL_LIGHTS ? lightCount : 1;
+}
+
+void clearLightSample(out LightSample ls)
+{
     ls.direction = vec3(0.0);
     ls.distance = 0.0;
     ls.radiance = vec3(0.0);
     ls.pdf = 0.0;
     ls.delta = false;
-    if (categoryCount == 0)
-        return false;
-    int k = min(int(u.x * float(categoryCount)), categoryCount - 1);
-    float select = 1.0 / float(categoryCount);
-    if (k < lightCount) {
-        GpuLight l = lights[k];
-        int type = int(l.positionType.w);
-        vec3 color = l.colorIntensity.rgb;
-        ls.delta = true;
-        if (type == LIGHT_DIRECTIONAL) {
-            ls.direction = -normalize(l.directionRange.xyz);
-            ls.distance = inf;
-            ls.radiance = color / select;
-            return true;
-        }
-        vec3 to = l.positionType.xyz - p;
-        float d2 = dot(to, to);
-        if (!(d2 > 1e-12))
-            return false;
-        float d = sqrt(d2);
-        ls.direction = to / d;
-        ls.distance = d;
-        float atten = 1.0 / d2;
-        if (l.directionRange.w > 0.0) {
-            float r = d / l.directionRange.w;
-            atten *= clamp(1.0 - r * r * r * r, 0.0, 1.0);
-        }
-        if (type == LIGHT_SPOT) {
-            float cd = dot(normalize(l.directionRange.xyz), -ls.direction);
-            float t = clamp((cd - l.cone.x) * l.cone.y, 0.0, 1.0);
-            atten *= t * t;
-        }
-        ls.radiance = color * atten / select;
-        return atten > 0.0;
+}
+
+// PathTraceScene::samplePunctualLight.
+bool samplePunctualLight(int k, float u, vec3 p, out LightSample ls)
+{
+    const float inf = uintBitsToFloat(0x7f800000u);
+    clearLightSample(ls);
+    float weight = 1.0;
+    if (lightCount > ALL_PUNCTUAL_LIGHTS) {
+        k = min(int(u * float(lightCount)), lightCount - 1);
+        weight = float(lightCount);
     }
-    k -= lightCount;
-    if (k == 0 && emissiveCount > 0) {
-        // lower_bound over the CDF: the first entry not below u.y.
+    if (k < 0 || k >= lightCount)
+        return false;
+    GpuLight l = lights[k];
+    int type = int(l.positionType.w);
+    vec3 color = l.colorIntensity.rgb;
+    ls.delta = true;
+    if (type == LIGHT_DIRECTIONAL) {
+        ls.direction = -normalize(l.directionRange.xyz);
+        ls.distance = inf;
+        ls.radiance = color * weight;
+        return true;
+    }
+    vec3 to = l.positionType.xyz - p;
+    float d2 = dot(to, to);
+    if (!(d2 > 1e-12))
+        return false;
+    float d = sqrt(d2);
+    ls.direction = to / d;
+    ls.distance = d;
+    float atten = 1.0 / d2;
+    if (l.directionRange.w > 0.0) {
+        float r = d / l.directionRange.w;
+        atten *= clamp(1.0 - r * r * r * r, 0.0, 1.0);
+    }
+    if (type == LIGHT_SPOT) {
+        float cd = dot(normalize(l.directionRange.xyz), -ls.direction);
+        float t = clamp((cd - l.cone.x) * l.cone.y, 0.0, 1.0);
+        atten *= t * t;
+    }
+    ls.radiance = color * atten * weight;
+    return atten > 0.0;
+}
+
+// PathTraceScene::sampleAreaLight.
+bool sampleAreaLight(vec3 p, vec3 n, vec3 u, out LightSample ls)
+{
+    const float inf = uintBitsToFloat(0x7f800000u);
+    clearLightSample(ls);
+    if (u.x < emissiveSelect) {
+        float ue = min(u.x / emissiveSelect, 0.99999994);
+        // lower_bound over the CDF: the first entry not below ue.
         int lo = 0, hi = emissiveCount;
         while (lo < hi) {
             int mid = (lo + hi) / 2;
-            if (tables[mid] < u.y)
+            if (tables[mid] < ue)
                 lo = mid + 1;
             else
                 hi = mid;
         }
         int i = min(lo, emissiveCount - 1);
-        float below = i > 0 ? tables[i - 1] : 0.0;
-        float span = tables[i] - below;
-        float ur = span > 0.0 ? clamp((u.y - below) / span, 0.0, 0.99999994) : 0.5;
         EmissiveTriangle t = emissive[i];
-        vec2 b = sampleTriangle(vec2(ur, u.z));
+        vec2 b = sampleTriangle(vec2(u.y, u.z));
         vec3 q = t.p0.xyz + b.x * t.e1.xyz + b.y * t.e2.xyz;
         vec3 to = q - p;
         float d2 = dot(to, to);

@@ -30,7 +30,7 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 
 CpuPathTracer::CpuPathTracer(const PathTraceScene& scene, const RenderCamera& camera, int width, int height,
                              const PathTraceSettings& settings)
-    : scene_(scene), camera_(camera), cameraToWorld_(glm::inverse(camera.view)), settings_(settings), film_(width, height)
+    : scene_(scene), camera_(camera), cameraToWorld_(glm::inverse(camera.view)), settings_(settings), film_(width, height, settings.traversalHeat)
 {
     settings_.tileSize = std::max(settings_.tileSize, 1);
     tilesX_ = (width + settings_.tileSize - 1) / settings_.tileSize;
@@ -97,6 +97,7 @@ bool CpuPathTracer::renderPass()
         for (int x = 0; x < film_.width(); ++x) {
             const PixelSample& s = pass_[std::size_t(y) * film_.width() + x];
             film_.add(x, y, s.radiance, s.albedo, s.normal, s.depth);
+            film_.addHeat(x, y, float(s.heat.nodes), float(s.heat.triangles));
         }
     film_.finishPass();
     for (std::uint64_t r : rays)
@@ -134,6 +135,12 @@ float CpuPathTracer::transmittance(BvhRay ray, std::uint64_t& rays) const
     return 0.0f;
 }
 
+void CpuPathTracer::countHeat(const BvhRay& ray, BvhTraversalStats& heat) const
+{
+    SceneBvhHit unused;
+    scene_.bvh().intersectClosest(ray, unused, heat);
+}
+
 void CpuPathTracer::renderTile(int tile, std::uint32_t pass, std::uint64_t& rays)
 {
     int ts = settings_.tileSize;
@@ -151,9 +158,10 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
     PixelSample out;
 
     // Camera ray: filter offset, then pinhole or thin lens in camera space (looking down -z).
-    Rng rng = rngSeed(pixel, pass, 0xffffu, settings_.seed);
-    float fx = float(x) + 0.5f + sampleFilter(rngNext(rng));
-    float fy = float(y) + 0.5f + sampleFilter(rngNext(rng));
+    const std::uint32_t seed = settings_.seed;
+    glm::vec2 filterU = stratified2D(pass, sampleKey(pixel, PT_CAMERA_BOUNCE, PT_PAIR_FILTER, seed));
+    float fx = float(x) + 0.5f + sampleFilter(filterU.x);
+    float fy = float(y) + 0.5f + sampleFilter(filterU.y);
     float aspect = float(width) / float(height);
     float ndcX = 2.0f * fx / float(width) - 1.0f;
     float ndcY = 1.0f - 2.0f * fy / float(height);
@@ -165,7 +173,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         float th = std::tan(0.5f * camera_.yfov);
         dir = glm::normalize(glm::vec3(ndcX * th * aspect, ndcY * th, -1.0f));
         if (settings_.apertureRadius > 0.0f) {
-            glm::vec2 lens = sampleDisk(rngNext2(rng)) * settings_.apertureRadius;
+            glm::vec2 lens = sampleDisk(stratified2D(pass, sampleKey(pixel, PT_CAMERA_BOUNCE, PT_PAIR_LENS, seed))) * settings_.apertureRadius;
             glm::vec3 focus = dir * (settings_.focusDistance / -dir.z);
             origin = glm::vec3(lens, 0.0f);
             dir = glm::normalize(focus - origin);
@@ -194,9 +202,11 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
     };
 
     for (int depth = 0;;) {
-        rng = rngSeed(pixel, pass, std::uint32_t(depth), settings_.seed);
+        const auto vertexSample = [&](std::uint32_t pair) { return stratified2D(pass, sampleKey(pixel, std::uint32_t(depth), pair, seed)); };
         SceneBvhHit hit;
         ++rays;
+        if (depth == 0 && settings_.traversalHeat)
+            countHeat(ray, out.heat);
         if (!bvh.intersectClosest(ray, hit)) {
             const glm::vec3& env = scene_.environment();
             if (maxComponent(env) > 0.0f) {
@@ -207,7 +217,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         }
         PathTraceSurface s;
         scene_.surface(hit, s);
-        if (s.opacity < 1.0f && rngNext(rng) >= s.opacity) {
+        if (s.opacity < 1.0f && vertexSample(PT_PAIR_OPACITY + std::uint32_t(transparentHits)).x >= s.opacity) {
             // Stochastic transparency: pass straight through; not a bounce.
             if (++transparentHits > kMaxTransparentHits)
                 break;
@@ -255,46 +265,53 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         m.transmission = s.transmission;
         glm::vec3 woL = toLocal(wo);
 
-        // Next-event estimation.
-        PathTraceLightSample ls;
-        glm::vec3 u3(rngNext(rng), rngNext(rng), rngNext(rng));
-        if (scene_.sampleLight(hit.position, ns, u3, ls)) {
+        // Next-event estimation: every punctual light (or one of many), then one area light.
+        const glm::vec2 select = vertexSample(PT_PAIR_SELECT);
+        const glm::vec2 lightPoint = vertexSample(PT_PAIR_LIGHT);
+        auto shadeLight = [&](const PathTraceLightSample& ls) {
             glm::vec3 wiL = toLocal(ls.direction);
             float cosGeo = glm::dot(ls.direction, ng);
             // The shading and the geometric normal must agree on the side wi leaves from, or
             // light would leak through the surface.
-            if ((wiL.z > 0.0f) == (cosGeo > 0.0f) && cosGeo != 0.0f) {
-                float bsdfPdf = 0.0f;
-                glm::vec3 f = bsdfEval(m, woL, wiL, bsdfPdf);
-                if (maxComponent(f) > 0.0f) {
-                    glm::vec3 c = throughput * f * std::abs(wiL.z) * ls.radiance;
-                    if (!ls.delta)
-                        c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
-                    BvhRay shadow;
-                    shadow.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng);
-                    shadow.direction = ls.direction;
-                    shadow.tMax = INFINITY;
-                    if (!std::isinf(ls.distance)) {
-                        // Aimed from the moved origin at the light point and stopped short of it
-                        // by the light's own offset: from the unmoved point, a ray starting close
-                        // to the light's plane would run past the light and hit the light itself.
-                        const glm::vec3 target = hit.position + ls.direction * ls.distance;
-                        const glm::vec3 toLight = target - shadow.origin;
-                        const float length = glm::length(toLight);
-                        shadow.direction = toLight / length;
-                        shadow.tMax = length - glm::distance(offsetRay(target, shadow.direction), target);
-                    }
-                    float visible = shadow.tMax > 0.0f ? transmittance(shadow, rays) : 1.0f;
-                    if (visible > 0.0f)
-                        contribute(c * visible, depth >= 1);
-                }
+            if ((wiL.z > 0.0f) != (cosGeo > 0.0f) || cosGeo == 0.0f)
+                return;
+            float bsdfPdf = 0.0f;
+            glm::vec3 f = bsdfEval(m, woL, wiL, bsdfPdf);
+            if (!(maxComponent(f) > 0.0f))
+                return;
+            glm::vec3 c = throughput * f * std::abs(wiL.z) * ls.radiance;
+            if (!ls.delta)
+                c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
+            BvhRay shadow;
+            shadow.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng);
+            shadow.direction = ls.direction;
+            shadow.tMax = INFINITY;
+            if (!std::isinf(ls.distance)) {
+                // Aimed from the moved origin at the light point and stopped short of it by the
+                // light's own offset: from the unmoved point, a ray starting close to the
+                // light's plane would run past the light and hit the light itself.
+                const glm::vec3 target = hit.position + ls.direction * ls.distance;
+                const glm::vec3 toLight = target - shadow.origin;
+                const float length = glm::length(toLight);
+                shadow.direction = toLight / length;
+                shadow.tMax = length - glm::distance(offsetRay(target, shadow.direction), target);
             }
-        }
+            float visible = shadow.tMax > 0.0f ? transmittance(shadow, rays) : 1.0f;
+            if (visible > 0.0f)
+                contribute(c * visible, depth >= 1);
+        };
+        PathTraceLightSample ls;
+        for (int k = 0, n = scene_.punctualSampleCount(); k < n; ++k)
+            if (scene_.samplePunctualLight(k, vertexSample(PT_PAIR_PUNCTUAL).x, hit.position, ls))
+                shadeLight(ls);
+        if (scene_.sampleAreaLight(hit.position, ns, glm::vec3(select.x, lightPoint.x, lightPoint.y), ls))
+            shadeLight(ls);
 
         // Continue by sampling the BSDF.
         glm::vec3 wiL;
         float pdf = 0.0f;
-        glm::vec3 weight = bsdfSample(m, woL, glm::vec3(rngNext(rng), rngNext(rng), rngNext(rng)), wiL, pdf);
+        const glm::vec2 direction = vertexSample(PT_PAIR_BSDF);
+        glm::vec3 weight = bsdfSample(m, woL, glm::vec3(select.y, direction.x, direction.y), wiL, pdf);
         if (!(pdf > 0.0f) || !(maxComponent(weight) > 0.0f) || !finite(weight))
             break;
         glm::vec3 wi = glm::normalize(tx * wiL.x + ty * wiL.y + ns * wiL.z);
@@ -310,7 +327,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         ++depth;
         if (settings_.russianRouletteDepth >= 0 && depth > settings_.russianRouletteDepth) {
             float p = std::min(maxComponent(throughput), 0.95f);
-            if (rngNext(rng) >= p)
+            if (vertexSample(PT_PAIR_ROULETTE).x >= p)
                 break;
             throughput /= p;
         }

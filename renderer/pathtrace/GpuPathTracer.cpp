@@ -63,7 +63,9 @@ GpuPathTracer::GpuPathTracer(const PathTraceScene& scene, const RenderCamera& ca
     : m_settings(settings), m_camera(camera), m_width(std::max(width, 1)), m_height(std::max(height, 1)),
       m_bvh(scene.scene(), scene.bvh()),
       m_cameraRays(gl::Program::compute(shaderRoot, "pathtrace_camera.comp")),
-      m_bounce(gl::Program::compute(shaderRoot, "pathtrace_bounce.comp")),
+      // With the heat AOV, the traversal's counters are compiled in (and only then).
+      m_bounce(gl::Program::compute(shaderRoot, "pathtrace_bounce.comp",
+                                    settings.traversalHeat ? "#define SCENE_TRAVERSAL_COUNT 1\n" : "")),
       m_prepare(gl::Program::compute(shaderRoot, "pathtrace_prepare.comp")),
       m_accumulate(gl::Program::compute(shaderRoot, "pathtrace_accumulate.comp"))
 {
@@ -146,7 +148,7 @@ void GpuPathTracer::uploadScene(const PathTraceScene& pts)
     tables.insert(tables.end(), pts.emissionWeights().begin(), pts.emissionWeights().end());
     uploadNonEmpty(m_tables, std::move(tables));
 
-    m_categoryCount = pts.lightCategoryCount();
+    m_emissiveSelect = pts.emissiveSelectProbability();
     m_emissiveTotal = pts.emissiveTotal();
     m_environment = pts.environment();
     m_hasAlpha = pts.hasAlphaMaterials();
@@ -209,7 +211,7 @@ void GpuPathTracer::renderPass()
     b.set("textureCount", m_textureCount);
     b.set("lightCount", m_lightCount);
     b.set("emissiveCount", m_emissiveCount);
-    b.set("categoryCount", m_categoryCount);
+    b.set("emissiveSelect", m_emissiveSelect);
     b.set("emissiveTotal", m_emissiveTotal);
     b.set("environment", m_environment);
     b.set("hasAlpha", m_hasAlpha ? 1 : 0);
@@ -248,7 +250,7 @@ void GpuPathTracer::renderPass()
 
 Film GpuPathTracer::film() const
 {
-    Film f(m_width, m_height);
+    Film f(m_width, m_height, m_settings.traversalHeat);
     const std::size_t pixels = std::size_t(m_width) * m_height;
     std::vector<glm::vec4> sums(pixels * 3);
     glGetNamedBufferSubData(m_film.id(), 0, GLsizeiptr(sums.size() * sizeof(glm::vec4)), sums.data());
@@ -256,6 +258,7 @@ Film GpuPathTracer::film() const
         for (int x = 0; x < m_width; ++x) {
             const std::size_t i = (std::size_t(y) * m_width + x) * 3;
             f.add(x, y, glm::vec3(sums[i]), glm::vec3(sums[i + 1]), glm::vec3(sums[i + 2]), sums[i + 1].w);
+            f.addHeat(x, y, sums[i].w, sums[i + 2].w);
         }
     // Film keeps sums and divides by its pass count: the sums above hold m_samples passes.
     for (int s = 0; s < m_samples; ++s)

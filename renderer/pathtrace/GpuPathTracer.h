@@ -7,6 +7,9 @@
 // glDispatchComputeIndirect. A last kernel adds each pixel's sample to the film sums.
 // Same estimator and random streams per (pixel, pass, bounce, seed) as CpuPathTracer, so the
 // two backends' images differ by noise only. Needs a current GL 4.5 context for its lifetime.
+// With settings.traversalHeat the bounce kernel is compiled with the traversal's counters and
+// the first bounce sums the camera rays' heat into the film (the same counts as SceneBvh's
+// counting query: both walk the binary BLASes).
 
 #include "Film.h"
 #include "GpuSceneBvh.h"
@@ -48,7 +51,8 @@ private:
     gl::Program m_cameraRays, m_bounce, m_prepare, m_accumulate;
     gl::Buffer m_vertices, m_triangles, m_materials, m_textures, m_texels, m_lights, m_emissive, m_tables;
     gl::Buffer m_paths, m_queues, m_film, m_filter;
-    int m_materialCount = 0, m_textureCount = 0, m_lightCount = 0, m_emissiveCount = 0, m_categoryCount = 0;
+    int m_materialCount = 0, m_textureCount = 0, m_lightCount = 0, m_emissiveCount = 0;
+    float m_emissiveSelect = 0.0f;
     float m_emissiveTotal = 0.0f;
     glm::vec3 m_environment{0.0f};
     bool m_hasAlpha = false;

@@ -105,7 +105,27 @@ PathTraceScene::PathTraceScene(const RenderScene& scene, const SceneBvh& bvh, co
 
     if (!(scene.defaultLight && !emissive_.empty() && !settings.defaultLightWithEmission))
         lights_ = scene.lights;
-    categoryCount_ = int(lights_.size()) + (emissive_.empty() ? 0 : 1) + (shared::maxComponent(environment_) > 0.0f ? 1 : 0);
+
+    // Emission or environment by the power each brings into the scene: a Lambertian emitter of
+    // luminance L and area A emits pi L A; a uniform sky of luminance L pours pi L into every
+    // unit of area facing it, over about the scene's cross-section pi R^2. An estimate only (an
+    // enclosed room sees less sky), but a wrong estimate costs noise, never bias.
+    const bool sky = shared::maxComponent(environment_) > 0.0f;
+    if (!emissive_.empty() && sky) {
+        float radius = 1.0f;
+        if (!bvh.tlas().nodes.empty()) {
+            const shared::GpuBvhNode& root = bvh.tlas().nodes[0];
+            float r = 0.5f * glm::length(root.max - root.min);
+            if (r > 0.0f && std::isfinite(r))
+                radius = r;
+        }
+        double emitted = M_PI * double(emissiveTotal_);
+        double skyPower = M_PI * double(lum(environment_) + 1e-4f * shared::maxComponent(environment_)) * M_PI * double(radius) * radius;
+        // Neither side is starved: each keeps at least 10% of the samples.
+        emissiveSelect_ = float(std::clamp(emitted / (emitted + skyPower), 0.1, 0.9));
+    } else {
+        emissiveSelect_ = emissive_.empty() ? 0.0f : 1.0f;
+    }
 }
 
 glm::vec4 PathTraceScene::sampleTexture(int index, glm::vec2 uv) const
@@ -269,55 +289,64 @@ float PathTraceScene::materialEmissionWeight(int material) const
     return material >= 0 && material < int(emissionWeight_.size()) ? emissionWeight_[material] : 0.0f;
 }
 
-bool PathTraceScene::sampleLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& u, PathTraceLightSample& out) const
+int PathTraceScene::punctualSampleCount() const
 {
-    if (categoryCount_ == 0)
-        return false;
-    int k = std::min(int(u.x * float(categoryCount_)), categoryCount_ - 1);
-    float select = 1.0f / float(categoryCount_);
-    if (k < int(lights_.size())) {
-        const shared::GpuLight& l = lights_[k];
-        int type = int(l.positionType.w);
-        glm::vec3 color(l.colorIntensity);
-        out.delta = true;
-        out.pdf = 0.0f;
-        if (type == LIGHT_DIRECTIONAL) {
-            out.direction = -glm::normalize(glm::vec3(l.directionRange));
-            out.distance = INFINITY;
-            out.radiance = color / select;
-            return true;
-        }
-        glm::vec3 to = glm::vec3(l.positionType) - p;
-        float d2 = glm::dot(to, to);
-        if (!(d2 > 1e-12f))
-            return false;
-        float d = std::sqrt(d2);
-        out.direction = to / d;
-        out.distance = d;
-        float atten = 1.0f / d2;
-        if (l.directionRange.w > 0.0f) {
-            // glTF's recommended smooth window to zero at `range`, as the rasterizer applies it.
-            float r = d / l.directionRange.w;
-            atten *= glm::clamp(1.0f - r * r * r * r, 0.0f, 1.0f);
-        }
-        if (type == LIGHT_SPOT) {
-            float cd = glm::dot(glm::normalize(glm::vec3(l.directionRange)), -out.direction);
-            float t = glm::clamp((cd - l.cone.x) * l.cone.y, 0.0f, 1.0f);
-            atten *= t * t;
-        }
-        out.radiance = color * atten / select;
-        return atten > 0.0f;
+    return int(lights_.size()) <= kAllPunctualLights ? int(lights_.size()) : 1;
+}
+
+bool PathTraceScene::samplePunctualLight(int k, float u, const glm::vec3& p, PathTraceLightSample& out) const
+{
+    float weight = 1.0f;
+    if (int(lights_.size()) > kAllPunctualLights) {
+        k = std::min(int(u * float(lights_.size())), int(lights_.size()) - 1);
+        weight = float(lights_.size());
     }
-    k -= int(lights_.size());
+    if (k < 0 || k >= int(lights_.size()))
+        return false;
+    const shared::GpuLight& l = lights_[k];
+    int type = int(l.positionType.w);
+    glm::vec3 color(l.colorIntensity);
+    out.delta = true;
+    out.pdf = 0.0f;
+    if (type == LIGHT_DIRECTIONAL) {
+        out.direction = -glm::normalize(glm::vec3(l.directionRange));
+        out.distance = INFINITY;
+        out.radiance = color * weight;
+        return true;
+    }
+    glm::vec3 to = glm::vec3(l.positionType) - p;
+    float d2 = glm::dot(to, to);
+    if (!(d2 > 1e-12f))
+        return false;
+    float d = std::sqrt(d2);
+    out.direction = to / d;
+    out.distance = d;
+    float atten = 1.0f / d2;
+    if (l.directionRange.w > 0.0f) {
+        // glTF's recommended smooth window to zero at `range`, as the rasterizer applies it.
+        float r = d / l.directionRange.w;
+        atten *= glm::clamp(1.0f - r * r * r * r, 0.0f, 1.0f);
+    }
+    if (type == LIGHT_SPOT) {
+        float cd = glm::dot(glm::normalize(glm::vec3(l.directionRange)), -out.direction);
+        float t = glm::clamp((cd - l.cone.x) * l.cone.y, 0.0f, 1.0f);
+        atten *= t * t;
+    }
+    out.radiance = color * atten * weight;
+    return atten > 0.0f;
+}
+
+bool PathTraceScene::sampleAreaLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& u, PathTraceLightSample& out) const
+{
     out.delta = false;
-    if (k == 0 && !emissive_.empty()) {
-        std::size_t i = std::size_t(std::lower_bound(emissiveCdf_.begin(), emissiveCdf_.end(), u.y) - emissiveCdf_.begin());
+    if (u.x < emissiveSelect_) {
+        // The same number, stretched back to [0, 1), picks the triangle: the point on it keeps
+        // both stratified dimensions (u.y, u.z).
+        float ue = std::min(u.x / emissiveSelect_, 0.99999994f);
+        std::size_t i = std::size_t(std::lower_bound(emissiveCdf_.begin(), emissiveCdf_.end(), ue) - emissiveCdf_.begin());
         i = std::min(i, emissive_.size() - 1);
-        float lo = i ? emissiveCdf_[i - 1] : 0.0f;
-        float span = emissiveCdf_[i] - lo;
-        float ur = span > 0.0f ? glm::clamp((u.y - lo) / span, 0.0f, 0.99999994f) : 0.5f;
         const EmissiveTriangle& t = emissive_[i];
-        glm::vec2 b = shared::sampleTriangle(glm::vec2(ur, u.z));
+        glm::vec2 b = shared::sampleTriangle(glm::vec2(u.y, u.z));
         glm::vec3 q = t.p0 + b.x * t.e1 + b.y * t.e2;
         glm::vec3 to = q - p;
         float d2 = glm::dot(to, to);
@@ -353,14 +382,14 @@ float PathTraceScene::emissivePdf(int material, float distance, float cosLight) 
     float c = std::abs(cosLight);
     if (emissive_.empty() || w <= 0.0f || c <= 0.0f)
         return 0.0f;
-    return w / emissiveTotal_ * distance * distance / c / float(categoryCount_);
+    return emissiveSelect_ * w / emissiveTotal_ * distance * distance / c;
 }
 
 float PathTraceScene::environmentPdf(const glm::vec3& n, const glm::vec3& dir) const
 {
     if (!(shared::maxComponent(environment_) > 0.0f))
         return 0.0f;
-    return std::max(glm::dot(n, dir), 0.0f) * PT_INV_PI / float(categoryCount_);
+    return (1.0f - emissiveSelect_) * std::max(glm::dot(n, dir), 0.0f) * PT_INV_PI;
 }
 
 } // namespace lucent

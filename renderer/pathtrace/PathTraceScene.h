@@ -63,26 +63,40 @@ public:
         std::uint32_t instance, mesh, meshTriangle;
         std::int32_t material;
     };
-    // What light selection reads, for backends that mirror sampleLight (GpuPathTracer).
+    // What light selection reads, for backends that mirror samplePunctualLight and
+    // sampleAreaLight (GpuPathTracer).
     const std::vector<shared::GpuLight>& lights() const { return lights_; }
     const std::vector<EmissiveTriangle>& emissiveTriangles() const { return emissive_; }
     const std::vector<float>& emissiveCdf() const { return emissiveCdf_; }
     const std::vector<float>& emissionWeights() const { return emissionWeight_; }
     float emissiveTotal() const { return emissiveTotal_; }
-    int lightCategoryCount() const { return categoryCount_; }
 
     /// Fills `surface` for a hit of the scene BVH; rng draws nothing here.
     void surface(const SceneBvhHit& hit, PathTraceSurface& surface) const;
     /// Linear RGBA of texture `index` at uv (bilinear, the sampler's wrap modes, sRGB decoded).
     glm::vec4 sampleTexture(int index, glm::vec2 uv) const;
 
-    /// Picks one light for next-event estimation from the point p with unit normal n (on the
-    /// side the path continues), with three uniform numbers.
-    bool sampleLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& u, PathTraceLightSample& out) const;
-    /// The solid-angle pdf with which sampleLight would have chosen the emissive hit point
+    // Next-event estimation draws two kinds of samples at each path vertex. Punctual lights
+    // cannot be hit by BSDF rays and cost one shadow ray each, so up to kAllPunctualLights of
+    // them are all sampled (no selection noise: a scene lit by a sun and a sky no longer sends
+    // half its shadow rays to each and doubles them); beyond that one is picked uniformly. The
+    // area lights (all emissive triangles together, the environment) get one sample, the kind
+    // chosen by its estimated power, a triangle by its power: these pdfs enter MIS.
+    static constexpr int kAllPunctualLights = 8;
+    /// Punctual light samples per vertex: every light up to kAllPunctualLights, else one.
+    int punctualSampleCount() const;
+    /// Punctual sample `k` (< punctualSampleCount()) at p; u picks the light when there are more
+    /// than kAllPunctualLights.
+    bool samplePunctualLight(int k, float u, const glm::vec3& p, PathTraceLightSample& out) const;
+    /// One area-light sample from the point p with unit normal n (on the side the path
+    /// continues): u.x chooses emission or environment and the triangle, (u.y, u.z) the point.
+    bool sampleAreaLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& u, PathTraceLightSample& out) const;
+    /// The probability that sampleAreaLight picks the emissive triangles (else the environment).
+    float emissiveSelectProbability() const { return emissiveSelect_; }
+    /// The solid-angle pdf with which sampleAreaLight would have chosen the emissive hit point
     /// seen from a distance `distance` at cosine `cosLight` on a triangle of `material`.
     float emissivePdf(int material, float distance, float cosLight) const;
-    /// The pdf with which sampleLight at a point with normal n would have chosen the
+    /// The pdf with which sampleAreaLight at a point with normal n would have chosen the
     /// environment direction dir: cosine-weighted about n (none below it).
     float environmentPdf(const glm::vec3& n, const glm::vec3& dir) const;
 
@@ -110,8 +124,7 @@ private:
     std::vector<float> emissionWeight_;     ///< per material: luminance of emission (texture mean)
     float emissiveTotal_ = 0.0f;            ///< sum of weight * area over emissive triangles
     float srgbToLinear_[256];
-    // Light categories for selection: punctual lights, then the emissive set, then the environment.
-    int categoryCount_ = 0;
+    float emissiveSelect_ = 0.0f; ///< probability of the emissive set among the area lights
 };
 
 } // namespace lucent

@@ -54,6 +54,87 @@ FN vec2 rngNext2(INOUT(Rng) r)
     return vec2(a, b);
 }
 
+/// The bits of v in reverse order (bit 0 becomes bit 31).
+FN uint reverseBits(uint v)
+{
+#ifdef __cplusplus
+    v = ((v >> 1u) & 0x55555555u) | ((v & 0x55555555u) << 1u);
+    v = ((v >> 2u) & 0x33333333u) | ((v & 0x33333333u) << 2u);
+    v = ((v >> 4u) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4u);
+    v = ((v >> 8u) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8u);
+    return (v >> 16u) | (v << 16u);
+#else
+    return bitfieldReverse(v);
+#endif
+}
+
+// Stratified samples: Owen-scrambled Sobol' points in two dimensions, each pair of dimensions
+// of a path decorrelated from the others by shuffling the sample index (Burley 2020, "Practical
+// Hash-based Owen Scrambling"). Over a pixel's first 2^k samples every pair is a (0,k,2)-net:
+// one point in each of the 2^k elementary intervals of every shape, so the light a pixel sees
+// through one bounce (which light, where on it, which lobe, which direction) is integrated with
+// stratified rather than independent numbers, and error falls faster than 1/sqrt(spp) where the
+// integrand is smooth. Any sample index is computed directly: progressive rendering, tiles and
+// GPU invocations need no state.
+
+/// A hash-based permutation in which output bit k depends only on input bits 0..k (the
+/// Laine-Karras construction with Burley's constants); applied to bit-reversed values it is a
+/// nested uniform (Owen) scramble.
+FN uint laineKarrasPermutation(uint x, uint seed)
+{
+    x += seed;
+    x ^= x * 0x6c50b47cu;
+    x ^= x * 0xb82f1e52u;
+    x ^= x * 0xc7afe638u;
+    x ^= x * 0x8d22f6e6u;
+    return x;
+}
+
+FN uint nestedUniformScramble(uint x, uint seed)
+{
+    return reverseBits(laineKarrasPermutation(reverseBits(x), seed));
+}
+
+/// Sobol's second dimension as a 32-bit fraction (generator matrix: Pascal's triangle mod 2).
+FN uint sobolSecondDimension(uint index)
+{
+    uint result = 0u;
+    uint v = 0x80000000u;
+    for (uint i = index; i != 0u; i >>= 1u) {
+        if ((i & 1u) != 0u)
+            result ^= v;
+        v ^= v >> 1u;
+    }
+    return result;
+}
+
+/// The key of one pair of dimensions of one pixel's samples: bounce 0xffff is the camera ray,
+/// pair numbers the 2D samples one path vertex draws.
+FN uint sampleKey(uint pixel, uint bounce, uint pair, uint seed)
+{
+    return pcgHash(pcgHash(pcgHash(pcgHash(seed) ^ pixel) ^ bounce) ^ pair);
+}
+
+// The 2D samples of a path: the camera ray's under bounce PT_CAMERA_BOUNCE, then per vertex.
+#define PT_CAMERA_BOUNCE 0xffffu
+#define PT_PAIR_FILTER 0u
+#define PT_PAIR_LENS 1u
+#define PT_PAIR_SELECT 0u    // x: area light and triangle, y: BSDF lobe
+#define PT_PAIR_LIGHT 1u     // the point on the area light
+#define PT_PAIR_BSDF 2u      // the BSDF direction
+#define PT_PAIR_ROULETTE 3u  // x: Russian roulette
+#define PT_PAIR_PUNCTUAL 4u  // x: which punctual light, when there are too many to sample all
+#define PT_PAIR_OPACITY 8u   // + the path's transparent-hit count, x: stochastic transparency
+
+/// Sample `sampleIndex` of the stratified 2D sequence `key`, in [0, 1)^2.
+FN vec2 stratified2D(uint sampleIndex, uint key)
+{
+    uint index = nestedUniformScramble(sampleIndex, key);
+    uint x = nestedUniformScramble(reverseBits(index), pcgHash(key ^ 0x5bd1e995u));
+    uint y = nestedUniformScramble(sobolSecondDimension(index), pcgHash(key ^ 0x68e31da4u));
+    return vec2(float(x >> 8u), float(y >> 8u)) * (1.0f / 16777216.0f);
+}
+
 /// Cosine-weighted direction about +z (Malley: a concentric disk sample lifted); pdf = z / pi.
 FN vec3 sampleCosineHemisphere(vec2 u)
 {

@@ -566,12 +566,16 @@ private slots:
             errors.push_back(rmse(tracer.film().radianceImage(), ref));
             std::printf("Cornell %dx%d: %d spp RMSE %.5f (image mean %.4f, reference 1024 spp)\n", n, n, spp, errors.back(), mean);
         }
-        // Factor 4 in samples halves the error; the reference's own noise (1/32 of one sample's)
-        // shrinks the last ratio to about 1.84.
+        // Factor 4 in samples at least halves the error (independent samples: exactly 2;
+        // stratified ones: more where the integrand is smooth, e.g. direct light from the
+        // ceiling's quad). The reference's own noise (1024 stratified samples) is a floor under
+        // the 256-spp error and shrinks the last ratio: measured 2.23 and 1.59 (independent
+        // random numbers gave 1.76 and 1.95 at 3.5x the error). A biased or non-converging
+        // sampler gives ratios near 1.
         double r1 = errors[0] / errors[1], r2 = errors[1] / errors[2];
-        std::printf("Cornell error ratios per 4x spp: %.3f, %.3f (ideal 2, with reference noise 1.97 and 1.84)\n", r1, r2);
-        QVERIFY2(r1 > 1.6 && r1 < 2.4, qPrintable(QString::number(r1)));
-        QVERIFY2(r2 > 1.5 && r2 < 2.3, qPrintable(QString::number(r2)));
+        std::printf("Cornell error ratios per 4x spp: %.3f, %.3f (independent samples: 2, less with reference noise)\n", r1, r2);
+        QVERIFY2(r1 > 1.8 && r1 < 3.5, qPrintable(QString::number(r1)));
+        QVERIFY2(r2 > 1.3 && r2 < 3.0, qPrintable(QString::number(r2)));
         QVERIFY(mean > 0.01);
     }
 
