@@ -72,7 +72,7 @@ void main()
         if (hit.entry == BVH_NO_HIT) {
             if (maxComponent(environment) > 0.0) {
                 float w = prevDelta ? 1.0 : powerHeuristic(prevPdf, environmentPdf(prevNormal, direction));
-                contribute(L, throughput * environment * w, depth >= 2);
+                contribute(L, throughput * environmentRadiance(direction) * w, depth >= 2);
             }
             break;
         }

@@ -40,7 +40,17 @@ uniform int emissiveCount;
 uniform float emissiveSelect; // PathTraceScene::emissiveSelectProbability
 uniform float emissiveTotal;
 uniform vec3 environment;
+// The image environment (EnvironmentMap): its table in `tables` from environmentBase on, laid
+// out as shared/EnvironmentSampling.h reads it; environmentBase < 0: the constant above.
+uniform int environmentBase;
+uniform int environmentWidth;
+uniform int environmentHeight;
+uniform float environmentStrength;
+uniform vec2 environmentRotation; // cos, sin
 uniform int hasAlpha;
+
+#define ENV_AT(i) tables[environmentBase + (i)]
+#include "shared/EnvironmentSampling.h"
 
 #include "scene_traversal.glsl"
 
@@ -256,10 +266,29 @@ float emissivePdf(int material, float distance, float cosLight)
     return emissiveSelect * w / emissiveTotal * distance * distance / c;
 }
 
+EnvironmentParams environmentParams()
+{
+    EnvironmentParams e;
+    e.width = environmentWidth;
+    e.height = environmentHeight;
+    e.strength = environmentStrength;
+    e.cosRotation = environmentRotation.x;
+    e.sinRotation = environmentRotation.y;
+    return e;
+}
+
+// PathTraceScene::environmentRadiance.
+vec3 environmentRadiance(vec3 dir)
+{
+    return environmentBase >= 0 ? envRadiance(environmentParams(), dir) : environment;
+}
+
 float environmentPdf(vec3 n, vec3 dir)
 {
     if (!(maxComponent(environment) > 0.0))
         return 0.0;
+    if (environmentBase >= 0)
+        return (1.0 - emissiveSelect) * envPdf(environmentParams(), dir);
     return (1.0 - emissiveSelect) * max(dot(n, dir), 0.0) * PT_INV_PI;
 }
 
@@ -373,6 +402,11 @@ bool sampleAreaLight(vec3 p, vec3 n, vec3 u, out LightSample ls)
             ls.radiance = s.emission;
         }
         return true;
+    }
+    if (environmentBase >= 0) {
+        ls.distance = inf;
+        ls.pdf = (1.0 - emissiveSelect) * envSample(environmentParams(), vec2(u.y, u.z), ls.direction, ls.radiance);
+        return ls.pdf > 0.0;
     }
     vec3 local = sampleCosineHemisphere(vec2(u.y, u.z));
     vec3 tx, ty;

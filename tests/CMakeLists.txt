@@ -82,9 +82,10 @@ lucent_test(test_gpu_path_tracer renderer/GpuPathTracerTest.cpp renderer/PathTra
 target_link_libraries(test_gpu_path_tracer PRIVATE lucent_renderer)
 add_dependencies(test_gpu_path_tracer lucent)
 # The importance-sampled HDR environment (and its shared GLSL half on the EGL context).
-lucent_test(test_environment_map renderer/EnvironmentMapTest.cpp)
+lucent_test(test_environment_map renderer/EnvironmentMapTest.cpp renderer/PathTracerTestScenes.cpp)
 target_link_libraries(test_environment_map PRIVATE lucent_renderer)
 target_compile_definitions(test_environment_map PRIVATE LUCENT_SHARED_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/shared")
+add_dependencies(test_environment_map lucent)
 
 add_subdirectory(widgets)
 if(LUCENT_FUZZ)

@@ -25,6 +25,9 @@ struct HeadlessRenderRequest
     unsigned seed = 0;         ///< pt
     bool hasEnvironment = false;
     float environment[3] = {0, 0, 0}; ///< pt: constant environment radiance instead of the sky colour
+    std::string environmentFile;      ///< pt: an equirectangular .hdr/.exr instead (EnvironmentMap)
+    float environmentStrength = 1.0f; ///< pt: multiplies the environment (colour, image or sky)
+    float environmentRotation = 0.0f; ///< pt: degrees about +Y (a Blender Mapping node's Z rotation)
 };
 
 /// Returns an empty string on success, else the error.

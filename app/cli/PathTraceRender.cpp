@@ -6,6 +6,7 @@
 #include "document/AnimationEvaluator.h"
 #include "document/RenderSceneBuilder.h"
 #include "pathtrace/CpuPathTracer.h"
+#include "pathtrace/EnvironmentMap.h"
 #include "pathtrace/FilmFile.h"
 #include "pathtrace/GpuPathTracer.h"
 
@@ -68,6 +69,16 @@ std::string renderPathTracedToFile(const Scene& scene, const HeadlessRenderReque
                 return "the scene has no camera named \"" + req.cameraName + "\"";
             camera = RenderSceneBuilder::framingCamera(rs);
         }
+        std::shared_ptr<const EnvironmentMap> environmentMap;
+        if (!req.environmentFile.empty()) {
+            std::string error;
+            std::optional<EnvironmentMap> map = EnvironmentMap::load(req.environmentFile, error);
+            if (!map)
+                return error;
+            map->setStrength(req.environmentStrength);
+            map->setRotation(glm::radians(req.environmentRotation));
+            environmentMap = std::make_shared<const EnvironmentMap>(std::move(*map));
+        }
         auto t0 = std::chrono::steady_clock::now();
         SceneBvh bvh;
         bvh.build(rs);
@@ -75,7 +86,10 @@ std::string renderPathTracedToFile(const Scene& scene, const HeadlessRenderReque
         settings.maxBounces = req.maxBounces;
         settings.seed = req.seed;
         if (req.hasEnvironment)
-            settings.environment = glm::vec3(req.environment[0], req.environment[1], req.environment[2]);
+            settings.environment = glm::vec3(req.environment[0], req.environment[1], req.environment[2]) * req.environmentStrength;
+        else if (req.environmentStrength != 1.0f)
+            settings.environment = rs.skyAmbient * req.environmentStrength;
+        settings.environmentMap = environmentMap;
         PathTraceScene pts(rs, bvh, settings);
         double bvhSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (req.backend == "gpu") {

@@ -96,17 +96,41 @@ int runRenderCommand(const std::vector<std::string>& args)
             }
         } else if (a == "--environment") {
             const std::string* v = value("--environment");
+            if (!v)
+                return 2;
+            // R,G,B or one value, all of the text; anything that does not look like numbers is
+            // an image file (so "2k.hdr" is not read as 2).
             float c[3] = {0, 0, 0};
-            int got = v ? std::sscanf(v->c_str(), "%f,%f,%f", &c[0], &c[1], &c[2]) : 0;
-            if (got == 1)
+            int used = -1;
+            int got = std::sscanf(v->c_str(), "%f,%f,%f%n", &c[0], &c[1], &c[2], &used) == 3 && used == int(v->size()) ? 3 : 0;
+            if (!got && std::sscanf(v->c_str(), "%f%n", &c[0], &used) == 1 && used == int(v->size())) {
+                got = 1;
                 c[1] = c[2] = c[0];
-            if ((got != 1 && got != 3) || !(c[0] >= 0 && c[1] >= 0 && c[2] >= 0)) {
-                std::fprintf(stderr, "lucent render: --environment needs R,G,B (or one value)\n");
+            }
+            const bool numeric = v->find_first_not_of("0123456789.,+-eE") == std::string::npos;
+            if (!got && !numeric) {
+                req.environmentFile = *v;
+                req.hasEnvironment = false;
+                continue;
+            }
+            if (!got || !(c[0] >= 0 && c[1] >= 0 && c[2] >= 0) || !std::isfinite(c[0] + c[1] + c[2])) {
+                std::fprintf(stderr, "lucent render: --environment needs R,G,B, one value or an .hdr/.exr file\n");
                 return 2;
             }
             req.hasEnvironment = true;
+            req.environmentFile.clear();
             for (int k = 0; k < 3; ++k)
                 req.environment[k] = c[k];
+        } else if (a == "--environment-strength" || a == "--environment-rotation") {
+            const std::string* v = value(a.c_str());
+            char* end = nullptr;
+            float f = v ? std::strtof(v->c_str(), &end) : 0.0f;
+            const bool strength = a == "--environment-strength";
+            if (!v || end == v->c_str() || *end != '\0' || !std::isfinite(f) || (strength && f < 0.0f)) {
+                std::fprintf(stderr, "lucent render: %s needs %s\n", a.c_str(), strength ? "a non-negative number" : "degrees");
+                return 2;
+            }
+            (strength ? req.environmentStrength : req.environmentRotation) = f;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "lucent render: unknown option %s\n", a.c_str());
             return 2;

@@ -211,7 +211,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             const glm::vec3& env = scene_.environment();
             if (maxComponent(env) > 0.0f) {
                 float w = prevDelta ? 1.0f : powerHeuristic(prevPdf, scene_.environmentPdf(prevNormal, ray.direction));
-                contribute(throughput * env * w, depth >= 2);
+                contribute(throughput * scene_.environmentRadiance(ray.direction) * w, depth >= 2);
             }
             break;
         }

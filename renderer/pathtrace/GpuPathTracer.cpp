@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace lucent {
 
@@ -146,6 +149,18 @@ void GpuPathTracer::uploadScene(const PathTraceScene& pts)
 
     std::vector<float> tables = pts.emissiveCdf();
     tables.insert(tables.end(), pts.emissionWeights().begin(), pts.emissionWeights().end());
+    // The image environment's texels and CDFs follow (shared/EnvironmentSampling.h's layout).
+    if (const EnvironmentMap* map = pts.environmentMap()) {
+        m_environmentBase = int(tables.size());
+        m_environmentParams = map->params();
+        tables.insert(tables.end(), map->table().begin(), map->table().end());
+    }
+    GLint64 maxBlock = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+    if (double(tables.size()) * sizeof(float) > double(maxBlock) || tables.size() > std::size_t(INT32_MAX))
+        throw std::runtime_error("the light tables (" + std::to_string(tables.size() * sizeof(float) >> 20) +
+                                 " MiB with the environment map) exceed this GPU's storage buffer limit of " +
+                                 std::to_string(maxBlock >> 20) + " MiB");
     uploadNonEmpty(m_tables, std::move(tables));
 
     m_emissiveSelect = pts.emissiveSelectProbability();
@@ -214,6 +229,11 @@ void GpuPathTracer::renderPass()
     b.set("emissiveSelect", m_emissiveSelect);
     b.set("emissiveTotal", m_emissiveTotal);
     b.set("environment", m_environment);
+    b.set("environmentBase", m_environmentBase);
+    b.set("environmentWidth", m_environmentParams.width);
+    b.set("environmentHeight", m_environmentParams.height);
+    b.set("environmentStrength", m_environmentParams.strength);
+    b.set("environmentRotation", glm::vec2(m_environmentParams.cosRotation, m_environmentParams.sinRotation));
     b.set("hasAlpha", m_hasAlpha ? 1 : 0);
     b.set("pass", m_samples);
     b.set("seed", int(m_settings.seed));

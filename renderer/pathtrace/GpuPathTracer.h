@@ -55,6 +55,8 @@ private:
     float m_emissiveSelect = 0.0f;
     float m_emissiveTotal = 0.0f;
     glm::vec3 m_environment{0.0f};
+    int m_environmentBase = -1; ///< the image environment's table in m_tables; -1: constant
+    shared::EnvironmentParams m_environmentParams{1, 1, 1.0f, 1.0f, 0.0f};
     bool m_hasAlpha = false;
 };
 

@@ -35,6 +35,14 @@ PathTraceScene::PathTraceScene(const RenderScene& scene, const SceneBvh& bvh, co
         srgbToLinear_[i] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
     }
     environment_ = settings.environment.value_or(scene.skyAmbient);
+    if (const EnvironmentMap* map = settings.environmentMap.get()) {
+        // A uniform map keeps the constant path (cosine sampling about the normal suits it
+        // better than the map's uniform sphere); an image stands in by its mean for the power
+        // estimate below, and is sampled by its own distribution.
+        environment_ = map->isConstant() ? map->constantRadiance() : map->isBlack() ? glm::vec3(0.0f) : map->meanRadiance();
+        if (!map->isConstant() && !map->isBlack())
+            environmentMap_ = settings.environmentMap;
+    }
     for (const shared::GpuMaterial& m : scene.materials)
         hasAlpha_ |= m.alphaMode != ALPHA_OPAQUE;
 
@@ -364,6 +372,14 @@ bool PathTraceScene::sampleAreaLight(const glm::vec3& p, const glm::vec3& n, con
         out.radiance = emissionAt(t, b);
         return true;
     }
+    if (environmentMap_) {
+        const EnvironmentMap::Sample e = environmentMap_->sample(glm::vec2(u.y, u.z));
+        out.direction = e.direction;
+        out.distance = INFINITY;
+        out.radiance = e.radiance;
+        out.pdf = (1.0f - emissiveSelect_) * e.pdf;
+        return out.pdf > 0.0f;
+    }
     // The environment by the cosine about the normal: what a diffuse surface weighs it by. Light
     // from below (through transmissive surfaces) is left to BSDF sampling.
     glm::vec3 local = shared::sampleCosineHemisphere(glm::vec2(u.y, u.z));
@@ -389,7 +405,14 @@ float PathTraceScene::environmentPdf(const glm::vec3& n, const glm::vec3& dir) c
 {
     if (!(shared::maxComponent(environment_) > 0.0f))
         return 0.0f;
+    if (environmentMap_)
+        return (1.0f - emissiveSelect_) * environmentMap_->pdf(dir);
     return (1.0f - emissiveSelect_) * std::max(glm::dot(n, dir), 0.0f) * PT_INV_PI;
+}
+
+glm::vec3 PathTraceScene::environmentRadiance(const glm::vec3& dir) const
+{
+    return environmentMap_ ? environmentMap_->radiance(dir) : environment_;
 }
 
 } // namespace lucent

@@ -2,9 +2,11 @@
 // A RenderScene and its SceneBvh as the path tracer reads them: surface points with their
 // material looked up (textures sampled bilinearly, sRGB decoded, KHR_texture_transform, normal
 // maps in the tangent frame), the emissive triangles in a table for power-proportional sampling,
-// the punctual lights and a constant environment. Both references must outlive this object.
+// the punctual lights and the environment (constant, or an importance-sampled EnvironmentMap).
+// Both references must outlive this object.
 
 #include "Bsdf.h"
+#include "EnvironmentMap.h"
 #include "PathTraceSettings.h"
 #include "bvh/SceneBvh.h"
 #include "scene/RenderScene.h"
@@ -51,7 +53,13 @@ public:
 
     const RenderScene& scene() const { return scene_; }
     const SceneBvh& bvh() const { return bvh_; }
+    /// The constant environment radiance; with an image environment its mean radiance (what
+    /// light selection weighs it by). Zero: no environment.
     const glm::vec3& environment() const { return environment_; }
+    /// The image environment, or null when the environment is constant (a uniform map too).
+    const EnvironmentMap* environmentMap() const { return environmentMap_.get(); }
+    /// Radiance arriving from the unit direction dir out of the environment.
+    glm::vec3 environmentRadiance(const glm::vec3& dir) const;
     bool hasAlphaMaterials() const { return hasAlpha_; }
     std::size_t emissiveTriangleCount() const { return emissive_.size(); }
     std::size_t punctualLightCount() const { return lights_.size(); }
@@ -97,7 +105,8 @@ public:
     /// seen from a distance `distance` at cosine `cosLight` on a triangle of `material`.
     float emissivePdf(int material, float distance, float cosLight) const;
     /// The pdf with which sampleAreaLight at a point with normal n would have chosen the
-    /// environment direction dir: cosine-weighted about n (none below it).
+    /// environment direction dir: a constant environment cosine-weighted about n (none below
+    /// it), an image one by its own distribution (EnvironmentMap::pdf, n unused).
     float environmentPdf(const glm::vec3& n, const glm::vec3& dir) const;
 
 private:
@@ -116,6 +125,7 @@ private:
     const RenderScene& scene_;
     const SceneBvh& bvh_;
     glm::vec3 environment_{0.0f};
+    std::shared_ptr<const EnvironmentMap> environmentMap_;
     bool hasAlpha_ = false;
     std::vector<InstanceFrame> frames_;
     std::vector<shared::GpuLight> lights_;

@@ -4,9 +4,12 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 namespace lucent {
+
+class EnvironmentMap;
 
 enum class PixelFilter {
     Box,            ///< uniform over the pixel
@@ -32,6 +35,9 @@ struct PathTraceSettings
     int tileSize = 16;    ///< pixels per tile side
     /// Constant environment radiance; unset: the scene's sky colour (RenderScene::skyAmbient).
     std::optional<glm::vec3> environment;
+    /// An image environment (lat-long HDR, importance sampled); when set it replaces
+    /// `environment`. Shared: a large map is loaded once for any number of renders.
+    std::shared_ptr<const EnvironmentMap> environmentMap;
     /// The builder's default sun stands in for missing lights. A scene lit by its own emissive
     /// surfaces has lights, so the sun is left out there unless this is set.
     bool defaultLightWithEmission = false;

@@ -170,6 +170,24 @@ private slots:
         QVERIFY(r.err.contains("No such camera"));
         QVERIFY(!QFileInfo::exists(dir.filePath("x.png")));
     }
+
+    /// An environment map that is not there is an error (exit 1, no image), and the
+    /// environment's strength and rotation must be numbers.
+    void renderEnvironmentErrors()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("env.png");
+        Run r = lucent({"render", "--method", "pt", "--spp", "1", "--width", "8", "--height", "8", "--environment",
+                        dir.filePath("missing.hdr"), "-o", out});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("missing.hdr: no such file"), r.err.constData());
+        QVERIFY(!QFileInfo::exists(out));
+        QCOMPARE(lucent({"render", "-o", out, "--environment", "1,2"}).code, 2);
+        QCOMPARE(lucent({"render", "-o", out, "--environment", "1,-2,3"}).code, 2);
+        QCOMPARE(lucent({"render", "-o", out, "--environment-strength", "-1"}).code, 2);
+        QCOMPARE(lucent({"render", "-o", out, "--environment-rotation", "left"}).code, 2);
+        QVERIFY(!QFileInfo::exists(out));
+    }
 };
 
 QTEST_GUILESS_MAIN(CliTest)

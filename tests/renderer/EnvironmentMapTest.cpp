@@ -1,19 +1,27 @@
 // The importance-sampled HDR environment (EnvironmentMap and shaders/shared/EnvironmentSampling.h):
 // the pdf integrates to 1, sample() and pdf() agree, samples follow the pdf (chi-square over
 // sub-texel bins) and the pdf follows radiance x solid angle, a bright texel draws the samples,
-// the direction convention is Blender's, files load (EXR, HDR) and bad ones give errors, and the
-// shared functions compiled as GLSL (llvmpipe in CI) give what the C++ side gives.
+// the direction convention is Blender's, files load (EXR, HDR) and bad ones give errors, the
+// shared functions compiled as GLSL (llvmpipe in CI) give what the C++ side gives, and the CPU
+// path tracer lit by a map gives a Lambert plane's analytic radiance. (The GPU backend against the
+// CPU one under a map: test_gpu_path_tracer.)
+#include "PathTracerTestScenes.h"
+
+#include "bvh/SceneBvh.h"
 #include "context/EglContext.h"
 #include "gl/Buffer.h"
 #include "gl/Program.h"
 #include "pathtrace/EnvironmentMap.h"
+#include "pathtrace/PathTraceScene.h"
 
 #include <QDir>
 #include <QFile>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <OpenImageIO/imageio.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -22,6 +30,7 @@
 #include <random>
 
 using namespace lucent;
+using namespace lucent::pttest;
 
 namespace {
 
@@ -83,6 +92,49 @@ double integrate(const EnvironmentMap& map, int k, const std::function<double(co
 glm::vec2 uvOf(const EnvironmentMap& map, const glm::vec3& d)
 {
     return shared::envMapUv(shared::envToMap(map.params(), d));
+}
+
+/// A white-ish Lambert floor (albedo 0.8, 200 units wide) at y = 0 facing up, seen from 5 above
+/// with a narrow field: every pixel sees the floor near the origin, and the floor sees the
+/// whole upper hemisphere of the environment and nothing else.
+struct FloorScene
+{
+    RenderScene scene = emptyScene();
+    RenderCamera camera;
+    FloorScene()
+    {
+        scene.materials.push_back(lambert(glm::vec3(0.8f)));
+        addQuad(scene, {-100, 0, 100}, {100, 0, 100}, {100, 0, -100}, {-100, 0, -100}, 0);
+        camera.view = glm::lookAt(glm::vec3(0, 5, 0), glm::vec3(0), glm::vec3(0, 0, -1));
+        camera.yfov = 0.3f;
+    }
+};
+
+/// Per channel, the image mean and its standard error (pixels are independent samples).
+void meanAndError(const std::vector<float>& image, glm::dvec3& mean, glm::dvec3& error)
+{
+    const std::size_t n = image.size() / 3;
+    glm::dvec3 sum(0.0), sum2(0.0);
+    for (std::size_t p = 0; p < n; ++p)
+        for (int c = 0; c < 3; ++c) {
+            sum[c] += image[p * 3 + c];
+            sum2[c] += double(image[p * 3 + c]) * image[p * 3 + c];
+        }
+    mean = sum / double(n);
+    error = glm::sqrt(glm::max(sum2 / double(n) - mean * mean, glm::dvec3(0.0)) / double(n - 1));
+}
+
+/// The radiance channels of a `lucent render` EXR (R, G, B first).
+std::vector<float> readRadiance(const QString& path)
+{
+    auto in = OIIO::ImageInput::open(path.toStdString());
+    if (!in)
+        return {};
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<float> rgb(std::size_t(spec.width) * spec.height * 3);
+    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, rgb.data()))
+        return {};
+    return rgb;
 }
 
 bool writeImage(const std::string& path, int w, int h, int channels, const std::vector<float>& data)
@@ -428,6 +480,142 @@ private slots:
         QCOMPARE(map->table()[1], 0.0f);
         QCOMPARE(map->table()[2], 0.0f);
         QCOMPARE(map->table()[3], 0.5f);
+    }
+
+    /// A Lambert plane facing up under light from above only: rows down to the first one below
+    /// the horizon hold L (so the bilinear lookup is L over the whole upper hemisphere), the rest
+    /// 0. Irradiance pi L, outgoing radiance albedo x L x strength, exactly.
+    void lambertPlaneUnderUpperHemisphere()
+    {
+        const glm::vec3 sky(1.0f, 0.6f, 0.3f);
+        auto map = std::make_shared<EnvironmentMap>(makeMap(64, 32, [&](int, int j) { return j <= 16 ? sky : glm::vec3(0.0f); }));
+        map->setStrength(1.5f);
+        map->setRotation(0.4f);
+        QVERIFY(!map->isConstant());
+        FloorScene f;
+        PathTraceSettings s;
+        s.environmentMap = map;
+        s.maxBounces = 2;
+        s.seed = 4;
+        const Film film = render(f.scene, f.camera, 32, 32, s, 32);
+        glm::dvec3 mean, error;
+        meanAndError(film.radianceImage(), mean, error);
+        const glm::dvec3 expected = glm::dvec3(0.8 * 1.5) * glm::dvec3(sky);
+        std::printf("  plane under an upper-hemisphere map: %.5f %.5f %.5f (expected %.5f %.5f %.5f, standard error %.5f)\n",
+                    mean.x, mean.y, mean.z, expected.x, expected.y, expected.z, error.x);
+        for (int c = 0; c < 3; ++c)
+            QVERIFY2(std::abs(mean[c] - expected[c]) < 4.0 * error[c] + 1e-4 * expected[c],
+                     qPrintable(QString("channel %1: %2 vs %3").arg(c).arg(mean[c]).arg(expected[c])));
+    }
+
+    /// The same plane under a sky with a sun-like spot and a dark ground, rotated: the radiance is
+    /// albedo / pi x the integral of L cos over the upper hemisphere (quadrature of the lookup).
+    /// Importance sampling shows in the noise: against cosine sampling alone (the Lambert BSDF's
+    /// strategy, whose variance the same quadrature gives) the pixels are far less noisy.
+    void lambertPlaneUnderSkyWithSun()
+    {
+        auto map = std::make_shared<EnvironmentMap>(makeMap(64, 32, [](int i, int j) {
+            float v = (j + 0.5f) / 32.0f, u = (i + 0.5f) / 64.0f;
+            glm::vec3 c = j < 16 ? glm::vec3(0.3f, 0.5f, 0.9f) * (1.2f - v) * (1.0f + 0.3f * std::cos(6.2831853f * u))
+                                 : glm::vec3(0.05f, 0.04f, 0.03f);
+            if ((i == 40 || i == 41) && (j == 9 || j == 10))
+                c += glm::vec3(400.0f, 380.0f, 350.0f);
+            return c;
+        }));
+        map->setRotation(-1.3f);
+        const EnvironmentMap& m = *map;
+        glm::dvec3 integral(0.0), square(0.0);
+        const int k = 16, nu = m.width() * k, nv = m.height() * k;
+        for (int b = 0; b < nv / 2; ++b) { // the upper half: v < 0.5
+            const double v = (b + 0.5) / nv;
+            for (int a = 0; a < nu; ++a) {
+                const glm::vec3 d = directionAt(m, (a + 0.5) / nu, v);
+                const glm::dvec3 l(m.radiance(d));
+                integral += l * double(d.y) * std::sin(M_PI * v);
+                square += l * l * double(d.y) * std::sin(M_PI * v);
+            }
+        }
+        integral *= (2.0 * M_PI / nu) * (M_PI / nv);
+        square *= (2.0 * M_PI / nu) * (M_PI / nv);
+        const glm::dvec3 expected = 0.8 * integral / M_PI;
+        // One cosine-sampled estimate is 0.8 L: its variance is E[(0.8 L)^2] - expected^2.
+        const double cosineDeviation = std::sqrt(0.64 * square.y / M_PI - expected.y * expected.y);
+        FloorScene f;
+        PathTraceSettings s;
+        s.environmentMap = map;
+        s.maxBounces = 2;
+        s.seed = 8;
+        const Film film = render(f.scene, f.camera, 32, 32, s, 32);
+        glm::dvec3 mean, error;
+        meanAndError(film.radianceImage(), mean, error);
+        std::printf("  plane under a sky with a sun: %.5f %.5f %.5f (expected %.5f %.5f %.5f), standard error %.5f %.5f %.5f\n",
+                    mean.x, mean.y, mean.z, expected.x, expected.y, expected.z, error.x, error.y, error.z);
+        for (int c = 0; c < 3; ++c)
+            QVERIFY2(std::abs(mean[c] - expected[c]) < 4.0 * error[c] + 1e-3 * expected[c],
+                     qPrintable(QString("channel %1: %2 vs %3").arg(c).arg(mean[c]).arg(expected[c])));
+        const double pixelDeviation = error.y * std::sqrt(32.0 * 32.0);
+        const double cosinePixel = cosineDeviation / std::sqrt(32.0);
+        std::printf("  standard deviation of a 32 spp pixel (green): %.4f; cosine sampling alone: %.4f (%.1fx the variance)\n",
+                    pixelDeviation, cosinePixel, cosinePixel * cosinePixel / (pixelDeviation * pixelDeviation));
+        QVERIFY(pixelDeviation * 3.0 < cosinePixel);
+    }
+
+    /// A uniform image is the constant environment: the same image as the colour, bit for bit.
+    void uniformMapIsTheConstantEnvironment()
+    {
+        FloorScene f;
+        f.scene.materials[0] = plainMaterial(glm::vec3(0.6f, 0.5f, 0.4f), 0.0f, 0.5f);
+        PathTraceSettings colour;
+        colour.environment = glm::vec3(0.7f, 0.8f, 0.9f);
+        colour.maxBounces = 2;
+        PathTraceSettings image = colour;
+        image.environment.reset();
+        auto map = std::make_shared<EnvironmentMap>(makeMap(16, 8, [](int, int) { return glm::vec3(0.35f, 0.4f, 0.45f); }));
+        map->setStrength(2.0f);
+        image.environmentMap = map;
+        QVERIFY(render(f.scene, f.camera, 16, 16, colour, 4).radianceImage() == render(f.scene, f.camera, 16, 16, image, 4).radianceImage());
+    }
+
+    /// `lucent render --method pt --environment FILE` end to end: a uniform 0.5 map at strength
+    /// 2 renders exactly what --environment 1 does (the constant path), and a sky map rotated
+    /// and scaled renders on both backends.
+    void headlessRenderWithAMap()
+    {
+        QTemporaryDir dir;
+        const QString uniform = dir.filePath("uniform.exr"), sky = dir.filePath("sky.hdr");
+        QVERIFY(writeImage(uniform.toStdString(), 8, 4, 3, std::vector<float>(8 * 4 * 3, 0.5f)));
+        std::vector<float> rgb;
+        for (int j = 0; j < 16; ++j)
+            for (int i = 0; i < 32; ++i)
+                for (int c = 0; c < 3; ++c)
+                    rgb.push_back(j < 8 ? 0.2f + 0.1f * c + (i == 5 && j == 3 ? 80.0f : 0.0f) : 0.03f);
+        QVERIFY(writeImage(sky.toStdString(), 32, 16, 3, rgb));
+        auto render = [&](const QStringList& extra, const QString& out) {
+            QProcess p;
+            p.start(QStringLiteral(LUCENT_BINARY), QStringList{"render", "--method", "pt", "--spp", "2", "--max-bounces", "2",
+                                                              "--width", "24", "--height", "16", "-o", out} + extra);
+            if (!p.waitForFinished(120000) || p.exitCode() != 0) {
+                qWarning("%s", p.readAllStandardError().constData());
+                return std::vector<float>();
+            }
+            return readRadiance(out);
+        };
+        const std::vector<float> colour = render({"--environment", "1"}, dir.filePath("colour.exr"));
+        const std::vector<float> image = render({"--environment", uniform, "--environment-strength", "2"}, dir.filePath("image.exr"));
+        QVERIFY(!colour.empty());
+        QVERIFY(colour == image);
+        for (const char* backend : {"cpu", "gpu"}) {
+            const std::vector<float> lit = render({"--environment", sky, "--environment-strength", "1.5", "--environment-rotation",
+                                                   "90", "--backend", backend},
+                                                  dir.filePath(QString("sky-%1.exr").arg(backend)));
+            QVERIFY2(!lit.empty(), backend);
+            double sum = 0.0;
+            for (float v : lit) {
+                QVERIFY(std::isfinite(v) && v >= 0.0f);
+                sum += v;
+            }
+            QVERIFY(sum > 0.0);
+        }
     }
 
     /// The shared functions compiled as GLSL 4.50 and run (llvmpipe in CI) against the C++ ones:

@@ -10,6 +10,7 @@
 #include "document/RenderSceneBuilder.h"
 #include "io/GltfImporter.h"
 #include "pathtrace/CpuPathTracer.h"
+#include "pathtrace/EnvironmentMap.h"
 #include "pathtrace/GpuPathTracer.h"
 #include "pathtrace/PathTraceScene.h"
 
@@ -307,6 +308,46 @@ private slots:
         s.environment = glm::vec3(0.3f, 0.35f, 0.4f);
         agree("Spheres", scene, lookAt({0, 2, 6}, {0, 0.8f, 0}, {0, 1, 0}, 0.8f), 32, 24, s, 16);
     }
+
+    /// The same spheres lit by an image environment (a sky with a sun-like spot, rotated, with a
+    /// strength) and an emissive panel: both backends sample the map through
+    /// shared/EnvironmentSampling.h and choose between it and the emission alike.
+    void environmentMapAgreesWithCpu()
+    {
+        RenderScene scene = emptyScene();
+        scene.materials.push_back(lambert(glm::vec3(0.7f, 0.6f, 0.5f)));
+        scene.materials.push_back(plainMaterial(glm::vec3(0.9f, 0.7f, 0.3f), 1.0f, 0.3f));
+        shared::GpuMaterial glass = plainMaterial(glm::vec3(1.0f), 0.0f, 0.1f);
+        glass.transmission = 1.0f;
+        scene.materials.push_back(glass);
+        shared::GpuMaterial panel = lambert(glm::vec3(0.0f));
+        panel.emissive = glm::vec4(3.0f, 2.5f, 2.0f, 0.0f);
+        scene.materials.push_back(panel);
+        addQuad(scene, {-4, 0, 4}, {4, 0, 4}, {4, 0, -4}, {-4, 0, -4}, 0);
+        addSphere(scene, {-1.1f, 1, 0}, 1.0f, 1, 24, 48);
+        addSphere(scene, {1.1f, 1, 0}, 1.0f, 2, 24, 48);
+        addQuad(scene, {-3, 0.5f, -2}, {-3, 0.5f, -1}, {-3, 1.5f, -1}, {-3, 1.5f, -2}, 3);
+        const int w = 48, h = 24;
+        std::vector<float> rgb;
+        for (int j = 0; j < h; ++j)
+            for (int i = 0; i < w; ++i) {
+                float v = (j + 0.5f) / h;
+                glm::vec3 c = j < h / 2 ? glm::vec3(0.3f, 0.45f, 0.8f) * (1.2f - v) : glm::vec3(0.08f, 0.06f, 0.05f);
+                if (i == 30 && j == 6)
+                    c += glm::vec3(300.0f, 280.0f, 250.0f);
+                rgb.insert(rgb.end(), {c.x, c.y, c.z});
+            }
+        std::string error;
+        auto map = EnvironmentMap::fromTexels(w, h, std::move(rgb), error);
+        QVERIFY2(map, error.c_str());
+        map->setRotation(0.9f);
+        map->setStrength(0.7f);
+        PathTraceSettings s = testSettings(2);
+        s.environmentMap = std::make_shared<EnvironmentMap>(std::move(*map));
+        s.clampIndirect = 8.0f; // the sun seen through glass makes rare bright paths
+        agree("Spheres under an environment map", scene, lookAt({0, 2, 6}, {0, 0.8f, 0}, {0, 1, 0}, 0.8f), 32, 24, s, 16);
+    }
+
 
     /// `lucent render --method pt --backend gpu` end to end: a linear EXR with finite pixels.
     void headlessRender()
