@@ -82,7 +82,7 @@ void main()
             // Stochastic transparency: pass straight through; not a bounce.
             if (++transparentHits > MAX_TRANSPARENT_HITS)
                 break;
-            origin = offsetRay(s.position, dot(direction, s.geometricNormal) > 0.0 ? s.geometricNormal : -s.geometricNormal);
+            origin = offsetRay(s.position, dot(direction, s.geometricNormal) > 0.0 ? s.geometricNormal : -s.geometricNormal, s.offsetScale);
             continue;
         }
         vec3 wo = -direction;
@@ -143,7 +143,7 @@ void main()
             vec3 c = throughput * f * abs(wiL.z) * ls.radiance;
             if (!ls.delta)
                 c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
-            vec3 so = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng);
+            vec3 so = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng, s.offsetScale);
             vec3 sd = ls.direction;
             float tMax = inf;
             if (!isinf(ls.distance)) {
@@ -153,7 +153,7 @@ void main()
                 vec3 toLight = target - so;
                 float len = length(toLight);
                 sd = toLight / len;
-                tMax = len - distance(offsetRay(target, sd), target);
+                tMax = len - distance(offsetRay(target, sd, ls.offsetScale), target);
             }
             float visible = tMax > 0.0 ? transmittance(so, sd, tMax) : 1.0;
             if (visible > 0.0)
@@ -175,7 +175,7 @@ void main()
         prevPdf = pdf;
         prevDelta = false;
         prevNormal = ns;
-        origin = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng);
+        origin = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng, s.offsetScale);
         direction = wi;
         ++depth;
         if (russianRouletteDepth >= 0 && depth > russianRouletteDepth) {

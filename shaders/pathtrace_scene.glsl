@@ -61,6 +61,7 @@ uniform int hasAlpha;
 struct Surface
 {
     vec3 position, geometricNormal, shadingNormal, baseColor;
+    float offsetScale; // the hit triangle's position scale (SceneBvhHit::positionScale)
     float opacity, metallic, roughness;
     vec3 emission;
     float ior;
@@ -245,7 +246,10 @@ Surface surfaceAt(SceneHitInfo hit, vec3 origin, vec3 direction, out int materia
     vec3 n = mat3(e.toNormal) * cross(v1 - v0, v2 - v0);
     float l = length(n);
     Surface s;
-    s.position = origin + hit.t * direction;
+    // From the world-space corners, as SceneBvh: a few ulps off the plane whatever the distance.
+    vec3 w0 = (e.world * vec4(v0, 1.0)).xyz, w1 = (e.world * vec4(v1, 1.0)).xyz, w2 = (e.world * vec4(v2, 1.0)).xyz;
+    s.position = w0 + hit.u * (w1 - w0) + hit.v * (w2 - w0);
+    s.offsetScale = maxComponent(max(max(abs(w0), abs(w1)), abs(w2)));
     vec3 ng = l > 0.0 ? n / l : vec3(0.0);
     interpolate(hit.entry, tri, hit.u, hit.v, s, ng);
     material = triangleData[tri].w;
@@ -299,6 +303,7 @@ struct LightSample
     vec3 radiance;
     float pdf;
     bool delta;
+    float offsetScale;
 };
 
 const int ALL_PUNCTUAL_LIGHTS = 8; // PathTraceScene::kAllPunctualLights
@@ -315,6 +320,7 @@ void clearLightSample(out LightSample ls)
     ls.radiance = vec3(0.0);
     ls.pdf = 0.0;
     ls.delta = false;
+    ls.offsetScale = 0.0;
 }
 
 // PathTraceScene::samplePunctualLight.
@@ -346,6 +352,7 @@ bool samplePunctualLight(int k, float u, vec3 p, out LightSample ls)
     float d = sqrt(d2);
     ls.direction = to / d;
     ls.distance = d;
+    ls.offsetScale = maxComponent(abs(l.positionType.xyz));
     float atten = 1.0 / d2;
     if (l.directionRange.w > 0.0) {
         float r = d / l.directionRange.w;
@@ -380,6 +387,7 @@ bool sampleAreaLight(vec3 p, vec3 n, vec3 u, out LightSample ls)
         EmissiveTriangle t = emissive[i];
         vec2 b = sampleTriangle(vec2(u.y, u.z));
         vec3 q = t.p0.xyz + b.x * t.e1.xyz + b.y * t.e2.xyz;
+        ls.offsetScale = maxComponent(max(abs(t.p0.xyz), max(abs(t.p0.xyz + t.e1.xyz), abs(t.p0.xyz + t.e2.xyz))));
         vec3 to = q - p;
         float d2 = dot(to, to);
         if (!(d2 > 1e-12))
@@ -418,12 +426,6 @@ bool sampleAreaLight(vec3 p, vec3 n, vec3 u, out LightSample ls)
     return ls.pdf > 0.0;
 }
 
-// A point just off the surface on the side `n` points to (CpuPathTracer's offsetRay).
-vec3 offsetRay(vec3 p, vec3 n)
-{
-    float m = max(max(abs(p.x), abs(p.y)), max(abs(p.z), 1.0));
-    return p + n * (1e-4 * m);
-}
 
 #define MAX_TRANSPARENT_HITS 64
 
@@ -444,7 +446,7 @@ float transmittance(vec3 origin, vec3 direction, float tMax)
         if (t <= 0.0)
             return 0.0;
         vec3 side = dot(direction, s.geometricNormal) > 0.0 ? s.geometricNormal : -s.geometricNormal;
-        vec3 next = offsetRay(s.position, side);
+        vec3 next = offsetRay(s.position, side, s.offsetScale);
         if (tMax != inf)
             tMax -= dot(next - origin, direction);
         origin = next;

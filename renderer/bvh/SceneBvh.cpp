@@ -208,7 +208,7 @@ void SceneBvh::buildTlas(const RenderScene& scene, SceneBvhReport& report)
         if (!finite(flo) || !finite(fhi))
             continue;
         const glm::mat4 toObject(inverse);
-        entries_.push_back({toObject, glm::transpose(glm::mat3(toObject)), i, inst.mesh});
+        entries_.push_back({toObject, glm::transpose(glm::mat3(toObject)), i, inst.mesh, inst.world});
         entryInstance_.push_back(i);
         refs.push_back({flo, std::uint32_t(refs.size()), fhi});
     }
@@ -316,9 +316,13 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit) const
         hit.triangle = best.triangle - blas.firstTriangle[local];
         hit.meshTriangle = best.triangle;
         hit.material = blas.materials[local];
-        hit.position = ray.origin + best.t * ray.direction;
         // In double: the cross product of large edges would overflow a float.
         const BvhTriangle& tri = blas.triangles[best.triangle];
+        const glm::vec3 w0(e.world * glm::vec4(tri.v0, 1.0f)), w1(e.world * glm::vec4(tri.v1, 1.0f)),
+            w2(e.world * glm::vec4(tri.v2, 1.0f));
+        hit.position = w0 + best.u * (w1 - w0) + best.v * (w2 - w0);
+        const glm::vec3 m = glm::max(glm::max(glm::abs(w0), glm::abs(w1)), glm::abs(w2));
+        hit.positionScale = std::max({m.x, m.y, m.z});
         const glm::dvec3 objectNormal =
             glm::cross(glm::dvec3(tri.v1) - glm::dvec3(tri.v0), glm::dvec3(tri.v2) - glm::dvec3(tri.v0));
         const glm::dvec3 worldNormal = glm::dmat3(e.toNormal) * objectNormal;

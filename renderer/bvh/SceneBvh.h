@@ -55,7 +55,11 @@ struct SceneBvhHit
     std::uint32_t triangle = ~0u;      ///< within the primitive: indices firstIndex + 3 * triangle
     std::uint32_t meshTriangle = ~0u;  ///< index into the mesh's SceneBlas::triangles
     std::int32_t material = -1;        ///< the primitive's material
-    glm::vec3 position{0.0f};          ///< world space: origin + t * direction
+    /// World space, interpolated from the triangle's world-space corners by (u, v): off the
+    /// triangle's plane by a few ulps of positionScale at most, whatever the ray's length (origin
+    /// + t * direction would be off by ulps of the distance travelled).
+    glm::vec3 position{0.0f};
+    float positionScale = 0.0f;        ///< largest |coordinate| of the triangle's world corners
     glm::vec3 normal{0.0f};            ///< geometric, world space, unit; the front side of the
                                        ///< object-space winding (inverse transpose: glTF mirroring)
     bool hit() const { return instance != ~0u; }
@@ -104,6 +108,7 @@ private:
         glm::mat4 toObject;  ///< inverse of the world matrix (computed in double)
         glm::mat3 toNormal;  ///< transpose of toObject's linear part
         std::uint32_t instance, mesh;
+        glm::mat4 world;     ///< the instance's world matrix (hit positions from the corners)
     };
 
     /// The object-space triangles of one mesh, as a BLAS without its tree.

@@ -16,14 +16,6 @@ constexpr int kFilterInverse = 1024;
 /// Alpha-blended and masked surfaces a ray may pass through before it counts as absorbed.
 constexpr int kMaxTransparentHits = 64;
 
-/// A point just off the surface on the side `n` points to: far enough not to hit the same
-/// triangle again, scaled with the coordinates' magnitude (float spacing grows with it).
-glm::vec3 offsetRay(const glm::vec3& p, const glm::vec3& n)
-{
-    float m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), 1.0f});
-    return p + n * (1e-4f * m);
-}
-
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 } // namespace
@@ -124,7 +116,7 @@ float CpuPathTracer::transmittance(BvhRay ray, std::uint64_t& rays) const
             return 0.0f;
         // Continue from just past the hit: the remaining distance shrinks accordingly.
         glm::vec3 side = glm::dot(ray.direction, hit.normal) > 0.0f ? hit.normal : -hit.normal;
-        glm::vec3 next = offsetRay(hit.position, side);
+        glm::vec3 next = offsetRay(hit.position, side, hit.positionScale);
         if (std::isfinite(ray.tMax))
             ray.tMax -= glm::dot(next - ray.origin, ray.direction);
         ray.origin = next;
@@ -221,7 +213,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             // Stochastic transparency: pass straight through; not a bounce.
             if (++transparentHits > kMaxTransparentHits)
                 break;
-            ray.origin = offsetRay(hit.position, glm::dot(ray.direction, hit.normal) > 0.0f ? hit.normal : -hit.normal);
+            ray.origin = offsetRay(hit.position, glm::dot(ray.direction, hit.normal) > 0.0f ? hit.normal : -hit.normal, hit.positionScale);
             continue;
         }
         glm::vec3 wo = -ray.direction;
@@ -283,7 +275,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             if (!ls.delta)
                 c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
             BvhRay shadow;
-            shadow.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng);
+            shadow.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng, hit.positionScale);
             shadow.direction = ls.direction;
             shadow.tMax = INFINITY;
             if (!std::isinf(ls.distance)) {
@@ -294,7 +286,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
                 const glm::vec3 toLight = target - shadow.origin;
                 const float length = glm::length(toLight);
                 shadow.direction = toLight / length;
-                shadow.tMax = length - glm::distance(offsetRay(target, shadow.direction), target);
+                shadow.tMax = length - glm::distance(offsetRay(target, shadow.direction, ls.offsetScale), target);
             }
             float visible = shadow.tMax > 0.0f ? transmittance(shadow, rays) : 1.0f;
             if (visible > 0.0f)
@@ -322,7 +314,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         prevPdf = pdf;
         prevDelta = false;
         prevNormal = ns;
-        ray.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng);
+        ray.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng, hit.positionScale);
         ray.direction = wi;
         ++depth;
         if (settings_.russianRouletteDepth >= 0 && depth > settings_.russianRouletteDepth) {

@@ -329,6 +329,7 @@ bool PathTraceScene::samplePunctualLight(int k, float u, const glm::vec3& p, Pat
     float d = std::sqrt(d2);
     out.direction = to / d;
     out.distance = d;
+    out.offsetScale = shared::maxComponent(glm::abs(glm::vec3(l.positionType)));
     float atten = 1.0f / d2;
     if (l.directionRange.w > 0.0f) {
         // glTF's recommended smooth window to zero at `range`, as the rasterizer applies it.
@@ -356,6 +357,7 @@ bool PathTraceScene::sampleAreaLight(const glm::vec3& p, const glm::vec3& n, con
         const EmissiveTriangle& t = emissive_[i];
         glm::vec2 b = shared::sampleTriangle(glm::vec2(u.y, u.z));
         glm::vec3 q = t.p0 + b.x * t.e1 + b.y * t.e2;
+        out.offsetScale = shared::maxComponent(glm::max(glm::abs(t.p0), glm::max(glm::abs(t.p0 + t.e1), glm::abs(t.p0 + t.e2))));
         glm::vec3 to = q - p;
         float d2 = glm::dot(to, to);
         if (!(d2 > 1e-12f))

@@ -44,6 +44,7 @@ struct PathTraceLightSample
     glm::vec3 radiance{0.0f};  ///< arriving along direction, before the BSDF and the cosine
     float pdf = 0.0f;          ///< solid angle, selection included; 0 for delta lights
     bool delta = false;        ///< punctual: no BSDF ray can hit it, no MIS
+    float offsetScale = 0.0f;  ///< the light point's position scale (shared::offsetRay)
 };
 
 class PathTraceScene
