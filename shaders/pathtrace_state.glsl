@@ -12,11 +12,14 @@ struct PathState
     vec4 radiance;   // this pass's sum; w: 1 once the path has ended
     vec4 albedo;     // first hit; w: its distance
     vec4 normal;     // first hit's shading normal
+    vec4 medium;     // rgb: the attenuation coefficient where the ray travels (shared/Medium.h)
+    vec4 outerMedium; // rgb: the one it returns to on leaving that medium
 };
 layout(std430, binding = 12) buffer Paths { PathState paths[]; };
 // Two headers (dispatch x, y, z, count) for the two ray queues, then the queues (pixel indices).
 layout(std430, binding = 13) buffer Queues { uint queues[]; };
-// Per pixel: the sums of radiance, albedo (w: depth) and normal over the passes.
+// Per pixel: the sums of radiance (w: heat nodes), albedo (w: depth) and normal (w: heat
+// triangles) over the passes; the heat is added by the first bounce's counting variant.
 layout(std430, binding = 14) buffer FilmSums { vec4 film[]; };
 // The Blackman-Harris inverse CDF (filterTableSize + 1 offsets in pixels).
 layout(std430, binding = 15) readonly buffer FilterTable { float filterInverse[]; };

@@ -8,10 +8,25 @@
 // bvh_traversal.glsl (bvhNodes, bvhTriangleRefs, bvhTriangles) and
 //   buffer SceneEntries { SceneEntry sceneEntries[]; };
 // where the TLAS leaves' references index sceneEntries.
+//
+// With SCENE_TRAVERSAL_COUNT defined, every sceneTrace adds the nodes it enters (TLAS and BLAS,
+// the root included when the ray enters its box) and the triangles it tests to the two globals
+// below, as SceneBvh's counting traversal does on the CPU; the caller zeroes them before the
+// query it measures. Without the define the counters do not exist.
 #ifndef LUCENT_SCENE_TRAVERSAL_GLSL
 #define LUCENT_SCENE_TRAVERSAL_GLSL
 
 #include "bvh_traversal.glsl"
+
+#ifdef SCENE_TRAVERSAL_COUNT
+uint sceneNodesEntered = 0u;
+uint sceneTrianglesTested = 0u;
+#define SCENE_COUNT_NODE() ++sceneNodesEntered
+#define SCENE_COUNT_TRIANGLES(n) sceneTrianglesTested += (n)
+#else
+#define SCENE_COUNT_NODE()
+#define SCENE_COUNT_TRIANGLES(n)
+#endif
 
 struct SceneHitInfo
 {
@@ -39,7 +54,9 @@ bool sceneTraceBlas(SceneEntry e, vec3 origin, vec3 direction, float tMin, inout
         uint count = bvhNodes[index].triangleCount;
         uint first = bvhNodes[index].firstChildOrTriangle;
         bool descend = false;
+        SCENE_COUNT_NODE();
         if (count > 0u) {
+            SCENE_COUNT_TRIANGLES(count);
             for (uint i = refBase + first; i < refBase + first + count; ++i) {
                 uint id = bvhTriangleRefs[i];
                 float t, u, v;
@@ -116,6 +133,7 @@ SceneHitInfo sceneTrace(vec3 origin, vec3 direction, float tMin, float tMax, boo
         uint count = bvhNodes[index].triangleCount;
         uint first = bvhNodes[index].firstChildOrTriangle;
         bool descend = false;
+        SCENE_COUNT_NODE();
         if (count > 0u) {
             for (uint i = first; i < first + count; ++i) {
                 uint entry = bvhTriangleRefs[i];

@@ -86,6 +86,10 @@ lucent_test(test_environment_map renderer/EnvironmentMapTest.cpp renderer/PathTr
 target_link_libraries(test_environment_map PRIVATE lucent_renderer)
 target_compile_definitions(test_environment_map PRIVATE LUCENT_SHARED_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/shared")
 add_dependencies(test_environment_map lucent)
+# The traversal heat AOV on both backends.
+lucent_test(test_traversal_heat renderer/TraversalHeatTest.cpp renderer/PathTracerTestScenes.cpp)
+target_link_libraries(test_traversal_heat PRIVATE lucent_renderer)
+add_dependencies(test_traversal_heat lucent)
 
 add_subdirectory(widgets)
 if(LUCENT_FUZZ)

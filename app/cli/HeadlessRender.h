@@ -28,6 +28,7 @@ struct HeadlessRenderRequest
     std::string environmentFile;      ///< pt: an equirectangular .hdr/.exr instead (EnvironmentMap)
     float environmentStrength = 1.0f; ///< pt: multiplies the environment (colour, image or sky)
     float environmentRotation = 0.0f; ///< pt: degrees about +Y (a Blender Mapping node's Z rotation)
+    bool heat = false; ///< pt: the traversal heat AOV into the EXR (heat.nodes, heat.triangles)
 };
 
 /// Returns an empty string on success, else the error.

@@ -131,6 +131,8 @@ int runRenderCommand(const std::vector<std::string>& args)
                 return 2;
             }
             (strength ? req.environmentStrength : req.environmentRotation) = f;
+        } else if (a == "--heat") {
+            req.heat = true;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "lucent render: unknown option %s\n", a.c_str());
             return 2;

@@ -21,8 +21,11 @@ TraversalRay prepare(const BvhRay& ray)
     return r;
 }
 
-template <bool AnyHit>
-bool traverse(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray, BvhHit& hit)
+/// Counting: `stats` is non-null and every node entered and triangle tested is added to it;
+/// without, the counters are compiled out.
+template <bool AnyHit, bool Counting = false>
+bool traverse(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray, BvhHit& hit,
+              BvhTraversalStats* stats = nullptr)
 {
     // An empty tree's root is interior with child index 0 (see buildBvh); non-finite rays would
     // enter every box (NaN slabs are ignored) and can hit nothing.
@@ -49,8 +52,12 @@ bool traverse(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhR
     bool found = false;
     for (;;) {
         const shared::GpuBvhNode& n = nodes[index];
+        if constexpr (Counting)
+            ++stats->nodes;
         if (n.triangleCount > 0) {
             const std::uint32_t end = n.firstChildOrTriangle + n.triangleCount;
+            if constexpr (Counting)
+                stats->triangles += n.triangleCount;
             for (std::uint32_t i = n.firstChildOrTriangle; i < end; ++i) {
                 const std::uint32_t id = refs[i];
                 float t, u, v;
@@ -97,6 +104,12 @@ bool traverse(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhR
 bool intersectClosest(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray, BvhHit& hit)
 {
     return traverse<false>(bvh, triangles, ray, hit);
+}
+
+bool intersectClosest(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray, BvhHit& hit,
+                      BvhTraversalStats& stats)
+{
+    return traverse<false, true>(bvh, triangles, ray, hit, &stats);
 }
 
 bool intersectAny(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray)

@@ -31,6 +31,18 @@ struct BvhHit
 /// when one is found, so several BLASes can be queried in turn with one BvhHit.
 bool intersectClosest(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray, BvhHit& hit);
 
+/// What one traversal did: the traversal heat AOV's figures.
+struct BvhTraversalStats
+{
+    std::uint32_t nodes = 0;     ///< nodes entered (the root included when the ray enters its box)
+    std::uint32_t triangles = 0; ///< ray/triangle tests
+};
+
+/// intersectClosest that also adds what it did to `stats`: the same traversal compiled with
+/// counters (the one above has none), so the hit is the same.
+bool intersectClosest(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray, BvhHit& hit,
+                      BvhTraversalStats& stats);
+
 /// Whether anything lies in (ray.tMin, ray.tMax): shadow rays, stopping at the first hit.
 bool intersectAny(const Bvh& bvh, std::span<const BvhTriangle> triangles, const BvhRay& ray);
 

@@ -236,8 +236,8 @@ void SceneBvh::buildTlas(const RenderScene& scene, SceneBvhReport& report)
     report.tlasMilliseconds = millisecondsSince(start);
 }
 
-template <bool AnyHit>
-bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit) const
+template <bool AnyHit, bool Counting>
+bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* stats) const
 {
     if (bvhIsEmpty(tlas_) || !finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
         return false;
@@ -259,6 +259,8 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit) const
     std::uint32_t index = 0, bestEntry = ~0u;
     for (;;) {
         const shared::GpuBvhNode& n = nodes[index];
+        if constexpr (Counting)
+            ++stats->nodes;
         if (n.triangleCount > 0) {
             for (std::uint32_t k = 0; k < n.triangleCount; ++k) {
                 const std::uint32_t id = tlas_.triangleRefs[n.firstChildOrTriangle + k];
@@ -270,6 +272,9 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit) const
                 if constexpr (AnyHit) {
                     if (lucent::intersectAny(blas.wide, local))
                         return true;
+                } else if constexpr (Counting) {
+                    if (lucent::intersectClosest(blas.bvh, blas.triangles, local, best, *stats))
+                        bestEntry = id;
                 } else if (lucent::intersectClosest(blas.wide, local, best)) {
                     bestEntry = id;
                 }
@@ -336,6 +341,11 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit) const
 bool SceneBvh::intersectClosest(const BvhRay& ray, SceneBvhHit& hit) const
 {
     return traverse<false>(ray, hit);
+}
+
+bool SceneBvh::intersectClosest(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats& stats) const
+{
+    return traverse<false, true>(ray, hit, &stats);
 }
 
 bool SceneBvh::intersectAny(const BvhRay& ray) const

@@ -92,6 +92,12 @@ public:
 
     /// The nearest hit in (ray.tMin, min(ray.tMax, hit.t)); `hit` is updated only when found.
     bool intersectClosest(const BvhRay& ray, SceneBvhHit& hit) const;
+    /// intersectClosest that also adds the nodes it entered and the triangles it tested to
+    /// `stats` (the traversal heat AOV). It walks the BLASes' binary trees, the layout the GPU
+    /// traverses, so both backends count the same figure for the same ray; the hit is the same
+    /// as intersectClosest's up to ties between equally near triangles. The uncounted query
+    /// above has no counters in it.
+    bool intersectClosest(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats& stats) const;
     /// Whether anything lies in (ray.tMin, ray.tMax): shadow rays.
     bool intersectAny(const BvhRay& ray) const;
 
@@ -116,8 +122,8 @@ private:
     void buildBlas(SceneBlas& blas, SceneBvhReport& report) const;
     void syncBlases(const RenderScene& scene, bool geometryChanged, SceneBvhReport& report);
     void buildTlas(const RenderScene& scene, SceneBvhReport& report);
-    template <bool AnyHit>
-    bool traverse(const BvhRay& ray, SceneBvhHit& hit) const;
+    template <bool AnyHit, bool Counting = false>
+    bool traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* stats = nullptr) const;
 
     SceneBvhOptions options_;
     std::vector<SceneBlas> blases_;

@@ -38,6 +38,7 @@ private:
     {
         glm::vec3 radiance{0.0f}, albedo{0.0f}, normal{0.0f};
         float depth = 0.0f;
+        BvhTraversalStats heat; ///< with settings.traversalHeat: the camera ray's closest-hit queries
     };
 
     void renderTile(int tile, std::uint32_t pass, std::uint64_t& rays);
@@ -45,6 +46,9 @@ private:
     float sampleFilter(float u) const;
     /// Fraction of light that gets through along a shadow ray (alpha-blended surfaces let part of it).
     float transmittance(BvhRay ray, std::uint64_t& rays) const;
+    /// Adds what the closest-hit query of `ray` costs to `heat`: a counting traversal beside
+    /// the one whose hit shades the path, so the image cannot change with the heat on.
+    void countHeat(const BvhRay& ray, BvhTraversalStats& heat) const;
 
     const PathTraceScene& scene_;
     RenderCamera camera_;

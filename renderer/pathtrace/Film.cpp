@@ -4,11 +4,13 @@
 
 namespace lucent {
 
-Film::Film(int width, int height) : width_(width), height_(height)
+Film::Film(int width, int height, bool heat) : width_(width), height_(height)
 {
     if (width <= 0 || height <= 0)
         throw std::invalid_argument("film size must be positive");
     clear();
+    if (heat)
+        heat_.assign(std::size_t(width_) * height_, glm::vec2(0.0f));
 }
 
 void Film::clear()
@@ -19,6 +21,8 @@ void Film::clear()
     albedo_.assign(n, glm::vec3(0.0f));
     normal_.assign(n, glm::vec3(0.0f));
     depth_.assign(n, 0.0f);
+    if (!heat_.empty())
+        heat_.assign(n, glm::vec2(0.0f));
 }
 
 glm::vec3 Film::radiance(int x, int y) const
@@ -55,6 +59,17 @@ std::vector<float> Film::depthImage() const
     if (samples_)
         for (std::size_t i = 0; i < depth_.size(); ++i)
             out[i] = depth_[i] / float(samples_);
+    return out;
+}
+
+std::vector<float> Film::heatImage() const
+{
+    std::vector<float> out(heat_.size() * 2, 0.0f);
+    if (samples_)
+        for (std::size_t i = 0; i < heat_.size(); ++i) {
+            out[i * 2] = heat_[i].x / float(samples_);
+            out[i * 2 + 1] = heat_[i].y / float(samples_);
+        }
     return out;
 }
 

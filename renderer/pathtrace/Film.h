@@ -2,6 +2,8 @@
 // Progressive accumulation of a path-traced image: the linear radiance sum per pixel and the
 // auxiliary images a denoiser wants (first-hit albedo, shading normal, camera distance), all
 // plain float RGB (depth: one float), rows top-down. Every pixel has the same sample count.
+// Optionally the traversal heat: per pixel, the BVH nodes the camera ray's closest-hit queries
+// entered and the triangles they tested (SceneBvh's counting traversal, or the GPU's).
 
 #include <glm/glm.hpp>
 
@@ -12,7 +14,8 @@ namespace lucent {
 class Film
 {
 public:
-    Film(int width, int height);
+    /// `heat`: the film keeps the traversal heat sums too (addHeat, heatImage).
+    Film(int width, int height, bool heat = false);
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -28,7 +31,14 @@ public:
         normal_[i] += normal;
         depth_[i] += depth;
     }
+    /// The heat of pixel (x, y)'s sample in this pass; a film without heat ignores it.
+    void addHeat(int x, int y, float nodes, float triangles)
+    {
+        if (!heat_.empty())
+            heat_[std::size_t(y) * width_ + x] += glm::vec2(nodes, triangles);
+    }
     void finishPass() { ++samples_; }
+    bool hasHeat() const { return !heat_.empty(); }
 
     glm::vec3 radiance(int x, int y) const;
     /// Means over the samples so far, interleaved RGB floats (depth: one float per pixel).
@@ -36,6 +46,9 @@ public:
     std::vector<float> albedoImage() const;
     std::vector<float> normalImage() const; ///< world space, unit where a surface was hit, else 0
     std::vector<float> depthImage() const;  ///< distance along the camera ray; 0 where nothing was hit
+    /// Means over the samples: nodes entered, triangles tested (two floats per pixel); empty
+    /// without heat.
+    std::vector<float> heatImage() const;
 
 private:
     std::vector<float> mean(const std::vector<glm::vec3>& sums, bool normalise) const;
@@ -44,6 +57,7 @@ private:
     int samples_ = 0;
     std::vector<glm::vec3> radiance_, albedo_, normal_;
     std::vector<float> depth_;
+    std::vector<glm::vec2> heat_; ///< empty when the film keeps no heat
 };
 
 } // namespace lucent

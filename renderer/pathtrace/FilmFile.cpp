@@ -46,18 +46,27 @@ void writeFilmExr(const std::string& path, const Film& film, bool withAovs)
         return;
     }
     std::vector<float> albedo = film.albedoImage(), normal = film.normalImage(), depth = film.depthImage();
-    std::vector<float> all(n * 10);
+    std::vector<float> heat = film.heatImage();
+    std::vector<std::string> names = {"R",        "G",        "B",        "albedo.R", "albedo.G",
+                                      "albedo.B", "normal.X", "normal.Y", "normal.Z", "depth.Z"};
+    if (film.hasHeat())
+        names.insert(names.end(), {"heat.nodes", "heat.triangles"});
+    const std::size_t channels = names.size();
+    std::vector<float> all(n * channels);
     for (std::size_t i = 0; i < n; ++i) {
-        float* p = &all[i * 10];
+        float* p = &all[i * channels];
         for (int c = 0; c < 3; ++c) {
             p[c] = rgb[i * 3 + c];
             p[3 + c] = albedo[i * 3 + c];
             p[6 + c] = normal[i * 3 + c];
         }
         p[9] = depth[i];
+        if (film.hasHeat()) {
+            p[10] = heat[i * 2];
+            p[11] = heat[i * 2 + 1];
+        }
     }
-    writeTopDown(path, film.width(), film.height(), 10, OIIO::TypeDesc::FLOAT, all.data(),
-                 {"R", "G", "B", "albedo.R", "albedo.G", "albedo.B", "normal.X", "normal.Y", "normal.Z", "depth.Z"});
+    writeTopDown(path, film.width(), film.height(), int(channels), OIIO::TypeDesc::FLOAT, all.data(), names);
 }
 
 std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure)

@@ -1,6 +1,7 @@
 #pragma once
 // Writes a Film: EXR holds the linear radiance (exposure 1, no tonemapping) as R, G, B with the
-// denoiser's auxiliary images as extra channels (albedo.R/G/B, normal.X/Y/Z, depth.Z); other
+// denoiser's auxiliary images as extra channels (albedo.R/G/B, normal.X/Y/Z, depth.Z) and, for
+// a film with traversal heat, heat.nodes and heat.triangles (means per camera sample); other
 // formats get the rasterizer's display transform (ACES fit, then sRGB).
 
 #include "Film.h"

@@ -41,6 +41,10 @@ struct PathTraceSettings
     /// The builder's default sun stands in for missing lights. A scene lit by its own emissive
     /// surfaces has lights, so the sun is left out there unless this is set.
     bool defaultLightWithEmission = false;
+    /// Count the BVH nodes entered and triangles tested by each camera ray's closest-hit queries
+    /// into the film's heat AOV. The image is the same either way; on the CPU it costs a second,
+    /// counting traversal per camera ray, on the GPU a counting variant of the first bounce.
+    bool traversalHeat = false;
 };
 
 } // namespace lucent
