@@ -124,7 +124,7 @@ void main()
         // Next-event estimation: every punctual light (or one of many), then one area light.
         vec2 select = vertexSample(pixel, depth, PT_PAIR_SELECT);
         vec2 lightPoint = vertexSample(pixel, depth, PT_PAIR_LIGHT);
-        float punctualU = vertexSample(pixel, depth, PT_PAIR_PUNCTUAL).x;
+        float punctualU = lightCount > ALL_PUNCTUAL_LIGHTS ? vertexSample(pixel, depth, PT_PAIR_PUNCTUAL).x : 0.0;
         LightSample ls;
         for (int k = 0, n = punctualSampleCount(); k <= n; ++k) {
             // k < n: punctual light k; k == n: the area light.

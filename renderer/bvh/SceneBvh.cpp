@@ -237,7 +237,7 @@ void SceneBvh::buildTlas(const RenderScene& scene, SceneBvhReport& report)
 }
 
 template <bool AnyHit, bool Counting>
-bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* stats) const
+bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* stats, const MeshMask* mask, bool in) const
 {
     if (bvhIsEmpty(tlas_) || !finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
         return false;
@@ -265,6 +265,8 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* 
             for (std::uint32_t k = 0; k < n.triangleCount; ++k) {
                 const std::uint32_t id = tlas_.triangleRefs[n.firstChildOrTriangle + k];
                 const Entry& e = entries_[id];
+                if (mask && (e.mesh < mask->size() && (*mask)[e.mesh] != 0) != in)
+                    continue;
                 const SceneBlas& blas = blases_[e.mesh];
                 // Not renormalised: a unit of t is the same length in world space here.
                 BvhRay local{glm::vec3(e.toObject * glm::vec4(ray.origin, 1.0f)),
@@ -352,6 +354,17 @@ bool SceneBvh::intersectAny(const BvhRay& ray) const
 {
     SceneBvhHit unused;
     return traverse<true>(ray, unused);
+}
+
+bool SceneBvh::intersectAny(const BvhRay& ray, const MeshMask& mask, bool in) const
+{
+    SceneBvhHit unused;
+    return traverse<true>(ray, unused, nullptr, &mask, in);
+}
+
+bool SceneBvh::intersectClosest(const BvhRay& ray, SceneBvhHit& hit, const MeshMask& mask, bool in) const
+{
+    return traverse<false>(ray, hit, nullptr, &mask, in);
 }
 
 } // namespace lucent

@@ -101,6 +101,15 @@ public:
     /// Whether anything lies in (ray.tMin, ray.tMax): shadow rays.
     bool intersectAny(const BvhRay& ray) const;
 
+    /// A selection of meshes by index (1 = in it), for queries that look at part of the scene:
+    /// a shadow ray first asks, by any-hit, whether opaque geometry blocks it, and walks the hits
+    /// one by one only through the meshes with see-through materials.
+    using MeshMask = std::vector<std::uint8_t>;
+    /// intersectAny over the instances whose mesh is (in == true) or is not in `mask`.
+    bool intersectAny(const BvhRay& ray, const MeshMask& mask, bool in) const;
+    /// intersectClosest over the instances whose mesh is (in == true) or is not in `mask`.
+    bool intersectClosest(const BvhRay& ray, SceneBvhHit& hit, const MeshMask& mask, bool in) const;
+
     const Bvh& tlas() const { return tlas_; }
     /// By mesh index; entries of meshes no instance uses are not built.
     const std::vector<SceneBlas>& blases() const { return blases_; }
@@ -123,7 +132,8 @@ private:
     void syncBlases(const RenderScene& scene, bool geometryChanged, SceneBvhReport& report);
     void buildTlas(const RenderScene& scene, SceneBvhReport& report);
     template <bool AnyHit, bool Counting = false>
-    bool traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* stats = nullptr) const;
+    bool traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* stats = nullptr, const MeshMask* mask = nullptr,
+                  bool in = false) const;
 
     SceneBvhOptions options_;
     std::vector<SceneBlas> blases_;

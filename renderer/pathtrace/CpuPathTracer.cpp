@@ -102,12 +102,16 @@ float CpuPathTracer::transmittance(BvhRay ray, std::uint64_t& rays) const
     ++rays;
     if (!scene_.hasAlphaMaterials())
         return scene_.bvh().intersectAny(ray) ? 0.0f : 1.0f;
+    // Opaque meshes first, by any-hit: most shadow rays end there, or pass freely.
+    ++rays;
+    if (scene_.bvh().intersectAny(ray, scene_.alphaMeshes(), false))
+        return 0.0f;
     // Alpha-blended and masked surfaces let the shadow ray through by their opacity (the
     // expectation of the camera rays' stochastic pass-through, without its noise).
     float t = 1.0f;
     for (int i = 0; i <= kMaxTransparentHits; ++i) {
         SceneBvhHit hit;
-        if (!scene_.bvh().intersectClosest(ray, hit))
+        if (!scene_.bvh().intersectClosest(ray, hit, scene_.alphaMeshes(), true))
             return t;
         PathTraceSurface s;
         scene_.surface(hit, s);
@@ -293,8 +297,12 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
                 contribute(c * visible, depth >= 1);
         };
         PathTraceLightSample ls;
+        // Drawn only when it is used: samples cost as much as a few BVH nodes.
+        const float punctualU = scene_.punctualLightCount() > std::size_t(PathTraceScene::kAllPunctualLights)
+                                    ? vertexSample(PT_PAIR_PUNCTUAL).x
+                                    : 0.0f;
         for (int k = 0, n = scene_.punctualSampleCount(); k < n; ++k)
-            if (scene_.samplePunctualLight(k, vertexSample(PT_PAIR_PUNCTUAL).x, hit.position, ls))
+            if (scene_.samplePunctualLight(k, punctualU, hit.position, ls))
                 shadeLight(ls);
         if (scene_.sampleAreaLight(hit.position, ns, glm::vec3(select.x, lightPoint.x, lightPoint.y), ls))
             shadeLight(ls);

@@ -62,6 +62,9 @@ public:
     /// Radiance arriving from the unit direction dir out of the environment.
     glm::vec3 environmentRadiance(const glm::vec3& dir) const;
     bool hasAlphaMaterials() const { return hasAlpha_; }
+    /// The meshes with a material that is not opaque (alpha blend or mask): shadow rays test the
+    /// others by any-hit and step hit by hit only through these.
+    const SceneBvh::MeshMask& alphaMeshes() const { return alphaMeshes_; }
     std::size_t emissiveTriangleCount() const { return emissive_.size(); }
     std::size_t punctualLightCount() const { return lights_.size(); }
 
@@ -128,6 +131,7 @@ private:
     glm::vec3 environment_{0.0f};
     std::shared_ptr<const EnvironmentMap> environmentMap_;
     bool hasAlpha_ = false;
+    SceneBvh::MeshMask alphaMeshes_;
     std::vector<InstanceFrame> frames_;
     std::vector<shared::GpuLight> lights_;
     std::vector<EmissiveTriangle> emissive_;

@@ -199,7 +199,7 @@ FN void orthonormalBasis(vec3 n, OUT(vec3) t, OUT(vec3) b)
 }
 
 /// Ray origins leave a surface by this fraction of the hit triangle's largest world coordinate
-/// (its position scale): about 84 float ulps there, ten times the error of a position
+/// (its position scale): about 17 float ulps there, three times the error of a position
 /// interpolated from the triangle's corners, yet small against the scene's features. The
 /// former fixed 1e-4 of |p| moved origins so far that a surface 0.9 units from a lamp received
 /// 5% too little of its light at coordinates of 500 (48% at 5000): BSDF rays saw the lamp from

@@ -385,6 +385,42 @@ private slots:
         QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
     }
 
+    /// Queries over part of the scene (the shadow rays' opaque-then-see-through split): for a
+    /// mask of meshes, the closest hit among the masked meshes and among the others is the
+    /// whole scene's closest hit whichever is nearer, and any-hit is the OR of the two halves.
+    void meshMaskSplitsTheScene()
+    {
+        const RenderScene scene = syntheticScene(7);
+        SceneBvh bvh;
+        bvh.build(scene);
+        SceneBvh::MeshMask mask(bvh.blases().size(), 0);
+        for (std::size_t m = 0; m < mask.size(); m += 2)
+            mask[m] = 1;
+        std::size_t hits = 0, inHits = 0, outHits = 0;
+        for (const BvhRay& ray : sceneRays(scene, 4000, 21)) {
+            SceneBvhHit all, in, out;
+            const bool any = bvh.intersectClosest(ray, all);
+            const bool hitIn = bvh.intersectClosest(ray, in, mask, true);
+            const bool hitOut = bvh.intersectClosest(ray, out, mask, false);
+            QCOMPARE(hitIn || hitOut, any);
+            QCOMPARE(bvh.intersectAny(ray, mask, true), hitIn);
+            QCOMPARE(bvh.intersectAny(ray, mask, false), hitOut);
+            if (hitIn)
+                QVERIFY(mask[in.mesh] == 1);
+            if (hitOut)
+                QVERIFY(mask[out.mesh] == 0);
+            if (any) {
+                ++hits;
+                inHits += hitIn;
+                outHits += hitOut;
+                const SceneBvhHit& nearer = !hitOut || (hitIn && in.t <= out.t) ? in : out;
+                QCOMPARE(nearer.t, all.t);
+            }
+        }
+        qInfo("mesh mask: %zu of 4000 rays hit, %zu hit masked meshes, %zu the others", hits, inHits, outHits);
+        QVERIFY(inHits > 0 && outHits > 0 && inHits < hits && outHits < hits);
+    }
+
     void buildsAreDeterministic()
     {
         const RenderScene scene = syntheticScene(3);
