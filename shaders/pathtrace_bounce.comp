@@ -54,6 +54,9 @@ void main()
     vec3 prevNormal = st.prevNormal.xyz;
     int depth = int(st.throughput.w);
     int transparentHits = int(st.prevNormal.w);
+    Medium medium;
+    medium.current = st.medium.rgb;
+    medium.outer = st.outerMedium.rgb;
     bool alive = false;
 
     for (;;) {
@@ -70,12 +73,14 @@ void main()
         }
 #endif
         if (hit.entry == BVH_NO_HIT) {
+            throughput *= mediumTransmittance(medium.current, inf);
             if (maxComponent(environment) > 0.0) {
                 float w = prevDelta ? 1.0 : powerHeuristic(prevPdf, environmentPdf(prevNormal, direction));
                 contribute(L, throughput * environmentRadiance(direction) * w, depth >= 2);
             }
             break;
         }
+        throughput *= mediumTransmittance(medium.current, hit.t);
         int material;
         Surface s = surfaceAt(hit, origin, direction, material);
         if (s.opacity < 1.0 && vertexSample(pixel, depth, PT_PAIR_OPACITY + uint(transparentHits)).x >= s.opacity) {
@@ -115,10 +120,11 @@ void main()
         m.baseColor = s.baseColor;
         m.metallic = s.metallic;
         m.alpha = max(s.roughness * s.roughness, BSDF_MIN_ALPHA);
-        m.eta = s.transmission > 0.0 && !front ? 1.0 / s.ior : s.ior;
+        m.eta = s.transmission > 0.0 && !front && !s.thinWalled ? 1.0 / s.ior : s.ior;
         m.specularColor = s.specularColor;
         m.specularWeight = s.specularWeight;
         m.transmission = s.transmission;
+        m.thinWalled = s.thinWalled;
         vec3 woL = vec3(dot(wo, tx), dot(wo, ty), dot(wo, ns));
 
         // Next-event estimation: every punctual light (or one of many), then one area light.
@@ -156,8 +162,9 @@ void main()
                 tMax = len - distance(offsetRay(target, sd, ls.offsetScale), target);
             }
             float visible = tMax > 0.0 ? transmittance(so, sd, tMax) : 1.0;
+            Medium across = mediumAfter(medium, cosGeo < 0.0, front, s.thinWalled, s.attenuation);
             if (visible > 0.0)
-                contribute(L, c * visible, depth >= 1);
+                contribute(L, c * visible * mediumTransmittance(across.current, tMax), depth >= 1);
         }
 
         // Continue by sampling the BSDF.
@@ -175,6 +182,7 @@ void main()
         prevPdf = pdf;
         prevDelta = false;
         prevNormal = ns;
+        medium = mediumAfter(medium, cosGeo < 0.0, front, s.thinWalled, s.attenuation);
         origin = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng, s.offsetScale);
         direction = wi;
         ++depth;
@@ -193,6 +201,8 @@ void main()
     st.throughput = vec4(throughput, float(depth));
     st.prevNormal = vec4(prevNormal, float(transparentHits));
     st.radiance = vec4(L, alive ? 0.0 : 1.0);
+    st.medium = vec4(medium.current, 0.0);
+    st.outerMedium = vec4(medium.outer, 0.0);
     paths[pixel] = st;
     if (alive) {
         uint at = atomicAdd(queues[outHeader + 3], 1u);

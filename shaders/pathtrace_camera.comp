@@ -62,6 +62,8 @@ void main()
     s.radiance = vec4(0.0);
     s.albedo = vec4(0.0);
     s.normal = vec4(0.0);
+    s.medium = vec4(0.0);
+    s.outerMedium = vec4(0.0);
     paths[pixel] = s;
     queues[QUEUE_HEADER_WORDS + pixel] = pixel;
 }

@@ -8,6 +8,7 @@
 #include "shared/GpuSceneTypes.h"
 #include "shared/GpuTypes.h"
 #include "shared/Bsdf.h"
+#include "shared/Medium.h"
 
 layout(std430, binding = 0) readonly buffer BvhNodes { GpuBvhNode bvhNodes[]; };
 layout(std430, binding = 1) readonly buffer BvhRefs { uint bvhTriangleRefs[]; };
@@ -67,6 +68,8 @@ struct Surface
     float ior;
     vec3 specularColor;
     float specularWeight, transmission;
+    bool thinWalled;
+    vec3 attenuation;
     bool doubleSided, unlit;
 };
 
@@ -151,6 +154,7 @@ GpuMaterial defaultMaterial()
         m.uvTransform[i * 2 + 1] = vec4(0, 1, 0, 0);
     }
     m.specularIor = vec4(1.0, 1.0, 1.0, 1.5);
+    m.volume = vec4(0.0);
     return m;
 }
 
@@ -196,6 +200,8 @@ void interpolate(uint entry, uint tri, float u, float v, inout Surface s, vec3 n
     s.specularWeight = clamp(m.specularWeight, 0.0, 1.0);
     s.specularColor = s.specularWeight > 0.0 ? m.specularIor.rgb / s.specularWeight : vec3(1.0);
     s.transmission = clamp(m.transmission, 0.0, 1.0);
+    s.thinWalled = !(m.volume.w > 0.0);
+    s.attenuation = s.thinWalled ? vec3(0.0) : max(m.volume.rgb, vec3(0.0));
     s.doubleSided = m.doubleSided != 0;
     s.unlit = m.unlit != 0;
 

@@ -78,9 +78,13 @@ target_compile_definitions(test_path_tracer PRIVATE LUCENT_GLSLANG="${GLSLANG_VA
                            LUCENT_SHARED_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/shared")
 add_dependencies(test_path_tracer lucent)
 # The GPU backend against the CPU one (llvmpipe in CI).
-lucent_test(test_gpu_path_tracer renderer/GpuPathTracerTest.cpp renderer/PathTracerTestScenes.cpp)
+lucent_test(test_gpu_path_tracer renderer/GpuPathTracerTest.cpp renderer/PathTracerTestScenes.cpp
+            renderer/VolumeTestScenes.cpp)
 target_link_libraries(test_gpu_path_tracer PRIVATE lucent_renderer)
 add_dependencies(test_gpu_path_tracer lucent)
+# KHR_materials_volume: Beer-Lambert absorption, nested media, thin-walled transmission (CPU).
+lucent_test(test_path_tracer_volume renderer/VolumeTest.cpp renderer/PathTracerTestScenes.cpp renderer/VolumeTestScenes.cpp)
+target_link_libraries(test_path_tracer_volume PRIVATE lucent_renderer)
 # The importance-sampled HDR environment (and its shared GLSL half on the EGL context).
 lucent_test(test_environment_map renderer/EnvironmentMapTest.cpp renderer/PathTracerTestScenes.cpp)
 target_link_libraries(test_environment_map PRIVATE lucent_renderer)

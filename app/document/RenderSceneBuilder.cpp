@@ -35,6 +35,16 @@ shared::GpuMaterial toGpu(const Material& m)
     g.specularIor = glm::vec4(specular, m.ior.value_or(1.5f));
     g.specularWeight = m.specular ? m.specular->factor : 1.0f;
     g.transmission = m.transmission ? m.transmission->factor : 0.0f;
+    if (m.volume && m.volume->thicknessFactor > 0.0f) {
+        // Beer-Lambert: light keeps attenuationColor after attenuationDistance (world units).
+        // The thickness itself only matters for rasterizers; the path tracer traces the mesh.
+        glm::vec3 sigma(0.0f);
+        const float d = m.volume->attenuationDistance;
+        if (d > 0.0f && std::isfinite(d))
+            for (int c = 0; c < 3; ++c)
+                sigma[c] = -std::log(std::clamp(m.volume->attenuationColor[c], 1e-6f, 1.0f)) / d;
+        g.volume = glm::vec4(sigma, m.volume->thicknessFactor);
+    }
     const TextureRef* refs[TEXTURE_SLOT_COUNT] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
                                                     &m.occlusionTexture, &m.emissiveTexture};
     for (int i = 0; i < TEXTURE_SLOT_COUNT; ++i) {

@@ -1,5 +1,7 @@
 #include "CpuPathTracer.h"
 
+#include "Medium.h"
+
 #include <algorithm>
 #include <cmath>
 #include <mutex>
@@ -184,6 +186,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
     float prevPdf = 0.0f;
     bool prevDelta = true; // the camera ray: emission it hits is not light sampled
     glm::vec3 prevNormal(0.0f); // the normal light sampling used at the previous vertex
+    Medium medium = airMedium(); // KHR_materials_volume: where the ray travels (shared/Medium.h)
     int transparentHits = 0;
     auto contribute = [&](const glm::vec3& c, bool indirect) {
         glm::vec3 v = c;
@@ -204,6 +207,8 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         if (depth == 0 && settings_.traversalHeat)
             countHeat(ray, out.heat);
         if (!bvh.intersectClosest(ray, hit)) {
+            // Escaping from inside an absorbing volume (an open mesh) keeps only the clear channels.
+            throughput *= mediumTransmittance(medium.current, INFINITY);
             const glm::vec3& env = scene_.environment();
             if (maxComponent(env) > 0.0f) {
                 float w = prevDelta ? 1.0f : powerHeuristic(prevPdf, scene_.environmentPdf(prevNormal, ray.direction));
@@ -211,6 +216,8 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             }
             break;
         }
+        // Beer-Lambert absorption along the segment just traced.
+        throughput *= mediumTransmittance(medium.current, hit.t);
         PathTraceSurface s;
         scene_.surface(hit, s);
         if (s.opacity < 1.0f && vertexSample(PT_PAIR_OPACITY + std::uint32_t(transparentHits)).x >= s.opacity) {
@@ -255,10 +262,11 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         m.baseColor = s.baseColor;
         m.metallic = s.metallic;
         m.alpha = std::max(s.roughness * s.roughness, BSDF_MIN_ALPHA);
-        m.eta = s.transmission > 0.0f && !front ? 1.0f / s.ior : s.ior;
+        m.eta = s.transmission > 0.0f && !front && !s.thinWalled ? 1.0f / s.ior : s.ior;
         m.specularColor = s.specularColor;
         m.specularWeight = s.specularWeight;
         m.transmission = s.transmission;
+        m.thinWalled = s.thinWalled;
         glm::vec3 woL = toLocal(wo);
 
         // Next-event estimation: every punctual light (or one of many), then one area light.
@@ -293,8 +301,11 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
                 shadow.tMax = length - glm::distance(offsetRay(target, shadow.direction, ls.offsetScale), target);
             }
             float visible = shadow.tMax > 0.0f ? transmittance(shadow, rays) : 1.0f;
+            // Shadow rays stop at transmissive surfaces, so the one medium on wi's side absorbs
+            // along all of it (a light inside a volume).
+            const Medium across = mediumAfter(medium, cosGeo < 0.0f, front, s.thinWalled, s.attenuation);
             if (visible > 0.0f)
-                contribute(c * visible, depth >= 1);
+                contribute(c * visible * mediumTransmittance(across.current, shadow.tMax), depth >= 1);
         };
         PathTraceLightSample ls;
         // Drawn only when it is used: samples cost as much as a few BVH nodes.
@@ -322,6 +333,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         prevPdf = pdf;
         prevDelta = false;
         prevNormal = ns;
+        medium = mediumAfter(medium, cosGeo < 0.0f, front, s.thinWalled, s.attenuation);
         ray.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng, hit.positionScale);
         ray.direction = wi;
         ++depth;

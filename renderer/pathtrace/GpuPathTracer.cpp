@@ -15,7 +15,7 @@ constexpr int kGroupSize = 64; // local_size_x of the per-pixel and per-ray kern
 constexpr int kFilterTable = 256;
 constexpr int kFilterInverse = 1024;
 constexpr GLuint kQueueHeaderWords = 8; // QUEUE_HEADER_WORDS in pathtrace_state.glsl
-constexpr int kPathStateBytes = 7 * 16; // PathState in pathtrace_state.glsl
+constexpr int kPathStateBytes = 9 * 16; // PathState in pathtrace_state.glsl
 
 /// The Blackman-Harris window's inverse CDF at evenly spaced values, built as CpuPathTracer
 /// builds its table, so camera rays land where the CPU backend puts them.

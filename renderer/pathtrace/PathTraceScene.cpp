@@ -240,6 +240,8 @@ void PathTraceScene::interpolate(std::uint32_t instance, std::uint32_t mesh, std
     // specularIor.rgb holds colour * factor; fresnel_mix wants the colour and the factor apart.
     s.specularColor = s.specularWeight > 0.0f ? glm::vec3(m.specularIor) / s.specularWeight : glm::vec3(1.0f);
     s.transmission = glm::clamp(m.transmission, 0.0f, 1.0f);
+    s.thinWalled = !(m.volume.w > 0.0f);
+    s.attenuation = s.thinWalled ? glm::vec3(0.0f) : glm::max(glm::vec3(m.volume), glm::vec3(0.0f));
     s.doubleSided = m.doubleSided != 0;
     s.unlit = m.unlit != 0;
 

@@ -33,6 +33,8 @@ struct PathTraceSurface
     glm::vec3 specularColor{1.0f};
     float specularWeight = 1.0f;
     float transmission = 0.0f;
+    bool thinWalled = true;          ///< no KHR_materials_volume (thickness 0): no medium behind it
+    glm::vec3 attenuation{0.0f};     ///< the volume's Beer-Lambert coefficient per world unit
     bool doubleSided = false;
     bool unlit = false;
 };

@@ -6,7 +6,8 @@
 
 namespace lucent {
 
-static_assert(sizeof(shared::GpuMaterial) == 272, "GpuMaterial must match std430 layout");
+static_assert(sizeof(shared::GpuMaterial) == 288, "GpuMaterial must match std430 layout");
+static_assert(offsetof(shared::GpuMaterial, volume) == 272);
 static_assert(offsetof(shared::GpuMaterial, metallic) == 32);
 static_assert(offsetof(shared::GpuMaterial, doubleSided) == 76);
 static_assert(offsetof(shared::GpuMaterial, uvSets) == 80);

@@ -8,10 +8,15 @@
 // sampled through the distribution of visible normals (Heitz 2018); refraction is Walter et al.
 // 2007's rough dielectric in radiance form. Single scattering only: rough metal loses the energy
 // of its inter-reflections between microfacets (test_path_tracer measures how much).
+// A thin-walled surface (KHR_materials_transmission without a volume) transmits through both of
+// its sides at once: the transmitted direction is the sampled reflection mirrored through the
+// surface plane, spread by the roughness but not bent by the index of refraction, with 1 - F of
+// the energy. An index-matched surface (eta 1) has no refraction half vector and uses the same lobe.
 //
 // Everything works in a local frame whose +z is the shading normal on the side of the outgoing
 // direction wo (towards the camera); wi points towards the light. eta is the index of refraction
-// on wi's side of a transmission over the one on wo's side (ior when entering, 1/ior when leaving).
+// on wi's side of a transmission over the one on wo's side (ior when entering, 1/ior when leaving;
+// ior from either side of a thin-walled surface, whose two interfaces both go from air to ior).
 #ifndef LUCENT_BSDF_H
 #define LUCENT_BSDF_H
 #include "Sampling.h"
@@ -27,6 +32,7 @@ struct BsdfInputs
     vec3 specularColor;   // KHR_materials_specular colour (white without the extension)
     float specularWeight; // KHR_materials_specular factor
     float transmission;   // KHR_materials_transmission factor
+    bool thinWalled;      // no KHR_materials_volume (or thickness 0): transmission does not refract
 };
 
 /// The narrowest lobe the float arithmetic handles well; glossier surfaces are clamped to it.
@@ -131,8 +137,22 @@ FN vec3 bsdfEval(BsdfInputs m, vec3 wo, vec3 wi, OUT(float) pdf)
         pdf = probs.x * d / (4.0f * wo.z * (1.0f + lambdaO)) + probs.y * wi.z * PT_INV_PI;
         return (1.0f - m.metallic) * dielectric + m.metallic * fMetal * spec;
     }
-    if (m.transmission <= 0.0f || m.metallic >= 1.0f || abs(m.eta - 1.0f) < 1e-4f)
+    if (m.transmission <= 0.0f || m.metallic >= 1.0f)
         return vec3(0.0f);
+    if (m.thinWalled || abs(m.eta - 1.0f) < 1e-4f) {
+        // The reflection lobe at wi mirrored back above the surface: same half vector, Fresnel
+        // and masking, so reflection and transmission share the energy by F and 1 - F.
+        vec3 wr = vec3(wi.x, wi.y, -wi.z);
+        vec3 h = normalize(wo + wr);
+        float oh = max(dot(wo, h), 0.0f);
+        float d = ggxD(h.z, a2);
+        float g2 = 1.0f / (1.0f + lambdaO + ggxLambda(wr.z, a2));
+        float spec = d * g2 / (4.0f * wo.z * wr.z);
+        vec3 fr = f0 + (vec3(1.0f) - f0) * schlickWeight(oh, m.eta);
+        float baseWeight = 1.0f - m.specularWeight * maxComponent(fr);
+        pdf = probs.z * d / (4.0f * wo.z * (1.0f + lambdaO));
+        return (1.0f - m.metallic) * m.transmission * baseWeight * m.baseColor * spec;
+    }
     // Generalised half vector of a refraction, turned to the +z side.
     vec3 h = normalize(wo + m.eta * wi);
     if (h.z < 0.0f)
@@ -173,6 +193,13 @@ FN vec3 bsdfSample(BsdfInputs m, vec3 wo, vec3 u, OUT(vec3) wi, OUT(float) pdf)
         wi = sampleCosineHemisphere(uv);
         if (wi.z <= 0.0f)
             return vec3(0.0f);
+    } else if (m.thinWalled || abs(m.eta - 1.0f) < 1e-4f) {
+        // A reflection, mirrored through the surface plane (see bsdfEval).
+        vec3 h = ggxSampleVisibleNormal(wo, m.alpha, uv);
+        wi = 2.0f * dot(wo, h) * h - wo;
+        if (wi.z <= 0.0f)
+            return vec3(0.0f);
+        wi.z = -wi.z;
     } else {
         vec3 h = ggxSampleVisibleNormal(wo, m.alpha, uv);
         float cosO = dot(wo, h);

@@ -21,7 +21,7 @@ SHARED_BEGIN
 #define TEXTURE_SLOT_EMISSIVE 4
 #define TEXTURE_SLOT_COUNT 5
 
-/// One material, 272 bytes. Texture fields are slots into the renderer's texture table, -1 = none.
+/// One material, 288 bytes. Texture fields are slots into the renderer's texture table, -1 = none.
 struct GpuMaterial
 {
     vec4 baseColorFactor;
@@ -45,6 +45,10 @@ struct GpuMaterial
     // KHR_texture_transform per slot: rows of the 2x3 affine map, uv' = (dot(r0.xyz, uv1), dot(r1.xyz, uv1))
     vec4 uvTransform[TEXTURE_SLOT_COUNT * 2];
     vec4 specularIor; // rgb = KHR_materials_specular colour * factor, a = KHR_materials_ior
+    // KHR_materials_volume: rgb = the medium's attenuation coefficient per unit of world length,
+    // -ln(attenuationColor) / attenuationDistance (0: no absorption); a = thicknessFactor, 0 for a
+    // thin-walled surface (no medium behind it, transmission does not refract).
+    vec4 volume;
 };
 
 /// One punctual light in world space, 64 bytes.

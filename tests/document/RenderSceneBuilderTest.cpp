@@ -15,6 +15,7 @@
 #include <QFileInfo>
 #include <QTest>
 
+#include <cmath>
 #include <cstring>
 
 using namespace lucent;
@@ -73,6 +74,30 @@ private slots:
         QVERIFY(sameBytes(rs.materials, full.materials));
         QVERIFY(sameBytes(rs.vertices, full.vertices));
         QVERIFY(sameBytes(rs.indices, full.indices));
+    }
+
+    /// KHR_materials_volume reaches the renderer as the Beer-Lambert coefficient
+    /// -ln(attenuationColor) / attenuationDistance and the thickness; thin-walled (thickness 0)
+    /// and infinite attenuationDistance carry no absorption.
+    void materialVolumeBecomesAttenuation()
+    {
+        Scene scene = makeDefaultScene();
+        QVERIFY(scene.materials.size() >= 4);
+        for (int i = 0; i < 3; ++i)
+            scene.materials[i].transmission = MaterialTransmission{1.0f, {}};
+        scene.materials[0].volume = MaterialVolume{0.5f, {}, 2.0f, glm::vec3(0.8f, 0.5f, 0.0f)};
+        scene.materials[1].volume = MaterialVolume{0.0f, {}, 2.0f, glm::vec3(0.5f)};
+        scene.materials[2].volume = MaterialVolume{1.0f, {}, 0.0f, glm::vec3(0.5f)};
+        const RenderScene rs = RenderSceneBuilder::build(scene);
+        const glm::vec4 thick = rs.materials[0].volume;
+        QCOMPARE(thick.w, 0.5f);
+        QVERIFY(std::abs(thick.x - -std::log(0.8f) / 2.0f) < 1e-6f);
+        QVERIFY(std::abs(thick.y - -std::log(0.5f) / 2.0f) < 1e-6f);
+        // A black attenuation colour absorbs everything within a short distance, but stays finite.
+        QVERIFY(std::isfinite(thick.z) && thick.z > 6.0f);
+        QCOMPARE(rs.materials[1].volume, glm::vec4(0.0f));
+        QCOMPARE(rs.materials[2].volume, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+        QCOMPARE(rs.materials[3].volume, glm::vec4(0.0f));
     }
 
     void skinningFollowsTheJoints()

@@ -5,6 +5,7 @@
 // llvmpipe in CI), at small resolutions.
 #include "PathTracerTestScenes.h"
 #include "ShaderRoot.h"
+#include "VolumeTestScenes.h"
 #include "bvh/SceneBvh.h"
 #include "context/EglContext.h"
 #include "document/RenderSceneBuilder.h"
@@ -373,6 +374,64 @@ private slots:
             sum += std::abs(v);
         }
         QVERIFY(sum > 0.0);
+    }
+
+    /// KHR_materials_volume on both backends: an absorbing glass sphere holding a smaller
+    /// absorbing one (nested media), a thin-walled glass sphere, and a rough index-matched
+    /// absorbing sphere with a Lambert ball and a point light inside (shadow rays through a
+    /// medium); then nested index-matched slabs, whose transmission is known exactly, on the GPU.
+    void volumesAgreeWithCpu()
+    {
+        RenderScene scene = emptyScene();
+        scene.materials.push_back(lambert(glm::vec3(0.7f, 0.6f, 0.5f)));
+        scene.materials.push_back(transmissive(1.5f, 0.2f, true, attenuationCoefficient({0.9f, 0.5f, 0.3f}, 1.0f)));
+        scene.materials.push_back(transmissive(1.33f, 0.0f, true, attenuationCoefficient({0.3f, 0.6f, 0.9f}, 0.5f)));
+        scene.materials.push_back(transmissive(1.5f, 0.3f, false));
+        scene.materials.push_back(transmissive(1.0f, 0.3f, true, attenuationCoefficient({0.6f, 0.8f, 0.5f}, 1.0f)));
+        scene.materials.push_back(lambert(glm::vec3(0.8f)));
+        addQuad(scene, {-4, 0, 4}, {4, 0, 4}, {4, 0, -4}, {-4, 0, -4}, 0);
+        addSphere(scene, {-1.2f, 1, 0}, 1.0f, 1, 24, 48);
+        addSphere(scene, {-1.2f, 1, 0}, 0.5f, 2, 16, 32);
+        addSphere(scene, {1.2f, 1, 0}, 1.0f, 3, 24, 48);
+        addSphere(scene, {0, 0.75f, 1.8f}, 0.7f, 4, 24, 48);
+        addSphere(scene, {0, 0.4f, 1.8f}, 0.25f, 5, 12, 24);
+        shared::GpuLight inside{};
+        inside.positionType = glm::vec4(0.2f, 0.95f, 1.9f, float(LIGHT_POINT));
+        inside.colorIntensity = glm::vec4(2, 2, 2, 0);
+        scene.lights.push_back(inside);
+        shared::GpuLight sun{};
+        sun.positionType = glm::vec4(0, 0, 0, float(LIGHT_DIRECTIONAL));
+        sun.directionRange = glm::vec4(-0.3f, -1.0f, -0.5f, 0.0f);
+        sun.colorIntensity = glm::vec4(1.5f, 1.4f, 1.2f, 0);
+        scene.lights.push_back(sun);
+        PathTraceSettings s = testSettings(13);
+        s.environment = glm::vec3(0.3f, 0.35f, 0.4f);
+        agree("Volumes", scene, lookAt({0, 2, 6}, {0, 0.8f, 0}, {0, 1, 0}, 0.8f), 32, 24, s, 16);
+
+        const glm::vec3 sigmaA = attenuationCoefficient({0.9f, 0.7f, 0.8f}, 1.0f);
+        const glm::vec3 sigmaB = attenuationCoefficient({0.5f, 0.9f, 0.6f}, 1.0f);
+        RenderScene slabs = emptyScene();
+        slabs.materials.push_back(transmissive(1.0f, 0.0f, true, sigmaA));
+        slabs.materials.push_back(transmissive(1.0f, 0.0f, true, sigmaB));
+        addSlab(slabs, 0.0f, -3.0f, 0);
+        addSlab(slabs, -1.0f, -2.0f, 1);
+        addBackdrop(slabs, 1.0f);
+        PathTraceSettings ss = testSettings(17);
+        ss.russianRouletteDepth = -1; // exact expectation: no roulette noise
+        SceneBvh bvh;
+        bvh.build(slabs);
+        const PathTraceScene pts(slabs, bvh, ss);
+        const Film film = renderGpu(pts, cameraAlongZ(1.0f), 16, 16, ss, 16);
+        checkFinite(film);
+        glm::dvec3 mean(0.0);
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 16; ++x)
+                mean += glm::dvec3(film.radiance(x, y)) / 256.0;
+        const glm::dvec3 expected = glm::exp(-2.0 * glm::dvec3(sigmaA) - glm::dvec3(sigmaB));
+        std::printf("GPU nested ior 1 slabs: (%.5f, %.5f, %.5f), expected (%.5f, %.5f, %.5f)\n", mean.x, mean.y, mean.z,
+                    expected.x, expected.y, expected.z);
+        for (int c = 0; c < 3; ++c)
+            QVERIFY2(std::abs(mean[c] - expected[c]) < 0.002 * expected[c], qPrintable(QString::number(mean[c])));
     }
 
     void deterministicForASeed()

@@ -33,7 +33,7 @@ using namespace lucent::pttest;
 namespace {
 
 shared::BsdfInputs inputs(glm::vec3 base, float metallic, float roughness, float transmission = 0.0f,
-                          float specularWeight = 1.0f)
+                          float specularWeight = 1.0f, bool thinWalled = false)
 {
     shared::BsdfInputs m;
     m.baseColor = base;
@@ -43,6 +43,7 @@ shared::BsdfInputs inputs(glm::vec3 base, float metallic, float roughness, float
     m.specularColor = glm::vec3(1.0f);
     m.specularWeight = specularWeight;
     m.transmission = transmission;
+    m.thinWalled = thinWalled;
     return m;
 }
 
@@ -148,15 +149,21 @@ private slots:
         QTest::addColumn<float>("transmission");
         QTest::addColumn<float>("mu");
         QTest::addColumn<float>("eta");
+        QTest::addColumn<bool>("thinWalled");
         for (float mu : {0.95f, 0.5f, 0.15f}) {
             QByteArray m = QByteArray::number(mu);
-            QTest::newRow("dielectric r0.5 mu" + m) << 0.0f << 0.5f << 0.0f << mu << 1.5f;
-            QTest::newRow("metal r0.3 mu" + m) << 1.0f << 0.3f << 0.0f << mu << 1.5f;
-            QTest::newRow("metal r1 mu" + m) << 1.0f << 1.0f << 0.0f << mu << 1.5f;
-            QTest::newRow("half metal r0.7 mu" + m) << 0.5f << 0.7f << 0.0f << mu << 1.5f;
-            QTest::newRow("glass r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu << 1.5f;
+            QTest::newRow("dielectric r0.5 mu" + m) << 0.0f << 0.5f << 0.0f << mu << 1.5f << false;
+            QTest::newRow("metal r0.3 mu" + m) << 1.0f << 0.3f << 0.0f << mu << 1.5f << false;
+            QTest::newRow("metal r1 mu" + m) << 1.0f << 1.0f << 0.0f << mu << 1.5f << false;
+            QTest::newRow("half metal r0.7 mu" + m) << 0.5f << 0.7f << 0.0f << mu << 1.5f << false;
+            QTest::newRow("glass r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu << 1.5f << false;
             // From inside the glass: beyond the critical angle everything reflects.
-            QTest::newRow("glass inside r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu << 1.0f / 1.5f;
+            QTest::newRow("glass inside r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu << 1.0f / 1.5f << false;
+            // Thin-walled: transmission mirrors the reflection lobe through the surface.
+            QTest::newRow("thin glass r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu << 1.5f << true;
+            QTest::newRow("thin half glass r0.5 mu" + m) << 0.0f << 0.5f << 0.5f << mu << 1.5f << true;
+            // Index-matched (ior 1) volume: the same lobe, since no refraction half vector exists.
+            QTest::newRow("index-matched r0.4 mu" + m) << 0.0f << 0.4f << 1.0f << mu << 1.0f << false;
         }
     }
 
@@ -169,7 +176,8 @@ private slots:
         QFETCH(float, transmission);
         QFETCH(float, mu);
         QFETCH(float, eta);
-        shared::BsdfInputs m = inputs(glm::vec3(0.9f, 0.6f, 0.3f), metallic, roughness, transmission);
+        QFETCH(bool, thinWalled);
+        shared::BsdfInputs m = inputs(glm::vec3(0.9f, 0.6f, 0.3f), metallic, roughness, transmission, 1.0f, thinWalled);
         m.eta = eta;
         glm::vec3 wo = directionFromCos(mu);
         double pdfIntegral = 0.0;
@@ -218,6 +226,61 @@ private slots:
             float dielectric = quadratureAlbedo(inputs(glm::vec3(1.0f), 0.0f, 0.5f), wo, nullptr).x;
             std::printf("dielectric (roughness 0.5) over white Lambert, mu %.1f: albedo %.4f\n", mu, dielectric);
             QVERIFY2(dielectric > 0.95f && dielectric <= (mu < 0.2f ? 1.12f : 1.015f), qPrintable(QString::number(dielectric)));
+        }
+    }
+
+    /// Thin-walled transmission is the reflection lobe mirrored through the surface: white thin
+    /// glass returns exactly what white metal of its roughness does (F reflected, 1 - F
+    /// transmitted); the same random numbers give the reflected direction and, mirrored through
+    /// the surface plane, the transmitted one; smooth, it passes light straight on (wi = -wo, no
+    /// refraction) with 1 - F0 = 0.96 of it at normal view for ior 1.5.
+    void thinWalledBsdf()
+    {
+        for (float roughness : {0.3f, 0.6f})
+            for (float mu : {1.0f, 0.5f, 0.2f}) {
+                glm::vec3 wo = directionFromCos(mu);
+                float thin = quadratureAlbedo(inputs(glm::vec3(1.0f), 0.0f, roughness, 1.0f, 1.0f, true), wo, nullptr).x;
+                float metal = quadratureAlbedo(inputs(glm::vec3(1.0f), 1.0f, roughness), wo, nullptr).x;
+                QVERIFY2(std::abs(thin - metal) < 2e-3f, qPrintable(QString("r %1 mu %2: thin %3, metal %4").arg(roughness).arg(mu).arg(thin).arg(metal)));
+            }
+        shared::Rng rng = shared::rngSeed(3u, 5u, 7u, 9u);
+        const shared::BsdfInputs rough = inputs(glm::vec3(1.0f), 0.0f, 0.5f, 1.0f, 1.0f, true);
+        for (int i = 0; i < 1000; ++i) {
+            const glm::vec3 wo = directionFromCos(0.1f + 0.9f * shared::rngNext(rng));
+            const glm::vec2 uv = shared::rngNext2(rng);
+            glm::vec3 reflected, transmitted;
+            float pdfR = 0.0f, pdfT = 0.0f;
+            shared::bsdfSample(rough, wo, glm::vec3(0.0f, uv.x, uv.y), reflected, pdfR); // lobe 0: reflection
+            shared::bsdfSample(rough, wo, glm::vec3(0.999999f, uv.x, uv.y), transmitted, pdfT); // the last: transmission
+            if (pdfR > 0.0f)
+                QVERIFY2(pdfT > 0.0f && glm::length(transmitted - glm::vec3(reflected.x, reflected.y, -reflected.z)) < 1e-5f,
+                         qPrintable(QString("sample %1").arg(i)));
+        }
+        const shared::BsdfInputs smooth = inputs(glm::vec3(1.0f), 0.0f, 0.0f, 1.0f, 1.0f, true);
+        for (float mu : {1.0f, 0.6f, 0.25f}) {
+            const glm::vec3 wo = directionFromCos(mu);
+            double through = 0.0;
+            int transmitted = 0, straight = 0;
+            const int n = 200000;
+            for (int i = 0; i < n; ++i) {
+                glm::vec3 wi;
+                float pdf = 0.0f;
+                glm::vec3 u(shared::rngNext(rng), shared::rngNext(rng), shared::rngNext(rng));
+                glm::vec3 w = shared::bsdfSample(smooth, wo, u, wi, pdf);
+                if (wi.z < 0.0f && pdf > 0.0f) {
+                    ++transmitted;
+                    through += w.x;
+                    // Within 0.05 rad of wo's own line (GGX's long tail leaves 0.4% outside even at
+                    // the narrowest width; refraction would bend it by 0.36 rad at mu 0.6, 0.62 at 0.25).
+                    straight += glm::dot(wi, -wo) > std::cos(0.05f);
+                }
+            }
+            std::printf("smooth thin-walled glass, mu %.2f: %.2f%% of the transmitted samples within 0.05 rad of -wo\n", mu,
+                        100.0 * straight / transmitted);
+            QVERIFY(transmitted > n / 2);
+            QVERIFY2(straight > 0.99 * transmitted, qPrintable(QString::number(double(straight) / transmitted)));
+            if (mu == 1.0f)
+                QVERIFY2(std::abs(through / n - 0.96) < 2e-3, qPrintable(QString::number(through / n)));
         }
     }
 
@@ -315,6 +378,7 @@ private slots:
         RenderScene scene = emptyScene();
         shared::GpuMaterial glass = plainMaterial(glm::vec3(1.0f), 0.0f, 0.1f);
         glass.transmission = 1.0f;
+        glass.volume = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f); // a clear volume: refraction, no absorption
         scene.materials.push_back(glass);
         addSphere(scene, glm::vec3(0.0f), 1.0f, 0);
         PathTraceSettings s = testSettings();
