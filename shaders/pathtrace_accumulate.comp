@@ -12,7 +12,8 @@ void main()
     if (pixel >= uint(pixelCount))
         return;
     PathState s = paths[pixel];
-    film[3u * pixel] += vec4(max(s.radiance.rgb, vec3(0.0)), 0.0);
-    film[3u * pixel + 1u] += s.albedo;
-    film[3u * pixel + 2u] += vec4(s.normal.xyz, 0.0);
+    film[FILM_VEC4S * pixel] += vec4(max(s.radiance.rgb, vec3(0.0)), 0.0);
+    film[FILM_VEC4S * pixel + 1u] += s.albedo;
+    film[FILM_VEC4S * pixel + 2u] += vec4(s.normal.xyz, 0.0);
+    film[FILM_VEC4S * pixel + 3u] += vec4(max(s.emission.rgb, vec3(0.0)), 0.0);
 }

@@ -68,8 +68,8 @@ void main()
         // The heat AOV (GpuPathTracer runs this variant for the first bounce only): the camera
         // ray's closest-hit queries, through transparent surfaces too, summed in the film's w.
         if (depth == 0) {
-            film[3u * pixel].w += float(sceneNodesEntered);
-            film[3u * pixel + 2u].w += float(sceneTrianglesTested);
+            film[FILM_VEC4S * pixel].w += float(sceneNodesEntered);
+            film[FILM_VEC4S * pixel + 2u].w += float(sceneTrianglesTested);
         }
 #endif
         if (hit.entry == BVH_NO_HIT) {
@@ -103,9 +103,13 @@ void main()
             if (!prevDelta)
                 w = powerHeuristic(prevPdf, emissivePdf(material, hit.t, dot(wo, ng)));
             contribute(L, throughput * s.emission * w, depth >= 2);
+            if (depth == 0 && finite3(throughput * s.emission))
+                st.emission.rgb += throughput * s.emission;
         }
         if (s.unlit) {
             contribute(L, throughput * s.baseColor, depth >= 2);
+            if (depth == 0)
+                st.emission.rgb += throughput * s.baseColor;
             break;
         }
         if (depth > maxBounces)

@@ -61,6 +61,7 @@ void main()
     s.prevNormal = vec4(0.0);
     s.radiance = vec4(0.0);
     s.albedo = vec4(0.0);
+    s.emission = vec4(0.0);
     s.normal = vec4(0.0);
     s.medium = vec4(0.0);
     s.outerMedium = vec4(0.0);

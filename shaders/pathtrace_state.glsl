@@ -14,12 +14,15 @@ struct PathState
     vec4 normal;     // first hit's shading normal
     vec4 medium;     // rgb: the attenuation coefficient where the ray travels (shared/Medium.h)
     vec4 outerMedium; // rgb: the one it returns to on leaving that medium
+    vec4 emission;   // rgb: the directly seen emission within this pass's radiance
 };
 layout(std430, binding = 12) buffer Paths { PathState paths[]; };
 // Two headers (dispatch x, y, z, count) for the two ray queues, then the queues (pixel indices).
 layout(std430, binding = 13) buffer Queues { uint queues[]; };
-// Per pixel: the sums of radiance (w: heat nodes), albedo (w: depth) and normal (w: heat
-// triangles) over the passes; the heat is added by the first bounce's counting variant.
+// Per pixel (FILM_VEC4S entries): the sums of radiance (w: heat nodes), albedo (w: depth),
+// normal (w: heat triangles) and directly seen emission over the passes; the heat is added by
+// the first bounce's counting variant.
+#define FILM_VEC4S 4u
 layout(std430, binding = 14) buffer FilmSums { vec4 film[]; };
 // The Blackman-Harris inverse CDF (filterTableSize + 1 offsets in pixels).
 layout(std430, binding = 15) readonly buffer FilterTable { float filterInverse[]; };

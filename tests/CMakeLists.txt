@@ -58,6 +58,9 @@ lucent_test(test_scene_collider renderer/SceneColliderTest.cpp)
 target_link_libraries(test_scene_collider PRIVATE lucent_renderer)
 lucent_test(test_denoiser renderer/DenoiserTest.cpp renderer/DenoiserTestImages.cpp)
 target_link_libraries(test_denoiser PRIVATE lucent_renderer)
+# Error against a converged reference before and after denoising, on the Cornell box.
+lucent_test(test_denoise_accuracy renderer/DenoiseAccuracyTest.cpp)
+target_link_libraries(test_denoise_accuracy PRIVATE lucent_renderer)
 lucent_test(test_oidn_denoiser renderer/OidnDenoiserTest.cpp renderer/FakeOidnTool.cpp renderer/DenoiserTestImages.cpp)
 target_link_libraries(test_oidn_denoiser PRIVATE lucent_renderer)
 # Stand-ins for libOpenImageDenoise (OIDN 1 and OIDN 2 names) so the dlopen route runs without OIDN.

@@ -1,5 +1,8 @@
 #include "Denoiser.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <exception>
 
 namespace lucent {
@@ -21,6 +24,24 @@ std::string Denoiser::description() const
     if (m_oidn)
         return std::string(kEdgeAvoiding) + " (" + m_oidn->description() + ")";
     return kEdgeAvoiding;
+}
+
+DenoiseResult Denoiser::denoise(const DenoiseImage& colour, const DenoiseImage& albedo, const DenoiseImage& normal,
+                                const DenoiseImage& emission)
+{
+    if (emission.empty() || !emission.consistent() || !emission.sameSize(colour) || !colour.consistent())
+        return denoise(colour, albedo, normal);
+    // Only finite, non-negative emission is moved: whatever else the colour holds is the
+    // filter's to sanitise as usual.
+    auto usable = [](float e) { return std::isfinite(e) && e > 0.0f ? e : 0.0f; };
+    DenoiseImage rest = colour;
+    for (std::size_t i = 0; i < rest.rgb.size(); ++i)
+        rest.rgb[i] = std::max(rest.rgb[i] - usable(emission.rgb[i]), 0.0f);
+    DenoiseResult result = denoise(rest, albedo, normal);
+    if (result.image.sameSize(colour) && result.image.rgb.size() == emission.rgb.size())
+        for (std::size_t i = 0; i < result.image.rgb.size(); ++i)
+            result.image.rgb[i] += usable(emission.rgb[i]);
+    return result;
 }
 
 DenoiseResult Denoiser::denoise(const DenoiseImage& colourIn, const DenoiseImage& albedoIn, const DenoiseImage& normalIn)

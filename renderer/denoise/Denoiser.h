@@ -45,6 +45,12 @@ public:
     /// Never throws for bad input: guides of the wrong size are dropped (with a message), NaN/inf
     /// colour is sanitised, and an OIDN failure falls back to the edge-avoiding filter.
     DenoiseResult denoise(const DenoiseImage& colour, const DenoiseImage& albedo, const DenoiseImage& normal);
+    /// The same, with the directly seen emission within `colour` (Film::emissionImage) taken out
+    /// before filtering and added back after: it has no sampling noise, and filtered with the rest
+    /// a light would bleed into the surface beside it (the Cornell box's ceiling light, same
+    /// albedo and normal as the ceiling, did). An empty or mis-sized `emission` is ignored.
+    DenoiseResult denoise(const DenoiseImage& colour, const DenoiseImage& albedo, const DenoiseImage& normal,
+                          const DenoiseImage& emission);
 
 private:
     DenoiserSettings m_settings;

@@ -92,6 +92,7 @@ bool CpuPathTracer::renderPass()
             const PixelSample& s = pass_[std::size_t(y) * film_.width() + x];
             film_.add(x, y, s.radiance, s.albedo, s.normal, s.depth);
             film_.addHeat(x, y, float(s.heat.nodes), float(s.heat.triangles));
+            film_.addEmission(x, y, s.emission);
         }
     film_.finishPass();
     for (std::uint64_t r : rays)
@@ -241,10 +242,14 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             if (!prevDelta)
                 w = powerHeuristic(prevPdf, scene_.emissivePdf(hit.material, hit.t, glm::dot(wo, ng)));
             contribute(throughput * s.emission * w, depth >= 2);
+            if (depth == 0 && finite(throughput * s.emission))
+                out.emission += throughput * s.emission;
         }
         if (s.unlit) {
             // KHR_materials_unlit: the base colour is what the surface shows, whatever lights it.
             contribute(throughput * s.baseColor, depth >= 2);
+            if (depth == 0)
+                out.emission += throughput * s.baseColor;
             break;
         }
         if (depth > settings_.maxBounces)

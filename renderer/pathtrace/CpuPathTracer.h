@@ -37,6 +37,7 @@ private:
     struct PixelSample
     {
         glm::vec3 radiance{0.0f}, albedo{0.0f}, normal{0.0f};
+        glm::vec3 emission{0.0f}; ///< the part of radiance that is directly seen emission
         float depth = 0.0f;
         BvhTraversalStats heat; ///< with settings.traversalHeat: the camera ray's closest-hit queries
     };

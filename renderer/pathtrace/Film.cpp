@@ -20,6 +20,7 @@ void Film::clear()
     radiance_.assign(n, glm::vec3(0.0f));
     albedo_.assign(n, glm::vec3(0.0f));
     normal_.assign(n, glm::vec3(0.0f));
+    emission_.assign(n, glm::vec3(0.0f));
     depth_.assign(n, 0.0f);
     if (!heat_.empty())
         heat_.assign(n, glm::vec2(0.0f));
@@ -51,6 +52,8 @@ std::vector<float> Film::mean(const std::vector<glm::vec3>& sums, bool normalise
 
 std::vector<float> Film::radianceImage() const { return mean(radiance_, false); }
 std::vector<float> Film::albedoImage() const { return mean(albedo_, false); }
+
+std::vector<float> Film::emissionImage() const { return mean(emission_, false); }
 std::vector<float> Film::normalImage() const { return mean(normal_, true); }
 
 std::vector<float> Film::depthImage() const

@@ -2,6 +2,9 @@
 // Progressive accumulation of a path-traced image: the linear radiance sum per pixel and the
 // auxiliary images a denoiser wants (first-hit albedo, shading normal, camera distance), all
 // plain float RGB (depth: one float), rows top-down. Every pixel has the same sample count.
+// The emission seen directly (the camera ray's first hit, or unlit surfaces) is also kept on
+// its own: it carries no sampling noise, and a denoiser filters the rest and adds it back, so
+// a bright light is never smeared into the surface beside it.
 // Optionally the traversal heat: per pixel, the BVH nodes the camera ray's closest-hit queries
 // entered and the triangles they tested (SceneBvh's counting traversal, or the GPU's).
 
@@ -31,6 +34,8 @@ public:
         normal_[i] += normal;
         depth_[i] += depth;
     }
+    /// The part of this pass's radiance sample at (x, y) that is directly seen emission.
+    void addEmission(int x, int y, const glm::vec3& emission) { emission_[std::size_t(y) * width_ + x] += emission; }
     /// The heat of pixel (x, y)'s sample in this pass; a film without heat ignores it.
     void addHeat(int x, int y, float nodes, float triangles)
     {
@@ -46,6 +51,7 @@ public:
     std::vector<float> albedoImage() const;
     std::vector<float> normalImage() const; ///< world space, unit where a surface was hit, else 0
     std::vector<float> depthImage() const;  ///< distance along the camera ray; 0 where nothing was hit
+    std::vector<float> emissionImage() const; ///< the directly seen emission within radianceImage()
     /// Means over the samples: nodes entered, triangles tested (two floats per pixel); empty
     /// without heat.
     std::vector<float> heatImage() const;
@@ -55,7 +61,7 @@ private:
 
     int width_, height_;
     int samples_ = 0;
-    std::vector<glm::vec3> radiance_, albedo_, normal_;
+    std::vector<glm::vec3> radiance_, albedo_, normal_, emission_;
     std::vector<float> depth_;
     std::vector<glm::vec2> heat_; ///< empty when the film keeps no heat
 };

@@ -15,7 +15,8 @@ constexpr int kGroupSize = 64; // local_size_x of the per-pixel and per-ray kern
 constexpr int kFilterTable = 256;
 constexpr int kFilterInverse = 1024;
 constexpr GLuint kQueueHeaderWords = 8; // QUEUE_HEADER_WORDS in pathtrace_state.glsl
-constexpr int kPathStateBytes = 9 * 16; // PathState in pathtrace_state.glsl
+constexpr int kPathStateBytes = 10 * 16; // PathState in pathtrace_state.glsl
+constexpr std::size_t kFilmVec4s = 4;    // FILM_VEC4S in pathtrace_state.glsl
 
 /// The Blackman-Harris window's inverse CDF at evenly spaced values, built as CpuPathTracer
 /// builds its table, so camera rays land where the CPU backend puts them.
@@ -172,7 +173,7 @@ void GpuPathTracer::uploadScene(const PathTraceScene& pts)
 void GpuPathTracer::restart()
 {
     m_samples = 0;
-    m_film.upload(std::vector<glm::vec4>(std::size_t(m_width) * m_height * 3, glm::vec4(0.0f)));
+    m_film.upload(std::vector<glm::vec4>(std::size_t(m_width) * m_height * kFilmVec4s, glm::vec4(0.0f)));
 }
 
 void GpuPathTracer::bindAll() const
@@ -272,13 +273,14 @@ Film GpuPathTracer::film() const
 {
     Film f(m_width, m_height, m_settings.traversalHeat);
     const std::size_t pixels = std::size_t(m_width) * m_height;
-    std::vector<glm::vec4> sums(pixels * 3);
+    std::vector<glm::vec4> sums(pixels * kFilmVec4s);
     glGetNamedBufferSubData(m_film.id(), 0, GLsizeiptr(sums.size() * sizeof(glm::vec4)), sums.data());
     for (int y = 0; y < m_height; ++y)
         for (int x = 0; x < m_width; ++x) {
-            const std::size_t i = (std::size_t(y) * m_width + x) * 3;
+            const std::size_t i = (std::size_t(y) * m_width + x) * kFilmVec4s;
             f.add(x, y, glm::vec3(sums[i]), glm::vec3(sums[i + 1]), glm::vec3(sums[i + 2]), sums[i + 1].w);
             f.addHeat(x, y, sums[i].w, sums[i + 2].w);
+            f.addEmission(x, y, glm::vec3(sums[i + 3]));
         }
     // Film keeps sums and divides by its pass count: the sums above hold m_samples passes.
     for (int s = 0; s < m_samples; ++s)
