@@ -29,6 +29,7 @@ struct HeadlessRenderRequest
     float environmentStrength = 1.0f; ///< pt: multiplies the environment (colour, image or sky)
     float environmentRotation = 0.0f; ///< pt: degrees about +Y (a Blender Mapping node's Z rotation)
     bool heat = false; ///< pt: the traversal heat AOV into the EXR (heat.nodes, heat.triangles)
+    bool denoise = false; ///< pt: write the denoised image (OIDN if found, else the built-in filter)
 };
 
 /// Returns an empty string on success, else the error.

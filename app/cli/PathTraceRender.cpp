@@ -5,6 +5,7 @@
 #include "context/EglContext.h"
 #include "document/AnimationEvaluator.h"
 #include "document/RenderSceneBuilder.h"
+#include "denoise/Denoiser.h"
 #include "pathtrace/CpuPathTracer.h"
 #include "pathtrace/EnvironmentMap.h"
 #include "pathtrace/FilmFile.h"
@@ -43,11 +44,30 @@ void runPasses(Tracer& tracer, const HeadlessRenderRequest& req, double bvhSecon
     else
         std::printf("path traced %d spp on the GPU in %.2f s (BVH %.2f s): %.3g samples/s\n", film.samples(), s,
                     bvhSeconds, pixelSamples / s);
+    std::vector<float> denoised;
+    if (req.denoise) {
+        auto image = [&](std::vector<float> rgb) {
+            DenoiseImage d;
+            d.width = film.width();
+            d.height = film.height();
+            d.rgb = std::move(rgb);
+            return d;
+        };
+        auto t2 = std::chrono::steady_clock::now();
+        Denoiser denoiser;
+        DenoiseResult r = denoiser.denoise(image(film.radianceImage()), image(film.albedoImage()), image(film.normalImage()),
+                                           image(film.emissionImage()));
+        denoised = std::move(r.image.rgb);
+        std::printf("denoised (%s) in %.2f s%s%s\n", r.method.c_str(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count(), r.message.empty() ? "" : ": ",
+                    r.message.c_str());
+    }
+    const std::vector<float>* beauty = req.denoise ? &denoised : nullptr;
     std::string ext = std::filesystem::path(req.output).extension().string();
     if (ext == ".exr" || ext == ".EXR")
-        writeFilmExr(req.output, film);
+        writeFilmExr(req.output, film, true, beauty);
     else
-        writeFilmDisplay(req.output, film);
+        writeFilmDisplay(req.output, film, 1.0f, beauty);
 }
 
 } // namespace

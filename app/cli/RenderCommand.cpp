@@ -133,6 +133,8 @@ int runRenderCommand(const std::vector<std::string>& args)
             (strength ? req.environmentStrength : req.environmentRotation) = f;
         } else if (a == "--heat") {
             req.heat = true;
+        } else if (a == "--denoise") {
+            req.denoise = true;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "lucent render: unknown option %s\n", a.c_str());
             return 2;

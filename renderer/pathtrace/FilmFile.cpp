@@ -37,10 +37,19 @@ void writeTopDown(const std::string& path, int width, int height, int channels, 
 
 } // namespace
 
-void writeFilmExr(const std::string& path, const Film& film, bool withAovs)
+/// The image to write: `beauty` when it is given and has the film's size, else the radiance.
+std::vector<float> beautyOf(const Film& film, const std::vector<float>* beauty)
 {
     const std::size_t n = std::size_t(film.width()) * film.height();
-    std::vector<float> rgb = film.radianceImage();
+    if (beauty && beauty->size() != n * 3)
+        throw std::invalid_argument("the image to write does not match the film's size");
+    return beauty ? *beauty : film.radianceImage();
+}
+
+void writeFilmExr(const std::string& path, const Film& film, bool withAovs, const std::vector<float>* beauty)
+{
+    const std::size_t n = std::size_t(film.width()) * film.height();
+    std::vector<float> rgb = beautyOf(film, beauty);
     if (!withAovs) {
         writeTopDown(path, film.width(), film.height(), 3, OIIO::TypeDesc::FLOAT, rgb.data(), {"R", "G", "B"});
         return;
@@ -51,6 +60,12 @@ void writeFilmExr(const std::string& path, const Film& film, bool withAovs)
                                       "albedo.B", "normal.X", "normal.Y", "normal.Z", "depth.Z"};
     if (film.hasHeat())
         names.insert(names.end(), {"heat.nodes", "heat.triangles"});
+    const std::size_t noisyAt = names.size();
+    std::vector<float> noisy;
+    if (beauty) {
+        noisy = film.radianceImage();
+        names.insert(names.end(), {"noisy.R", "noisy.G", "noisy.B"});
+    }
     const std::size_t channels = names.size();
     std::vector<float> all(n * channels);
     for (std::size_t i = 0; i < n; ++i) {
@@ -65,13 +80,15 @@ void writeFilmExr(const std::string& path, const Film& film, bool withAovs)
             p[10] = heat[i * 2];
             p[11] = heat[i * 2 + 1];
         }
+        for (std::size_t c = 0; c < 3 && beauty; ++c)
+            p[noisyAt + c] = noisy[i * 3 + c];
     }
     writeTopDown(path, film.width(), film.height(), int(channels), OIIO::TypeDesc::FLOAT, all.data(), names);
 }
 
-std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure)
+std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure, const std::vector<float>* beauty)
 {
-    std::vector<float> rgb = film.radianceImage();
+    std::vector<float> rgb = beautyOf(film, beauty);
     const std::size_t n = std::size_t(film.width()) * film.height();
     std::vector<std::uint8_t> out(n * 4, 255);
     for (std::size_t i = 0; i < n; ++i)
@@ -82,9 +99,9 @@ std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure)
     return out;
 }
 
-void writeFilmDisplay(const std::string& path, const Film& film, float exposure)
+void writeFilmDisplay(const std::string& path, const Film& film, float exposure, const std::vector<float>* beauty)
 {
-    std::vector<std::uint8_t> rgba = tonemapFilm(film, exposure);
+    std::vector<std::uint8_t> rgba = tonemapFilm(film, exposure, beauty);
     writeTopDown(path, film.width(), film.height(), 4, OIIO::TypeDesc::UINT8, rgba.data(), {});
 }
 

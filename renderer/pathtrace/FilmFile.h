@@ -12,10 +12,14 @@
 
 namespace lucent {
 
-/// Throws std::runtime_error when the file cannot be written.
-void writeFilmExr(const std::string& path, const Film& film, bool withAovs = true);
-void writeFilmDisplay(const std::string& path, const Film& film, float exposure = 1.0f);
+/// Throws std::runtime_error when the file cannot be written. `beauty` (interleaved RGB, the
+/// film's size), when given, is written as the image instead of the film's radiance (a denoised
+/// image); the EXR then keeps the film's own radiance as noisy.R/G/B.
+void writeFilmExr(const std::string& path, const Film& film, bool withAovs = true,
+                  const std::vector<float>* beauty = nullptr);
+void writeFilmDisplay(const std::string& path, const Film& film, float exposure = 1.0f,
+                      const std::vector<float>* beauty = nullptr);
 /// The display transform of shaders/tonemap.frag: RGBA8, rows top-down.
-std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure = 1.0f);
+std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure = 1.0f, const std::vector<float>* beauty = nullptr);
 
 } // namespace lucent

@@ -794,6 +794,35 @@ private slots:
         auto pin = OIIO::ImageInput::open(png.toStdString());
         QVERIFY(pin);
         QCOMPARE(pin->spec().height, 16);
+
+        // --denoise: the image is the denoised one (smoother: less pixel-to-pixel variation), the
+        // noisy one stays in the EXR as noisy.R/G/B.
+        const QString denoised = dir.filePath("denoised.exr");
+        QProcess dp;
+        dp.start(QStringLiteral(LUCENT_BINARY), {"render", "--method", "pt", "--spp", "2", "--width", "48", "--height", "32",
+                                                  "--denoise", "-o", denoised});
+        QVERIFY(dp.waitForFinished(120000));
+        QVERIFY2(dp.exitCode() == 0, dp.readAllStandardError().constData());
+        QVERIFY(dp.readAllStandardOutput().contains("denoised ("));
+        auto din = OIIO::ImageInput::open(denoised.toStdString());
+        QVERIFY(din);
+        const OIIO::ImageSpec& ds = din->spec();
+        const int noisyR = ds.channelindex("noisy.R");
+        QVERIFY(noisyR >= 0);
+        std::vector<float> dpx(std::size_t(ds.width) * ds.height * ds.nchannels);
+        QVERIFY(din->read_image(0, 0, 0, ds.nchannels, OIIO::TypeDesc::FLOAT, dpx.data()));
+        auto roughness = [&](int channel) {
+            double r = 0.0;
+            for (int y = 0; y < ds.height; ++y)
+                for (int x = 1; x < ds.width; ++x) {
+                    const std::size_t i = (std::size_t(y) * ds.width + x) * ds.nchannels + channel;
+                    r += std::abs(dpx[i] - dpx[i - ds.nchannels]);
+                }
+            return r;
+        };
+        std::printf("--denoise: neighbour differences %.3f (noisy %.3f)\n", roughness(0), roughness(noisyR));
+        QVERIFY(roughness(0) < 0.8 * roughness(noisyR));
+
         QProcess bad;
         bad.start(QStringLiteral(LUCENT_BINARY), {"render", "--method", "pt", "--backend", "quantum", "-o", png});
         QVERIFY(bad.waitForFinished(60000));
