@@ -36,3 +36,5 @@ target_link_libraries(lucent_renderer PUBLIC lucent_glad glm::glm OpenGL::EGL Op
 set_target_properties(lucent_renderer PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The path tracer's HDR environment: equirectangular, importance sampled (arithmetic shared with GLSL).
 target_sources(lucent_renderer PRIVATE pathtrace/EnvironmentMap.cpp)
+# Whether a context can run the GPU path tracer (the dock's backend choice).
+target_sources(lucent_renderer PRIVATE pathtrace/GpuPathTraceSupport.cpp)

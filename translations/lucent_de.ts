@@ -650,18 +650,18 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::PathTraceDock</name>
     <message>
-        <location filename="../widgets/PathTraceDock.cpp" line="+48"/>
+        <location filename="../widgets/PathTraceDock.cpp" line="+64"/>
         <source>Path Tracing</source>
         <translation>Pfadverfolgung</translation>
     </message>
     <message>
         <location line="+12"/>
-        <location line="+87"/>
+        <location line="+121"/>
         <source>Pause</source>
         <translation>Anhalten</translation>
     </message>
     <message>
-        <location line="-86"/>
+        <location line="-120"/>
         <source>Pause or resume tracing</source>
         <translation>Verfolgung anhalten oder fortsetzen</translation>
     </message>
@@ -716,7 +716,29 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Tiefe</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
+        <source>Traversal heat</source>
+        <translation>Traversierungswärme</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>BVH nodes each camera ray enters, averaged over its samples (choosing this restarts a trace that did not count them)</source>
+        <translation>BVH-Knoten, die jeder Kamerastrahl betritt, gemittelt über seine Samples (die Auswahl startet eine Verfolgung neu, die sie nicht gezählt hat)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+301"/>
+        <source>CPU</source>
+        <translation>CPU</translation>
+    </message>
+    <message>
+        <location line="-301"/>
+        <location line="+301"/>
+        <source>GPU</source>
+        <translation>GPU</translation>
+    </message>
+    <message>
+        <location line="-299"/>
         <source>Denoise</source>
         <translation>Entrauschen</translation>
     </message>
@@ -726,7 +748,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Speichern...</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+61"/>
         <source>Save Path-Traced Image</source>
         <translation>Pfadverfolgtes Bild speichern</translation>
     </message>
@@ -741,17 +763,53 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+77"/>
+        <location line="+104"/>
+        <source>Checking for a GPU...</source>
+        <translation>Die GPU wird geprüft...</translation>
+    </message>
+    <message>
+        <location line="-101"/>
+        <source>Trace on the GPU (OpenGL 4.5 compute): %1</source>
+        <translation>Auf der GPU verfolgen (OpenGL-4.5-Compute): %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The GPU cannot trace: %1</source>
+        <translation>Die GPU kann nicht verfolgen: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Trace on the CPU, on all cores</source>
+        <translation>Auf der CPU verfolgen, auf allen Kernen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Where the path tracer runs</source>
+        <translation>Wo die Pfadverfolgung rechnet</translation>
+    </message>
+    <message>
+        <location line="+29"/>
         <source>Path tracing failed: %1</source>
         <translation>Die Pfadverfolgung ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+111"/>
+        <source>%1: %2 spp, %3 spp/s, %4 s</source>
+        <translation>%1: %2 spp, %3 spp/s, %4 s</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>, %1 Mrays/s</source>
+        <translation>, %1 MStrahlen/s</translation>
+    </message>
+    <message>
+        <location line="-211"/>
         <source>Resume</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+175"/>
         <source>Preparing the scene...</source>
         <translation>Die Szene wird vorbereitet...</translation>
     </message>
@@ -766,12 +824,11 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Angehalten</translation>
     </message>
     <message>
-        <location line="+1"/>
         <source>%1 spp, %2 spp/s, %3 s, %4 Mrays/s</source>
-        <translation>%1 spp, %2 spp/s, %3 s, %4 MStrahlen/s</translation>
+        <translation type="vanished">%1 spp, %2 spp/s, %3 s, %4 MStrahlen/s</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source> (done)</source>
         <translation> (fertig)</translation>
     </message>
@@ -786,7 +843,22 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>; entrauscht mit %1</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+8"/>
+        <source>; heat: mean %1 nodes, %2 triangles per camera ray, ramp to %3 nodes</source>
+        <translation>; Wärme: im Mittel %1 Knoten, %2 Dreiecke je Kamerastrahl, Skala bis %3 Knoten</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Counting the traversal heat...</source>
+        <translation>Die Traversierungswärme wird gezählt...</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>%1 nodes</source>
+        <translation>%1 Knoten</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Nothing traced yet.</source>
         <translation>Noch nichts verfolgt.</translation>
     </message>

@@ -16,8 +16,12 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMetaObject>
+#include <QPainter>
+#include <QPixmap>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
+#include <QStandardItemModel>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -34,6 +38,18 @@ bool sameCamera(const RenderCamera& a, const RenderCamera& b)
             if (std::abs(a.view[c][r] - b.view[c][r]) > 1e-6f * (1.0f + std::abs(a.view[c][r])))
                 return false;
     return a.yfov == b.yfov && a.orthographic == b.orthographic && a.ymag == b.ymag && a.znear == b.znear;
+}
+
+constexpr const char* kBackendKey = "pathTrace/backend";
+constexpr int kGpuIndex = 1; // in the backend selector
+
+/// The heat ramp as a strip for the legend.
+QPixmap heatRamp(int width, int height)
+{
+    QImage strip(width, 1, QImage::Format_RGB32);
+    for (int x = 0; x < width; ++x)
+        strip.setPixel(x, 0, pathTraceHeatColour(float(x) / float(std::max(width - 1, 1))));
+    return QPixmap::fromImage(strip.scaled(width, height));
 }
 
 DenoiseImage toDenoiseImage(const std::vector<float>& rgb, int w, int h)
@@ -76,21 +92,45 @@ PathTraceDock::PathTraceDock(Viewport* viewport, Document* document, QWidget* pa
     m_timeLimit->setSuffix(tr(" s"));
     m_viewBox = new QComboBox(body);
     m_viewBox->setObjectName(QStringLiteral("pathTraceView"));
-    m_viewBox->addItems({tr("Beauty"), tr("Albedo"), tr("Normal"), tr("Depth")});
+    m_viewBox->addItems({tr("Beauty"), tr("Albedo"), tr("Normal"), tr("Depth"), tr("Traversal heat")});
+    m_viewBox->setItemData(int(PathTraceLayer::Heat),
+                           tr("BVH nodes each camera ray enters, averaged over its samples (choosing this "
+                              "restarts a trace that did not count them)"),
+                           Qt::ToolTipRole);
+    m_backendBox = new QComboBox(body);
+    m_backendBox->setObjectName(QStringLiteral("pathTraceBackend"));
+    m_backendBox->addItems({tr("CPU"), tr("GPU")});
+    m_wantGpu = QSettings().value(QLatin1String(kBackendKey)).toString() == QLatin1String("gpu");
     m_denoise = new QCheckBox(tr("Denoise"), body);
     m_denoise->setObjectName(QStringLiteral("pathTraceDenoise"));
     m_save = new QPushButton(tr("Save..."), body);
     m_save->setObjectName(QStringLiteral("pathTraceSave"));
-    for (QWidget* w : std::initializer_list<QWidget*>{m_run, m_restart, m_target, m_timeLimit, m_viewBox, m_denoise, m_save})
+    for (QWidget* w : std::initializer_list<QWidget*>{m_run, m_restart, m_target, m_timeLimit, m_backendBox, m_viewBox,
+                                                      m_denoise, m_save})
         controls->addWidget(w);
     controls->addStretch(1);
     layout->addLayout(controls);
     m_image = new PathTraceImageView(body);
     layout->addWidget(m_image, 1);
+    auto* bottom = new QHBoxLayout;
     m_status = new QLabel(body);
     m_status->setObjectName(QStringLiteral("pathTraceStatus"));
-    layout->addWidget(m_status);
+    bottom->addWidget(m_status, 1);
+    m_legend = new QWidget(body);
+    m_legend->setObjectName(QStringLiteral("pathTraceHeatLegend"));
+    auto* legendLayout = new QHBoxLayout(m_legend);
+    legendLayout->setContentsMargins(0, 0, 0, 0);
+    legendLayout->addWidget(new QLabel(QStringLiteral("0"), m_legend));
+    auto* ramp = new QLabel(m_legend);
+    ramp->setPixmap(heatRamp(120, 12));
+    legendLayout->addWidget(ramp);
+    m_legendMax = new QLabel(m_legend);
+    legendLayout->addWidget(m_legendMax);
+    m_legend->hide();
+    bottom->addWidget(m_legend);
+    layout->addLayout(bottom);
     setWidget(body);
+    updateBackendChoice();
 
     m_session.setTargetSamples(m_target->value());
     m_restartTimer.setSingleShot(true);
@@ -103,11 +143,22 @@ PathTraceDock::PathTraceDock(Viewport* viewport, Document* document, QWidget* pa
     connect(m_restart, &QPushButton::clicked, this, &PathTraceDock::restart);
     connect(m_target, &QSpinBox::valueChanged, this, [this](int v) {
         m_session.setTargetSamples(v);
-        if (m_finished && (v == 0 || v > m_frame.samples)) // asked for more: carry on
-            m_session.setPaused(!isRunning());
+        if (m_finished && (v == 0 || v > m_frame.samples)) { // asked for more: carry on
+            m_finished = false;
+            m_session.setPaused(!isRunning() || !isVisible());
+        }
     });
     connect(m_timeLimit, &QDoubleSpinBox::valueChanged, this, [this](double v) { m_session.setTimeLimit(v); });
-    connect(m_viewBox, &QComboBox::currentIndexChanged, this, [this] { refreshDisplay(); });
+    connect(m_viewBox, &QComboBox::currentIndexChanged, this, [this] {
+        if (currentLayer() == PathTraceLayer::Heat && !m_tracedHeat && m_tracedCamera)
+            startNow(); // the heat is counted from the start of a trace
+        refreshDisplay();
+        m_status->setText(statusText());
+    });
+    connect(m_backendBox, &QComboBox::activated, this, [this](int index) {
+        setBackend(index == kGpuIndex ? PathTraceBackend::Gpu : PathTraceBackend::Cpu);
+    });
+    connect(&m_session, &PathTraceSession::gpuProbed, this, &PathTraceDock::onGpuProbed);
     connect(m_denoise, &QCheckBox::toggled, this, [this] {
         requestDenoise();
         refreshDisplay();
@@ -125,8 +176,7 @@ PathTraceDock::PathTraceDock(Viewport* viewport, Document* document, QWidget* pa
         m_finished = true;
         m_status->setText(statusText());
     });
-    connect(&m_session, &PathTraceSession::failed, this,
-            [this](const QString& message) { m_image->setMessage(tr("Path tracing failed: %1").arg(message)); });
+    connect(&m_session, &PathTraceSession::failed, this, &PathTraceDock::onFailed);
     // Any edit that changes what is drawn changes what is traced.
     connect(document, &Document::changed, this, [this](ChangeFlags what) {
         if (RenderSceneBuilder::renderChanges(what) != 0)
@@ -162,6 +212,87 @@ void PathTraceDock::setView(PathTraceLayer layer) { m_viewBox->setCurrentIndex(i
 
 void PathTraceDock::setDenoise(bool on) { m_denoise->setChecked(on); }
 
+void PathTraceDock::setBackend(PathTraceBackend backend)
+{
+    const bool gpu = backend == PathTraceBackend::Gpu;
+    if (gpu != m_wantGpu) {
+        m_wantGpu = gpu;
+        QSettings().setValue(QLatin1String(kBackendKey), gpu ? QStringLiteral("gpu") : QStringLiteral("cpu"));
+    }
+    updateBackendChoice();
+    const PathTraceBackend now = m_wantGpu && m_gpuState == GpuState::Available ? PathTraceBackend::Gpu
+                                                                                : PathTraceBackend::Cpu;
+    // Another backend starts over: the two films' samples are not added together.
+    // While the GPU is being checked, startNow() waits for the answer.
+    if (m_tracedCamera && (now != m_tracedBackend || (m_wantGpu && m_gpuState == GpuState::Probing)))
+        startNow();
+}
+
+bool PathTraceDock::gpuChoiceEnabled() const
+{
+    const auto* model = qobject_cast<const QStandardItemModel*>(m_backendBox->model());
+    return model && model->item(kGpuIndex)->isEnabled();
+}
+
+QString PathTraceDock::gpuChoiceToolTip() const
+{
+    return m_backendBox->itemData(kGpuIndex, Qt::ToolTipRole).toString();
+}
+
+void PathTraceDock::updateBackendChoice()
+{
+    auto* model = qobject_cast<QStandardItemModel*>(m_backendBox->model());
+    QString tip;
+    switch (m_gpuState) {
+    case GpuState::Unknown:
+    case GpuState::Probing:
+        tip = tr("Checking for a GPU...");
+        break;
+    case GpuState::Available:
+        tip = tr("Trace on the GPU (OpenGL 4.5 compute): %1").arg(m_gpuDetail);
+        break;
+    case GpuState::Missing:
+        tip = tr("The GPU cannot trace: %1").arg(m_gpuDetail);
+        break;
+    }
+    if (model)
+        model->item(kGpuIndex)->setEnabled(m_gpuState == GpuState::Available);
+    m_backendBox->setItemData(kGpuIndex, tip, Qt::ToolTipRole);
+    m_backendBox->setItemData(0, tr("Trace on the CPU, on all cores"), Qt::ToolTipRole);
+    m_backendBox->setToolTip(m_gpuState == GpuState::Missing ? tip : tr("Where the path tracer runs"));
+    const QSignalBlocker block(m_backendBox);
+    m_backendBox->setCurrentIndex(m_wantGpu && m_gpuState == GpuState::Available ? kGpuIndex : 0);
+}
+
+void PathTraceDock::onGpuProbed(bool available, const QString& detail)
+{
+    if (m_gpuState == GpuState::Missing)
+        return; // a failed GPU trace already ruled it out
+    m_gpuState = available ? GpuState::Available : GpuState::Missing;
+    m_gpuDetail = detail;
+    updateBackendChoice();
+    if (m_startAfterProbe) {
+        m_startAfterProbe = false;
+        startNow();
+    }
+}
+
+void PathTraceDock::onFailed(const QString& message)
+{
+    if (m_tracedBackend == PathTraceBackend::Gpu) {
+        // The GPU could not trace this (a kernel did not compile, memory ran out): offered no
+        // more this session, and the CPU takes over.
+        m_gpuState = GpuState::Missing;
+        m_gpuDetail = message;
+        updateBackendChoice();
+        startNow();
+        return;
+    }
+    m_image->setMessage(tr("Path tracing failed: %1").arg(message));
+}
+
+PathTraceLayer PathTraceDock::currentLayer() const { return PathTraceLayer(std::max(0, m_viewBox->currentIndex())); }
+
 void PathTraceDock::setMaxWidth(int pixels)
 {
     m_maxWidth = pixels;
@@ -186,6 +317,10 @@ void PathTraceDock::showEvent(QShowEvent* event)
 {
     QDockWidget::showEvent(event);
     m_cameraTimer.start();
+    if (m_gpuState == GpuState::Unknown) {
+        m_gpuState = GpuState::Probing;
+        m_session.probeGpu();
+    }
     if (isRunning())
         m_tracedCamera ? m_session.setPaused(false) : scheduleRestart();
 }
@@ -208,18 +343,31 @@ void PathTraceDock::scheduleRestart()
 void PathTraceDock::startNow()
 {
     m_restartTimer.stop();
+    if (m_wantGpu && (m_gpuState == GpuState::Unknown || m_gpuState == GpuState::Probing)) {
+        // Started when the probe answers: on the GPU if it can, so no CPU trace is thrown away.
+        m_startAfterProbe = true;
+        if (m_gpuState == GpuState::Unknown) {
+            m_gpuState = GpuState::Probing;
+            m_session.probeGpu();
+        }
+        m_status->setText(tr("Checking for a GPU..."));
+        return;
+    }
     const RenderCamera camera = m_viewport->cameraController().camera();
     const QSize size = traceSize();
     // The scene as the viewport draws it (posed); the session keeps its own copy.
     RenderScene scene = m_viewport->renderScene();
     PathTraceSettings settings;
+    settings.traversalHeat = currentLayer() == PathTraceLayer::Heat;
+    m_tracedHeat = settings.traversalHeat;
+    m_tracedBackend = m_wantGpu && m_gpuState == GpuState::Available ? PathTraceBackend::Gpu : PathTraceBackend::Cpu;
     m_tracedCamera = m_polledCamera = camera;
     m_tracedSize = m_polledSize = size;
     m_finished = false;
     m_denoised.clear();
     m_denoisedSamples = -1;
     m_session.setPaused(!isRunning() || !isVisible());
-    m_session.start(std::move(scene), camera, size.width(), size.height(), settings);
+    m_session.start(std::move(scene), camera, size.width(), size.height(), settings, m_tracedBackend);
     m_image->setMessage(QString());
     m_status->setText(tr("Preparing the scene..."));
 }
@@ -251,17 +399,31 @@ QString PathTraceDock::statusText() const
 {
     if (m_frame.samples == 0)
         return isRunning() ? tr("Tracing...") : tr("Paused");
-    QString text = tr("%1 spp, %2 spp/s, %3 s, %4 Mrays/s")
+    QString text = tr("%1: %2 spp, %3 spp/s, %4 s")
+                       .arg(m_frame.backend == PathTraceBackend::Gpu ? tr("GPU") : tr("CPU"))
                        .arg(m_frame.samples)
                        .arg(m_frame.samplesPerSecond, 0, 'f', 2)
-                       .arg(m_frame.seconds, 0, 'f', 1)
-                       .arg(m_frame.megaRaysPerSecond, 0, 'f', 2);
+                       .arg(m_frame.seconds, 0, 'f', 1);
+    if (m_frame.megaRaysPerSecond > 0.0) // the GPU does not count its rays
+        text += tr(", %1 Mrays/s").arg(m_frame.megaRaysPerSecond, 0, 'f', 2);
     if (m_finished)
         text += tr(" (done)");
     else if (!isRunning())
         text += tr(" (paused)");
     if (m_denoise->isChecked() && !m_denoiseMethod.isEmpty())
         text += tr("; denoised with %1").arg(m_denoiseMethod);
+    if (currentLayer() == PathTraceLayer::Heat && !m_frame.heat.empty()) {
+        double nodes = 0.0, triangles = 0.0;
+        for (std::size_t i = 0; i + 1 < m_frame.heat.size(); i += 2) {
+            nodes += m_frame.heat[i];
+            triangles += m_frame.heat[i + 1];
+        }
+        const double pixels = double(m_frame.heat.size() / 2);
+        text += tr("; heat: mean %1 nodes, %2 triangles per camera ray, ramp to %3 nodes")
+                    .arg(nodes / pixels, 0, 'f', 1)
+                    .arg(triangles / pixels, 0, 'f', 1)
+                    .arg(double(pathTraceHeatScale(m_frame.heat)), 0, 'f', 0);
+    }
     return text;
 }
 
@@ -300,18 +462,33 @@ void PathTraceDock::requestDenoise()
 
 void PathTraceDock::refreshDisplay()
 {
+    updateLegend();
     if (m_frame.samples == 0)
         return;
-    const auto layer = PathTraceLayer(std::max(0, m_viewBox->currentIndex()));
+    const PathTraceLayer layer = currentLayer();
+    if (layer == PathTraceLayer::Heat && m_frame.heat.empty()) {
+        m_image->setMessage(tr("Counting the traversal heat..."));
+        return; // the restarted trace's first frame brings it
+    }
+    m_image->setMessage(QString());
     const bool denoised = layer == PathTraceLayer::Radiance && m_denoise->isChecked() && !m_denoised.empty();
     const std::vector<float>& data = layer == PathTraceLayer::Albedo ? m_frame.albedo
                                    : layer == PathTraceLayer::Normal ? m_frame.normal
                                    : layer == PathTraceLayer::Depth  ? m_frame.depth
+                                   : layer == PathTraceLayer::Heat   ? m_frame.heat
                                    : denoised                        ? m_denoised
                                                                      : m_frame.radiance;
     m_displayed = pathTraceDisplayImage(data, m_frame.width, m_frame.height, layer);
     m_image->setImage(m_displayed);
     emit imageUpdated();
+}
+
+void PathTraceDock::updateLegend()
+{
+    const bool heat = currentLayer() == PathTraceLayer::Heat && !m_frame.heat.empty();
+    m_legend->setVisible(heat);
+    if (heat)
+        m_legendMax->setText(tr("%1 nodes").arg(double(pathTraceHeatScale(m_frame.heat)), 0, 'f', 0));
 }
 
 QString PathTraceDock::saveImage(const QString& path) const

@@ -1,9 +1,16 @@
 #pragma once
 // The path-trace dock: a converging, physically based image of the viewport's view, traced on the
-// CPU (PathTraceSession) while the user works. It starts over exactly when the scene or the
-// camera changes, shows samples, samples per second and time, stops at a target sample count or
-// time limit, pauses and resumes, shows the albedo, normal and depth images the denoiser uses,
-// denoises on request (OIDN when installed, else the edge-avoiding filter) and saves EXR or PNG.
+// CPU or the GPU (PathTraceSession) while the user works. It starts over exactly when the scene,
+// the camera or the backend changes, shows samples, samples per second and time, stops at a
+// target sample count or time limit, pauses and resumes, shows the albedo, normal and depth
+// images the denoiser uses and the BVH traversal heat, denoises on request (OIDN when installed,
+// else the edge-avoiding filter) and saves EXR or PNG.
+//
+// The GPU choice is offered once the session's worker has made its headless GL context and found
+// it fit (asked when the dock is first shown); until then, or where it is not, the CPU traces
+// and the choice is disabled with the reason as its tooltip. The choice is kept in QSettings
+// (pathTrace/backend). The heat is counted only while its view is chosen: choosing it restarts
+// a trace that did not count it (on the CPU the count costs a second traversal per camera ray).
 
 #include "PathTraceDisplay.h"
 #include "PathTraceSession.h"
@@ -46,6 +53,17 @@ public:
     void setTargetSamples(int samples);
     void setView(PathTraceLayer layer);
     void setDenoise(bool on);
+    /// The backend wanted (kept in QSettings); the GPU is used once and while it is available.
+    void setBackend(PathTraceBackend backend);
+    /// The backend of the trace running or last run.
+    PathTraceBackend tracedBackend() const { return m_tracedBackend; }
+    enum class GpuState { Unknown, Probing, Available, Missing };
+    GpuState gpuState() const { return m_gpuState; }
+    /// The GPU's context ("4.5 (Core Profile) Mesa ...") or why it cannot be used.
+    QString gpuDetail() const { return m_gpuDetail; }
+    /// The backend selector's GPU entry: enabled and its tooltip (what the user sees).
+    bool gpuChoiceEnabled() const;
+    QString gpuChoiceToolTip() const;
     /// The image size traced: the view's size in pixels, at most `maxWidth` wide (0: no cap).
     void setMaxWidth(int pixels);
     /// The image on screen (tonemapped beauty, denoised or an AOV).
@@ -72,6 +90,11 @@ private:
     void refreshDisplay();
     void requestDenoise();
     QSize traceSize() const;
+    PathTraceLayer currentLayer() const;
+    void onGpuProbed(bool available, const QString& detail);
+    void onFailed(const QString& message);
+    void updateBackendChoice();
+    void updateLegend();
 
     Viewport* m_viewport;
     Document* m_document;
@@ -83,6 +106,9 @@ private:
     QSpinBox* m_target = nullptr;
     QDoubleSpinBox* m_timeLimit = nullptr;
     QComboBox* m_viewBox = nullptr;
+    QComboBox* m_backendBox = nullptr;
+    QWidget* m_legend = nullptr; ///< the heat view's colour ramp with its ends
+    QLabel* m_legendMax = nullptr;
     QCheckBox* m_denoise = nullptr;
     QLabel* m_status = nullptr;
     QTimer m_restartTimer, m_cameraTimer;
@@ -99,6 +125,12 @@ private:
     QThreadPool m_pool; ///< the denoiser's thread: ours, so it ends before the dock does
     QImage m_displayed;
     bool m_finished = false;
+    bool m_wantGpu = false;          ///< the user's choice (QSettings)
+    GpuState m_gpuState = GpuState::Unknown;
+    QString m_gpuDetail;
+    bool m_startAfterProbe = false;  ///< a start waits for the probe (the GPU is wanted)
+    PathTraceBackend m_tracedBackend = PathTraceBackend::Cpu;
+    bool m_tracedHeat = false;       ///< the running trace counts the heat
 };
 
 } // namespace lucent

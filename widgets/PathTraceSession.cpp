@@ -1,15 +1,60 @@
 #include "PathTraceSession.h"
 
+#include "ShaderRoot.h"
 #include "bvh/SceneBvh.h"
+#include "context/EglContext.h"
 #include "pathtrace/CpuPathTracer.h"
+#include "pathtrace/GpuPathTraceSupport.h"
+#include "pathtrace/GpuPathTracer.h"
 #include "pathtrace/PathTraceScene.h"
 
+#include <glad/gl.h>
+
+#include <QCoreApplication>
 #include <QMetaObject>
 
 #include <chrono>
 #include <exception>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
 
 namespace lucent {
+
+namespace {
+
+/// GPU passes are queued and timed in batches this long between published frames: one pass
+/// takes milliseconds, and a frame's download and display cost more than that.
+constexpr double kGpuFrameSeconds = 0.1;
+
+/// The worker's GL context, made on first need and kept for the session (making one costs
+/// tens of milliseconds and, on some drivers, much memory).
+struct WorkerContext
+{
+    std::unique_ptr<EglContext> context;
+    std::string missing; ///< why the GPU path tracer cannot run; empty when it can
+    std::string description;
+    bool tried = false;
+
+    const std::string& ensure()
+    {
+        if (tried)
+            return missing;
+        tried = true;
+        try {
+            context = std::make_unique<EglContext>();
+            description = context->description();
+            missing = gpuPathTracerMissing();
+        } catch (const std::exception& e) {
+            missing = std::string("no headless OpenGL 4.5 context (") + e.what() + ")";
+        }
+        if (!missing.empty())
+            context.reset();
+        return missing;
+    }
+};
+
+} // namespace
 
 struct PathTraceSession::Job
 {
@@ -17,6 +62,8 @@ struct PathTraceSession::Job
     RenderCamera camera;
     int width = 0, height = 0;
     PathTraceSettings settings;
+    PathTraceBackend backend = PathTraceBackend::Cpu;
+    std::filesystem::path shaderRoot; ///< for the GPU backend
     std::uint64_t generation = 0;
 };
 
@@ -45,7 +92,7 @@ void PathTraceSession::wake()
 }
 
 void PathTraceSession::start(RenderScene scene, const RenderCamera& camera, int width, int height,
-                             const PathTraceSettings& settings)
+                             const PathTraceSettings& settings, PathTraceBackend backend)
 {
     auto job = std::make_unique<Job>();
     job->scene = std::move(scene);
@@ -53,6 +100,9 @@ void PathTraceSession::start(RenderScene scene, const RenderCamera& camera, int 
     job->width = std::max(1, width);
     job->height = std::max(1, height);
     job->settings = settings;
+    job->backend = backend;
+    if (backend == PathTraceBackend::Gpu)
+        job->shaderRoot = findShaderRoot(QCoreApplication::applicationDirPath().toStdString());
     job->generation = ++m_generation;
     {
         std::lock_guard lock(m_mutex);
@@ -62,6 +112,12 @@ void PathTraceSession::start(RenderScene scene, const RenderCamera& camera, int 
             m_active->cancel(); // the running pass ends early
         m_wake.notify_all();
     }
+}
+
+void PathTraceSession::probeGpu()
+{
+    m_probe.store(true);
+    wake();
 }
 
 void PathTraceSession::setPaused(bool paused)
@@ -89,19 +145,35 @@ PathTraceFrame PathTraceSession::latestFrame() const
 void PathTraceSession::run()
 {
     using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+    WorkerContext gl;
     std::unique_ptr<Job> job;
     std::unique_ptr<SceneBvh> bvh;
     std::unique_ptr<PathTraceScene> prepared;
     std::unique_ptr<CpuPathTracer> tracer;
+    std::unique_ptr<GpuPathTracer> gpuTracer;
     double traced = 0.0;
-    bool done = false;
+    int samples = 0;        ///< in the current job's film
+    bool announced = false; ///< finished() sent for the current stop
+    // Whether the target or time limit is reached, as they are now: raising either goes on.
+    auto reached = [&](int n, double seconds) {
+        const int target = m_targetSamples.load();
+        const double limit = m_timeLimit.load();
+        return (target > 0 && n >= target) || (limit > 0.0 && seconds >= limit);
+    };
+    auto dropJob = [&] {
+        tracer.reset();
+        gpuTracer.reset(); // GL objects: deleted while the worker's context is current
+        prepared.reset();
+        bvh.reset();
+    };
     while (!m_quit.load()) {
         {
             std::unique_lock lock(m_mutex);
             // Sleep while there is nothing new and the current job is paused, finished or absent.
             m_wake.wait(lock, [&] {
-                const bool canTrace = tracer && !done && !m_paused.load();
-                return m_quit.load() || m_pending || m_cancel.load() || canTrace;
+                const bool canTrace = (tracer || gpuTracer) && !reached(samples, traced) && !m_paused.load();
+                return m_quit.load() || m_pending || m_cancel.load() || m_probe.load() || canTrace;
             });
             if (m_quit.load())
                 break;
@@ -110,64 +182,99 @@ void PathTraceSession::run()
             if (m_pending || m_cancel.load()) {
                 m_cancel.store(false);
                 m_active = nullptr;
-                tracer.reset();
-                prepared.reset();
-                bvh.reset();
+                dropJob();
                 job = std::move(m_pending);
                 traced = 0.0;
-                done = false;
-                if (!job) {
+                samples = 0;
+                announced = false;
+                if (!job)
                     m_busy.store(false);
-                    continue;
-                }
             }
+        }
+        if (m_probe.exchange(false)) {
+            const bool available = gl.ensure().empty();
+            const QString detail = QString::fromStdString(available ? gl.description : gl.missing);
+            QMetaObject::invokeMethod(this, [this, available, detail] { emit gpuProbed(available, detail); },
+                                      Qt::QueuedConnection);
         }
         if (!job)
             continue;
+        if ((tracer || gpuTracer) && (reached(samples, traced) || m_paused.load()))
+            continue; // woken by the probe or a setting that asks for no more
         m_busy.store(true);
         try {
-            if (!tracer) {
+            if (!tracer && !gpuTracer) {
+                const bool gpu = job->backend == PathTraceBackend::Gpu;
+                if (gpu && !gl.ensure().empty())
+                    throw std::runtime_error(gl.missing);
                 bvh = std::make_unique<SceneBvh>(SceneBvhOptions{BvhQuality::High});
                 bvh->build(job->scene);
                 prepared = std::make_unique<PathTraceScene>(job->scene, *bvh, job->settings);
-                tracer = std::make_unique<CpuPathTracer>(*prepared, job->camera, job->width, job->height, job->settings);
+                if (gpu)
+                    gpuTracer = std::make_unique<GpuPathTracer>(*prepared, job->camera, job->width, job->height,
+                                                                job->settings, job->shaderRoot);
+                else
+                    tracer = std::make_unique<CpuPathTracer>(*prepared, job->camera, job->width, job->height,
+                                                             job->settings);
                 std::lock_guard lock(m_mutex);
                 m_active = tracer.get();
                 if (m_cancel.load()) // start() or stop() came while the scene was prepared
                     continue;
             }
+            std::optional<Film> gpuFilm;
             const auto start = Clock::now();
-            const bool complete = tracer->renderPass();
-            traced += std::chrono::duration<double>(Clock::now() - start).count();
-            if (!complete)
-                continue; // cancelled: a new job or stop() is waiting
-            const Film& film = tracer->film();
+            if (gpuTracer) {
+                // Passes until a frame's worth of time, each waited for (so the time is the GPU's).
+                do {
+                    gpuTracer->renderPass();
+                    glFinish();
+                } while (since(start) < kGpuFrameSeconds && !reached(gpuTracer->samples(), traced + since(start)) &&
+                         !m_cancel.load() && !m_paused.load() && !m_quit.load());
+                traced += since(start);
+                if (m_cancel.load())
+                    continue; // a new job or stop() is waiting
+                gpuFilm = gpuTracer->film();
+            } else {
+                const bool complete = tracer->renderPass();
+                traced += since(start);
+                if (!complete)
+                    continue; // cancelled: a new job or stop() is waiting
+            }
+            const Film& film = gpuFilm ? *gpuFilm : tracer->film();
             PathTraceFrame frame;
             frame.width = film.width();
             frame.height = film.height();
             frame.samples = film.samples();
             frame.seconds = traced;
             frame.samplesPerSecond = traced > 0.0 ? double(film.samples()) / traced : 0.0;
-            frame.megaRaysPerSecond = traced > 0.0 ? double(tracer->rayCount()) / traced * 1e-6 : 0.0;
+            frame.megaRaysPerSecond = tracer && traced > 0.0 ? double(tracer->rayCount()) / traced * 1e-6 : 0.0;
             frame.radiance = film.radianceImage();
             frame.albedo = film.albedoImage();
             frame.normal = film.normalImage();
             frame.depth = film.depthImage();
+            frame.heat = film.heatImage();
+            frame.backend = job->backend;
             frame.generation = job->generation;
-            const int target = m_targetSamples.load();
-            const double limit = m_timeLimit.load();
-            done = (target > 0 && film.samples() >= target) || (limit > 0.0 && traced >= limit);
+            samples = film.samples();
+            const bool done = reached(samples, traced);
             {
                 std::lock_guard lock(m_mutex);
                 m_frame = std::move(frame);
             }
             QMetaObject::invokeMethod(this, &PathTraceSession::frameReady, Qt::QueuedConnection);
-            if (done) {
+            if (done && !announced) {
+                announced = true;
                 m_busy.store(false);
                 QMetaObject::invokeMethod(this, &PathTraceSession::finished, Qt::QueuedConnection);
+            } else if (!done) {
+                announced = false;
             }
         } catch (const std::exception& e) {
-            tracer.reset();
+            {
+                std::lock_guard lock(m_mutex);
+                m_active = nullptr; // before the tracer goes: start() may be cancelling it
+            }
+            dropJob();
             job.reset();
             m_busy.store(false);
             const QString message = QString::fromUtf8(e.what());
@@ -175,6 +282,9 @@ void PathTraceSession::run()
         }
     }
     m_busy.store(false);
+    std::lock_guard lock(m_mutex);
+    m_active = nullptr;
+    dropJob(); // before the context goes
 }
 
 } // namespace lucent

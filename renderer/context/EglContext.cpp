@@ -5,6 +5,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace lucent {
@@ -20,6 +22,21 @@ GLADapiproc loadProc(const char* name)
 {
     return reinterpret_cast<GLADapiproc>(eglGetProcAddress(name));
 }
+
+// An EGLDisplay is one per platform and device in a process, and eglTerminate ends it for every
+// context on it: contexts on several threads (the path-trace dock's worker beside a test's or
+// another dock's) share it, so only the last one to go terminates it.
+std::mutex displayMutex;
+std::map<EGLDisplay, int> displayUsers;
+
+void releaseDisplay(EGLDisplay display)
+{
+    std::lock_guard lock(displayMutex);
+    if (--displayUsers[display] == 0) {
+        displayUsers.erase(display);
+        eglTerminate(display);
+    }
+}
 } // namespace
 
 EglContext::EglContext() : m_state(std::make_unique<State>())
@@ -33,8 +50,26 @@ EglContext::EglContext() : m_state(std::make_unique<State>())
     if (m_state->display == EGL_NO_DISPLAY)
         throw std::runtime_error("EGL: no display (is Mesa's EGL installed?)");
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(m_state->display, &major, &minor))
-        throw std::runtime_error("EGL: eglInitialize failed");
+    {
+        std::lock_guard lock(displayMutex);
+        if (!eglInitialize(m_state->display, &major, &minor))
+            throw std::runtime_error("EGL: eglInitialize failed");
+        ++displayUsers[m_state->display];
+    }
+    try {
+        create();
+    } catch (...) {
+        if (m_state->context != EGL_NO_CONTEXT) {
+            eglMakeCurrent(m_state->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            eglDestroyContext(m_state->display, m_state->context);
+        }
+        releaseDisplay(m_state->display);
+        throw;
+    }
+}
+
+void EglContext::create()
+{
     if (!eglBindAPI(EGL_OPENGL_API))
         throw std::runtime_error("EGL: desktop OpenGL is not available");
     const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
@@ -54,7 +89,7 @@ EglContext::~EglContext()
         eglMakeCurrent(m_state->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (m_state->context != EGL_NO_CONTEXT)
             eglDestroyContext(m_state->display, m_state->context);
-        eglTerminate(m_state->display);
+        releaseDisplay(m_state->display);
     }
 }
 

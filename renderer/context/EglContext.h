@@ -1,6 +1,7 @@
 #pragma once
 // A headless OpenGL 4.5 core context on EGL's surfaceless platform: no X server, no window.
-// Used by the CLI and the renderer tests; rendering goes to framebuffer objects.
+// Used by the CLI, the renderer tests and the path-trace dock's GPU worker; rendering goes to
+// framebuffer objects. Contexts on several threads may live at once (each current on its own).
 
 #include <memory>
 #include <string>
@@ -21,6 +22,8 @@ public:
     std::string description() const;
 
 private:
+    void create();
+
     struct State;
     std::unique_ptr<State> m_state;
 };

@@ -27,6 +27,13 @@ lucent_widget_test(test_widgets_gizmo GizmoTest.cpp)
 lucent_widget_test(test_widgets_outliner OutlinerModelTest.cpp)
 lucent_widget_test(test_widgets_inspector InspectorTest.cpp)
 lucent_widget_test(test_widgets_pathtrace PathTraceDockTest.cpp)
+# The dock where the GPU cannot trace: a GL version below 4.5 (Mesa), then no EGL driver at all.
+lucent_widget_test(test_widgets_pathtrace_nogpu PathTraceDockNoGpuTest.cpp)
+set_tests_properties(test_widgets_pathtrace_nogpu PROPERTIES
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;MESA_GL_VERSION_OVERRIDE=3.3")
+add_test(NAME test_widgets_pathtrace_noegl COMMAND test_widgets_pathtrace_nogpu)
+set_tests_properties(test_widgets_pathtrace_noegl PROPERTIES TIMEOUT 300 LABELS widgets
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json")
 lucent_widget_test(test_widgets_mainwindow MainWindowTest.cpp GL)
 lucent_widget_test(test_widgets_autosave AutosaveTest.cpp GL)
 lucent_widget_test(test_widgets_document_animation DocumentAnimationTest.cpp)

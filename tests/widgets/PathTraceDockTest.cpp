@@ -1,5 +1,7 @@
 // The path-trace dock: traces the viewport's view to a target sample count and stops, starts
-// over when the scene or the camera changes, pauses, shows the AOVs, denoises, saves EXR and PNG.
+// over when the scene or the camera changes, pauses, shows the AOVs, denoises, saves EXR and PNG;
+// the GPU backend (headless EGL; llvmpipe in CI) accumulates an image close to the CPU's, a
+// backend switch starts over and is remembered, and the traversal heat view shows the BVH cost.
 #include "PathTraceDock.h"
 #include "PathTraceImageView.h"
 #include "Viewport.h"
@@ -11,7 +13,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <QFileInfo>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -39,8 +43,48 @@ class PathTraceDockTest : public QObject
     }
 
 private slots:
+    /// Mean radiance over each of n x n regions (all channels).
+    static std::vector<double> regionMeans(const PathTraceFrame& f, int n)
+    {
+        std::vector<double> sums(std::size_t(n) * n, 0.0);
+        std::vector<int> counts(sums.size(), 0);
+        for (int y = 0; y < f.height; ++y)
+            for (int x = 0; x < f.width; ++x) {
+                const std::size_t r = std::size_t(y * n / f.height) * n + std::size_t(x * n / f.width);
+                const std::size_t i = (std::size_t(y) * f.width + x) * 3;
+                sums[r] += double(f.radiance[i]) + f.radiance[i + 1] + f.radiance[i + 2];
+                counts[r] += 3;
+            }
+        for (std::size_t r = 0; r < sums.size(); ++r)
+            sums[r] /= std::max(counts[r], 1);
+        return sums;
+    }
+
+    /// Traces to the target from a restart on `backend` and returns the last frame.
+    PathTraceFrame traceOn(PathTraceBackend backend)
+    {
+        const std::uint64_t before = m_dock->session().latestFrame().generation;
+        const bool same = m_dock->tracedBackend() == backend;
+        m_dock->setBackend(backend);
+        if (same)
+            m_dock->restart(); // no switch, so no restart by itself
+        QElapsedTimer t;
+        t.start();
+        while (t.elapsed() < 90000) {
+            const PathTraceFrame f = m_dock->session().latestFrame();
+            if (f.generation > before && f.samples > 0 && !m_dock->session().running() &&
+                m_dock->shownSamples() == f.samples)
+                return f;
+            QTest::qWait(20);
+        }
+        return {};
+    }
+
     void initTestCase()
     {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("LucentTests"));
+        QSettings().remove(QStringLiteral("pathTrace/backend"));
         m_doc.reset(makeDefaultScene(), QString());
         m_viewport = std::make_unique<Viewport>(&m_doc); // never shown: it builds its scene on the CPU
         m_viewport->resize(320, 240);
@@ -139,6 +183,115 @@ private slots:
         QVERIFY(positive);
         QVERIFY(QFileInfo(png).size() > 0);
         m_dock->setDenoise(false);
+    }
+
+    void gpuBackendAccumulatesCloseToTheCpus()
+    {
+        QTRY_VERIFY_WITH_TIMEOUT(m_dock->gpuState() == PathTraceDock::GpuState::Available ||
+                                     m_dock->gpuState() == PathTraceDock::GpuState::Missing,
+                                 60000);
+        QVERIFY2(m_dock->gpuState() == PathTraceDock::GpuState::Available, qPrintable(m_dock->gpuDetail()));
+        QVERIFY(m_dock->gpuChoiceEnabled());
+        QVERIFY(m_dock->gpuChoiceToolTip().contains(m_dock->gpuDetail()));
+        qInfo("GPU: %s", qPrintable(m_dock->gpuDetail()));
+        m_dock->setTargetSamples(8);
+        const PathTraceFrame cpu = traceOn(PathTraceBackend::Cpu);
+        QCOMPARE(cpu.samples, 8);
+        QCOMPARE(cpu.backend, PathTraceBackend::Cpu);
+
+        // Switching starts over on the GPU, and the choice is remembered.
+        const PathTraceFrame gpu = traceOn(PathTraceBackend::Gpu);
+        QVERIFY(gpu.generation > cpu.generation);
+        QCOMPARE(gpu.backend, PathTraceBackend::Gpu);
+        QCOMPARE(gpu.samples, 8);
+        QCOMPARE(m_dock->tracedBackend(), PathTraceBackend::Gpu);
+        QVERIFY2(m_dock->statusText().startsWith("GPU: 8 spp"), qPrintable(m_dock->statusText()));
+        QCOMPARE(QSettings().value("pathTrace/backend").toString(), QStringLiteral("gpu"));
+        QCOMPARE(gpu.width, cpu.width);
+        QCOMPARE(gpu.height, cpu.height);
+
+        // Equal samples, the same estimator and random streams: the same image up to noise.
+        const std::vector<double> rc = regionMeans(cpu, 3), rg = regionMeans(gpu, 3);
+        double mc = 0.0, mg = 0.0, worst = 0.0;
+        for (std::size_t r = 0; r < rc.size(); ++r) {
+            mc += rc[r] / rc.size();
+            mg += rg[r] / rg.size();
+            worst = std::max(worst, std::abs(rg[r] - rc[r]) / (0.02 + rc[r]));
+        }
+        qInfo("8 spp, %dx%d: mean CPU %.4f GPU %.4f; worst region off by %.3f of the CPU's", cpu.width, cpu.height, mc,
+              mg, worst);
+        QVERIFY2(std::abs(mg - mc) <= 0.03 * mc, qPrintable(QString::number(mg / mc)));
+        QVERIFY2(worst < 0.15, qPrintable(QString::number(worst)));
+
+        // More samples asked for: the GPU film accumulates on (same generation).
+        m_dock->setTargetSamples(12);
+        QVERIFY(waitForSamples(12));
+        QCOMPARE(m_dock->session().latestFrame().generation, gpu.generation);
+
+        // Another dock (a new editor session) starts on the remembered GPU backend.
+        {
+            PathTraceDock second(m_viewport.get(), &m_doc);
+            second.setMaxWidth(24);
+            second.setTargetSamples(1);
+            second.show();
+            QTRY_VERIFY_WITH_TIMEOUT(second.shownSamples() >= 1, 90000);
+            QCOMPARE(second.session().latestFrame().backend, PathTraceBackend::Gpu);
+        }
+
+        // And back: the CPU starts over.
+        m_dock->setTargetSamples(2);
+        const PathTraceFrame back = traceOn(PathTraceBackend::Cpu);
+        QVERIFY(back.generation > gpu.generation);
+        QCOMPARE(back.backend, PathTraceBackend::Cpu);
+        QCOMPARE(QSettings().value("pathTrace/backend").toString(), QStringLiteral("cpu"));
+    }
+
+    void heatViewShowsTheTraversalCost()
+    {
+        m_dock->setTargetSamples(2);
+        m_dock->setView(PathTraceLayer::Radiance);
+        const PathTraceFrame plain = traceOn(PathTraceBackend::Cpu);
+        QVERIFY(plain.heat.empty()); // not counted while nobody looks
+        const QImage beauty = m_dock->displayedImage();
+        m_dock->setView(PathTraceLayer::Heat); // restarts, counting
+        QTRY_VERIFY_WITH_TIMEOUT(m_dock->session().latestFrame().generation > plain.generation &&
+                                     m_dock->shownSamples() >= 1 && !m_dock->session().latestFrame().heat.empty(),
+                                 90000);
+        const PathTraceFrame counted = m_dock->session().latestFrame();
+        const QImage heat = m_dock->displayedImage();
+        QVERIFY(!heat.isNull());
+        QCOMPARE(heat.size(), beauty.size());
+        QVERIFY(heat != beauty);
+        QSet<QRgb> colours;
+        for (int y = 0; y < heat.height(); ++y)
+            for (int x = 0; x < heat.width(); ++x)
+                colours.insert(heat.pixel(x, y));
+        QVERIFY2(colours.size() > 8, qPrintable(QString::number(colours.size())));
+        QVERIFY2(m_dock->statusText().contains("heat: mean"), qPrintable(m_dock->statusText()));
+        auto* legend = m_dock->findChild<QWidget*>("pathTraceHeatLegend");
+        QVERIFY(legend && legend->isVisible());
+
+        // The GPU counts the same for the same camera rays.
+        const PathTraceFrame gpu = traceOn(PathTraceBackend::Gpu);
+        QCOMPARE(gpu.backend, PathTraceBackend::Gpu);
+        QCOMPARE(gpu.heat.size(), counted.heat.size());
+        double cpuNodes = 0.0, gpuNodes = 0.0;
+        for (std::size_t i = 0; i < gpu.heat.size(); i += 2) {
+            cpuNodes += counted.heat[i];
+            gpuNodes += gpu.heat[i];
+        }
+        qInfo("heat view: mean nodes per camera ray CPU %.3f GPU %.3f", cpuNodes * 2 / counted.heat.size(),
+              gpuNodes * 2 / gpu.heat.size());
+        QVERIFY(cpuNodes > 0.0);
+        QVERIFY2(std::abs(gpuNodes - cpuNodes) <= 0.01 * cpuNodes, qPrintable(QString::number(gpuNodes / cpuNodes)));
+
+        // Back to beauty: no restart, the legend goes.
+        const std::uint64_t generation = m_dock->session().latestFrame().generation;
+        m_dock->setView(PathTraceLayer::Radiance);
+        QVERIFY(!legend->isVisible());
+        QTest::qWait(200);
+        QCOMPARE(m_dock->session().latestFrame().generation, generation);
+        m_dock->setBackend(PathTraceBackend::Cpu);
     }
 
     void cleanupTestCase()
