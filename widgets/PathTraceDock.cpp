@@ -442,7 +442,8 @@ void PathTraceDock::requestDenoise()
             m_denoiser = std::make_unique<Denoiser>();
         DenoiseResult result = m_denoiser->denoise(toDenoiseImage(frame.radiance, frame.width, frame.height),
                                                 toDenoiseImage(frame.albedo, frame.width, frame.height),
-                                                toDenoiseImage(frame.normal, frame.width, frame.height));
+                                                toDenoiseImage(frame.normal, frame.width, frame.height),
+                                                toDenoiseImage(frame.emission, frame.width, frame.height));
         QMetaObject::invokeMethod(
             this,
             [this, frame, image = std::move(result.image.rgb), method = QString::fromStdString(result.method)] {

@@ -252,6 +252,7 @@ void PathTraceSession::run()
             frame.albedo = film.albedoImage();
             frame.normal = film.normalImage();
             frame.depth = film.depthImage();
+            frame.emission = film.emissionImage();
             frame.heat = film.heatImage();
             frame.backend = job->backend;
             frame.generation = job->generation;
