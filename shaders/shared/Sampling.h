@@ -108,6 +108,19 @@ FN uint sobolSecondDimension(uint index)
     return result;
 }
 
+/// reverseBits(sobolSecondDimension(index)), without the reversal.
+FN uint sobolSecondDimensionReversed(uint index)
+{
+    uint result = 0u;
+    uint v = 1u;
+    for (uint i = index; i != 0u; i >>= 1u) {
+        if ((i & 1u) != 0u)
+            result ^= v;
+        v ^= v << 1u;
+    }
+    return result;
+}
+
 /// The key of one pair of dimensions of one pixel's samples: bounce 0xffff is the camera ray,
 /// pair numbers the 2D samples one path vertex draws.
 FN uint sampleKey(uint pixel, uint bounce, uint pair, uint seed)
@@ -130,8 +143,11 @@ FN uint sampleKey(uint pixel, uint bounce, uint pair, uint seed)
 FN vec2 stratified2D(uint sampleIndex, uint key)
 {
     uint index = nestedUniformScramble(sampleIndex, key);
-    uint x = nestedUniformScramble(reverseBits(index), pcgHash(key ^ 0x5bd1e995u));
-    uint y = nestedUniformScramble(sobolSecondDimension(index), pcgHash(key ^ 0x68e31da4u));
+    // The scrambles of x = reverseBits(index) (van der Corput) and y = sobolSecondDimension(index)
+    // with the bit reversals that cancel left out: nestedUniformScramble(reverseBits(i), s) is
+    // reverseBits(laineKarrasPermutation(i, s)), and Sobol's dimension is built reversed.
+    uint x = reverseBits(laineKarrasPermutation(index, pcgHash(key ^ 0x5bd1e995u)));
+    uint y = reverseBits(laineKarrasPermutation(sobolSecondDimensionReversed(index), pcgHash(key ^ 0x68e31da4u)));
     return vec2(float(x >> 8u), float(y >> 8u)) * (1.0f / 16777216.0f);
 }
 

@@ -569,6 +569,35 @@ private slots:
         }
     }
 
+    /// The sampler's promise: for any key, a pixel's first 2^k samples of a pair of dimensions
+    /// form a (0,k,2)-net (exactly one point in every elementary interval of area 2^-k, of every
+    /// shape), and every aligned block of 2^k samples after them does too. Independent random
+    /// numbers fail this almost surely.
+    void stratifiedSamplesAreNets()
+    {
+        for (std::uint32_t i = 0; i < 4096; i += 37)
+            QCOMPARE(shared::sobolSecondDimensionReversed(i), shared::reverseBits(shared::sobolSecondDimension(i)));
+        int nets = 0;
+        for (std::uint32_t key : {1u, 0x9e3779b9u, shared::sampleKey(5u, 2u, PT_PAIR_BSDF, 7u)})
+            for (int k : {4, 6, 8})
+                for (std::uint32_t block : {0u, 3u}) {
+                    const std::uint32_t n = 1u << k;
+                    for (int a = 0; a <= k; ++a) {
+                        std::vector<int> cells(n, 0);
+                        for (std::uint32_t i = block * n; i < (block + 1) * n; ++i) {
+                            const glm::vec2 u = shared::stratified2D(i, key);
+                            QVERIFY(u.x >= 0.0f && u.x < 1.0f && u.y >= 0.0f && u.y < 1.0f);
+                            const std::uint32_t cx = std::uint32_t(u.x * float(1u << a)), cy = std::uint32_t(u.y * float(1u << (k - a)));
+                            ++cells[cx * (1u << (k - a)) + cy];
+                        }
+                        for (int c : cells)
+                            QCOMPARE(c, 1);
+                        ++nets;
+                    }
+                }
+        std::printf("stratified2D: %d elementary-interval partitions checked, one point in each cell\n", nets);
+    }
+
     /// The Cornell box's ceiling beside its light, reduced to what is known exactly: a Lambert
     /// plane lit by the back face of a double-sided emissive quad hanging 0.9 units below it, at
     /// the Cornell box's coordinates (x about 500, so ray offsets are as large as there). Each
