@@ -606,69 +606,80 @@ private slots:
     /// Lucent's ceiling darker.
     void areaLightBesideSurfaceMatchesPolygonFormula()
     {
-      // At 500 (the Cornell box's scale) and 5000: the ray offset grows with the coordinates.
-      for (const float x0 : {500.0f, 5000.0f}) {
-        const float h = 0.9f, half = 65.0f, L = 10.0f, albedo = 0.5f;
-        RenderScene scene = emptyScene();
-        scene.materials.push_back(lambert(glm::vec3(albedo)));
-        shared::GpuMaterial light = lambert(glm::vec3(0.0f));
-        light.emissive = glm::vec4(L, L, L, 0.0f);
-        light.doubleSided = 1;
-        scene.materials.push_back(light);
-        // The plane faces +y; the quad's front faces +y too, so the plane sees its back face.
-        addQuad(scene, {x0 - 400, 0, 400}, {x0 + 400, 0, 400}, {x0 + 400, 0, -400}, {x0 - 400, 0, -400}, 0);
-        addQuad(scene, {x0 - half, h, half}, {x0 + half, h, half}, {x0 + half, h, -half}, {x0 - half, h, -half}, 1);
-        PathTraceSettings s = testSettings();
-        s.maxBounces = 0;
-        // Orthographic, looking down at the band x0 + half .. x0 + half + 20 beside the quad.
-        const int n = 40;
-        const float ymag = 10.0f;
-        const glm::vec3 centre(x0 + half + ymag, 0.0f, 0.0f);
-        RenderCamera camera = lookAt(centre + glm::vec3(0, 50, 0), centre, {0, 0, -1}, 1.0f);
-        camera.orthographic = true;
-        camera.ymag = ymag;
-        Film film = render(scene, camera, n, n, s, 512);
-        const glm::vec3 corners[4] = {{x0 - half, h, half}, {x0 + half, h, half}, {x0 + half, h, -half}, {x0 - half, h, -half}};
-        auto irradiance = [&](glm::vec3 p) {
-            double sum = 0.0;
-            for (int i = 0; i < 4; ++i) {
-                glm::dvec3 a = glm::normalize(glm::dvec3(corners[i] - p)), b = glm::normalize(glm::dvec3(corners[(i + 1) % 4] - p));
-                glm::dvec3 c = glm::cross(a, b);
-                double len = glm::length(c);
-                if (len > 0.0)
-                    sum += std::atan2(len, glm::dot(a, b)) * (c.y / len);
-            }
-            return 0.5 * L * std::abs(sum);
-        };
-        double worst = 0.0, sumGot = 0.0, sumExpected = 0.0, nearGot = 0.0, nearExpected = 0.0;
-        for (int y = 0; y < n; ++y)
-            for (int x = 0; x < n; ++x) {
-                double expected = 0.0;
-                for (int sy = 0; sy < 4; ++sy)
-                    for (int sx = 0; sx < 4; ++sx) {
-                        // Camera right is +x, camera up is -z (looking down -y with up -z).
-                        float px = (2.0f * (x + (sx + 0.5f) / 4) / n - 1.0f) * ymag;
-                        float pz = (2.0f * (y + (sy + 0.5f) / 4) / n - 1.0f) * ymag;
-                        expected += albedo / M_PI * irradiance(centre + glm::vec3(px, 0.0f, pz)) / 16.0;
-                    }
-                double got = film.radiance(x, y).y;
-                worst = std::max(worst, std::abs(got - expected) / expected);
-                sumGot += got;
-                sumExpected += expected;
-                if (x < n / 8) {
-                    nearGot += got;
-                    nearExpected += expected;
+        // At 500 (the Cornell box's scale) and 5000: the ray offset grows with the coordinates.
+        for (const float x0 : {500.0f, 5000.0f}) {
+            const float h = 0.9f, half = 65.0f, L = 10.0f, albedo = 0.5f;
+            RenderScene scene = emptyScene();
+            scene.materials.push_back(lambert(glm::vec3(albedo)));
+            shared::GpuMaterial light = lambert(glm::vec3(0.0f));
+            light.emissive = glm::vec4(L, L, L, 0.0f);
+            light.doubleSided = 1;
+            scene.materials.push_back(light);
+            // The plane faces +y; the quad's front faces +y too, so the plane sees its back face.
+            addQuad(scene, {x0 - 400, 0, 400}, {x0 + 400, 0, 400}, {x0 + 400, 0, -400},
+                    {x0 - 400, 0, -400}, 0);
+            addQuad(scene, {x0 - half, h, half}, {x0 + half, h, half}, {x0 + half, h, -half},
+                    {x0 - half, h, -half}, 1);
+            PathTraceSettings s = testSettings();
+            s.maxBounces = 0;
+            // Orthographic, looking down at the band x0 + half .. x0 + half + 20 beside the quad.
+            const int n = 40;
+            const float ymag = 10.0f;
+            const glm::vec3 centre(x0 + half + ymag, 0.0f, 0.0f);
+            RenderCamera camera = lookAt(centre + glm::vec3(0, 50, 0), centre, {0, 0, -1}, 1.0f);
+            camera.orthographic = true;
+            camera.ymag = ymag;
+            Film film = render(scene, camera, n, n, s, 512);
+            const glm::vec3 corners[4] = {{x0 - half, h, half},
+                                          {x0 + half, h, half},
+                                          {x0 + half, h, -half},
+                                          {x0 - half, h, -half}};
+            auto irradiance = [&](glm::vec3 p) {
+                double sum = 0.0;
+                for (int i = 0; i < 4; ++i) {
+                    glm::dvec3 a = glm::normalize(glm::dvec3(corners[i] - p)),
+                               b = glm::normalize(glm::dvec3(corners[(i + 1) % 4] - p));
+                    glm::dvec3 c = glm::cross(a, b);
+                    double len = glm::length(c);
+                    if (len > 0.0)
+                        sum += std::atan2(len, glm::dot(a, b)) * (c.y / len);
                 }
-            }
-        std::printf("ceiling beside a double-sided light 0.9 below it at x %.0f: mean %.5f (analytic %.5f), band within 2.5 "
-                    "units of the edge %.4f of analytic, worst pixel off by %.2f%%\n",
-                    x0, sumGot / (n * n), sumExpected / (n * n), nearGot / nearExpected, 100.0 * worst);
-        // Measured at 1024 spp: 0.9997 / 0.9991 (x 500) and 0.992 / 0.992 (x 5000); with the
-        // former offset of 1e-4 |p|: 0.954 and 0.52. At 512 spp grazing light sampling leaves
-        // about 1% of noise in the mean.
-        QVERIFY2(std::abs(sumGot / sumExpected - 1.0) < 0.025, qPrintable(QString::number(sumGot / sumExpected)));
-        QVERIFY2(std::abs(nearGot / nearExpected - 1.0) < 0.03, qPrintable(QString::number(nearGot / nearExpected)));
-      }
+                return 0.5 * L * std::abs(sum);
+            };
+            double worst = 0.0, sumGot = 0.0, sumExpected = 0.0, nearGot = 0.0, nearExpected = 0.0;
+            for (int y = 0; y < n; ++y)
+                for (int x = 0; x < n; ++x) {
+                    double expected = 0.0;
+                    for (int sy = 0; sy < 4; ++sy)
+                        for (int sx = 0; sx < 4; ++sx) {
+                            // Camera right is +x, camera up is -z (looking down -y with up -z).
+                            float px = (2.0f * (x + (sx + 0.5f) / 4) / n - 1.0f) * ymag;
+                            float pz = (2.0f * (y + (sy + 0.5f) / 4) / n - 1.0f) * ymag;
+                            expected +=
+                                albedo / M_PI * irradiance(centre + glm::vec3(px, 0.0f, pz)) / 16.0;
+                        }
+                    double got = film.radiance(x, y).y;
+                    worst = std::max(worst, std::abs(got - expected) / expected);
+                    sumGot += got;
+                    sumExpected += expected;
+                    if (x < n / 8) {
+                        nearGot += got;
+                        nearExpected += expected;
+                    }
+                }
+            std::printf("ceiling beside a double-sided light 0.9 below it at x %.0f: mean %.5f "
+                        "(analytic %.5f), band within 2.5 "
+                        "units of the edge %.4f of analytic, worst pixel off by %.2f%%\n",
+                        x0, sumGot / (n * n), sumExpected / (n * n), nearGot / nearExpected,
+                        100.0 * worst);
+            // Measured at 1024 spp: 0.9997 / 0.9991 (x 500) and 0.992 / 0.992 (x 5000); with the
+            // former offset of 1e-4 |p|: 0.954 and 0.52. At 512 spp grazing light sampling leaves
+            // about 1% of noise in the mean.
+            QVERIFY2(std::abs(sumGot / sumExpected - 1.0) < 0.025,
+                     qPrintable(QString::number(sumGot / sumExpected)));
+            QVERIFY2(std::abs(nearGot / nearExpected - 1.0) < 0.03,
+                     qPrintable(QString::number(nearGot / nearExpected)));
+        }
     }
 
     /// Out of focus, the thin lens blurs: the peak under the point light drops, its total stays.
