@@ -73,6 +73,8 @@ public:
     QString saveImage(const QString& path) const;
     /// Samples in the last frame shown.
     int shownSamples() const { return m_frame.samples; }
+    /// Which start() the shown frame belongs to (PathTraceFrame::generation).
+    std::uint64_t shownGeneration() const { return m_frame.generation; }
     QString statusText() const;
 
 signals:

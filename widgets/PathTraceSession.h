@@ -72,6 +72,9 @@ public:
 
     /// The newest frame (copied out under a lock).
     PathTraceFrame latestFrame() const;
+    /// The generation of the latest start() (owner thread): frames and finished() of older
+    /// jobs can still arrive after it, queued.
+    std::uint64_t generation() const { return m_generation; }
 
 signals:
     /// A pass finished: latestFrame() has it. Queued: it arrives on the owner's thread.

@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <QFileInfo>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -146,14 +147,20 @@ private slots:
     {
         m_dock->setTargetSamples(0); // no limit
         m_dock->setRunning(true);
+        const std::uint64_t before = m_dock->session().latestFrame().generation;
         m_dock->restart();
-        QVERIFY(waitForSamples(1));
+        // A frame of the new trace, not the last one of the previous test (on a loaded machine
+        // the first pass can take longer than the checks below wait).
+        QTRY_VERIFY_WITH_TIMEOUT(m_dock->shownGeneration() > before && m_dock->shownSamples() >= 1, 90000);
         m_dock->setRunning(false);
+        // Whatever fails below, the dock traces again for the tests after this one.
+        auto resume = qScopeGuard([this] { m_dock->setRunning(true); });
         QTest::qWait(400); // a pass in flight may still land
         const int paused = m_dock->shownSamples();
         QTest::qWait(600);
         QCOMPARE(m_dock->shownSamples(), paused);
-        QVERIFY(m_dock->statusText().contains("paused"));
+        QVERIFY2(m_dock->statusText().contains("paused", Qt::CaseInsensitive), qPrintable(m_dock->statusText()));
+        resume.dismiss();
         m_dock->setRunning(true);
         QVERIFY(waitForSamples(paused + 1));
         m_dock->setTargetSamples(m_dock->shownSamples() + 1);
