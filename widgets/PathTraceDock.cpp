@@ -173,9 +173,6 @@ PathTraceDock::PathTraceDock(Viewport* viewport, Document* document, QWidget* pa
     });
     connect(&m_session, &PathTraceSession::frameReady, this, &PathTraceDock::onFrame);
     connect(&m_session, &PathTraceSession::finished, this, [this] {
-        // A finished() of the trace before a restart may arrive after it: not this trace's end.
-        if (m_frame.generation != m_session.generation())
-            return;
         m_finished = true;
         m_status->setText(statusText());
     });

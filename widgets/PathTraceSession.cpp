@@ -266,7 +266,14 @@ void PathTraceSession::run()
             if (done && !announced) {
                 announced = true;
                 m_busy.store(false);
-                QMetaObject::invokeMethod(this, &PathTraceSession::finished, Qt::QueuedConnection);
+                // Delivered later on the owner's thread: by then a start() may have begun another
+                // trace, whose end this is not.
+                QMetaObject::invokeMethod(
+                    this, [this, generation = job->generation] {
+                        if (generation == m_generation)
+                            emit finished();
+                    },
+                    Qt::QueuedConnection);
             } else if (!done) {
                 announced = false;
             }

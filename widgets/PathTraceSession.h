@@ -72,14 +72,12 @@ public:
 
     /// The newest frame (copied out under a lock).
     PathTraceFrame latestFrame() const;
-    /// The generation of the latest start() (owner thread): frames and finished() of older
-    /// jobs can still arrive after it, queued.
-    std::uint64_t generation() const { return m_generation; }
 
 signals:
     /// A pass finished: latestFrame() has it. Queued: it arrives on the owner's thread.
     void frameReady();
-    /// Tracing stopped by itself (target samples or time limit reached).
+    /// Tracing stopped by itself (target samples or time limit reached); only for the trace of
+    /// the latest start(), never one a restart replaced.
     void finished();
     /// The scene could not be prepared or traced.
     void failed(const QString& message);

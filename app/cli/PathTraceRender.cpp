@@ -46,13 +46,7 @@ void runPasses(Tracer& tracer, const HeadlessRenderRequest& req, double bvhSecon
                     bvhSeconds, pixelSamples / s);
     std::vector<float> denoised;
     if (req.denoise) {
-        auto image = [&](std::vector<float> rgb) {
-            DenoiseImage d;
-            d.width = film.width();
-            d.height = film.height();
-            d.rgb = std::move(rgb);
-            return d;
-        };
+        auto image = [&](std::vector<float> rgb) { return DenoiseImage(film.width(), film.height(), std::move(rgb)); };
         auto t2 = std::chrono::steady_clock::now();
         Denoiser denoiser;
         DenoiseResult r = denoiser.denoise(image(film.radianceImage()), image(film.albedoImage()), image(film.normalImage()),

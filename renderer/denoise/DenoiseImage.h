@@ -5,6 +5,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace lucent {
@@ -17,6 +18,9 @@ struct DenoiseImage
 
     DenoiseImage() = default;
     DenoiseImage(int w, int h, const glm::vec3& fill = glm::vec3(0.0f));
+    /// Takes `pixels` as they are (a Film's radianceImage() and the like); consistent() says
+    /// whether their count fits the size.
+    DenoiseImage(int w, int h, std::vector<float> pixels) : width(w), height(h), rgb(std::move(pixels)) {}
 
     bool empty() const { return width <= 0 || height <= 0; }
     std::size_t pixelCount() const { return std::size_t(width) * std::size_t(height); }

@@ -44,15 +44,6 @@ ImageError imageError(const std::vector<float>& image, const std::vector<float>&
     return e;
 }
 
-DenoiseImage toImage(std::vector<float> rgb, int w, int h)
-{
-    DenoiseImage d;
-    d.width = w;
-    d.height = h;
-    d.rgb = std::move(rgb);
-    return d;
-}
-
 } // namespace
 
 class DenoiseAccuracyTest : public QObject
@@ -94,9 +85,9 @@ private slots:
             while (tracer.film().samples() < target)
                 tracer.renderPass();
             const Film& film = tracer.film();
-            const DenoiseImage colour = toImage(film.radianceImage(), n, n), albedo = toImage(film.albedoImage(), n, n),
-                               normal = toImage(film.normalImage(), n, n);
-            DenoiseResult r = denoiser.denoise(colour, albedo, normal, toImage(film.emissionImage(), n, n));
+            const DenoiseImage colour(n, n, film.radianceImage()), albedo(n, n, film.albedoImage()),
+                normal(n, n, film.normalImage());
+            DenoiseResult r = denoiser.denoise(colour, albedo, normal, DenoiseImage(n, n, film.emissionImage()));
             QVERIFY2(r.message.empty(), r.message.c_str());
             // Without the emission taken out, the light is filtered with the ceiling beside it.
             const DenoiseResult smeared = denoiser.denoise(colour, albedo, normal);

@@ -159,7 +159,7 @@ private slots:
         const int paused = m_dock->shownSamples();
         QTest::qWait(600);
         QCOMPARE(m_dock->shownSamples(), paused);
-        QVERIFY2(m_dock->statusText().contains("paused", Qt::CaseInsensitive), qPrintable(m_dock->statusText()));
+        QVERIFY2(m_dock->statusText().contains("paused"), qPrintable(m_dock->statusText()));
         resume.dismiss();
         m_dock->setRunning(true);
         QVERIFY(waitForSamples(paused + 1));
