@@ -191,7 +191,8 @@ void main()
         direction = wi;
         ++depth;
         if (russianRouletteDepth >= 0 && depth > russianRouletteDepth) {
-            float p = min(maxComponent(throughput), 0.95);
+            // sqrt, as the CPU backend (CpuPathTracer.cpp says why).
+            float p = min(sqrt(maxComponent(throughput)), 0.95);
             if (vertexSample(pixel, depth, PT_PAIR_ROULETTE).x >= p)
                 break;
             throughput /= p;

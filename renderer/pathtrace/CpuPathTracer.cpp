@@ -343,7 +343,10 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         ray.direction = wi;
         ++depth;
         if (settings_.russianRouletteDepth >= 0 && depth > settings_.russianRouletteDepth) {
-            float p = std::min(maxComponent(throughput), 0.95f);
+            // sqrt (as Cycles does): paths end later and survivors gain less weight. With p =
+            // throughput, the Cornell box's rare paths through the slit under the ceiling came
+            // back 3x amplified: 128 spp relMSE 0.0315 -> 0.0233 (4 seeds) for 5% more time.
+            float p = std::min(std::sqrt(maxComponent(throughput)), 0.95f);
             if (vertexSample(PT_PAIR_ROULETTE).x >= p)
                 break;
             throughput /= p;
