@@ -19,6 +19,7 @@
 #include "io/SceneImporter.h"
 
 #include <QAction>
+#include <QSignalBlocker>
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
@@ -242,6 +243,17 @@ void MainWindow::createMenus()
     connect(collision, &QAction::toggled, this, [this](bool on) {
         m_viewport->setCameraCollision(on);
         QSettings().setValue(QStringLiteral("viewport/cameraCollision"), on);
+    });
+    // VXGI: saved with the document (its render settings); off by default, slow on software GL.
+    QAction* gi = view->addAction(tr("&Global Illumination (VXGI)"));
+    gi->setObjectName(QStringLiteral("globalIllumination"));
+    gi->setCheckable(true);
+    gi->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_G));
+    gi->setChecked(m_document->scene().editor.render.vxgi);
+    connect(gi, &QAction::toggled, m_viewport, &Viewport::setGlobalIllumination);
+    connect(m_document, &Document::sceneReset, gi, [this, gi] {
+        const QSignalBlocker block(gi); // the viewport reads the file's setting itself
+        gi->setChecked(m_document->scene().editor.render.vxgi);
     });
     view->addAction(m_resetLayout);
 

@@ -1,6 +1,27 @@
 #pragma once
 
+#include <glm/vec3.hpp>
+
 namespace lucent {
+
+/// VXGI's voxel grid: a cube of resolution^3 voxels over world-space bounds. Automatic bounds
+/// follow the scene's bounding box (no more grid than the scene needs); explicit ones are what
+/// the user set in the voxel-grid dock or the viewport's box handles.
+struct VoxelGridSettings
+{
+    static constexpr int kMinResolution = 64, kMaxResolution = 512;
+    int resolution = 128;         ///< voxels per axis, kMinResolution..kMaxResolution
+    bool automaticBounds = true;  ///< true: min and max are ignored, the scene's box is used
+    glm::vec3 min{-1.0f}, max{1.0f}; ///< world space, used when automaticBounds is false
+    /// Six directional mip chains (a wall stays opaque to cones crossing it at every level)
+    /// instead of one averaged chain, which lets light leak through thin walls.
+    bool anisotropic = true;
+    /// Light bounces held in the voxels beyond the direct light: each is one more voxelization
+    /// whose surfaces add the diffuse light cone traced through the grid of the one before.
+    static constexpr int kMaxBounces = 3;
+    int bounces = 1;
+    bool operator==(const VoxelGridSettings&) const = default;
+};
 
 /// User-tunable render settings (saved with the document from #3 on).
 struct RenderSettings
@@ -9,6 +30,11 @@ struct RenderSettings
     bool shadows = true;
     int shadowMapSize = 2048;
     bool highlightSelection = true;
+    /// Voxel cone traced indirect light instead of the sky ambient. Off by default: on a software
+    /// GL (llvmpipe) a 1280x720 frame takes about 12 s with it, 0.7 s without; View > Global
+    /// Illumination turns it on.
+    bool vxgi = false;
+    VoxelGridSettings voxels;
     bool operator==(const RenderSettings&) const = default;
 };
 
@@ -17,6 +43,7 @@ struct FrameStats
 {
     int drawCalls = 0;
     long long triangles = 0;
+    int voxelizations = 0; ///< 1 when the frame re-voxelized the VXGI grid
     double cpuMs = 0.0;
 };
 

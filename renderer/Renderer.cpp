@@ -1,9 +1,14 @@
 #include "Renderer.h"
 
+#include "passes/ConeTracePass.h"
 #include "passes/ForwardPass.h"
 #include "passes/GpuScene.h"
 #include "passes/ShadowPass.h"
 #include "passes/TonemapPass.h"
+#include "passes/VoxelGridLayout.h"
+#include "passes/VoxelizePass.h"
+
+#include <glm/gtx/component_wise.hpp>
 
 #include <chrono>
 
@@ -13,19 +18,62 @@ Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
       m_shadow(std::make_unique<ShadowPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
       m_tonemap(std::make_unique<TonemapPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
-      m_display(std::make_unique<gl::Framebuffer>())
+      m_display(std::make_unique<gl::Framebuffer>()), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
+      m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
     m_gpu->update(RenderScene{}, RenderChangeAll);
 }
 
 Renderer::~Renderer() = default;
 
-void Renderer::updateScene(RenderScene scene, unsigned changes) { m_gpu->update(std::move(scene), changes); }
+namespace {
+// What the voxel grid holds depends on everything but the camera.
+constexpr unsigned kVoxelChanges =
+    RenderChangeGeometry | RenderChangeInstances | RenderChangeMaterials | RenderChangeTextures | RenderChangeLights;
+} // namespace
+
+/// The stand-in sun RenderSceneBuilder adds to a scene without lights is left out when the
+/// scene emits light itself, as the path tracer does (PathTraceScene), so that every method
+/// renders the same lighting: a Cornell box is lit by its lamp, not by a sun through its front.
+static void dropStandInSun(RenderScene& s)
+{
+    if (!s.defaultLight || s.lights.empty())
+        return;
+    for (const RenderInstance& inst : s.instances) {
+        if (inst.mesh >= s.meshes.size())
+            continue;
+        const RenderMesh& m = s.meshes[inst.mesh];
+        for (std::uint32_t p = m.firstPrimitive; p < m.firstPrimitive + m.primitiveCount && p < s.primitives.size(); ++p) {
+            const int mat = s.primitives[p].material;
+            if (mat >= 0 && mat < int(s.materials.size()) && glm::compMax(glm::vec3(s.materials[mat].emissive)) > 0.0f) {
+                s.lights.clear();
+                return;
+            }
+        }
+    }
+}
+
+void Renderer::updateScene(RenderScene scene, unsigned changes)
+{
+    dropStandInSun(scene);
+    m_gpu->update(std::move(scene), changes);
+    if (changes & kVoxelChanges)
+        m_voxelsDirty = true;
+}
 
 void Renderer::editScene(const std::function<void(RenderScene&)>& edit, unsigned changes)
 {
-    m_gpu->edit(edit, changes);
+    m_gpu->edit(
+        [&](RenderScene& s) {
+            edit(s);
+            dropStandInSun(s);
+        },
+        changes);
+    if (changes & kVoxelChanges)
+        m_voxelsDirty = true;
 }
+
+const VoxelGridLayout& Renderer::voxelLayout() const { return m_voxelize->layout(); }
 
 const RenderScene& Renderer::scene() const { return m_gpu->scene(); }
 
@@ -49,12 +97,26 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     if (shadowLight >= 0)
         m_stats.drawCalls += m_shadow->render(*m_gpu, shadowLight, m_settings.shadowMapSize);
 
-    m_forward->resize(width, height);
+    const ShadowPass* shadow = shadowLight >= 0 ? m_shadow.get() : nullptr;
+    m_forward->resize(width, height, m_settings.vxgi);
     glm::mat4 proj = camera.projection(float(width) / float(height));
     m_viewProj = proj * camera.view;
-    m_stats.drawCalls += m_forward->render(*m_gpu, camera.view, proj, camera.position(),
-                                           shadowLight >= 0 ? m_shadow.get() : nullptr, shadowLight,
-                                           &m_stats.triangles);
+    m_stats.drawCalls += m_forward->renderOpaque(*m_gpu, camera.view, proj, camera.position(), shadow, shadowLight,
+                                                 &m_stats.triangles);
+    if (m_settings.vxgi) {
+        glm::vec3 lo, hi;
+        s.worldBounds(lo, hi);
+        const VoxelGridLayout layout = VoxelGridLayout::compute(m_settings.voxels, lo, hi);
+        if (m_voxelsDirty || layout != m_voxelize->layout() || shadowLight != m_voxelShadowLight) {
+            m_voxelize->setSky(m_hasConeSky ? m_coneSky : s.skyAmbient);
+            m_stats.drawCalls += m_voxelize->voxelize(*m_gpu, layout, shadow, shadowLight);
+            m_voxelsDirty = false;
+            m_voxelShadowLight = shadowLight;
+            ++m_stats.voxelizations;
+        }
+        m_coneTrace->render(*m_forward, *m_voxelize, m_viewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient);
+    }
+    m_stats.drawCalls += m_forward->renderBlended(*m_gpu, camera.position(), &m_stats.triangles);
     m_stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -72,6 +134,17 @@ std::vector<float> Renderer::readLinear() const
     std::vector<float> px(std::size_t(m_width) * m_height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glGetTextureImage(m_forward->target().color(0).id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
+    return px;
+}
+
+std::vector<float> Renderer::readIndirect() const
+{
+    std::vector<float> px(std::size_t(m_width) * m_height * 4, 0.0f);
+    const gl::Texture& t = m_coneTrace->indirect();
+    if (m_settings.vxgi && t.id() != 0 && t.width() == m_width && t.height() == m_height) {
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
+    }
     return px;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Orchestrates the raster passes for one frame: shadow map, forward PBR into HDR, tonemap to the
-// caller's framebuffer, overlays. Needs a current GL 4.5 context with glad loaded; knows nothing
-// of Qt or the Document.
+// Orchestrates the raster passes for one frame: shadow map, forward PBR of the opaque surfaces
+// into HDR (with a G-buffer when VXGI is on), VXGI (voxelization when something it depends on
+// changed, then cone tracing), blended surfaces, tonemap to the caller's framebuffer, overlays.
+// Needs a current GL 4.5 context with glad loaded; knows nothing of Qt or the Document.
 
 #include "GlCapabilities.h"
 #include "RenderSettings.h"
@@ -20,6 +21,9 @@ class GpuScene;
 class ShadowPass;
 class ForwardPass;
 class TonemapPass;
+class VoxelizePass;
+class ConeTracePass;
+struct VoxelGridLayout;
 
 class Renderer
 {
@@ -49,6 +53,16 @@ public:
     /// Tonemapped sRGB RGBA8 of the last frame, rows bottom-up.
     std::vector<std::uint8_t> readDisplay();
 
+    /// VXGI's indirect term of the last frame alone, RGBA float, rows bottom-up (zeros when
+    /// VXGI is off).
+    std::vector<float> readIndirect() const;
+    /// The voxel grid as last voxelized (empty layout before the first VXGI frame).
+    const VoxelGridLayout& voxelLayout() const;
+    const VoxelizePass& voxels() const { return *m_voxelize; }
+    /// What the sky looks like to VXGI's cones that leave the grid (default: the scene's sky
+    /// ambient colour).
+    void setConeSky(const glm::vec3& radiance) { m_coneSky = radiance; m_hasConeSky = true; }
+
     const FrameStats& stats() const { return m_stats; }
     glm::mat4 viewProj() const { return m_viewProj; }
 
@@ -60,7 +74,13 @@ private:
     std::unique_ptr<ForwardPass> m_forward;
     std::unique_ptr<TonemapPass> m_tonemap;
     std::unique_ptr<OverlayPass> m_overlay;
+    bool m_voxelsDirty = true;   ///< geometry, materials, lights or instances changed since
+    int m_voxelShadowLight = -2; ///< the shadow light the grid was lit with
+    glm::vec3 m_coneSky{0.0f};
+    bool m_hasConeSky = false;
     std::unique_ptr<gl::Framebuffer> m_display; ///< RGBA8 target for readDisplay()
+    std::unique_ptr<VoxelizePass> m_voxelize;
+    std::unique_ptr<ConeTracePass> m_coneTrace;
     FrameStats m_stats;
     glm::mat4 m_viewProj{1.0f};
     int m_width = 0, m_height = 0;

@@ -13,8 +13,13 @@ in vec4 vTangent;
 uniform vec3 uCameraPos;
 uniform vec3 uSkyAmbient;
 uniform vec3 uGroundAmbient;
+uniform int uAmbient; // 1: the sky/ground ambient term here; 0: VXGI adds indirect light later
 
 layout(location = 0) out vec4 outColor;
+// The G-buffer ConeTracePass reads (attachments exist only while VXGI is on).
+layout(location = 1) out vec4 outNormalRoughness;
+layout(location = 2) out vec4 outDiffuseColor;
+layout(location = 3) out vec4 outSpecularColor;
 
 vec3 shadingNormal(GpuMaterial m, vec3 geomN)
 {
@@ -50,6 +55,9 @@ void main()
 
     if (m.unlit != 0) {
         outColor = vec4(albedo.rgb, m.alphaMode == ALPHA_BLEND ? albedo.a : 1.0);
+        outNormalRoughness = vec4(normalize(vNormal), 1.0);
+        outDiffuseColor = vec4(0.0); // unlit: no light reflected
+        outSpecularColor = vec4(0.0);
         return;
     }
 
@@ -90,7 +98,13 @@ void main()
     vec3 R = reflect(-V, N);
     vec3 ambientDiffuse = mix(uGroundAmbient, uSkyAmbient, N.y * 0.5 + 0.5);
     vec3 ambientSpecular = mix(uGroundAmbient, uSkyAmbient, smoothstep(-0.2, 0.2, R.y));
-    color += (ambientDiffuse * albedo.rgb * (1.0 - metallic) * (1.0 - f0) + ambientSpecular * f0) * ao;
+    vec3 diffuseColor = albedo.rgb * (1.0 - metallic) * (1.0 - f0) * ao;
+    vec3 specularColor = f0 * ao;
+    if (uAmbient != 0)
+        color += ambientDiffuse * diffuseColor + ambientSpecular * specularColor;
+    outNormalRoughness = vec4(N, roughness);
+    outDiffuseColor = vec4(diffuseColor, 1.0);
+    outSpecularColor = vec4(specularColor, 1.0);
 
     vec3 emissive = m.emissive.rgb;
     if (m.emissiveTexture >= 0)

@@ -1,5 +1,6 @@
 #version 450 core
-// Shared vertex stage of the forward, shadow and highlight passes.
+// Shared vertex stage of the forward, shadow and highlight passes, and of voxelization (with
+// VOXELIZE defined: the grid box mapped onto the clip cube, seen along uAxis, no camera).
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
@@ -9,6 +10,11 @@ layout(location = 5) in vec4 inColor;
 
 uniform mat4 uModel;
 uniform mat4 uViewProj;
+#ifdef VOXELIZE
+uniform vec3 uGridMin;
+uniform vec3 uGridMax;
+uniform int uAxis; // 0: seen along x, 1: along y, 2: along z
+#endif
 
 out vec3 vWorldPos;
 out vec3 vNormal;
@@ -28,5 +34,12 @@ void main()
     vUv1 = inUv1;
     vColor = inColor;
     vTangent = vec4(mat3(uModel) * inTangent.xyz, inTangent.w);
+#ifdef VOXELIZE
+    // A swizzle instead of a geometry shader: drawn once per axis, each triangle is rasterized
+    // along every axis, so one seen edge-on along one axis is still covered along another.
+    vec3 ndc = (world.xyz - uGridMin) / (uGridMax - uGridMin) * 2.0 - 1.0;
+    gl_Position = vec4(uAxis == 0 ? ndc.yzx : uAxis == 1 ? ndc.zxy : ndc, 1.0);
+#else
     gl_Position = uViewProj * world;
+#endif
 }

@@ -80,6 +80,9 @@ target_link_libraries(test_path_tracer PRIVATE lucent_renderer)
 target_compile_definitions(test_path_tracer PRIVATE LUCENT_GLSLANG="${GLSLANG_VALIDATOR}"
                            LUCENT_SHARED_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/shared")
 add_dependencies(test_path_tracer lucent)
+# VXGI: voxelization, mips, cone tracing against analytic and path-traced answers (llvmpipe).
+lucent_test(test_vxgi renderer/VxgiTest.cpp renderer/PathTracerTestScenes.cpp)
+target_link_libraries(test_vxgi PRIVATE lucent_renderer)
 # The GPU backend against the CPU one (llvmpipe in CI).
 lucent_test(test_gpu_path_tracer renderer/GpuPathTracerTest.cpp renderer/PathTracerTestScenes.cpp
             renderer/VolumeTestScenes.cpp)

@@ -203,7 +203,7 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+87"/>
+        <location filename="../app/MainWindow.cpp" line="+88"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
@@ -318,7 +318,12 @@
         <translation>Kamera-&amp;Kollision</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+10"/>
+        <source>&amp;Global Illumination (VXGI)</source>
+        <translation>&amp;Globale Beleuchtung (VXGI)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -407,12 +412,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-258"/>
+        <location line="-269"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+115"/>
         <source>&amp;Animation</source>
         <translation>Ani&amp;mation</translation>
     </message>
@@ -848,7 +853,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>; Wärme: im Mittel %1 Knoten, %2 Dreiecke je Kamerastrahl, Skala bis %3 Knoten</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+49"/>
         <source>Counting the traversal heat...</source>
         <translation>Die Traversierungswärme wird gezählt...</translation>
     </message>
@@ -912,7 +917,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+221"/>
+        <location filename="../widgets/Viewport.cpp" line="+231"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>

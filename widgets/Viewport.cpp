@@ -30,6 +30,7 @@ Viewport::Viewport(Document* document, QWidget* parent)
     connect(&m_flyTimer, &QTimer::timeout, this, &Viewport::flyTick);
     connect(document, &Document::changed, this, &Viewport::onDocumentChanged);
     connect(document, &Document::sceneReset, this, &Viewport::onSceneReset);
+    m_globalIllumination = document->scene().editor.render.vxgi;
     connect(document, &Document::selectionChanged, this, [this] { update(); });
     m_camera.setMoveFilter([this](const glm::vec3& from, const glm::vec3& delta) {
         if (!m_cameraCollision)
@@ -64,12 +65,21 @@ void Viewport::onDocumentChanged(ChangeFlags what)
     update();
 }
 
+void Viewport::setGlobalIllumination(bool on)
+{
+    m_globalIllumination = on;
+    if (m_renderer)
+        m_renderer->settings().vxgi = on;
+    update();
+}
+
 void Viewport::onSceneReset()
 {
     if (m_drag == DragMode::Gizmo)
         m_gizmo.endDrag();
     if (m_renderer)
         m_renderer->settings() = m_document->scene().editor.render; // as saved with the file
+    m_globalIllumination = m_document->scene().editor.render.vxgi;
     m_cameraNeedsReset = true;
     m_sceneBvh.reset(); // another scene: built afresh on the next pick or fly step
     update();
@@ -234,6 +244,7 @@ void Viewport::initializeGL()
         return;
     }
     m_renderer->settings() = m_document->scene().editor.render;
+    m_renderer->settings().vxgi = m_globalIllumination; // the View menu may have changed it first
     m_pendingChanges = RenderChangeAll;
     m_cpuScene.reset(); // the renderer holds the CPU copy from now on
     uploadPending();

@@ -41,6 +41,8 @@ public:
     const RenderScene& renderScene();
     /// Null until initializeGL ran, or when the renderer failed to start (see rendererError()).
     Renderer* renderer() const { return m_renderer.get(); }
+    /// VXGI on or off (RenderSettings::vxgi; saved with the document through its render settings).
+    void setGlobalIllumination(bool on);
     QString rendererError() const { return m_rendererError; }
 
     /// Selects what is under a widget pixel (nothing hit: clears the selection).
@@ -93,6 +95,7 @@ private:
 
     Document* m_document;
     std::unique_ptr<Renderer> m_renderer;
+    bool m_globalIllumination = false; ///< what setGlobalIllumination() asked for, kept until GL starts
     QString m_rendererError;
     unsigned m_pendingChanges = 0;         ///< RenderChange bits not yet uploaded
     std::optional<RenderScene> m_cpuScene; ///< only while there is no renderer

@@ -17,8 +17,8 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         return "width and height must be between 1 and 16384";
     if (req.method == "pt")
         return renderPathTracedToFile(scene, req);
-    if (req.method != "raster")
-        return "unknown render method \"" + req.method + "\" (raster or pt)";
+    if (req.method != "raster" && req.method != "vxgi")
+        return "unknown render method \"" + req.method + "\" (raster, vxgi or pt)";
     try {
         EglContext context;
         Renderer renderer(findShaderRoot());
@@ -29,7 +29,24 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
                        std::to_string(scene.animations.size()) + ")";
             pose = AnimationEvaluator::evaluate(scene, scene.animations[req.animation], req.time);
         }
-        renderer.updateScene(RenderSceneBuilder::build(scene, &pose), RenderChangeAll);
+        RenderScene rs = RenderSceneBuilder::build(scene, &pose);
+        if (req.hasEnvironment) {
+            // The path tracer's constant environment: the sky the ambient term and VXGI's
+            // escaping cones see, so that the methods render the same lighting.
+            const glm::vec3 env = glm::vec3(req.environment[0], req.environment[1], req.environment[2]) * req.environmentStrength;
+            rs.skyAmbient = rs.groundAmbient = env;
+            renderer.setConeSky(env);
+        }
+        renderer.updateScene(std::move(rs), RenderChangeAll);
+        // raster: direct light and the ambient term; vxgi: direct light and cone traced indirect.
+        renderer.settings().vxgi = req.method == "vxgi";
+        if (req.voxelResolution > 0)
+            renderer.settings().voxels.resolution = req.voxelResolution;
+        if (req.hasGridBounds) {
+            renderer.settings().voxels.automaticBounds = false;
+            renderer.settings().voxels.min = req.gridMin;
+            renderer.settings().voxels.max = req.gridMax;
+        }
         RenderCamera camera;
         if (!RenderSceneBuilder::sceneCamera(scene, req.cameraName, &camera)) {
             if (!req.cameraName.empty())

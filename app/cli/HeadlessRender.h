@@ -4,6 +4,8 @@
 
 #include "document/Scene.h"
 
+#include <glm/vec3.hpp>
+
 #include <string>
 
 namespace lucent {
@@ -16,8 +18,12 @@ struct HeadlessRenderRequest
     std::string output;     ///< .exr: linear radiance; anything else: tonemapped sRGB
     int animation = -1;     ///< index of the animation to pose the scene with, -1: none
     float time = 0.0f;      ///< seconds into that animation
-    /// "raster" (default) or "pt" (path traced on the CPU; see PathTraceRender.h).
+    /// "raster" (default: direct light and the ambient term), "vxgi" (direct light and voxel
+    /// cone traced indirect light) or "pt" (path traced; see PathTraceRender.h).
     std::string method = "raster";
+    int voxelResolution = 0;         ///< vxgi: voxels along the grid's longest side, 0: default
+    bool hasGridBounds = false;      ///< vxgi: gridMin/gridMax instead of the scene's box
+    glm::vec3 gridMin{0.0f}, gridMax{0.0f};
     std::string backend = "cpu"; ///< pt: "cpu" or "gpu" (the GL 4.5 compute wavefront)
     int samples = 64;          ///< pt: samples per pixel, unless seconds > 0
     double seconds = 0.0;      ///< pt: render passes until this much time has passed

@@ -2,6 +2,9 @@
 
 #include "HeadlessRender.h"
 #include "SceneArgument.h"
+#include "RenderSettings.h"
+
+#include <glm/glm.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -14,6 +17,7 @@ int runRenderCommand(const std::vector<std::string>& args)
 {
     HeadlessRenderRequest req;
     std::string scenePath;
+    bool gridMinSet = false, gridMaxSet = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&](const char* name) -> const std::string* {
@@ -61,8 +65,8 @@ int runRenderCommand(const std::vector<std::string>& args)
             const std::string* v = value(a.c_str());
             if (!v)
                 return 2;
-            if (a == "--method" && *v != "raster" && *v != "pt") {
-                std::fprintf(stderr, "lucent render: --method is raster or pt\n");
+            if (a == "--method" && *v != "raster" && *v != "vxgi" && *v != "pt") {
+                std::fprintf(stderr, "lucent render: --method is raster, vxgi or pt\n");
                 return 2;
             }
             if (a == "--backend" && *v != "cpu" && *v != "gpu") {
@@ -131,6 +135,26 @@ int runRenderCommand(const std::vector<std::string>& args)
                 return 2;
             }
             (strength ? req.environmentStrength : req.environmentRotation) = f;
+        } else if (a == "--voxel-res") {
+            const std::string* v = value("--voxel-res");
+            int n = 0;
+            if (!v || !parsePositive(*v, &n) || n < VoxelGridSettings::kMinResolution || n > VoxelGridSettings::kMaxResolution) {
+                std::fprintf(stderr, "lucent render: --voxel-res needs an integer from %d to %d\n",
+                             VoxelGridSettings::kMinResolution, VoxelGridSettings::kMaxResolution);
+                return 2;
+            }
+            req.voxelResolution = n;
+        } else if (a == "--grid-min" || a == "--grid-max") {
+            const std::string* v = value(a.c_str());
+            float c[3] = {0, 0, 0};
+            int used = -1;
+            if (!v || std::sscanf(v->c_str(), "%f,%f,%f%n", &c[0], &c[1], &c[2], &used) != 3 || used != int(v->size()) ||
+                !std::isfinite(c[0] + c[1] + c[2])) {
+                std::fprintf(stderr, "lucent render: %s needs X,Y,Z\n", a.c_str());
+                return 2;
+            }
+            (a == "--grid-min" ? gridMinSet : gridMaxSet) = true;
+            (a == "--grid-min" ? req.gridMin : req.gridMax) = glm::vec3(c[0], c[1], c[2]);
         } else if (a == "--heat") {
             req.heat = true;
         } else if (a == "--denoise") {
@@ -148,6 +172,17 @@ int runRenderCommand(const std::vector<std::string>& args)
     if (req.output.empty()) {
         std::fprintf(stderr, "lucent render: -o FILE is required\n");
         return 2;
+    }
+    if (gridMinSet != gridMaxSet) {
+        std::fprintf(stderr, "lucent render: --grid-min and --grid-max go together\n");
+        return 2;
+    }
+    if (gridMinSet) {
+        if (!glm::all(glm::lessThan(req.gridMin, req.gridMax))) {
+            std::fprintf(stderr, "lucent render: --grid-min must be below --grid-max on every axis\n");
+            return 2;
+        }
+        req.hasGridBounds = true;
     }
     Scene scene;
     if (!loadSceneArgument(scenePath, &scene))

@@ -2,6 +2,8 @@
 
 #include <tiny_gltf.h>
 
+#include <glm/glm.hpp>
+
 #include <cmath>
 
 namespace lucent {
@@ -55,6 +57,16 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     render["shadows"] = tinygltf::Value(state.render.shadows);
     render["shadowMapSize"] = tinygltf::Value(state.render.shadowMapSize);
     render["highlightSelection"] = tinygltf::Value(state.render.highlightSelection);
+    render["vxgi"] = tinygltf::Value(state.render.vxgi);
+    Object voxels;
+    const VoxelGridSettings& g = state.render.voxels;
+    voxels["resolution"] = tinygltf::Value(g.resolution);
+    voxels["automaticBounds"] = tinygltf::Value(g.automaticBounds);
+    voxels["min"] = tinygltf::Value(tinygltf::Value::Array{number(g.min.x), number(g.min.y), number(g.min.z)});
+    voxels["max"] = tinygltf::Value(tinygltf::Value::Array{number(g.max.x), number(g.max.y), number(g.max.z)});
+    voxels["anisotropic"] = tinygltf::Value(g.anisotropic);
+    voxels["bounces"] = tinygltf::Value(g.bounces);
+    render["voxelGrid"] = tinygltf::Value(voxels);
     root["render"] = tinygltf::Value(render);
     root["animation"] = tinygltf::Value(state.animation);
     return tinygltf::Value(root);
@@ -97,6 +109,37 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         const int size = int(readNumber(r, "shadowMapSize", 256, 8192, s.shadowMapSize, warnings));
         s.shadowMapSize = (size & (size - 1)) == 0 ? size : s.shadowMapSize;
         s.highlightSelection = readBool(r, "highlightSelection", s.highlightSelection);
+        s.vxgi = readBool(r, "vxgi", s.vxgi);
+        if (r.Has("voxelGrid")) {
+            const tinygltf::Value& v = r.Get("voxelGrid");
+            VoxelGridSettings& g = s.voxels;
+            g.resolution = int(readNumber(v, "resolution", VoxelGridSettings::kMinResolution,
+                                          VoxelGridSettings::kMaxResolution, g.resolution, warnings));
+            g.automaticBounds = readBool(v, "automaticBounds", g.automaticBounds);
+            g.anisotropic = readBool(v, "anisotropic", g.anisotropic);
+            g.bounces = int(readNumber(v, "bounces", 0, VoxelGridSettings::kMaxBounces, g.bounces, warnings));
+            // Bounds: three finite numbers each, min below max on every axis, or the defaults.
+            auto readPoint = [&](const char* key, glm::vec3* out) {
+                const tinygltf::Value& a = v.Has(key) ? v.Get(key) : tinygltf::Value();
+                if (!a.IsArray() || a.ArrayLen() != 3)
+                    return false;
+                for (int i = 0; i < 3; ++i) {
+                    const double d = a.Get(i).IsNumber() ? a.Get(i).GetNumberAsDouble() : NAN;
+                    if (!std::isfinite(d) || std::abs(d) > 1e9)
+                        return false;
+                    (*out)[i] = float(d);
+                }
+                return true;
+            };
+            glm::vec3 lo, hi;
+            if (readPoint("min", &lo) && readPoint("max", &hi) && glm::all(glm::lessThan(lo, hi))) {
+                g.min = lo;
+                g.max = hi;
+            } else if (v.Has("min") || v.Has("max")) {
+                warnings->push_back(std::string(kExtension) + ".render.voxelGrid has no valid min/max: the default bounds are used");
+                g.automaticBounds = true;
+            }
+        }
     }
     state.animation = int(readNumber(value, "animation", -1, 1e6, -1, warnings));
     return state;

@@ -17,9 +17,32 @@ void Texture::create2D(GLenum internalFormat, int width, int height, int levels)
     m_handle = GlHandle<deleteTexture>(id);
     m_width = width;
     m_height = height;
+    m_depth = 1;
+    m_levels = levels;
     m_format = internalFormat;
     setFilter(levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_LINEAR);
     setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+}
+
+void Texture::create3D(GLenum internalFormat, int width, int height, int depth, int levels)
+{
+    width = std::max(width, 1);
+    height = std::max(height, 1);
+    depth = std::max(depth, 1);
+    if (levels <= 0)
+        levels = int(std::bit_width(unsigned(std::max({width, height, depth}))));
+    GLuint id = 0;
+    glCreateTextures(GL_TEXTURE_3D, 1, &id);
+    glTextureStorage3D(id, levels, internalFormat, width, height, depth);
+    m_handle = GlHandle<deleteTexture>(id);
+    m_width = width;
+    m_height = height;
+    m_depth = depth;
+    m_levels = levels;
+    m_format = internalFormat;
+    setFilter(levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_LINEAR);
+    setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
 }
 
 void Texture::upload(int level, GLenum format, GLenum type, const void* pixels)

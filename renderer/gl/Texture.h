@@ -9,6 +9,8 @@ class Texture
 public:
     /// levels 0 = a full mip chain.
     void create2D(GLenum internalFormat, int width, int height, int levels = 1);
+    /// A 3D texture (the voxel grids); levels 0 = a full mip chain.
+    void create3D(GLenum internalFormat, int width, int height, int depth, int levels = 1);
     void upload(int level, GLenum format, GLenum type, const void* pixels);
     void generateMipmaps();
     void setFilter(GLenum minFilter, GLenum magFilter);
@@ -17,12 +19,14 @@ public:
     GLuint id() const { return m_handle.id(); }
     int width() const { return m_width; }
     int height() const { return m_height; }
+    int depth() const { return m_depth; } ///< 1 for 2D textures
+    int levels() const { return m_levels; }
     GLenum format() const { return m_format; }
     void bind(GLuint unit) const { glBindTextureUnit(unit, m_handle.id()); }
 
 private:
     GlHandle<deleteTexture> m_handle;
-    int m_width = 0, m_height = 0;
+    int m_width = 0, m_height = 0, m_depth = 1, m_levels = 1;
     GLenum m_format = 0;
 };
 

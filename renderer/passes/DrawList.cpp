@@ -48,7 +48,7 @@ int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter&
                 gpu.bindMaterialTextures(it.prim->material);
             bool doubleSided = it.prim->material >= 0 && it.prim->material < int(s.materials.size()) &&
                                s.materials[it.prim->material].doubleSided;
-            if (doubleSided)
+            if (doubleSided || !filter.cullBackFaces)
                 glDisable(GL_CULL_FACE);
             else
                 glEnable(GL_CULL_FACE);

@@ -14,6 +14,7 @@ struct DrawFilter
     bool blended = true; ///< alpha-blended primitives
     std::uint64_t onlyNode = 0; ///< non-zero: only that node's instances
     bool bindTextures = true;
+    bool cullBackFaces = true; ///< false: every face drawn (voxelization), whatever the material says
 };
 
 /// Returns the number of draw calls made; adds drawn triangles to *triangles.

@@ -50,4 +50,14 @@ int ShadowPass::render(const GpuScene& gpu, int lightIndex, int size)
     return calls;
 }
 
+void ShadowPass::bindLookup(const ShadowPass* shadow, const gl::Program& program, int shadowLight)
+{
+    program.set("uShadowLight", shadow ? shadowLight : -1);
+    if (!shadow)
+        return;
+    program.set("uShadowViewProj", shadow->viewProj());
+    program.set("uShadowWorldTexel", shadow->worldTexel());
+    shadow->depth().bind(5);
+}
+
 } // namespace lucent

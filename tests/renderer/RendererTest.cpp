@@ -132,6 +132,7 @@ private slots:
         } catch (const std::exception& e) {
             QFAIL(e.what());
         }
+        m_renderer->settings().vxgi = false; // the raster path alone (VxgiTest covers VXGI)
         qInfo("GL: %s", m_context->description().c_str());
     }
 

@@ -1,0 +1,33 @@
+#pragma once
+// VXGI's indirect light: a compute pass at render resolution over the forward pass's opaque
+// G-buffer, tracing diffuse cones and a specular cone through VoxelizePass's grid and adding the
+// result to the HDR image (in place of the sky ambient term).
+
+#include "ForwardPass.h"
+#include "VoxelizePass.h"
+#include "gl/Program.h"
+#include "gl/Texture.h"
+
+#include <filesystem>
+
+namespace lucent {
+
+class ConeTracePass
+{
+public:
+    explicit ConeTracePass(const std::filesystem::path& shaderRoot);
+
+    /// Adds indirect light to `forward`'s colour target (which must have its G-buffer).
+    /// `sky`: the radiance a cone sees when it leaves the grid unblocked.
+    void render(const ForwardPass& forward, const VoxelizePass& voxels, const glm::mat4& viewProj,
+                const glm::vec3& cameraPos, const glm::vec3& sky);
+
+    /// The indirect term of the last frame alone (RGBA16F at render resolution).
+    const gl::Texture& indirect() const { return m_indirect; }
+
+private:
+    gl::Program m_program;
+    gl::Texture m_indirect;
+};
+
+} // namespace lucent
