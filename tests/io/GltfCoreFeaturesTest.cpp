@@ -241,6 +241,14 @@ private slots:
         s.editor.render.exposure = 2.5f;
         s.editor.render.shadows = false;
         s.editor.render.shadowMapSize = 4096;
+        // VXGI and its grid (the voxel-grid bounds the user set) travel with the file too.
+        s.editor.render.vxgi = true;
+        s.editor.render.voxels.resolution = 256;
+        s.editor.render.voxels.automaticBounds = false;
+        s.editor.render.voxels.min = glm::vec3(-2.5f, 0.0f, -1.25f);
+        s.editor.render.voxels.max = glm::vec3(2.5f, 3.0f, 1.75f);
+        s.editor.render.voxels.anisotropic = false;
+        s.editor.render.voxels.bounces = 2;
         for (const char* name : {"state.gltf", "state.glb"}) {
             QVERIFY(GltfExporter::save(s, dir.filePath(name).toStdString()).empty());
             ImportResult again = GltfImporter::load(dir.filePath(name).toStdString());
@@ -264,6 +272,10 @@ private slots:
         QJsonObject render = ext["render"].toObject();
         render["exposure"] = "bright";
         render["shadowMapSize"] = 1000; // not a power of two
+        QJsonObject grid = render["voxelGrid"].toObject();
+        grid["resolution"] = 100000;                // beyond 512
+        grid["min"] = QJsonArray{0.0, 5.0, 0.0};    // above max in y: not a box
+        render["voxelGrid"] = grid;
         ext["render"] = render;
         QJsonObject viewJson = ext["view"].toObject();
         QJsonArray matrix = viewJson["matrix"].toArray();
@@ -285,6 +297,10 @@ private slots:
         QCOMPARE(bad.scene.editor.render.exposure, 1.0f);
         QCOMPARE(bad.scene.editor.render.shadowMapSize, 2048);
         QCOMPARE(bad.scene.editor.render.shadows, false); // the valid value is kept
+        QCOMPARE(bad.scene.editor.render.voxels.resolution, 128);
+        QVERIFY(bad.scene.editor.render.voxels.automaticBounds); // bad bounds: the scene's box
+        QCOMPARE(bad.scene.editor.render.voxels.bounces, 2);
+        QVERIFY(bad.scene.editor.render.vxgi);
         QCOMPARE(bad.scene.editor.animation, -1);
         QVERIFY(bad.warnings.size() >= 2);
     }
