@@ -73,6 +73,15 @@ void Viewport::setGlobalIllumination(bool on)
     update();
 }
 
+void Viewport::setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines)
+{
+    if (lines.empty())
+        m_overlayLines.erase(owner);
+    else
+        m_overlayLines[owner] = std::move(lines);
+    update();
+}
+
 void Viewport::onSceneReset()
 {
     if (m_drag == DragMode::Gizmo)
@@ -275,6 +284,8 @@ void Viewport::paintGL()
     const int w = std::max(1, int(width() * dpr)), h = std::max(1, int(height() * dpr));
     m_renderer->render(m_camera.camera(), w, h);
     std::vector<OverlayVertex> lines = m_gizmo.lines(projection());
+    for (const auto& [owner, extra] : m_overlayLines)
+        lines.insert(lines.end(), extra.begin(), extra.end());
     m_renderer->present(defaultFramebufferObject(), w, h, m_document->selectedNode(), lines);
     // Leave no program or vertex array bound for Qt's own compositing of the widget.
     glBindVertexArray(0);

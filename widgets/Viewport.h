@@ -16,6 +16,7 @@
 #include <QOpenGLWidget>
 #include <QTimer>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <unordered_set>
@@ -43,6 +44,9 @@ public:
     Renderer* renderer() const { return m_renderer.get(); }
     /// VXGI on or off (RenderSettings::vxgi; saved with the document through its render settings).
     void setGlobalIllumination(bool on);
+    /// World-space line segments (vertex pairs) drawn over the scene, one set per owner (the
+    /// voxel-grid dock's bounds, the BVH dock's node boxes); an empty set removes the owner's.
+    void setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines);
     QString rendererError() const { return m_rendererError; }
 
     /// Selects what is under a widget pixel (nothing hit: clears the selection).
@@ -96,6 +100,7 @@ private:
     Document* m_document;
     std::unique_ptr<Renderer> m_renderer;
     bool m_globalIllumination = false; ///< what setGlobalIllumination() asked for, kept until GL starts
+    std::map<QString, std::vector<OverlayVertex>> m_overlayLines; ///< setOverlayLines(), by owner
     QString m_rendererError;
     unsigned m_pendingChanges = 0;         ///< RenderChange bits not yet uploaded
     std::optional<RenderScene> m_cpuScene; ///< only while there is no renderer
