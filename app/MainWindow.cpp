@@ -7,6 +7,7 @@
 #include "InspectorDock.h"
 #include "OutlinerDock.h"
 #include "PathTraceDock.h"
+#include "VoxelGridDock.h"
 #include "RecentFiles.h"
 #include "SceneLoadTask.h"
 #include "Renderer.h"
@@ -129,6 +130,7 @@ void MainWindow::createDocks()
     m_outliner->treeView()->viewport()->installEventFilter(this);
     // Hidden until asked for: it keeps both cores busy while shown.
     m_pathTraceDock = new PathTraceDock(m_viewport, m_document, this);
+    m_voxelGridDock = new VoxelGridDock(m_viewport, m_document, this);
 }
 
 void MainWindow::createActions()
@@ -233,6 +235,10 @@ void MainWindow::createMenus()
         view->addAction(toggle);
     }
     m_pathTraceDock->toggleViewAction()->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
+    QAction* voxelToggle = m_voxelGridDock->toggleViewAction();
+    voxelToggle->setObjectName(QStringLiteral("toggle_voxelGridDock"));
+    voxelToggle->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
+    view->addAction(voxelToggle);
     view->addSeparator();
     // The fly camera slides along walls instead of passing through them (remembered).
     QAction* collision = view->addAction(tr("Camera &Collision"));
@@ -664,6 +670,9 @@ void MainWindow::resetLayout()
     m_pathTraceDock->setFloating(false);
     addDockWidget(Qt::BottomDockWidgetArea, m_pathTraceDock);
     m_pathTraceDock->hide();
+    m_voxelGridDock->setFloating(false);
+    addDockWidget(Qt::RightDockWidgetArea, m_voxelGridDock);
+    m_voxelGridDock->hide();
     resizeDocks({m_outliner, m_inspector}, {260, 360}, Qt::Horizontal);
     resizeDocks({m_inspector, m_undoDock}, {480, 200}, Qt::Vertical);
 }

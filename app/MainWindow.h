@@ -22,6 +22,7 @@ class ImageDecodeQueue;
 class InspectorDock;
 class OutlinerDock;
 class PathTraceDock;
+class VoxelGridDock;
 class RecentFiles;
 class Viewport;
 
@@ -39,6 +40,7 @@ public:
     InspectorDock* inspectorDock() const { return m_inspector; }
     QDockWidget* undoDock() const { return m_undoDock; }
     PathTraceDock* pathTraceDock() const { return m_pathTraceDock; }
+    VoxelGridDock* voxelGridDock() const { return m_voxelGridDock; }
     RecentFiles* recentFiles() const { return m_recent; }
     Autosave* autosave() const { return m_autosave; }
     ImageDecodeQueue* imageDecodeQueue() const { return m_imageQueue; }
@@ -126,6 +128,7 @@ private:
     InspectorDock* m_inspector = nullptr;
     QDockWidget* m_undoDock = nullptr;
     PathTraceDock* m_pathTraceDock = nullptr;
+    VoxelGridDock* m_voxelGridDock = nullptr;
     QUndoView* m_undoView = nullptr;
     RecentFiles* m_recent = nullptr;
     Autosave* m_autosave = nullptr;

@@ -1,5 +1,7 @@
 #include "Viewport.h"
 
+#include "passes/VoxelizePass.h"
+
 #include "Aabb.h"
 #include "Picker.h"
 #include "Renderer.h"
@@ -31,6 +33,12 @@ Viewport::Viewport(Document* document, QWidget* parent)
     connect(document, &Document::changed, this, &Viewport::onDocumentChanged);
     connect(document, &Document::sceneReset, this, &Viewport::onSceneReset);
     m_globalIllumination = document->scene().editor.render.vxgi;
+    // Grid edits (undoable, in the document) reach the renderer's settings.
+    connect(document, &Document::voxelGridChanged, this, [this] {
+        if (m_renderer)
+            m_renderer->settings().voxels = m_document->scene().editor.render.voxels;
+        update();
+    });
     connect(document, &Document::selectionChanged, this, [this] { update(); });
     m_camera.setMoveFilter([this](const glm::vec3& from, const glm::vec3& delta) {
         if (!m_cameraCollision)
@@ -71,6 +79,32 @@ void Viewport::setGlobalIllumination(bool on)
     if (m_renderer)
         m_renderer->settings().vxgi = on;
     update();
+}
+
+VoxelLevel Viewport::readVoxelLevel(int level, int direction)
+{
+    VoxelLevel out;
+    if (!m_renderer)
+        return out;
+    makeCurrent();
+    const VoxelizePass& voxels = m_renderer->voxels();
+    const VoxelGridLayout& layout = voxels.layout();
+    if (!layout.empty() && voxels.grid().id() != 0 && level >= 0) {
+        // The anisotropic chains hold grid level k at their level k - 1.
+        const bool directional = layout.anisotropic && level > 0;
+        const gl::Texture& t = directional ? voxels.anisotropic(std::clamp(direction, 0, 5)) : voxels.grid();
+        const int texLevel = directional ? level - 1 : level;
+        if (texLevel < t.levels()) {
+            out.size = glm::max(glm::ivec3(t.width(), t.height(), t.depth()) >> texLevel, glm::ivec3(1));
+            out.min = layout.min;
+            out.max = layout.max;
+            out.rgba.resize(std::size_t(out.size.x) * out.size.y * out.size.z * 4);
+            glPixelStorei(GL_PACK_ALIGNMENT, 1);
+            glGetTextureImage(t.id(), texLevel, GL_RGBA, GL_FLOAT, GLsizei(out.rgba.size() * sizeof(float)), out.rgba.data());
+        }
+    }
+    doneCurrent();
+    return out;
 }
 
 void Viewport::setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines)

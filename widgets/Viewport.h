@@ -10,6 +10,7 @@
 #include "CameraController.h"
 #include "Gizmo.h"
 #include "ScreenProjection.h"
+#include "VoxelGridImage.h"
 #include "document/Document.h"
 
 #include <QElapsedTimer>
@@ -47,6 +48,16 @@ public:
     /// World-space line segments (vertex pairs) drawn over the scene, one set per owner (the
     /// voxel-grid dock's bounds, the BVH dock's node boxes); an empty set removes the owner's.
     void setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines);
+    /// What setOverlayLines() holds for `owner` (empty when none).
+    std::vector<OverlayVertex> overlayLines(const QString& owner) const
+    {
+        const auto it = m_overlayLines.find(owner);
+        return it == m_overlayLines.end() ? std::vector<OverlayVertex>{} : it->second;
+    }
+    /// One level of VXGI's grid as last voxelized, read back from the GPU: level 0, or level k of
+    /// the averaged chain, or (anisotropic mips) level k as seen travelling along `direction`
+    /// (0..5: +x, -x, +y, -y, +z, -z). Empty before VXGI has run.
+    VoxelLevel readVoxelLevel(int level, int direction = 2);
     QString rendererError() const { return m_rendererError; }
 
     /// Selects what is under a widget pixel (nothing hit: clears the selection).

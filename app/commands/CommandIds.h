@@ -4,6 +4,7 @@ namespace lucent {
 enum CommandId : int {
     kSetTransformCommandId = 1,
     kSetMaterialCommandId = 2,
+    kSetVoxelGridCommandId = 3,
 };
 /// A new number for each press-to-release interaction (one gizmo drag, one spin box edit), so
 /// commands merge within it and never across two of them.

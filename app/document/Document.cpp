@@ -123,6 +123,14 @@ void Document::touch(ChangeFlags what)
     emit changed(what);
 }
 
+void Document::setVoxelGrid(const VoxelGridSettings& grid)
+{
+    if (m_scene.editor.render.voxels == grid)
+        return;
+    m_scene.editor.render.voxels = grid;
+    emit voxelGridChanged();
+}
+
 void Document::setNodeName(NodeId id, const std::string& name)
 {
     Node* n = m_scene.node(id);

@@ -95,6 +95,8 @@ public:
     void insertSubtree(const NodeSubtree& subtree, NodeId parent, int index);
     void moveNode(NodeId id, NodeId newParent, int index, const Transform& newLocal);
     void setMaterial(int index, const Material& m);
+    /// VXGI's grid settings in the editor state (saved with the file); emits voxelGridChanged.
+    void setVoxelGrid(const VoxelGridSettings& grid);
     NodeId allocateNodeId() { return m_scene.nextNodeId++; }
 
 signals:
@@ -107,6 +109,8 @@ signals:
     void filePathChanged(const QString& path);
     /// isModified() changed: follows the undo stack's cleanChanged and markModified().
     void modifiedChanged(bool modified);
+    /// setVoxelGrid() changed scene().editor.render.voxels (an undoable edit).
+    void voxelGridChanged();
 
 private:
     void touch(ChangeFlags what);
