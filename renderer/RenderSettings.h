@@ -35,6 +35,9 @@ struct RenderSettings
     /// Illumination turns it on.
     bool vxgi = false;
     VoxelGridSettings voxels;
+    /// Render pixels per cone-traced pixel along each axis (1-4): 2 traces a quarter of the
+    /// pixels and upsamples the light across alike surfaces.
+    int coneTraceScale = 2;
     bool operator==(const RenderSettings&) const = default;
 };
 

@@ -114,7 +114,8 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
             m_voxelShadowLight = shadowLight;
             ++m_stats.voxelizations;
         }
-        m_coneTrace->render(*m_forward, *m_voxelize, m_viewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient);
+        m_coneTrace->render(*m_forward, *m_voxelize, m_viewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient,
+                            m_settings.coneTraceScale);
     }
     m_stats.drawCalls += m_forward->renderBlended(*m_gpu, camera.position(), &m_stats.triangles);
     m_stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -18,16 +18,19 @@ public:
     explicit ConeTracePass(const std::filesystem::path& shaderRoot);
 
     /// Adds indirect light to `forward`'s colour target (which must have its G-buffer).
-    /// `sky`: the radiance a cone sees when it leaves the grid unblocked.
+    /// `sky`: the radiance a cone sees when it leaves the grid unblocked. `scale`: render pixels
+    /// per traced pixel along each axis (1: every pixel traces; 2: a quarter of them do and the
+    /// rest is upsampled across alike surfaces).
     void render(const ForwardPass& forward, const VoxelizePass& voxels, const glm::mat4& viewProj,
-                const glm::vec3& cameraPos, const glm::vec3& sky);
+                const glm::vec3& cameraPos, const glm::vec3& sky, int scale = 2);
 
     /// The indirect term of the last frame alone (RGBA16F at render resolution).
     const gl::Texture& indirect() const { return m_indirect; }
 
 private:
-    gl::Program m_program;
+    gl::Program m_trace, m_composite;
     gl::Texture m_indirect;
+    gl::Texture m_diffuseLight, m_specularLight; ///< traced resolution: the cones' light
 };
 
 } // namespace lucent
