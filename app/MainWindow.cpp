@@ -2,6 +2,7 @@
 
 #include "AnimationControls.h"
 #include "Autosave.h"
+#include "BvhDock.h"
 #include "GltfpackOptimizer.h"
 #include "ImageDecodeQueue.h"
 #include "InspectorDock.h"
@@ -130,6 +131,8 @@ void MainWindow::createDocks()
     m_outliner->treeView()->viewport()->installEventFilter(this);
     // Hidden until asked for: it keeps both cores busy while shown.
     m_pathTraceDock = new PathTraceDock(m_viewport, m_document, this);
+    // Hidden until asked for too: it builds trees and traces heat images while shown.
+    m_bvhDock = new BvhDock(m_viewport, m_document, this);
     m_voxelGridDock = new VoxelGridDock(m_viewport, m_document, this);
 }
 
@@ -229,12 +232,14 @@ void MainWindow::createMenus()
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : {static_cast<QDockWidget*>(m_outliner), static_cast<QDockWidget*>(m_inspector),
-                              m_undoDock, static_cast<QDockWidget*>(m_pathTraceDock)}) {
+                              m_undoDock, static_cast<QDockWidget*>(m_pathTraceDock),
+                              static_cast<QDockWidget*>(m_bvhDock)}) {
         QAction* toggle = dock->toggleViewAction();
         toggle->setObjectName(QStringLiteral("toggle_") + dock->objectName());
         view->addAction(toggle);
     }
     m_pathTraceDock->toggleViewAction()->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
+    m_bvhDock->toggleViewAction()->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B));
     QAction* voxelToggle = m_voxelGridDock->toggleViewAction();
     voxelToggle->setObjectName(QStringLiteral("toggle_voxelGridDock"));
     voxelToggle->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
@@ -670,6 +675,9 @@ void MainWindow::resetLayout()
     m_pathTraceDock->setFloating(false);
     addDockWidget(Qt::BottomDockWidgetArea, m_pathTraceDock);
     m_pathTraceDock->hide();
+    m_bvhDock->setFloating(false);
+    addDockWidget(Qt::BottomDockWidgetArea, m_bvhDock);
+    m_bvhDock->hide();
     m_voxelGridDock->setFloating(false);
     addDockWidget(Qt::RightDockWidgetArea, m_voxelGridDock);
     m_voxelGridDock->hide();

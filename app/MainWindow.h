@@ -19,6 +19,7 @@ namespace lucent {
 class AnimationControls;
 class Autosave;
 class ImageDecodeQueue;
+class BvhDock;
 class InspectorDock;
 class OutlinerDock;
 class PathTraceDock;
@@ -40,6 +41,7 @@ public:
     InspectorDock* inspectorDock() const { return m_inspector; }
     QDockWidget* undoDock() const { return m_undoDock; }
     PathTraceDock* pathTraceDock() const { return m_pathTraceDock; }
+    BvhDock* bvhDock() const { return m_bvhDock; }
     VoxelGridDock* voxelGridDock() const { return m_voxelGridDock; }
     RecentFiles* recentFiles() const { return m_recent; }
     Autosave* autosave() const { return m_autosave; }
@@ -128,6 +130,7 @@ private:
     InspectorDock* m_inspector = nullptr;
     QDockWidget* m_undoDock = nullptr;
     PathTraceDock* m_pathTraceDock = nullptr;
+    BvhDock* m_bvhDock = nullptr;
     VoxelGridDock* m_voxelGridDock = nullptr;
     QUndoView* m_undoView = nullptr;
     RecentFiles* m_recent = nullptr;

@@ -1,5 +1,6 @@
 #include "PathTraceDock.h"
 
+#include "HeatLegend.h"
 #include "PathTraceImageView.h"
 #include "Viewport.h"
 #include "denoise/Denoiser.h"
@@ -17,7 +18,6 @@
 #include <QLabel>
 #include <QMetaObject>
 #include <QPainter>
-#include <QPixmap>
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
@@ -42,15 +42,6 @@ bool sameCamera(const RenderCamera& a, const RenderCamera& b)
 
 constexpr const char* kBackendKey = "pathTrace/backend";
 constexpr int kGpuIndex = 1; // in the backend selector
-
-/// The heat ramp as a strip for the legend.
-QPixmap heatRamp(int width, int height)
-{
-    QImage strip(width, 1, QImage::Format_RGB32);
-    for (int x = 0; x < width; ++x)
-        strip.setPixel(x, 0, pathTraceHeatColour(float(x) / float(std::max(width - 1, 1))));
-    return QPixmap::fromImage(strip.scaled(width, height));
-}
 
 DenoiseImage toDenoiseImage(const std::vector<float>& rgb, int w, int h)
 {
@@ -116,16 +107,8 @@ PathTraceDock::PathTraceDock(Viewport* viewport, Document* document, QWidget* pa
     m_status = new QLabel(body);
     m_status->setObjectName(QStringLiteral("pathTraceStatus"));
     bottom->addWidget(m_status, 1);
-    m_legend = new QWidget(body);
+    m_legend = new HeatLegend(body);
     m_legend->setObjectName(QStringLiteral("pathTraceHeatLegend"));
-    auto* legendLayout = new QHBoxLayout(m_legend);
-    legendLayout->setContentsMargins(0, 0, 0, 0);
-    legendLayout->addWidget(new QLabel(QStringLiteral("0"), m_legend));
-    auto* ramp = new QLabel(m_legend);
-    ramp->setPixmap(heatRamp(120, 12));
-    legendLayout->addWidget(ramp);
-    m_legendMax = new QLabel(m_legend);
-    legendLayout->addWidget(m_legendMax);
     m_legend->hide();
     bottom->addWidget(m_legend);
     layout->addLayout(bottom);
@@ -489,7 +472,7 @@ void PathTraceDock::updateLegend()
     const bool heat = currentLayer() == PathTraceLayer::Heat && !m_frame.heat.empty();
     m_legend->setVisible(heat);
     if (heat)
-        m_legendMax->setText(tr("%1 nodes").arg(double(pathTraceHeatScale(m_frame.heat)), 0, 'f', 0));
+        m_legend->setScale(pathTraceHeatScale(m_frame.heat));
 }
 
 QString PathTraceDock::saveImage(const QString& path) const

@@ -34,6 +34,7 @@ class QToolButton;
 namespace lucent {
 
 class Denoiser;
+class HeatLegend;
 class Document;
 class Viewport;
 class PathTraceImageView;
@@ -109,8 +110,7 @@ private:
     QDoubleSpinBox* m_timeLimit = nullptr;
     QComboBox* m_viewBox = nullptr;
     QComboBox* m_backendBox = nullptr;
-    QWidget* m_legend = nullptr; ///< the heat view's colour ramp with its ends
-    QLabel* m_legendMax = nullptr;
+    HeatLegend* m_legend = nullptr; ///< the heat view's colour ramp with its ends
     QCheckBox* m_denoise = nullptr;
     QLabel* m_status = nullptr;
     QTimer m_restartTimer, m_cameraTimer;

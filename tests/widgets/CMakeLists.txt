@@ -27,6 +27,8 @@ lucent_widget_test(test_widgets_gizmo GizmoTest.cpp)
 lucent_widget_test(test_widgets_outliner OutlinerModelTest.cpp)
 lucent_widget_test(test_widgets_inspector InspectorTest.cpp)
 lucent_widget_test(test_widgets_pathtrace PathTraceDockTest.cpp)
+# The BVH dock: a Viewport never shown (its scene built on the CPU), so no GL and no display.
+lucent_widget_test(test_widgets_bvh BvhDockTest.cpp)
 # The dock where the GPU cannot trace: a GL version below 4.5 (Mesa), then no EGL driver at all.
 lucent_widget_test(test_widgets_pathtrace_nogpu PathTraceDockNoGpuTest.cpp)
 set_tests_properties(test_widgets_pathtrace_nogpu PROPERTIES

@@ -147,6 +147,25 @@ private slots:
         QVERIFY(!third->inspectorDock()->isFloating());
     }
 
+    void bvhDockOpensByShortcutAndKeepsItsPlace()
+    {
+        auto* dock = m_window->findChild<QDockWidget*>("bvhDock");
+        QVERIFY(dock);
+        QVERIFY(!dock->isVisible()); // hidden until asked for
+        QAction* toggle = m_window->findChild<QAction*>("toggle_bvhDock");
+        QVERIFY(toggle);
+        QCOMPARE(toggle->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B));
+        toggle->trigger();
+        QVERIFY(dock->isVisible());
+        QCOMPARE(m_window->dockWidgetArea(dock), Qt::BottomDockWidgetArea);
+        m_window->saveLayout();
+        auto second = showWindow();
+        QVERIFY(second->findChild<QDockWidget*>("bvhDock")->isVisible());
+        second->findChild<QAction*>("actionResetLayout")->trigger();
+        QVERIFY(!second->findChild<QDockWidget*>("bvhDock")->isVisible());
+        QVERIFY(!second->findChild<QDockWidget*>("bvhDock")->isFloating());
+    }
+
     void undoActionUndoesInspectorEdit()
     {
         const NodeId box = node("Blue box");
