@@ -20,6 +20,10 @@ struct VoxelGridSettings
     /// whose surfaces add the diffuse light cone traced through the grid of the one before.
     static constexpr int kMaxBounces = 3;
     int bounces = 1;
+    /// The grid moves with the camera: a box of the explicit bounds' size centred on the camera
+    /// (for scenes larger than one grid can resolve), moved in whole voxels so the voxels do not
+    /// swim, re-voxelized when it moves.
+    bool followCamera = false;
     bool operator==(const VoxelGridSettings&) const = default;
 };
 

@@ -106,7 +106,7 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     if (m_settings.vxgi) {
         glm::vec3 lo, hi;
         s.worldBounds(lo, hi);
-        const VoxelGridLayout layout = VoxelGridLayout::compute(m_settings.voxels, lo, hi);
+        const VoxelGridLayout layout = VoxelGridLayout::compute(m_settings.voxels, lo, hi, camera.position());
         if (m_voxelsDirty || layout != m_voxelize->layout() || shadowLight != m_voxelShadowLight) {
             m_voxelize->setSky(m_hasConeSky ? m_coneSky : s.skyAmbient);
             m_stats.drawCalls += m_voxelize->voxelize(*m_gpu, layout, shadow, shadowLight);

@@ -54,6 +54,9 @@ VoxelGridDock::VoxelGridDock(Viewport* viewport, Document* document, QWidget* pa
     auto* fit = new QPushButton(tr("Set to the Scene's Bounds"), body);
     fit->setObjectName(QStringLiteral("voxelFitScene"));
     form->addRow(QString(), fit);
+    m_follow = new QCheckBox(tr("Follow the camera (a box of this size around it)"), body);
+    m_follow->setObjectName(QStringLiteral("voxelFollowCamera"));
+    form->addRow(QString(), m_follow);
     m_anisotropic = new QCheckBox(tr("Anisotropic mips (less light through thin walls)"), body);
     m_anisotropic->setObjectName(QStringLiteral("voxelAnisotropic"));
     form->addRow(QString(), m_anisotropic);
@@ -147,6 +150,17 @@ VoxelGridDock::VoxelGridDock(Viewport* viewport, Document* document, QWidget* pa
         g.max = hi;
         pushGrid(g);
     });
+    connect(m_follow, &QCheckBox::toggled, this, [this, current](bool on) {
+        VoxelGridSettings g = current();
+        if (on && g.automaticBounds) {
+            // The box to carry around: the one the grid covers now.
+            g.min = m_min->value();
+            g.max = m_max->value();
+            g.automaticBounds = false;
+        }
+        g.followCamera = on;
+        pushGrid(g);
+    });
     connect(m_anisotropic, &QCheckBox::toggled, this, [this, current](bool on) {
         VoxelGridSettings g = current();
         g.anisotropic = on;
@@ -185,7 +199,8 @@ void VoxelGridDock::pushGrid(const VoxelGridSettings& grid, int interaction)
 void VoxelGridDock::syncFromDocument()
 {
     const VoxelGridSettings& g = m_document->scene().editor.render.voxels;
-    const QSignalBlocker b1(m_resolution), b2(m_automatic), b3(m_anisotropic), b4(m_bounces);
+    const QSignalBlocker b1(m_resolution), b2(m_automatic), b3(m_anisotropic), b4(m_bounces), b5(m_follow);
+    m_follow->setChecked(g.followCamera);
     m_resolution->setValue(g.resolution);
     m_automatic->setChecked(g.automaticBounds);
     // Fitted bounds show the box the grid covers now; editing one makes the box explicit.
@@ -282,7 +297,8 @@ void VoxelGridDock::updateBoxLines()
     // The box the grid covers now (as the renderer will lay it out), whether or not VXGI is on.
     glm::vec3 lo, hi;
     r->scene().worldBounds(lo, hi);
-    const VoxelGridLayout g = VoxelGridLayout::compute(m_document->scene().editor.render.voxels, lo, hi);
+    const VoxelGridLayout g = VoxelGridLayout::compute(m_document->scene().editor.render.voxels, lo, hi,
+                                                       m_viewport->cameraController().camera().position());
     std::vector<OverlayVertex> lines;
     if (!g.empty()) {
         const glm::vec4 colour(0.3f, 0.85f, 1.0f, 1.0f);

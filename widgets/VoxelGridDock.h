@@ -51,6 +51,7 @@ private:
     Vec3Edit* m_min;
     Vec3Edit* m_max;
     QCheckBox* m_anisotropic;
+    QCheckBox* m_follow;
     QSpinBox* m_bounces;
     QLabel* m_figures;
     QComboBox* m_mode;      ///< ray march or slice

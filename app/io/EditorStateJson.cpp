@@ -66,6 +66,7 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     voxels["max"] = tinygltf::Value(tinygltf::Value::Array{number(g.max.x), number(g.max.y), number(g.max.z)});
     voxels["anisotropic"] = tinygltf::Value(g.anisotropic);
     voxels["bounces"] = tinygltf::Value(g.bounces);
+    voxels["followCamera"] = tinygltf::Value(g.followCamera);
     render["voxelGrid"] = tinygltf::Value(voxels);
     root["render"] = tinygltf::Value(render);
     root["animation"] = tinygltf::Value(state.animation);
@@ -117,6 +118,7 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
                                           VoxelGridSettings::kMaxResolution, g.resolution, warnings));
             g.automaticBounds = readBool(v, "automaticBounds", g.automaticBounds);
             g.anisotropic = readBool(v, "anisotropic", g.anisotropic);
+            g.followCamera = readBool(v, "followCamera", g.followCamera);
             g.bounces = int(readNumber(v, "bounces", 0, VoxelGridSettings::kMaxBounces, g.bounces, warnings));
             // Bounds: three finite numbers each, min below max on every axis, or the defaults.
             auto readPoint = [&](const char* key, glm::vec3* out) {

@@ -42,4 +42,24 @@ VoxelGridLayout VoxelGridLayout::compute(const VoxelGridSettings& settings, glm:
     return g;
 }
 
+VoxelGridLayout VoxelGridLayout::compute(const VoxelGridSettings& settings, glm::vec3 sceneMin, glm::vec3 sceneMax,
+                                         glm::vec3 camera)
+{
+    if (!settings.followCamera || !std::isfinite(camera.x + camera.y + camera.z))
+        return compute(settings, sceneMin, sceneMax);
+    // The explicit box's size around the camera; its layout gives the voxel size to snap to.
+    VoxelGridSettings s = settings;
+    s.automaticBounds = false;
+    const glm::vec3 half = 0.5f * glm::abs(settings.max - settings.min);
+    s.min = -half;
+    s.max = half;
+    VoxelGridLayout g = compute(s, sceneMin, sceneMax);
+    if (g.empty())
+        return g;
+    const glm::vec3 centre = glm::round(camera / g.voxelSize) * g.voxelSize;
+    g.min += centre;
+    g.max += centre;
+    return g;
+}
+
 } // namespace lucent

@@ -30,6 +30,9 @@ struct VoxelGridLayout
     /// empty scene). The box used (the scene's with a voxel's margin, or the settings' own) is
     /// centred in the grid; a degenerate or non-finite box gives an empty layout.
     static VoxelGridLayout compute(const VoxelGridSettings& settings, glm::vec3 sceneMin, glm::vec3 sceneMax);
+    /// As compute(), and with settings.followCamera the box of the explicit bounds' size centred
+    /// on `camera`, snapped to whole voxels.
+    static VoxelGridLayout compute(const VoxelGridSettings& settings, glm::vec3 sceneMin, glm::vec3 sceneMax, glm::vec3 camera);
     bool operator==(const VoxelGridLayout&) const = default;
 };
 

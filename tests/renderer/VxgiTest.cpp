@@ -136,6 +136,29 @@ private slots:
         QVERIFY(VoxelGridLayout::compute(s, glm::vec3(-INFINITY), glm::vec3(1.0f)).empty());
     }
 
+    void followCameraGridMovesInWholeVoxels()
+    {
+        VoxelGridSettings s;
+        s.followCamera = true;
+        s.min = glm::vec3(-4.0f);
+        s.max = glm::vec3(4.0f); // an 8-unit box: 128 voxels of 1/16
+        const glm::vec3 lo(-100.0f), hi(100.0f);
+        const VoxelGridLayout a = VoxelGridLayout::compute(s, lo, hi, glm::vec3(10.01f, 0.0f, -3.0f));
+        QCOMPARE(a.size, glm::ivec3(128));
+        QCOMPARE(a.voxelSize, 1.0f / 16.0f);
+        QCOMPARE(0.5f * (a.min + a.max), glm::vec3(10.0f, 0.0f, -3.0f)); // snapped to a voxel
+        // A move within half a voxel keeps the grid (no re-voxelization); a larger one moves it
+        // by whole voxels, so voxels keep their places in the world.
+        QVERIFY(VoxelGridLayout::compute(s, lo, hi, glm::vec3(10.03f, 0.0f, -3.0f)) == a);
+        const VoxelGridLayout b = VoxelGridLayout::compute(s, lo, hi, glm::vec3(10.2f, 0.0f, -3.0f));
+        const glm::vec3 moved = (b.min - a.min) / a.voxelSize;
+        QCOMPARE(glm::round(moved), moved);
+        QCOMPARE(moved.x, 3.0f);
+        // Off, the camera does not matter.
+        s.followCamera = false;
+        QVERIFY(VoxelGridLayout::compute(s, lo, hi, glm::vec3(50.0f)) == VoxelGridLayout::compute(s, lo, hi));
+    }
+
     void axisPlaneVoxelizesToOneLayer_data()
     {
         QTest::addColumn<int>("axis");
