@@ -38,6 +38,11 @@
         <source>Transform &quot;%1&quot;</source>
         <translation>„%1“ transformieren</translation>
     </message>
+    <message>
+        <location filename="../app/commands/SetVoxelGridCommand.cpp" line="+12"/>
+        <source>Change voxel grid</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>GltfpackOptimizer</name>
@@ -153,6 +158,227 @@
     </message>
 </context>
 <context>
+    <name>lucent::BvhDock</name>
+    <message>
+        <location filename="../widgets/BvhDock.cpp" line="+76"/>
+        <source>BVH</source>
+        <translation>BVH</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Mesh</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Inst.</source>
+        <translation>Inst.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Triangles</source>
+        <translation>Dreiecke</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Nodes</source>
+        <translation>Knoten</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Leaves</source>
+        <translation>Blätter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Depth</source>
+        <translation>Tiefe</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>SAH</source>
+        <translation>SAH</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Build ms</source>
+        <translation>Aufbau ms</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Instances drawing the mesh</source>
+        <translation>Instanzen, die das Netz zeichnen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edges from the root to the deepest leaf</source>
+        <translation>Kanten von der Wurzel bis zum tiefsten Blatt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Expected cost of a ray that hits the root box: 1 per interior node visited, 1 per triangle tested, weighted by surface area</source>
+        <translation>Erwartete Kosten eines Strahls, der die Wurzelbox trifft: 1 je besuchtem inneren Knoten, 1 je getestetem Dreieck, nach Oberfläche gewichtet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The tree&apos;s last full build, in milliseconds</source>
+        <translation>Der letzte vollständige Aufbau des Baums, in Millisekunden</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Node boxes</source>
+        <translation>Knotenboxen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Draw in the viewport</source>
+        <translation>Im Ansichtsfenster zeichnen</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Depth:</source>
+        <translation>Tiefe:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>All meshes</source>
+        <translation>Alle Netze</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Selected node&apos;s mesh</source>
+        <translation>Netz des gewählten Knotens</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Top level (instances)</source>
+        <translation>Oberste Ebene (Instanzen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Trees:</source>
+        <translation>Bäume:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The colour of each depth</source>
+        <translation>Die Farbe jeder Tiefe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Colours:</source>
+        <translation>Farben:</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Traversal heat</source>
+        <translation>Traversierungswärme</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>BVH nodes each camera ray of the viewport&apos;s view enters (TLAS and BLAS)</source>
+        <translation>BVH-Knoten, die jeder Kamerastrahl der Ansicht betritt (TLAS und BLAS)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Update</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trace the viewport&apos;s view again and count the BVH nodes each camera ray enters</source>
+        <translation>Die Ansicht erneut verfolgen und die BVH-Knoten zählen, die jeder Kamerastrahl betritt</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>No heat image yet</source>
+        <translation>Noch kein Wärmebild</translation>
+    </message>
+    <message>
+        <location line="+53"/>
+        <source>Mesh %1</source>
+        <translation>Netz %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 (deformed by %2)</source>
+        <translation>%1 (verformt durch %2)</translation>
+    </message>
+    <message>
+        <location line="+60"/>
+        <source>TLAS (top level)</source>
+        <translation>TLAS (oberste Ebene)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Building…</source>
+        <translation>Wird aufgebaut…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The BVH could not be built: %1</source>
+        <translation>Die BVH konnte nicht aufgebaut werden: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not built yet</source>
+        <translation>Noch nicht aufgebaut</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 BLAS (%2 triangles) and a TLAS over %3 instances, built with statistics in %4 ms</source>
+        <translation>%1 BLAS (%2 Dreiecke) und eine TLAS über %3 Instanzen, mit Statistik aufgebaut in %4 ms</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>Not drawn</source>
+        <translation>Nicht gezeichnet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Select a node to see its mesh&apos;s boxes</source>
+        <translation>Einen Knoten wählen, um die Boxen seines Netzes zu sehen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;%1&quot; has no mesh</source>
+        <translation>„%1“ hat kein Netz</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 of %2 boxes drawn (the shallowest; at most %3)</source>
+        <translation>%1 von %2 Boxen gezeichnet (die flachsten; höchstens %3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Boxes drawn: %1</source>
+        <translation>Gezeichnete Boxen: %1</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>Tracing…</source>
+        <translation>Wird verfolgt…</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Nodes per camera ray: min %1, mean %2, max %3</source>
+        <translation>Knoten je Kamerastrahl: min. %1, Mittel %2, max. %3</translation>
+    </message>
+</context>
+<context>
+    <name>lucent::HeatLegend</name>
+    <message>
+        <location filename="../widgets/HeatLegend.cpp" line="+36"/>
+        <source>%1 nodes</source>
+        <translation>%1 Knoten</translation>
+    </message>
+</context>
+<context>
     <name>lucent::InspectorDock</name>
     <message>
         <location filename="../widgets/InspectorDock.cpp" line="+17"/>
@@ -203,7 +429,7 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+88"/>
+        <location filename="../app/MainWindow.cpp" line="+90"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
@@ -218,7 +444,7 @@
         <translation>&lt;Original&gt;</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+13"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
@@ -313,7 +539,7 @@
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+16"/>
         <source>Camera &amp;Collision</source>
         <translation>Kamera-&amp;Kollision</translation>
     </message>
@@ -412,12 +638,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-269"/>
+        <location line="-275"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+121"/>
         <source>&amp;Animation</source>
         <translation>Ani&amp;mation</translation>
     </message>
@@ -655,18 +881,18 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::PathTraceDock</name>
     <message>
-        <location filename="../widgets/PathTraceDock.cpp" line="+64"/>
+        <location filename="../widgets/PathTraceDock.cpp" line="+55"/>
         <source>Path Tracing</source>
         <translation>Pfadverfolgung</translation>
     </message>
     <message>
         <location line="+12"/>
-        <location line="+121"/>
+        <location line="+113"/>
         <source>Pause</source>
         <translation>Anhalten</translation>
     </message>
     <message>
-        <location line="-120"/>
+        <location line="-112"/>
         <source>Pause or resume tracing</source>
         <translation>Verfolgung anhalten oder fortsetzen</translation>
     </message>
@@ -732,18 +958,18 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+301"/>
+        <location line="+293"/>
         <source>CPU</source>
         <translation>CPU</translation>
     </message>
     <message>
-        <location line="-301"/>
-        <location line="+301"/>
+        <location line="-293"/>
+        <location line="+293"/>
         <source>GPU</source>
         <translation>GPU</translation>
     </message>
     <message>
-        <location line="-299"/>
+        <location line="-291"/>
         <source>Denoise</source>
         <translation>Entrauschen</translation>
     </message>
@@ -753,7 +979,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Speichern...</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+53"/>
         <source>Save Path-Traced Image</source>
         <translation>Pfadverfolgtes Bild speichern</translation>
     </message>
@@ -858,12 +1084,11 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Die Traversierungswärme wird gezählt...</translation>
     </message>
     <message>
-        <location line="+21"/>
         <source>%1 nodes</source>
-        <translation>%1 Knoten</translation>
+        <translation type="vanished">%1 Knoten</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+27"/>
         <source>Nothing traced yet.</source>
         <translation>Noch nichts verfolgt.</translation>
     </message>
@@ -917,7 +1142,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+231"/>
+        <location filename="../widgets/Viewport.cpp" line="+274"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>
@@ -925,6 +1150,175 @@ Möchten Sie die Änderungen speichern?</translation>
         <location line="+11"/>
         <source>The renderer could not start: %1</source>
         <translation>Der Renderer konnte nicht starten: %1</translation>
+    </message>
+</context>
+<context>
+    <name>lucent::VoxelGridDock</name>
+    <message>
+        <location filename="../widgets/VoxelGridDock.cpp" line="+32"/>
+        <source>Voxel Grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Voxels along the grid&apos;s longest side; the other sides get as many as their length needs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Resolution</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit the scene&apos;s bounds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Minimum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Set to the Scene&apos;s Bounds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Follow the camera (a box of this size around it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Anisotropic mips (less light through thin walls)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Bounces in the voxels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Ray marched from the camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+23"/>
+        <source>Slice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-22"/>
+        <source>View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Radiance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Opacity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Channel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Mip level</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>+X</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>-X</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>+Y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>-Y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>+Z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>-Z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Anisotropic mips: the level as a cone travelling this way sees it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Seen along</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>X</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Slice across</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Refresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+142"/>
+        <source>Not voxelized yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Global illumination is off: View &gt; Global Illumination (Ctrl+Shift+G) voxelizes the scene.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>%1 x %2 x %3 voxels of %4 · %5 MiB on the GPU · %6% occupied · level %7: %8 x %9 x %10</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>
