@@ -3,6 +3,7 @@
 #include "passes/ConeTracePass.h"
 #include "passes/ForwardPass.h"
 #include "passes/GpuScene.h"
+#include "passes/ShadowCubePass.h"
 #include "passes/ShadowPass.h"
 #include "passes/TonemapPass.h"
 #include "passes/VoxelGridLayout.h"
@@ -18,7 +19,7 @@ Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
       m_shadow(std::make_unique<ShadowPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
       m_tonemap(std::make_unique<TonemapPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
-      m_display(std::make_unique<gl::Framebuffer>()), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
+      m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
     m_gpu->update(RenderScene{}, RenderChangeAll);
@@ -98,6 +99,15 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         m_stats.drawCalls += m_shadow->render(*m_gpu, shadowLight, m_settings.shadowMapSize);
 
     const ShadowPass* shadow = shadowLight >= 0 ? m_shadow.get() : nullptr;
+    // Point and spot lights: a cube each (the first few), every frame as the sun's map is.
+    const ShadowCubePass* cubes = nullptr;
+    if (m_settings.shadows) {
+        m_stats.drawCalls += m_shadowCube->render(*m_gpu, std::max(m_settings.shadowMapSize / 4, 128));
+        if (m_shadowCube->lightCount() > 0)
+            cubes = m_shadowCube.get();
+    }
+    m_forward->setPointShadows(cubes);
+    m_voxelize->setPointShadows(cubes);
     m_forward->resize(width, height, m_settings.vxgi);
     glm::mat4 proj = camera.projection(float(width) / float(height));
     m_viewProj = proj * camera.view;

@@ -19,6 +19,7 @@ namespace lucent {
 
 class GpuScene;
 class ShadowPass;
+class ShadowCubePass;
 class ForwardPass;
 class TonemapPass;
 class VoxelizePass;
@@ -79,6 +80,7 @@ private:
     glm::vec3 m_coneSky{0.0f};
     bool m_hasConeSky = false;
     std::unique_ptr<gl::Framebuffer> m_display; ///< RGBA8 target for readDisplay()
+    std::unique_ptr<ShadowCubePass> m_shadowCube;
     std::unique_ptr<VoxelizePass> m_voxelize;
     std::unique_ptr<ConeTracePass> m_coneTrace;
     FrameStats m_stats;

@@ -90,6 +90,8 @@ void main()
         vec3 radiance = incidentLight(lights[i], vWorldPos, L);
         if (i == uShadowLight)
             radiance *= directionalShadow(vWorldPos, geomN, L);
+        else
+            radiance *= pointShadow(i, vWorldPos, geomN, lights[i].positionType.xyz);
         color += evaluateBrdf(N, V, L, albedo.rgb, metallic, roughness, dielectricF0, m.specularWeight) * radiance;
     }
     // A sky/ground hemisphere stands in for indirect light until VXGI replaces this term:

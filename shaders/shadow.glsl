@@ -19,3 +19,26 @@ float directionalShadow(vec3 worldPos, vec3 N, vec3 L)
             sum += texture(uShadowMap, vec3(uvz.xy + vec2(x, y) * texel, uvz.z - 0.0005));
     return sum / 9.0;
 }
+
+// Point and spot light shadows (renderer/passes/ShadowCubePass): cube k of the array holds
+// light uPointShadowLight[k]'s distance / uPointShadowFar[k].
+layout(binding = 14) uniform samplerCubeArrayShadow uPointShadows;
+uniform int uPointShadowCount;
+uniform int uPointShadowLight[4];
+uniform float uPointShadowFar[4];
+
+/// Visibility of the point or spot light `lightIndex` at worldPos (1 where it casts no shadow).
+float pointShadow(int lightIndex, vec3 worldPos, vec3 N, vec3 lightPos)
+{
+    for (int k = 0; k < uPointShadowCount; ++k) {
+        if (uPointShadowLight[k] != lightIndex)
+            continue;
+        // A normal offset of a texel at this distance against acne (a 90-degree face spans
+        // twice the distance).
+        float dist = distance(worldPos, lightPos);
+        float texel = 2.0 * dist / float(textureSize(uPointShadows, 0).x);
+        vec3 v = worldPos + N * 1.5 * texel - lightPos;
+        return texture(uPointShadows, vec4(v, float(k)), length(v) / uPointShadowFar[k] - 1e-4);
+    }
+    return 1.0;
+}

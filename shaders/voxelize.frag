@@ -57,8 +57,11 @@ void main()
             cosine = m.doubleSided != 0 ? abs(cosine) : max(cosine, 0.0);
             if (cosine <= 0.0)
                 continue;
+            vec3 side = cosine == dot(N, L) ? N : -N;
             if (i == uShadowLight)
-                incident *= directionalShadow(vWorldPos, cosine == dot(N, L) ? N : -N, L);
+                incident *= directionalShadow(vWorldPos, side, L);
+            else
+                incident *= pointShadow(i, vWorldPos, side, lights[i].positionType.xyz);
             radiance += diffuse * incident * cosine;
         }
         if (uIndirect != 0)

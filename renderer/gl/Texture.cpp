@@ -24,6 +24,22 @@ void Texture::create2D(GLenum internalFormat, int width, int height, int levels)
     setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
 }
 
+void Texture::createCubeArray(GLenum internalFormat, int size, int cubes)
+{
+    size = std::max(size, 1);
+    cubes = std::max(cubes, 1);
+    GLuint id = 0;
+    glCreateTextures(GL_TEXTURE_CUBE_MAP_ARRAY, 1, &id);
+    glTextureStorage3D(id, 1, internalFormat, size, size, 6 * cubes);
+    m_handle = GlHandle<deleteTexture>(id);
+    m_width = m_height = size;
+    m_depth = 6 * cubes;
+    m_levels = 1;
+    m_format = internalFormat;
+    setFilter(GL_LINEAR, GL_LINEAR);
+    setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+}
+
 void Texture::create3D(GLenum internalFormat, int width, int height, int depth, int levels)
 {
     width = std::max(width, 1);

@@ -9,6 +9,8 @@ class Texture
 public:
     /// levels 0 = a full mip chain.
     void create2D(GLenum internalFormat, int width, int height, int levels = 1);
+    /// `cubes` cube maps of size x size in one cube-map array (6 layers each), one level.
+    void createCubeArray(GLenum internalFormat, int size, int cubes);
     /// A 3D texture (the voxel grids); levels 0 = a full mip chain.
     void create3D(GLenum internalFormat, int width, int height, int depth, int levels = 1);
     void upload(int level, GLenum format, GLenum type, const void* pixels);

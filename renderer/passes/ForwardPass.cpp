@@ -1,6 +1,7 @@
 #include "ForwardPass.h"
 
 #include "DrawList.h"
+#include "ShadowCubePass.h"
 
 namespace lucent {
 
@@ -33,6 +34,7 @@ void ForwardPass::bindLighting(const GpuScene& gpu, const glm::mat4& viewProj, c
     m_program.set("uLightCount", int(s.lights.size()));
     gpu.lights().bindBase(GL_SHADER_STORAGE_BUFFER, 1);
     ShadowPass::bindLookup(shadow, m_program, shadowLight);
+    ShadowCubePass::bindLookup(m_pointShadows, m_program);
 }
 
 int ForwardPass::renderOpaque(const GpuScene& gpu, const glm::mat4& view, const glm::mat4& proj,

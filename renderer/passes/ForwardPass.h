@@ -6,6 +6,8 @@
 
 namespace lucent {
 
+class ShadowCubePass;
+
 /// PBR shading of the scene into a linear RGBA16F target with depth. With a G-buffer (VXGI on)
 /// the opaque surfaces also write attachments 1-3 for ConeTracePass: shading normal and
 /// roughness (RGBA16F), the colours diffuse and specular indirect light are multiplied by
@@ -25,6 +27,9 @@ public:
     const gl::Framebuffer& target() const { return m_fb; }
     const gl::Program& program() const { return m_program; }
 
+    /// Point and spot light shadows to look up (null: none); ShadowCubePass renders them first.
+    void setPointShadows(const ShadowCubePass* cubes) { m_pointShadows = cubes; }
+
 private:
     void bindLighting(const GpuScene& gpu, const glm::mat4& viewProj, const glm::vec3& cameraPos, const ShadowPass* shadow,
                       int shadowLight, bool ambient) const;
@@ -35,6 +40,7 @@ private:
     glm::mat4 m_viewProj{1.0f};
     const ShadowPass* m_shadow = nullptr;
     int m_shadowLight = -1;
+    const ShadowCubePass* m_pointShadows = nullptr;
 };
 
 } // namespace lucent

@@ -1,6 +1,7 @@
 #include "VoxelizePass.h"
 
 #include "DrawList.h"
+#include "ShadowCubePass.h"
 #include "ShadowPass.h"
 
 #include <algorithm>
@@ -94,6 +95,7 @@ int VoxelizePass::drawScene(const GpuScene& gpu, const ShadowPass* shadow, int s
     m_voxelize.set("uLightCount", int(s.lights.size()));
     gpu.lights().bindBase(GL_SHADER_STORAGE_BUFFER, 1);
     ShadowPass::bindLookup(shadow, m_voxelize, shadowLight);
+    ShadowCubePass::bindLookup(m_pointShadows, m_voxelize);
     m_voxelize.set("uIndirect", indirect ? 1 : 0);
     m_voxelize.set("uUseAnisotropic", m_layout.anisotropic ? 1 : 0);
     if (indirect) {

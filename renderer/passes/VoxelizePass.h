@@ -18,6 +18,8 @@
 
 namespace lucent {
 
+class ShadowCubePass;
+
 class ShadowPass;
 
 class VoxelizePass
@@ -41,6 +43,9 @@ public:
     /// What cones of the bounce passes see when they leave the grid (the renderer's sky).
     void setSky(const glm::vec3& radiance) { m_sky = radiance; }
 
+    /// Point and spot light shadows to look up (null: none); ShadowCubePass renders them first.
+    void setPointShadows(const ShadowCubePass* cubes) { m_pointShadows = cubes; }
+
 private:
     int drawScene(const GpuScene& gpu, const ShadowPass* shadow, int shadowLight, bool indirect);
     void merge();
@@ -55,6 +60,7 @@ private:
     bool m_conservative = false;
     glm::vec3 m_sky{0.0f};
     double m_milliseconds = 0.0;
+    const ShadowCubePass* m_pointShadows = nullptr;
 };
 
 } // namespace lucent

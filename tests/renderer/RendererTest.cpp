@@ -163,6 +163,38 @@ private slots:
         QVERIFY(std::abs(img[c] - 0.2f) < 1e-3f && std::abs(img[c + 1] - 0.4f) < 1e-3f && std::abs(img[c + 2] - 0.6f) < 1e-3f);
     }
 
+    void pointLightCastsCubeShadow()
+    {
+        // A 1 cd bulb 0.5 m above the floor and a wall 0.6 m high at x = 0.5 beside it: the
+        // floor beyond the wall (x > 0.53) is in its shadow, on the near side it is lit as the
+        // inverse-square law says. Far points lie on other faces of the bulb's cube (+x, -x).
+        Scene s = floorScene();
+        Primitive wall = shapes::box(glm::vec3(0.04f, 0.6f, 3.0f));
+        wall.material = 0;
+        s.meshes.push_back(Mesh{"wall", {wall}});
+        s.nodes[addNode(s, "wall", {0.5f, 0.3f, 0})].mesh = 1;
+        s.lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 1.0f});
+        s.nodes[addNode(s, "bulb", {0, 0.5f, 0})].light = 0;
+        std::vector<float> img = renderTop(s);
+        for (glm::vec2 p : {glm::vec2(-1.0f, 0.0f), glm::vec2(-0.6f, 0.8f), glm::vec2(0.2f, -1.2f)}) {
+            glm::vec3 w;
+            const float got = radianceAt(img, p.x, p.y, &w);
+            const float d = glm::length(glm::vec3(0, 0.5f, 0) - w);
+            const float expected = 0.5f / 3.14159265f * (0.5f / d) / (d * d);
+            QVERIFY2(std::abs(got / expected - 1.0f) < 0.05f,
+                     qPrintable(QStringLiteral("lit (%1, %2): %3 for %4").arg(p.x).arg(p.y).arg(got).arg(expected)));
+        }
+        for (glm::vec2 p : {glm::vec2(1.2f, 0.0f), glm::vec2(1.5f, 0.6f), glm::vec2(0.9f, -1.0f)}) {
+            const float got = radianceAt(img, p.x, p.y);
+            QVERIFY2(got < 1e-3f, qPrintable(QStringLiteral("shadowed (%1, %2): %3").arg(p.x).arg(p.y).arg(got)));
+        }
+        // Without shadows the same points are lit.
+        m_renderer->settings().shadows = false;
+        img = renderTop(s);
+        m_renderer->settings().shadows = true;
+        QVERIFY(radianceAt(img, 1.2f, 0.0f) > 0.01f);
+    }
+
     void directionalLightShadows()
     {
         // A box floating 1 m up; a sun at 45 degrees casts its shadow 1 m towards +x.

@@ -1,0 +1,46 @@
+#pragma once
+// Point and spot light shadows: a depth cube per light (up to kMaxLights, the first in the
+// scene's order) in one cube-map array, depth = distance to the light / its far distance, drawn
+// face by face (six draws of the scene per light). Lookups in shadow.glsl compare the distance
+// with 3x3 PCF-free hardware comparison on a cube-array shadow sampler.
+
+#include "GpuScene.h"
+#include "gl/GlHandle.h"
+#include "gl/Program.h"
+#include "gl/Texture.h"
+
+#include <filesystem>
+
+namespace lucent {
+
+class ShadowCubePass
+{
+public:
+    static constexpr int kMaxLights = 4;
+    /// The texture unit shadow.glsl reads the cubes from.
+    static constexpr GLuint kUnit = 14;
+
+    explicit ShadowCubePass(const std::filesystem::path& shaderRoot);
+
+    /// Renders the cubes for the scene's first point and spot lights. Returns draw calls.
+    int render(const GpuScene& gpu, int size);
+    /// Sets shadow.glsl's point-shadow uniforms on `program` (in use) and binds the cubes; a null
+    /// pass sets none (uPointShadowCount 0).
+    static void bindLookup(const ShadowCubePass* pass, const gl::Program& program);
+
+    int lightCount() const { return m_count; }
+    int lightIndex(int k) const { return m_lights[k]; } ///< index into RenderScene::lights
+    float farDistance(int k) const { return m_far[k]; }
+    const gl::Texture& cubes() const { return m_cubes; }
+
+private:
+    gl::Program m_program;
+    gl::Texture m_cubes;
+    gl::GlHandle<gl::deleteFramebuffer> m_fb;
+    int m_size = 0;
+    int m_count = 0;
+    int m_lights[kMaxLights] = {-1, -1, -1, -1};
+    float m_far[kMaxLights] = {1, 1, 1, 1};
+};
+
+} // namespace lucent
