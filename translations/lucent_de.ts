@@ -41,7 +41,7 @@
     <message>
         <location filename="../app/commands/SetVoxelGridCommand.cpp" line="+12"/>
         <source>Change voxel grid</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxelgitter ändern</translation>
     </message>
 </context>
 <context>
@@ -1157,168 +1157,168 @@ Möchten Sie die Änderungen speichern?</translation>
     <message>
         <location filename="../widgets/VoxelGridDock.cpp" line="+32"/>
         <source>Voxel Grid</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxelgitter</translation>
     </message>
     <message>
         <location line="+13"/>
         <source>Voxels along the grid&apos;s longest side; the other sides get as many as their length needs</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxel entlang der längsten Seite des Gitters; die anderen Seiten erhalten so viele, wie ihre Länge braucht</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Resolution</source>
-        <translation type="unfinished"></translation>
+        <translation>Auflösung</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Fit the scene&apos;s bounds</source>
-        <translation type="unfinished"></translation>
+        <translation>An die Grenzen der Szene anpassen</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Minimum</source>
-        <translation type="unfinished"></translation>
+        <translation>Minimum</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Maximum</source>
-        <translation type="unfinished"></translation>
+        <translation>Maximum</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Set to the Scene&apos;s Bounds</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf die Grenzen der Szene setzen</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Follow the camera (a box of this size around it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Kamera folgen (eine Box dieser Größe um sie)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Anisotropic mips (less light through thin walls)</source>
-        <translation type="unfinished"></translation>
+        <translation>Anisotrope Mips (weniger Licht durch dünne Wände)</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Bounces in the voxels</source>
-        <translation type="unfinished"></translation>
+        <translation>Lichtsprünge in den Voxeln</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Ray marched from the camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Von der Kamera aus abgetastet</translation>
     </message>
     <message>
         <location line="+0"/>
         <location line="+23"/>
         <source>Slice</source>
-        <translation type="unfinished"></translation>
+        <translation>Schnitt</translation>
     </message>
     <message>
         <location line="-22"/>
         <source>View</source>
-        <translation type="unfinished"></translation>
+        <translation>Ansicht</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Radiance</source>
-        <translation type="unfinished"></translation>
+        <translation>Strahldichte</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Opacity</source>
-        <translation type="unfinished"></translation>
+        <translation>Deckkraft</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Channel</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Mip level</source>
-        <translation type="unfinished"></translation>
+        <translation>Mip-Stufe</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>+X</source>
-        <translation type="unfinished"></translation>
+        <translation>+X</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>-X</source>
-        <translation type="unfinished"></translation>
+        <translation>-X</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>+Y</source>
-        <translation type="unfinished"></translation>
+        <translation>+Y</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>-Y</source>
-        <translation type="unfinished"></translation>
+        <translation>-Y</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>+Z</source>
-        <translation type="unfinished"></translation>
+        <translation>+Z</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>-Z</source>
-        <translation type="unfinished"></translation>
+        <translation>-Z</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Anisotropic mips: the level as a cone travelling this way sees it</source>
-        <translation type="unfinished"></translation>
+        <translation>Anisotrope Mips: die Stufe, wie ein Kegel in dieser Richtung sie sieht</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Seen along</source>
-        <translation type="unfinished"></translation>
+        <translation>Gesehen entlang</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>X</source>
-        <translation type="unfinished"></translation>
+        <translation>X</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Y</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Z</source>
-        <translation type="unfinished"></translation>
+        <translation>Z</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Slice across</source>
-        <translation type="unfinished"></translation>
+        <translation>Schnitt quer zu</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktualisieren</translation>
     </message>
     <message>
         <location line="+142"/>
         <source>Not voxelized yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch nicht voxelisiert.</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Global illumination is off: View &gt; Global Illumination (Ctrl+Shift+G) voxelizes the scene.</source>
-        <translation type="unfinished"></translation>
+        <translation>Globale Beleuchtung ist aus: Ansicht &gt; Globale Beleuchtung (Strg+Umschalt+G) voxelisiert die Szene.</translation>
     </message>
     <message>
         <location line="+33"/>
         <source>%1 x %2 x %3 voxels of %4 · %5 MiB on the GPU · %6% occupied · level %7: %8 x %9 x %10</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 x %2 x %3 Voxel zu %4 · %5 MiB auf der GPU · %6 % belegt · Stufe %7: %8 x %9 x %10</translation>
     </message>
 </context>
 </TS>
