@@ -60,6 +60,7 @@ public:
     /// The voxel grid as last voxelized (empty layout before the first VXGI frame).
     const VoxelGridLayout& voxelLayout() const;
     const VoxelizePass& voxels() const { return *m_voxelize; }
+    ShadowCubePass& pointShadows() { return *m_shadowCube; }
     /// What the sky looks like to VXGI's cones that leave the grid (default: the scene's sky
     /// ambient colour).
     void setConeSky(const glm::vec3& radiance) { m_coneSky = radiance; m_hasConeSky = true; }

@@ -1,4 +1,7 @@
 #version 450 core
+#ifdef CUBE_LAYERED
+#extension GL_ARB_shader_viewport_layer_array : require
+#endif
 // Shared vertex stage of the forward, shadow and highlight passes, and of voxelization (with
 // VOXELIZE defined: the grid box mapped onto the clip cube, seen along uAxis, no camera).
 layout(location = 0) in vec3 inPosition;
@@ -10,6 +13,12 @@ layout(location = 5) in vec4 inColor;
 
 uniform mat4 uModel;
 uniform mat4 uViewProj;
+#ifdef CUBE_LAYERED
+// Point-light shadows in one draw per light (ShadowCubePass): instance i renders cube face i
+// into layer uCubeBase + i of the cube-map array.
+uniform mat4 uFaceViewProj[6];
+uniform int uCubeBase;
+#endif
 #ifdef VOXELIZE
 uniform vec3 uGridMin;
 uniform vec3 uGridMax;
@@ -39,6 +48,9 @@ void main()
     // along every axis, so one seen edge-on along one axis is still covered along another.
     vec3 ndc = (world.xyz - uGridMin) / (uGridMax - uGridMin) * 2.0 - 1.0;
     gl_Position = vec4(uAxis == 0 ? ndc.yzx : uAxis == 1 ? ndc.zxy : ndc, 1.0);
+#elif defined(CUBE_LAYERED)
+    gl_Layer = uCubeBase + gl_InstanceID;
+    gl_Position = uFaceViewProj[gl_InstanceID] * world;
 #else
     gl_Position = uViewProj * world;
 #endif

@@ -54,9 +54,12 @@ int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter&
                 glEnable(GL_CULL_FACE);
             lastMaterial = it.prim->material;
         }
-        glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei(it.prim->indexCount), GL_UNSIGNED_INT,
-                                 reinterpret_cast<const void*>(std::uintptr_t(it.prim->firstIndex) * 4),
-                                 it.prim->baseVertex);
+        const void* first = reinterpret_cast<const void*>(std::uintptr_t(it.prim->firstIndex) * 4);
+        if (filter.instances > 1)
+            glDrawElementsInstancedBaseVertex(GL_TRIANGLES, GLsizei(it.prim->indexCount), GL_UNSIGNED_INT, first,
+                                              filter.instances, it.prim->baseVertex);
+        else
+            glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei(it.prim->indexCount), GL_UNSIGNED_INT, first, it.prim->baseVertex);
         if (triangles)
             *triangles += it.prim->indexCount / 3;
     }

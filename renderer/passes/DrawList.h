@@ -15,6 +15,7 @@ struct DrawFilter
     std::uint64_t onlyNode = 0; ///< non-zero: only that node's instances
     bool bindTextures = true;
     bool cullBackFaces = true; ///< false: every face drawn (voxelization), whatever the material says
+    int instances = 1;         ///< each primitive drawn this many times (gl_InstanceID: layered cube faces)
 };
 
 /// Returns the number of draw calls made; adds drawn triangles to *triangles.

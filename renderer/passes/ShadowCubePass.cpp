@@ -17,9 +17,13 @@ GLuint createFramebuffer()
 }
 } // namespace
 
-ShadowCubePass::ShadowCubePass(const std::filesystem::path& root)
+ShadowCubePass::ShadowCubePass(const std::filesystem::path& root, bool layered)
     : m_program(gl::Program::graphics(root, "mesh.vert", "shadow_cube.frag")), m_fb(createFramebuffer())
 {
+    if (layered) {
+        m_layeredProgram = gl::Program::graphics(root, "mesh.vert", "shadow_cube.frag", "#define CUBE_LAYERED 1");
+        m_layered = true;
+    }
 }
 
 int ShadowCubePass::render(const GpuScene& gpu, int size)
@@ -50,7 +54,8 @@ int ShadowCubePass::render(const GpuScene& gpu, int size)
     glDisable(GL_BLEND);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 2.0f);
-    m_program.use();
+    const gl::Program& program = m_layered ? m_layeredProgram : m_program;
+    program.use();
     // The GL cube-map faces: +x, -x, +y, -y, +z, -z with their conventional up vectors.
     const glm::vec3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
@@ -69,14 +74,32 @@ int ShadowCubePass::render(const GpuScene& gpu, int size)
         m_far[k] = far;
         const float nearPlane = std::max(far * 1e-4f, 1e-4f);
         const glm::mat4 proj = glm::perspective(glm::radians(90.0f), 1.0f, nearPlane, far);
-        m_program.set("uLightPosition", p);
-        m_program.set("uFar", far);
+        program.set("uLightPosition", p);
+        program.set("uFar", far);
+        if (m_layered) {
+            // All six faces in one instanced draw: the whole array attached, the shader picks
+            // the layer.
+            if (k == 0) {
+                glNamedFramebufferTexture(m_fb.id(), GL_DEPTH_ATTACHMENT, m_cubes.id(), 0);
+                const float one = 1.0f;
+                glClearNamedFramebufferfv(m_fb.id(), GL_DEPTH, 0, &one);
+            }
+            glm::mat4 faces[6];
+            for (int face = 0; face < 6; ++face)
+                faces[face] = proj * glm::lookAt(p, p + dirs[face], ups[face]);
+            glUniformMatrix4fv(program.location("uFaceViewProj"), 6, GL_FALSE, &faces[0][0][0]);
+            program.set("uCubeBase", 6 * k);
+            DrawFilter layered = opaque;
+            layered.instances = 6;
+            calls += drawScene(gpu, program, layered);
+            continue;
+        }
         for (int face = 0; face < 6; ++face) {
             glNamedFramebufferTextureLayer(m_fb.id(), GL_DEPTH_ATTACHMENT, m_cubes.id(), 0, 6 * k + face);
             const float one = 1.0f;
             glClearNamedFramebufferfv(m_fb.id(), GL_DEPTH, 0, &one);
-            m_program.set("uViewProj", proj * glm::lookAt(p, p + dirs[face], ups[face]));
-            calls += drawScene(gpu, m_program, opaque);
+            program.set("uViewProj", proj * glm::lookAt(p, p + dirs[face], ups[face]));
+            calls += drawScene(gpu, program, opaque);
         }
     }
     glDisable(GL_POLYGON_OFFSET_FILL);

@@ -1,8 +1,9 @@
 #pragma once
 // Point and spot light shadows: a depth cube per light (up to kMaxLights, the first in the
-// scene's order) in one cube-map array, depth = distance to the light / its far distance, drawn
-// face by face (six draws of the scene per light). Lookups in shadow.glsl compare the distance
-// with 3x3 PCF-free hardware comparison on a cube-array shadow sampler.
+// scene's order) in one cube-map array, depth = distance to the light / its far distance. With
+// ARB_shader_viewport_layer_array the six faces are one instanced draw of the scene per light
+// (the vertex shader picks the layer); without it, the fallback draws the scene once per face.
+// Lookups in shadow.glsl compare the distance on a cube-array shadow sampler.
 
 #include "GpuScene.h"
 #include "gl/GlHandle.h"
@@ -20,7 +21,11 @@ public:
     /// The texture unit shadow.glsl reads the cubes from.
     static constexpr GLuint kUnit = 14;
 
-    explicit ShadowCubePass(const std::filesystem::path& shaderRoot);
+    /// `layered`: the GPU has ARB_shader_viewport_layer_array (GlCapabilities).
+    ShadowCubePass(const std::filesystem::path& shaderRoot, bool layered);
+    bool layered() const { return m_layered; }
+    /// Forces the face-by-face fallback (tests compare the two paths).
+    void setLayered(bool on) { m_layered = on && m_layeredProgram.id() != 0; }
 
     /// Renders the cubes for the scene's first point and spot lights. Returns draw calls.
     int render(const GpuScene& gpu, int size);
@@ -35,6 +40,8 @@ public:
 
 private:
     gl::Program m_program;
+    gl::Program m_layeredProgram; ///< empty without the extension
+    bool m_layered = false;
     gl::Texture m_cubes;
     gl::GlHandle<gl::deleteFramebuffer> m_fb;
     int m_size = 0;

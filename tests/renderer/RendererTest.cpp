@@ -3,6 +3,7 @@
 // readable shader errors.
 #include "ImageFile.h"
 #include "Renderer.h"
+#include "passes/ShadowCubePass.h"
 #include "ShaderRoot.h"
 #include "cli/HeadlessRender.h"
 #include "context/EglContext.h"
@@ -163,8 +164,18 @@ private slots:
         QVERIFY(std::abs(img[c] - 0.2f) < 1e-3f && std::abs(img[c + 1] - 0.4f) < 1e-3f && std::abs(img[c + 2] - 0.6f) < 1e-3f);
     }
 
+    void pointLightCastsCubeShadow_data()
+    {
+        QTest::addColumn<bool>("layered");
+        QTest::newRow("one draw per light (ARB_shader_viewport_layer_array)") << true;
+        QTest::newRow("one draw per face (fallback)") << false;
+    }
     void pointLightCastsCubeShadow()
     {
+        QFETCH(bool, layered);
+        m_renderer->pointShadows().setLayered(layered);
+        if (layered && !m_renderer->pointShadows().layered())
+            QSKIP("no ARB_shader_viewport_layer_array here");
         // A 1 cd bulb 0.5 m above the floor and a wall 0.6 m high at x = 0.5 beside it: the
         // floor beyond the wall (x > 0.53) is in its shadow, on the near side it is lit as the
         // inverse-square law says. Far points lie on other faces of the bulb's cube (+x, -x).
@@ -193,6 +204,7 @@ private slots:
         img = renderTop(s);
         m_renderer->settings().shadows = true;
         QVERIFY(radianceAt(img, 1.2f, 0.0f) > 0.01f);
+        m_renderer->pointShadows().setLayered(m_renderer->capabilities().viewportLayerArray);
     }
 
     void directionalLightShadows()
