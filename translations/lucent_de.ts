@@ -1142,7 +1142,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+274"/>
+        <location filename="../widgets/Viewport.cpp" line="+284"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>
@@ -1160,7 +1160,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Voxelgitter</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Voxels along the grid&apos;s longest side; the other sides get as many as their length needs</source>
         <translation>Voxel entlang der längsten Seite des Gitters; die anderen Seiten erhalten so viele, wie ihre Länge braucht</translation>
     </message>
@@ -1186,6 +1186,11 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Handles in the viewport (drag a face)</source>
+        <translation>Griffe im Ansichtsfenster (eine Seite ziehen)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Set to the Scene&apos;s Bounds</source>
         <translation>Auf die Grenzen der Szene setzen</translation>
     </message>
@@ -1306,7 +1311,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Aktualisieren</translation>
     </message>
     <message>
-        <location line="+142"/>
+        <location line="+144"/>
         <source>Not voxelized yet.</source>
         <translation>Noch nicht voxelisiert.</translation>
     </message>

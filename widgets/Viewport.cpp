@@ -107,6 +107,14 @@ VoxelLevel Viewport::readVoxelLevel(int level, int direction)
     return out;
 }
 
+void Viewport::setHandles(ViewportHandles* handles)
+{
+    if (m_drag == DragMode::Handles)
+        stopDrag();
+    m_handles = handles;
+    update();
+}
+
 void Viewport::setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines)
 {
     if (lines.empty())
@@ -120,6 +128,8 @@ void Viewport::onSceneReset()
 {
     if (m_drag == DragMode::Gizmo)
         m_gizmo.endDrag();
+    if (m_drag == DragMode::Handles)
+        stopDrag();
     if (m_renderer)
         m_renderer->settings() = m_document->scene().editor.render; // as saved with the file
     m_globalIllumination = m_document->scene().editor.render.vxgi;
@@ -320,6 +330,10 @@ void Viewport::paintGL()
     std::vector<OverlayVertex> lines = m_gizmo.lines(projection());
     for (const auto& [owner, extra] : m_overlayLines)
         lines.insert(lines.end(), extra.begin(), extra.end());
+    if (m_handles) {
+        const std::vector<OverlayVertex> handles = m_handles->lines(projection());
+        lines.insert(lines.end(), handles.begin(), handles.end());
+    }
     m_renderer->present(defaultFramebufferObject(), w, h, m_document->selectedNode(), lines);
     // Leave no program or vertex array bound for Qt's own compositing of the widget.
     glBindVertexArray(0);
@@ -348,7 +362,9 @@ void Viewport::mousePressEvent(QMouseEvent* event)
         m_drag = DragMode::Orbit;
         m_camera.beginOrbit(orbitPivot());
     } else if (event->button() == Qt::LeftButton) {
-        if (m_gizmo.beginDrag(projection(), event->position()))
+        if (m_handles && m_handles->beginDrag(projection(), event->position()))
+            m_drag = DragMode::Handles;
+        else if (m_gizmo.beginDrag(projection(), event->position()))
             m_drag = DragMode::Gizmo;
         else
             pickAt(event->position());
@@ -374,6 +390,10 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
     case DragMode::Gizmo:
         m_gizmo.drag(projection(), pos);
         break; // the document change repaints
+    case DragMode::Handles:
+        m_handles->drag(projection(), pos);
+        update();
+        break;
     case DragMode::None:
         if (m_gizmo.setHoveredAxis(m_gizmo.hitTest(projection(), pos)))
             update();
@@ -386,7 +406,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event)
     const bool ends = (m_drag == DragMode::Fly && event->button() == Qt::RightButton) ||
                       (m_drag == DragMode::Orbit && (event->button() == Qt::MiddleButton ||
                                                      event->button() == Qt::LeftButton)) ||
-                      (m_drag == DragMode::Gizmo && event->button() == Qt::LeftButton);
+                      ((m_drag == DragMode::Gizmo || m_drag == DragMode::Handles) && event->button() == Qt::LeftButton);
     if (ends)
         stopDrag();
 }
@@ -395,6 +415,8 @@ void Viewport::stopDrag()
 {
     if (m_drag == DragMode::Gizmo)
         m_gizmo.endDrag();
+    if (m_drag == DragMode::Handles && m_handles)
+        m_handles->endDrag();
     m_drag = DragMode::None;
     m_flyTimer.stop();
     m_camera.releaseAll();

@@ -10,6 +10,7 @@
 #include "CameraController.h"
 #include "Gizmo.h"
 #include "ScreenProjection.h"
+#include "ViewportHandles.h"
 #include "VoxelGridImage.h"
 #include "document/Document.h"
 
@@ -48,6 +49,9 @@ public:
     /// World-space line segments (vertex pairs) drawn over the scene, one set per owner (the
     /// voxel-grid dock's bounds, the BVH dock's node boxes); an empty set removes the owner's.
     void setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines);
+    /// Handles that get left-button drags starting on them before the gizmo (null: none); the
+    /// caller keeps them alive while set.
+    void setHandles(ViewportHandles* handles);
     /// What setOverlayLines() holds for `owner` (empty when none).
     std::vector<OverlayVertex> overlayLines(const QString& owner) const
     {
@@ -94,7 +98,7 @@ protected:
     void focusOutEvent(QFocusEvent* event) override;
 
 private:
-    enum class DragMode { None, Fly, Orbit, Gizmo };
+    enum class DragMode { None, Fly, Orbit, Gizmo, Handles };
 
     void onDocumentChanged(ChangeFlags what);
     void onSceneReset();
@@ -112,6 +116,7 @@ private:
     std::unique_ptr<Renderer> m_renderer;
     bool m_globalIllumination = false; ///< what setGlobalIllumination() asked for, kept until GL starts
     std::map<QString, std::vector<OverlayVertex>> m_overlayLines; ///< setOverlayLines(), by owner
+    ViewportHandles* m_handles = nullptr; ///< setHandles()
     QString m_rendererError;
     unsigned m_pendingChanges = 0;         ///< RenderChange bits not yet uploaded
     std::optional<RenderScene> m_cpuScene; ///< only while there is no renderer

@@ -29,7 +29,8 @@ const char* const kOverlayOwner = "voxelGrid";
 } // namespace
 
 VoxelGridDock::VoxelGridDock(Viewport* viewport, Document* document, QWidget* parent)
-    : QDockWidget(tr("Voxel Grid"), parent), m_viewport(viewport), m_document(document)
+    : QDockWidget(tr("Voxel Grid"), parent), m_viewport(viewport), m_document(document),
+      m_handles(std::make_unique<VoxelBoundsHandles>(document))
 {
     setObjectName(QStringLiteral("voxelGridDock"));
     auto* body = new QWidget(this);
@@ -51,6 +52,10 @@ VoxelGridDock::VoxelGridDock(Viewport* viewport, Document* document, QWidget* pa
     m_max = new Vec3Edit(QStringLiteral("voxelMax"), -1e6, 1e6, 0.1, 3, body);
     form->addRow(tr("Minimum"), m_min);
     form->addRow(tr("Maximum"), m_max);
+    m_editInViewport = new QCheckBox(tr("Handles in the viewport (drag a face)"), body);
+    m_editInViewport->setObjectName(QStringLiteral("voxelHandles"));
+    m_editInViewport->setChecked(true);
+    form->addRow(QString(), m_editInViewport);
     auto* fit = new QPushButton(tr("Set to the Scene's Bounds"), body);
     fit->setObjectName(QStringLiteral("voxelFitScene"));
     form->addRow(QString(), fit);
@@ -171,6 +176,7 @@ VoxelGridDock::VoxelGridDock(Viewport* viewport, Document* document, QWidget* pa
         g.bounces = v;
         pushGrid(g);
     });
+    connect(m_editInViewport, &QCheckBox::toggled, this, &VoxelGridDock::updateBoxLines);
     for (QComboBox* c : {m_mode, m_channel, m_direction, m_axis})
         connect(c, &QComboBox::currentIndexChanged, this, &VoxelGridDock::refresh);
     connect(m_level, &QSpinBox::valueChanged, this, &VoxelGridDock::refresh);
@@ -179,6 +185,7 @@ VoxelGridDock::VoxelGridDock(Viewport* viewport, Document* document, QWidget* pa
 
     connect(m_document, &Document::voxelGridChanged, this, [this] {
         syncFromDocument();
+        updateBoxLines();
         scheduleRefresh();
     });
     connect(m_document, &Document::sceneReset, this, [this] {
@@ -292,6 +299,7 @@ void VoxelGridDock::updateBoxLines()
     const Renderer* r = m_viewport->renderer();
     if (!isVisible() || !r) {
         m_viewport->setOverlayLines(QString::fromLatin1(kOverlayOwner), {});
+        m_viewport->setHandles(nullptr);
         return;
     }
     // The box the grid covers now (as the renderer will lay it out), whether or not VXGI is on.
@@ -311,6 +319,15 @@ void VoxelGridDock::updateBoxLines()
                 }
     }
     m_viewport->setOverlayLines(QString::fromLatin1(kOverlayOwner), std::move(lines));
+    if (!g.empty())
+        m_handles->setBox(g.min, g.max);
+    m_viewport->setHandles(!g.empty() && m_editInViewport->isChecked() ? m_handles.get() : nullptr);
+}
+
+VoxelGridDock::~VoxelGridDock()
+{
+    // The viewport may outlive the dock: it must not keep the handles.
+    m_viewport->setHandles(nullptr);
 }
 
 void VoxelGridDock::showEvent(QShowEvent* event)
@@ -323,6 +340,7 @@ void VoxelGridDock::hideEvent(QHideEvent* event)
 {
     QDockWidget::hideEvent(event);
     m_viewport->setOverlayLines(QString::fromLatin1(kOverlayOwner), {});
+    m_viewport->setHandles(nullptr);
 }
 
 } // namespace lucent

@@ -3,10 +3,13 @@
 // bounces), its size, memory and occupancy, a ray-marched view of a chosen level and channel
 // from the viewport camera, a slice view, and the grid's box drawn over the viewport.
 
+#include "VoxelBoundsHandles.h"
 #include "VoxelGridImage.h"
 #include "scene/RenderScene.h"
 
 #include <QDockWidget>
+
+#include <memory>
 
 class QCheckBox;
 class QComboBox;
@@ -26,6 +29,7 @@ class VoxelGridDock : public QDockWidget
     Q_OBJECT
 public:
     VoxelGridDock(Viewport* viewport, Document* document, QWidget* parent = nullptr);
+    ~VoxelGridDock() override;
 
     /// The picture shown (for tests); null until VXGI has voxelized.
     const QImage& image() const { return m_image; }
@@ -33,6 +37,8 @@ public:
     QString figures() const;
     /// Reads the grid back and redraws the picture and figures now.
     void refresh();
+    /// The box's face handles in the viewport (active while the dock is shown and the option on).
+    VoxelBoundsHandles& handles() { return *m_handles; }
 
 protected:
     void showEvent(QShowEvent* event) override;
@@ -52,6 +58,8 @@ private:
     Vec3Edit* m_max;
     QCheckBox* m_anisotropic;
     QCheckBox* m_follow;
+    QCheckBox* m_editInViewport;
+    std::unique_ptr<VoxelBoundsHandles> m_handles;
     QSpinBox* m_bounces;
     QLabel* m_figures;
     QComboBox* m_mode;      ///< ray march or slice

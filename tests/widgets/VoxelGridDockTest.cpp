@@ -4,6 +4,7 @@
 // viewport; and VoxelGridImage's pictures of a hand-made grid put each voxel where it belongs.
 #include "Renderer.h"
 #include "Viewport.h"
+#include "VoxelBoundsHandles.h"
 #include "VoxelGridDock.h"
 #include "VoxelGridImage.h"
 #include "document/DefaultScene.h"
@@ -95,6 +96,42 @@ private slots:
         QVERIFY(qRed(marched.pixel(0, 0)) == qGreen(marched.pixel(0, 0)));
     }
 
+    void faceHandlesMoveOneFaceUndoably()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), QString());
+        VoxelBoundsHandles handles(&doc);
+        handles.setBox(glm::vec3(-1.0f), glm::vec3(1.0f));
+        const ScreenProjection view(glm::lookAt(glm::vec3(0, 0, 10), glm::vec3(0), glm::vec3(0, 1, 0)),
+                                    glm::perspective(0.6f, 1.0f, 0.1f, 100.0f), QSizeF(400, 400));
+        QPointF face;
+        QVERIFY(view.project(glm::vec3(1, 0, 0), &face)); // the +x face's centre
+        QVERIFY(!handles.beginDrag(view, QPointF(5, 5)));
+        QVERIFY(handles.beginDrag(view, face + QPointF(3, 0)));
+        const int before = doc.undoStack()->count();
+        handles.drag(view, face + QPointF(40, 0));
+        handles.drag(view, face + QPointF(60, 0));
+        handles.endDrag();
+        QCOMPARE(doc.undoStack()->count(), before + 1); // one drag, one undo step
+        const VoxelGridSettings& g = doc.scene().editor.render.voxels;
+        QVERIFY(!g.automaticBounds);
+        QVERIFY(g.max.x > 1.2f);
+        QCOMPARE(g.min, glm::vec3(-1.0f)); // only that face moved
+        QCOMPARE(g.max.y, 1.0f);
+        QCOMPARE(g.max.z, 1.0f);
+        // Dragging the -x face past the +x one stops short of it: the box never turns inside out.
+        QPointF minFace;
+        QVERIFY(view.project(glm::vec3(-1, 0, 0), &minFace));
+        QVERIFY(handles.beginDrag(view, minFace));
+        handles.drag(view, minFace + QPointF(400, 0));
+        handles.endDrag();
+        QVERIFY(doc.scene().editor.render.voxels.min.x < doc.scene().editor.render.voxels.max.x);
+        doc.undoStack()->undo();
+        doc.undoStack()->undo();
+        QCOMPARE(doc.scene().editor.render.voxels, VoxelGridSettings{});
+        QCOMPARE(handles.lines(view).size(), std::size_t(6 * 8)); // a square per face
+    }
+
     void initTestCase()
     {
         m_doc.reset(makeDefaultScene(), QString());
@@ -178,6 +215,7 @@ private slots:
                 QVERIFY(v.position[a] == g.min[a] || v.position[a] == g.max[a]);
         m_dock->hide();
         QVERIFY(m_viewport->overlayLines("voxelGrid").empty());
+        m_dock->show();
     }
 
     void cleanupTestCase()
