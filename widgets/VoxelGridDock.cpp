@@ -326,8 +326,9 @@ void VoxelGridDock::updateBoxLines()
 
 VoxelGridDock::~VoxelGridDock()
 {
-    // The viewport may outlive the dock: it must not keep the handles.
-    m_viewport->setHandles(nullptr);
+    // The viewport may outlive the dock: it must not keep the handles (and may be gone already).
+    if (m_viewport)
+        m_viewport->setHandles(nullptr);
 }
 
 void VoxelGridDock::showEvent(QShowEvent* event)
@@ -339,6 +340,8 @@ void VoxelGridDock::showEvent(QShowEvent* event)
 void VoxelGridDock::hideEvent(QHideEvent* event)
 {
     QDockWidget::hideEvent(event);
+    if (!m_viewport)
+        return;
     m_viewport->setOverlayLines(QString::fromLatin1(kOverlayOwner), {});
     m_viewport->setHandles(nullptr);
 }

@@ -8,6 +8,7 @@
 #include "scene/RenderScene.h"
 
 #include <QDockWidget>
+#include <QPointer>
 
 #include <memory>
 
@@ -50,7 +51,7 @@ private:
     void updateBoxLines();
     void scheduleRefresh();
 
-    Viewport* m_viewport;
+    QPointer<Viewport> m_viewport; ///< the main window may destroy the viewport first
     Document* m_document;
     QSpinBox* m_resolution;
     QCheckBox* m_automatic;
