@@ -9,8 +9,6 @@
 #include "passes/VoxelGridLayout.h"
 #include "passes/VoxelizePass.h"
 
-#include <glm/gtx/component_wise.hpp>
-
 #include <chrono>
 
 namespace lucent {
@@ -33,25 +31,12 @@ constexpr unsigned kVoxelChanges =
     RenderChangeGeometry | RenderChangeInstances | RenderChangeMaterials | RenderChangeTextures | RenderChangeLights;
 } // namespace
 
-/// The stand-in sun RenderSceneBuilder adds to a scene without lights is left out when the
-/// scene emits light itself, as the path tracer does (PathTraceScene), so that every method
-/// renders the same lighting: a Cornell box is lit by its lamp, not by a sun through its front.
+/// The stand-in sun is left out where the scene emits light (RenderScene::useStandInSun), as
+/// the path tracer leaves it out, so that every method renders the same lighting.
 static void dropStandInSun(RenderScene& s)
 {
-    if (!s.defaultLight || s.lights.empty())
-        return;
-    for (const RenderInstance& inst : s.instances) {
-        if (inst.mesh >= s.meshes.size())
-            continue;
-        const RenderMesh& m = s.meshes[inst.mesh];
-        for (std::uint32_t p = m.firstPrimitive; p < m.firstPrimitive + m.primitiveCount && p < s.primitives.size(); ++p) {
-            const int mat = s.primitives[p].material;
-            if (mat >= 0 && mat < int(s.materials.size()) && glm::compMax(glm::vec3(s.materials[mat].emissive)) > 0.0f) {
-                s.lights.clear();
-                return;
-            }
-        }
-    }
+    if (s.defaultLight && !s.useStandInSun())
+        s.lights.clear();
 }
 
 void Renderer::updateScene(RenderScene scene, unsigned changes)

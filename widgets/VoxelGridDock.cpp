@@ -7,6 +7,7 @@
 #include "commands/SetVoxelGridCommand.h"
 #include "document/Document.h"
 #include "passes/VoxelGridLayout.h"
+#include "passes/VoxelizePass.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -268,8 +269,15 @@ void VoxelGridDock::refresh()
     m_axis->setEnabled(slice);
     m_slice->setEnabled(slice);
 
-    VoxelLevel base = m_viewport->readVoxelLevel(0);
-    m_occupancy = base.occupancy();
+    // Level 0 (tens of MiB) is read back for the occupancy figure only when the grid was
+    // voxelized again since the last read, or when it is the level shown.
+    const std::uint64_t generation = r->voxels().generation();
+    VoxelLevel base;
+    if (level == 0 || generation != m_occupancyGeneration) {
+        base = m_viewport->readVoxelLevel(0);
+        m_occupancy = base.occupancy();
+        m_occupancyGeneration = generation;
+    }
     const VoxelLevel shown = level == 0 ? std::move(base) : m_viewport->readVoxelLevel(level, m_direction->currentIndex());
     const VoxelChannel channel = m_channel->currentIndex() == 1 ? VoxelChannel::Opacity : VoxelChannel::Radiance;
     if (slice) {

@@ -10,6 +10,7 @@
 #include <QDockWidget>
 #include <QPointer>
 
+#include <cstdint>
 #include <memory>
 
 class QCheckBox;
@@ -72,6 +73,7 @@ private:
     QLabel* m_view;
     QImage m_image;
     double m_occupancy = -1.0; ///< share of level 0 voxels occupied, -1: not read yet
+    std::uint64_t m_occupancyGeneration = ~std::uint64_t(0); ///< the voxelization it was read from
     bool m_refreshPending = false;
 };
 

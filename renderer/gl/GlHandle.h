@@ -45,4 +45,7 @@ void deleteProgram(GLuint id);
 void deleteVertexArray(GLuint id);
 void deleteSampler(GLuint id);
 
+/// A new framebuffer object without attachments (DSA), owned.
+GlHandle<deleteFramebuffer> createFramebuffer();
+
 } // namespace lucent::gl

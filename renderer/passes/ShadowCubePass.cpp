@@ -8,17 +8,8 @@
 
 namespace lucent {
 
-namespace {
-GLuint createFramebuffer()
-{
-    GLuint id = 0;
-    glCreateFramebuffers(1, &id);
-    return id;
-}
-} // namespace
-
 ShadowCubePass::ShadowCubePass(const std::filesystem::path& root, bool layered)
-    : m_program(gl::Program::graphics(root, "mesh.vert", "shadow_cube.frag")), m_fb(createFramebuffer())
+    : m_program(gl::Program::graphics(root, "mesh.vert", "shadow_cube.frag")), m_fb(gl::createFramebuffer())
 {
     if (layered) {
         m_layeredProgram = gl::Program::graphics(root, "mesh.vert", "shadow_cube.frag", "#define CUBE_LAYERED 1");

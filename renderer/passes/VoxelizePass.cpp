@@ -5,7 +5,6 @@
 #include "ShadowPass.h"
 
 #include <algorithm>
-#include <chrono>
 
 #ifndef GL_CONSERVATIVE_RASTERIZATION_NV
 #define GL_CONSERVATIVE_RASTERIZATION_NV 0x9346
@@ -14,13 +13,6 @@
 namespace lucent {
 
 namespace {
-GLuint createEmptyFramebuffer()
-{
-    GLuint id = 0;
-    glCreateFramebuffers(1, &id);
-    return id;
-}
-
 int groups(int n, int local) { return (n + local - 1) / local; }
 } // namespace
 
@@ -28,13 +20,12 @@ VoxelizePass::VoxelizePass(const std::filesystem::path& root, const GlCapabiliti
     : m_voxelize(gl::Program::graphics(root, "mesh.vert", "voxelize.frag", "#define VOXELIZE 1")),
       m_merge(gl::Program::compute(root, "voxel_merge.comp")), m_mip(gl::Program::compute(root, "voxel_mip.comp")),
       m_mipAnisotropic(gl::Program::compute(root, "voxel_mip_anisotropic.comp")),
-      m_empty(createEmptyFramebuffer()), m_conservative(caps.conservativeRaster)
+      m_empty(gl::createFramebuffer()), m_conservative(caps.conservativeRaster)
 {
 }
 
 int VoxelizePass::voxelize(const GpuScene& gpu, const VoxelGridLayout& layout, const ShadowPass* shadow, int shadowLight)
 {
-    const auto start = std::chrono::steady_clock::now();
     if (layout.empty()) {
         m_layout = layout;
         return 0;
@@ -61,7 +52,7 @@ int VoxelizePass::voxelize(const GpuScene& gpu, const VoxelGridLayout& layout, c
         merge();
         buildMips();
     }
-    m_milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ++m_generation;
     return calls;
 }
 

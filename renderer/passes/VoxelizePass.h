@@ -14,6 +14,7 @@
 #include "gl/Program.h"
 #include "gl/Texture.h"
 
+#include <cstdint>
 #include <filesystem>
 
 namespace lucent {
@@ -38,7 +39,8 @@ public:
     /// The directional mips: level k holds grid level k + 1 as seen travelling +x, -x, +y, -y,
     /// +z, -z. Empty unless the layout is anisotropic.
     const gl::Texture& anisotropic(int direction) const { return m_anisotropic[direction]; }
-    double lastMilliseconds() const { return m_milliseconds; }
+    /// Counts voxelizations that filled the grid: a reader of the grid re-reads when it moves.
+    std::uint64_t generation() const { return m_generation; }
 
     /// What cones of the bounce passes see when they leave the grid (the renderer's sky).
     void setSky(const glm::vec3& radiance) { m_sky = radiance; }
@@ -59,7 +61,7 @@ private:
     VoxelGridLayout m_layout;
     bool m_conservative = false;
     glm::vec3 m_sky{0.0f};
-    double m_milliseconds = 0.0;
+    std::uint64_t m_generation = 0;
     const ShadowCubePass* m_pointShadows = nullptr;
 };
 

@@ -116,7 +116,7 @@ PathTraceScene::PathTraceScene(const RenderScene& scene, const SceneBvh& bvh, co
     if (!emissiveCdf_.empty())
         emissiveCdf_.back() = 1.0f;
 
-    if (!(scene.defaultLight && !emissive_.empty() && !settings.defaultLightWithEmission))
+    if (!scene.defaultLight || scene.useStandInSun() || settings.defaultLightWithEmission)
         lights_ = scene.lights;
 
     // Emission or environment by the power each brings into the scene: a Lambertian emitter of

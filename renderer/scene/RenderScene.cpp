@@ -82,4 +82,22 @@ std::size_t RenderScene::triangleCount() const
     return n;
 }
 
+bool RenderScene::emitsLight() const
+{
+    for (const RenderInstance& inst : instances) {
+        if (inst.mesh >= meshes.size())
+            continue;
+        const RenderMesh& m = meshes[inst.mesh];
+        for (std::uint32_t p = m.firstPrimitive; p < m.firstPrimitive + m.primitiveCount && p < primitives.size(); ++p) {
+            const int mat = primitives[p].material;
+            if (mat >= 0 && mat < int(materials.size()) && primitives[p].indexCount >= 3) {
+                const glm::vec4& e = materials[mat].emissive;
+                if (e.r > 0.0f || e.g > 0.0f || e.b > 0.0f)
+                    return true;
+            }
+        }
+    }
+    return false;
+}
+
 } // namespace lucent

@@ -108,6 +108,12 @@ struct RenderScene
     /// Sphere around worldBounds; a unit sphere at the origin for an empty scene.
     void boundingSphere(glm::vec3& center, float& radius) const;
     std::size_t triangleCount() const;
+    /// Whether an instance draws a primitive whose material emits light.
+    bool emitsLight() const;
+    /// Whether the lights to render by are lights[] as they are: false when lights[0] is the
+    /// builder's stand-in sun and the scene emits light itself, which every method (raster,
+    /// VXGI, path tracing) then renders without the sun, so that they agree.
+    bool useStandInSun() const { return defaultLight && !emitsLight(); }
 };
 
 } // namespace lucent
