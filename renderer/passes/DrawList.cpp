@@ -1,6 +1,9 @@
 #include "DrawList.h"
 
+#include "CullPass.h"
+
 #include <algorithm>
+#include <cassert>
 
 namespace lucent {
 
@@ -8,31 +11,32 @@ int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter&
               long long* triangles, const glm::vec3* sortFrom)
 {
     const RenderScene& s = gpu.scene();
-    struct Item { const RenderInstance* inst; const RenderPrimitive* prim; float key; };
+    struct Item { const RenderInstance* inst; const RenderPrimitive* prim; float key; std::uint32_t record; };
     std::vector<Item> items;
-    for (const RenderInstance& inst : s.instances) {
+    CullPass::forEachRecord(s, [&](std::uint32_t record, const RenderInstance& inst, const RenderPrimitive& prim) {
         if (filter.onlyNode && inst.node != filter.onlyNode)
-            continue;
-        const RenderMesh& mesh = s.meshes[inst.mesh];
-        for (std::uint32_t p = mesh.firstPrimitive; p < mesh.firstPrimitive + mesh.primitiveCount; ++p) {
-            const RenderPrimitive& prim = s.primitives[p];
-            bool blend = prim.material >= 0 && prim.material < int(s.materials.size()) &&
-                         s.materials[prim.material].alphaMode == ALPHA_BLEND;
-            if ((blend && !filter.blended) || (!blend && !filter.opaque) || prim.indexCount == 0)
-                continue;
-            float key = 0.0f;
-            if (sortFrom) {
-                glm::vec3 c = glm::vec3(inst.world * glm::vec4(0.5f * (prim.boundsMin + prim.boundsMax), 1.0f));
-                key = -glm::distance(c, *sortFrom); // back to front
-            }
-            items.push_back({&inst, &prim, key});
+            return;
+        bool blend = prim.material >= 0 && prim.material < int(s.materials.size()) &&
+                     s.materials[prim.material].alphaMode == ALPHA_BLEND;
+        if ((blend && !filter.blended) || (!blend && !filter.opaque))
+            return;
+        float key = 0.0f;
+        if (sortFrom) {
+            glm::vec3 c = glm::vec3(inst.world * glm::vec4(0.5f * (prim.boundsMin + prim.boundsMax), 1.0f));
+            key = -glm::distance(c, *sortFrom); // back to front
         }
-    }
+        items.push_back({&inst, &prim, key, record});
+    });
     if (sortFrom)
         std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.key < b.key; });
 
     glBindVertexArray(gpu.vertexArray());
     gpu.materials().bindBase(GL_SHADER_STORAGE_BUFFER, 0);
+    // Commands culled for another scene or instance count would draw the wrong ranges.
+    assert(!filter.cull || filter.cull->current(gpu, filter.instances));
+    const bool indirect = filter.cull && filter.cull->current(gpu, filter.instances);
+    if (indirect)
+        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, filter.cull->commands());
     const RenderInstance* lastInst = nullptr;
     int lastMaterial = -2;
     for (const Item& it : items) {
@@ -55,7 +59,10 @@ int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter&
             lastMaterial = it.prim->material;
         }
         const void* first = reinterpret_cast<const void*>(std::uintptr_t(it.prim->firstIndex) * 4);
-        if (filter.instances > 1)
+        if (indirect)
+            glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+                                   reinterpret_cast<const void*>(std::uintptr_t(it.record) * CullPass::kCommandBytes));
+        else if (filter.instances > 1)
             glDrawElementsInstancedBaseVertex(GL_TRIANGLES, GLsizei(it.prim->indexCount), GL_UNSIGNED_INT, first,
                                               filter.instances, it.prim->baseVertex);
         else
@@ -63,6 +70,8 @@ int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter&
         if (triangles)
             *triangles += it.prim->indexCount / 3;
     }
+    if (indirect)
+        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
     glFrontFace(GL_CCW);
     return int(items.size());
 }

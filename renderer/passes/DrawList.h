@@ -8,6 +8,8 @@
 
 namespace lucent {
 
+class CullPass;
+
 struct DrawFilter
 {
     bool opaque = true;  ///< opaque and alpha-masked primitives
@@ -16,9 +18,13 @@ struct DrawFilter
     bool bindTextures = true;
     bool cullBackFaces = true; ///< false: every face drawn (voxelization), whatever the material says
     int instances = 1;         ///< each primitive drawn this many times (gl_InstanceID: layered cube faces)
+    /// Non-null: each draw goes through its record's indirect command, which the GPU culled
+    /// (CullPass::cull for this scene and `instances` first; without that, direct draws).
+    const CullPass* cull = nullptr;
 };
 
-/// Returns the number of draw calls made; adds drawn triangles to *triangles.
+/// Returns the number of draw calls made; adds drawn triangles to *triangles (submitted ones:
+/// those the GPU culls included).
 int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter& filter,
               long long* triangles = nullptr, const glm::vec3* sortFrom = nullptr);
 

@@ -3,6 +3,7 @@
 #include "RenderSettings.h"
 
 #include <algorithm>
+#include <atomic>
 
 namespace lucent {
 
@@ -37,6 +38,11 @@ void GpuScene::update(RenderScene newScene, unsigned changes)
 void GpuScene::upload(unsigned changes)
 {
     const RenderScene& scene = m_scene;
+    if (changes & (RenderChangeGeometry | RenderChangeInstances)) {
+        // One counter for all scenes: a CullPass moved to another GpuScene never sees its old value.
+        static std::atomic<std::uint64_t> generations{0};
+        m_drawGeneration = ++generations;
+    }
     if (changes & RenderChangeGeometry) {
         m_vertices.upload(scene.vertices);
         m_indices.upload(scene.indices);

@@ -31,6 +31,9 @@ public:
     /// Binds a primitive's material textures to units 0-4 (neutral textures where unset).
     void bindMaterialTextures(int material) const;
     std::size_t textureBytes() const { return m_textureBytes; }
+    /// Changes whenever the geometry or the instances do, and differs between GpuScenes: what
+    /// CullPass rebuilds its draw table by.
+    std::uint64_t drawGeneration() const { return m_drawGeneration; }
 
 private:
     void upload(unsigned changes);
@@ -52,6 +55,7 @@ private:
     std::vector<TextureSource> m_textureSources;
     gl::Texture m_white, m_flatNormal;
     std::size_t m_textureBytes = 0;
+    std::uint64_t m_drawGeneration = 0;
 };
 
 } // namespace lucent
