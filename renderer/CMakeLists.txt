@@ -3,7 +3,7 @@ add_library(lucent_renderer STATIC
   context/EglContext.cpp
   bvh/BvhStatistics.cpp bvh/ConvexPolygon.cpp
   gl/Buffer.cpp gl/Framebuffer.cpp gl/GlHandle.cpp gl/Program.cpp gl/ShaderSource.cpp gl/Texture.cpp
-  passes/DrawList.cpp passes/ForwardPass.cpp passes/GpuScene.cpp passes/OverlayPass.cpp
+  passes/DrawList.cpp passes/ForwardPass.cpp passes/GbufferPass.cpp passes/DeferredLightingPass.cpp passes/GpuScene.cpp passes/OverlayPass.cpp
   passes/ShadowPass.cpp passes/TonemapPass.cpp
   passes/VoxelGridLayout.cpp passes/VoxelizePass.cpp passes/ConeTracePass.cpp passes/ShadowCubePass.cpp
   scene/RenderScene.cpp
@@ -39,3 +39,5 @@ set_target_properties(lucent_renderer PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_sources(lucent_renderer PRIVATE pathtrace/EnvironmentMap.cpp)
 # Whether a context can run the GPU path tracer (the dock's backend choice).
 target_sources(lucent_renderer PRIVATE pathtrace/GpuPathTraceSupport.cpp)
+# Frustum culling on the GPU: a draw table culled into indirect commands that drawScene draws through.
+target_sources(lucent_renderer PRIVATE passes/CullPass.cpp)

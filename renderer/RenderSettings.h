@@ -42,6 +42,12 @@ struct RenderSettings
     /// Render pixels per cone-traced pixel along each axis (1-4): 2 traces a quarter of the
     /// pixels and upsamples the light across alike surfaces.
     int coneTraceScale = 2;
+    /// Shadows by a ray per pixel and light through the scene BVH (exact, every light, no map
+    /// resolution) instead of shadow maps; surfaces whose materials are all blended or masked
+    /// cast none. Off by default: the BVH build and the rays cost more than a cached map.
+    bool rayTracedShadows = false;
+    /// The camera's draws culled against its frustum on the GPU (CullPass) before they are drawn.
+    bool frustumCulling = true;
     bool operator==(const RenderSettings&) const = default;
 };
 
@@ -51,6 +57,7 @@ struct FrameStats
     int drawCalls = 0;
     long long triangles = 0;
     int voxelizations = 0; ///< 1 when the frame re-voxelized the VXGI grid
+    int shadowMapRenders = 0; ///< shadow maps (directional and cube) redrawn this frame
     double cpuMs = 0.0;
 };
 

@@ -1,13 +1,18 @@
 #include "Renderer.h"
 
+#include "bvh/SceneBvh.h"
 #include "passes/ConeTracePass.h"
+#include "passes/CullPass.h"
+#include "passes/DeferredLightingPass.h"
 #include "passes/ForwardPass.h"
+#include "passes/GbufferPass.h"
 #include "passes/GpuScene.h"
 #include "passes/ShadowCubePass.h"
 #include "passes/ShadowPass.h"
 #include "passes/TonemapPass.h"
 #include "passes/VoxelGridLayout.h"
 #include "passes/VoxelizePass.h"
+#include "pathtrace/GpuSceneBvh.h"
 
 #include <chrono>
 
@@ -15,7 +20,8 @@ namespace lucent {
 
 Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
-      m_shadow(std::make_unique<ShadowPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
+      m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
+      m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
       m_tonemap(std::make_unique<TonemapPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
@@ -29,6 +35,25 @@ namespace {
 // What the voxel grid holds depends on everything but the camera.
 constexpr unsigned kVoxelChanges =
     RenderChangeGeometry | RenderChangeInstances | RenderChangeMaterials | RenderChangeTextures | RenderChangeLights;
+// What the shadow maps see: the casters (alpha masks included) and the lights.
+constexpr unsigned kShadowChanges = kVoxelChanges;
+
+/// The scene without the instances whose mesh has no opaque primitive (all blended or masked):
+/// shadow rays treat every triangle they meet as opaque, so those would cast solid shadows.
+RenderScene shadowCasters(const RenderScene& s)
+{
+    RenderScene casters = s;
+    std::erase_if(casters.instances, [&](const RenderInstance& inst) {
+        const RenderMesh& mesh = s.meshes[inst.mesh];
+        for (std::uint32_t p = mesh.firstPrimitive; p < mesh.firstPrimitive + mesh.primitiveCount; ++p) {
+            const int m = s.primitives[p].material;
+            if (m < 0 || m >= int(s.materials.size()) || s.materials[m].alphaMode == ALPHA_OPAQUE)
+                return false;
+        }
+        return true;
+    });
+    return casters;
+}
 } // namespace
 
 /// The stand-in sun is left out where the scene emits light (RenderScene::useStandInSun), as
@@ -43,8 +68,16 @@ void Renderer::updateScene(RenderScene scene, unsigned changes)
 {
     dropStandInSun(scene);
     m_gpu->update(std::move(scene), changes);
+    noteChanges(changes);
+}
+
+void Renderer::noteChanges(unsigned changes)
+{
     if (changes & kVoxelChanges)
         m_voxelsDirty = true;
+    if (changes & kShadowChanges)
+        m_shadowsDirty = true;
+    m_shadowBvhChanges |= changes;
 }
 
 void Renderer::editScene(const std::function<void(RenderScene&)>& edit, unsigned changes)
@@ -55,13 +88,29 @@ void Renderer::editScene(const std::function<void(RenderScene&)>& edit, unsigned
             dropStandInSun(s);
         },
         changes);
-    if (changes & kVoxelChanges)
-        m_voxelsDirty = true;
+    noteChanges(changes);
 }
 
 const VoxelGridLayout& Renderer::voxelLayout() const { return m_voxelize->layout(); }
 
 const RenderScene& Renderer::scene() const { return m_gpu->scene(); }
+
+void Renderer::updateShadowBvh()
+{
+    constexpr unsigned kBvhChanges = RenderChangeGeometry | RenderChangeInstances | RenderChangeMaterials;
+    if (m_gpuShadowBvh && !(m_shadowBvhChanges & kBvhChanges))
+        return;
+    const RenderScene casters = shadowCasters(m_gpu->scene());
+    if (!m_shadowBvh) {
+        m_shadowBvh = std::make_unique<SceneBvh>();
+        m_shadowBvh->build(casters);
+    } else {
+        // Materials decide which instances cast; a change of them can change the instance list.
+        m_shadowBvh->update(casters, (m_shadowBvhChanges & RenderChangeMaterials) ? RenderChangeAll : m_shadowBvhChanges);
+    }
+    m_gpuShadowBvh = std::make_unique<GpuSceneBvh>(casters, *m_shadowBvh);
+    m_shadowBvhChanges = 0;
+}
 
 void Renderer::render(const RenderCamera& camera, int width, int height)
 {
@@ -72,6 +121,7 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     m_height = height;
     m_stats = {};
     const RenderScene& s = m_gpu->scene();
+    const bool rayTraced = m_settings.shadows && m_settings.rayTracedShadows;
 
     int shadowLight = -1;
     if (m_settings.shadows)
@@ -80,24 +130,55 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
                 shadowLight = int(i);
                 break;
             }
-    if (shadowLight >= 0)
-        m_stats.drawCalls += m_shadow->render(*m_gpu, shadowLight, m_settings.shadowMapSize);
-
-    const ShadowPass* shadow = shadowLight >= 0 ? m_shadow.get() : nullptr;
-    // Point and spot lights: a cube each (the first few), every frame as the sun's map is.
-    const ShadowCubePass* cubes = nullptr;
-    if (m_settings.shadows) {
+    // The maps depend on the casters and lights, not on the camera: drawn again only when those
+    // (or the map size) changed. VXGI's voxelization reads them too, even with ray-traced shadows.
+    const bool needMaps = m_settings.shadows && (!rayTraced || m_settings.vxgi);
+    const bool redrawMaps = needMaps && (m_shadowsDirty || shadowLight != m_shadowMapLight ||
+                                         m_settings.shadowMapSize != m_shadowMapSize);
+    if (redrawMaps) {
+        if (shadowLight >= 0) {
+            m_stats.drawCalls += m_shadow->render(*m_gpu, shadowLight, m_settings.shadowMapSize);
+            ++m_stats.shadowMapRenders;
+        }
         m_stats.drawCalls += m_shadowCube->render(*m_gpu, std::max(m_settings.shadowMapSize / 4, 128));
-        if (m_shadowCube->lightCount() > 0)
-            cubes = m_shadowCube.get();
+        m_stats.shadowMapRenders += m_shadowCube->lightCount();
+        m_shadowsDirty = false;
+        m_shadowMapLight = shadowLight;
+        m_shadowMapSize = m_settings.shadowMapSize;
     }
-    m_forward->setPointShadows(cubes);
+    const ShadowPass* shadow = needMaps && shadowLight >= 0 ? m_shadow.get() : nullptr;
+    const ShadowCubePass* cubes = needMaps && m_shadowCube->lightCount() > 0 ? m_shadowCube.get() : nullptr;
     m_voxelize->setPointShadows(cubes);
-    m_forward->resize(width, height, m_settings.vxgi);
+
     glm::mat4 proj = camera.projection(float(width) / float(height));
     m_viewProj = proj * camera.view;
-    m_stats.drawCalls += m_forward->renderOpaque(*m_gpu, camera.view, proj, camera.position(), shadow, shadowLight,
-                                                 &m_stats.triangles);
+    if (!m_hasPrevViewProj)
+        m_prevViewProj = m_viewProj;
+    m_gbuffer->resize(width, height);
+    // One cull of the camera's frustum serves the opaque and the blended draws.
+    DrawFilter cameraDraws;
+    if (m_settings.frustumCulling) {
+        m_cull->cull(*m_gpu, m_viewProj);
+        cameraDraws.cull = m_cull.get();
+    }
+    m_stats.drawCalls += m_gbuffer->render(*m_gpu, m_viewProj, m_prevViewProj, s.skyAmbient, cameraDraws, &m_stats.triangles);
+
+    LightingInputs lighting;
+    lighting.viewProj = m_viewProj;
+    lighting.cameraPos = camera.position();
+    lighting.shadow = rayTraced ? nullptr : shadow;
+    lighting.shadowLight = rayTraced ? -1 : shadowLight;
+    lighting.pointShadows = rayTraced ? nullptr : cubes;
+    lighting.ambient = !m_settings.vxgi;
+    if (rayTraced) {
+        updateShadowBvh();
+        lighting.shadowBvh = m_gpuShadowBvh.get();
+        glm::vec3 center;
+        s.boundingSphere(center, lighting.sceneRadius);
+        lighting.sceneRadius = std::max(lighting.sceneRadius + glm::length(center - camera.position()), 1e-3f);
+    }
+    m_lighting->render(*m_gbuffer, *m_gpu, lighting);
+
     if (m_settings.vxgi) {
         glm::vec3 lo, hi;
         s.worldBounds(lo, hi);
@@ -109,17 +190,19 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
             m_voxelShadowLight = shadowLight;
             ++m_stats.voxelizations;
         }
-        m_coneTrace->render(*m_forward, *m_voxelize, m_viewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient,
+        m_coneTrace->render(*m_gbuffer, *m_voxelize, m_viewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient,
                             m_settings.coneTraceScale);
     }
-    m_stats.drawCalls += m_forward->renderBlended(*m_gpu, camera.position(), &m_stats.triangles);
+    m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
+    m_prevViewProj = m_viewProj;
+    m_hasPrevViewProj = true;
     m_stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Renderer::present(GLuint targetFbo, int width, int height, std::uint64_t selectedNode,
                        const std::vector<OverlayVertex>& lines)
 {
-    m_tonemap->render(m_forward->target().color(0), targetFbo, 0, 0, width, height, m_settings.exposure);
+    m_tonemap->render(m_gbuffer->target().color(GbufferPass::Color), targetFbo, 0, 0, width, height, m_settings.exposure);
     if (m_settings.highlightSelection && selectedNode)
         m_overlay->drawSelection(*m_gpu, selectedNode, m_viewProj, glm::vec4(1.0f, 0.55f, 0.1f, 0.35f));
     m_overlay->drawLines(lines, m_viewProj);
@@ -129,7 +212,7 @@ std::vector<float> Renderer::readLinear() const
 {
     std::vector<float> px(std::size_t(m_width) * m_height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(m_forward->target().color(0).id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
+    glGetTextureImage(m_gbuffer->target().color(GbufferPass::Color).id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
     return px;
 }
 
@@ -148,7 +231,7 @@ std::vector<std::uint8_t> Renderer::readDisplay()
 {
     if (m_display->width() != m_width || m_display->height() != m_height)
         m_display->create(m_width, m_height, {GL_RGBA8}, 0);
-    m_tonemap->render(m_forward->target().color(0), m_display->id(), 0, 0, m_width, m_height, m_settings.exposure);
+    m_tonemap->render(m_gbuffer->target().color(GbufferPass::Color), m_display->id(), 0, 0, m_width, m_height, m_settings.exposure);
     std::vector<std::uint8_t> px(std::size_t(m_width) * m_height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glGetTextureImage(m_display->color(0).id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(px.size()), px.data());

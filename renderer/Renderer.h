@@ -1,7 +1,8 @@
 #pragma once
-// Orchestrates the raster passes for one frame: shadow map, forward PBR of the opaque surfaces
-// into HDR (with a G-buffer when VXGI is on), VXGI (voxelization when something it depends on
-// changed, then cone tracing), blended surfaces, tonemap to the caller's framebuffer, overlays.
+// Orchestrates the raster passes for one frame: shadow maps (redrawn only when what they see
+// changed), the opaque surfaces into a G-buffer, deferred lighting with shadow maps or shadow
+// rays through the scene BVH, VXGI (voxelization when something it depends on changed, then
+// cone tracing), blended surfaces forward, tonemap to the caller's framebuffer, overlays.
 // Needs a current GL 4.5 context with glad loaded; knows nothing of Qt or the Document.
 
 #include "GlCapabilities.h"
@@ -21,6 +22,11 @@ class GpuScene;
 class ShadowPass;
 class ShadowCubePass;
 class ForwardPass;
+class GbufferPass;
+class CullPass;
+class DeferredLightingPass;
+class SceneBvh;
+class GpuSceneBvh;
 class TonemapPass;
 class VoxelizePass;
 class ConeTracePass;
@@ -67,13 +73,31 @@ public:
 
     const FrameStats& stats() const { return m_stats; }
     glm::mat4 viewProj() const { return m_viewProj; }
+    /// The G-buffer of the last frame (attachments as GbufferPass::Attachment names them).
+    const GbufferPass& gbuffer() const { return *m_gbuffer; }
 
 private:
+    void noteChanges(unsigned changes);
+    void updateShadowBvh();
+
     GlCapabilities m_caps;
     RenderSettings m_settings;
     std::unique_ptr<GpuScene> m_gpu;
     std::unique_ptr<ShadowPass> m_shadow;
+    std::unique_ptr<CullPass> m_cull; ///< the camera's frustum, for the G-buffer and blended draws
+    std::unique_ptr<GbufferPass> m_gbuffer;
+    std::unique_ptr<DeferredLightingPass> m_lighting;
     std::unique_ptr<ForwardPass> m_forward;
+    /// Ray-traced shadows: the BVH of the surfaces that cast them, built when first needed and
+    /// brought up to date when geometry or instances change.
+    std::unique_ptr<SceneBvh> m_shadowBvh;
+    std::unique_ptr<GpuSceneBvh> m_gpuShadowBvh;
+    unsigned m_shadowBvhChanges = ~0u; ///< changes since the shadow BVH was last brought up to date
+    /// What the cached shadow maps were drawn with; they are redrawn when this or the scene changes.
+    bool m_shadowsDirty = true;
+    int m_shadowMapLight = -1, m_shadowMapSize = 0;
+    glm::mat4 m_prevViewProj{1.0f};
+    bool m_hasPrevViewProj = false;
     std::unique_ptr<TonemapPass> m_tonemap;
     std::unique_ptr<OverlayPass> m_overlay;
     bool m_voxelsDirty = true;   ///< geometry, materials, lights or instances changed since

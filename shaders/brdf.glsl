@@ -22,11 +22,10 @@ vec3 fresnelSchlick(vec3 f0, vec3 f90, float VdotH)
     return f0 + (f90 - f0) * pow(1.0 - VdotH, 5.0);
 }
 
-/// Reflected radiance per unit incoming irradiance (already multiplied by NdotL).
-/// dielectricF0/F90: the dielectric lobe's reflectance at normal and grazing incidence
-/// (KHR_materials_ior and _specular; 0.04 and 1 by default). Metals use their albedo and 1.
-vec3 evaluateBrdf(vec3 N, vec3 V, vec3 L, vec3 albedo, float metallic, float roughness, vec3 dielectricF0,
-                  float dielectricF90)
+/// Reflected radiance per unit incoming irradiance (already multiplied by NdotL), from the
+/// lobes' colours: diffuseAlbedo = (1 - metallic) * albedo, f0/f90 the specular reflectance at
+/// normal and grazing incidence (metals: their albedo and 1).
+vec3 evaluateBrdfF0(vec3 N, vec3 V, vec3 L, vec3 diffuseAlbedo, vec3 f0, float f90, float roughness)
 {
     float NdotL = max(dot(N, L), 0.0);
     if (NdotL <= 0.0)
@@ -36,10 +35,8 @@ vec3 evaluateBrdf(vec3 N, vec3 V, vec3 L, vec3 albedo, float metallic, float rou
     float NdotH = max(dot(N, H), 0.0);
     float VdotH = max(dot(V, H), 0.0);
     float alpha = max(roughness * roughness, 2e-3);
-    vec3 f0 = mix(dielectricF0, albedo, metallic);
-    vec3 f90 = vec3(mix(dielectricF90, 1.0, metallic));
-    vec3 F = fresnelSchlick(f0, f90, VdotH);
+    vec3 F = fresnelSchlick(f0, vec3(f90), VdotH);
     vec3 specular = F * distributionGgx(NdotH, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);
-    vec3 diffuse = (1.0 - F) * (1.0 - metallic) * albedo / PI;
+    vec3 diffuse = (1.0 - F) * diffuseAlbedo / PI;
     return (diffuse + specular) * NdotL;
 }

@@ -8,8 +8,8 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 1) uniform sampler2D uDepth;
 layout(binding = 2) uniform sampler2D uNormalRoughness;
-layout(binding = 3) uniform sampler2D uDiffuseColor;
-layout(binding = 4) uniform sampler2D uSpecularColor;
+layout(binding = 3) uniform sampler2D uDiffuseAo; // (1 - metallic) * albedo, occlusion
+layout(binding = 4) uniform sampler2D uSpecular;  // f0, f90
 layout(binding = 5) uniform sampler2D uDiffuseLight;  // traced: rgb, a: distance (-1: sky)
 layout(binding = 6) uniform sampler2D uSpecularLight; // traced: rgb
 layout(binding = 0, rgba16f) uniform image2D uColor;              // the lit HDR image, added to
@@ -74,7 +74,9 @@ void main()
         diffuse = bestDiffuse;
         specular = bestSpecular;
     }
-    vec3 indirect = texelFetch(uDiffuseColor, px, 0).rgb * diffuse + texelFetch(uSpecularColor, px, 0).rgb * specular;
+    vec4 diffuseAo = texelFetch(uDiffuseAo, px, 0);
+    vec3 f0 = texelFetch(uSpecular, px, 0).rgb;
+    vec3 indirect = (diffuseAo.rgb * (1.0 - f0) * diffuse + f0 * specular) * diffuseAo.a;
     imageStore(uIndirect, px, vec4(indirect, 1.0));
     vec4 c = imageLoad(uColor, px);
     imageStore(uColor, px, vec4(c.rgb + indirect, c.a));

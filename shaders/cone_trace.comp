@@ -9,7 +9,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 1) uniform sampler2D uDepth;
 layout(binding = 2) uniform sampler2D uNormalRoughness; // xyz: shading normal, w: roughness
-layout(binding = 4) uniform sampler2D uSpecularColor;   // rgb: what specular light is multiplied by
+layout(binding = 4) uniform sampler2D uSpecular;        // rgb: f0, what specular light is multiplied by
 layout(binding = 0, rgba16f) uniform writeonly image2D uDiffuseLight;  // rgb, a: distance (-1: sky)
 layout(binding = 1, rgba16f) uniform writeonly image2D uSpecularLight; // rgb
 
@@ -42,7 +42,7 @@ void main()
     vec3 p = worldPosition(px, depth);
     vec4 nr = texelFetch(uNormalRoughness, px, 0);
     vec3 n = normalize(nr.xyz);
-    vec3 specularColor = texelFetch(uSpecularColor, px, 0).rgb;
+    vec3 specularColor = texelFetch(uSpecular, px, 0).rgb;
     // Start a voxel off the surface: its own voxels are opaque and would shadow every cone.
     vec3 origin = p + n * uVoxelSize;
 

@@ -2,8 +2,10 @@
 #ifdef CUBE_LAYERED
 #extension GL_ARB_shader_viewport_layer_array : require
 #endif
-// Shared vertex stage of the forward, shadow and highlight passes, and of voxelization (with
-// VOXELIZE defined: the grid box mapped onto the clip cube, seen along uAxis, no camera).
+// Shared vertex stage of the G-buffer, forward, shadow and highlight passes, and of voxelization
+// (with VOXELIZE defined: the grid box mapped onto the clip cube, seen along uAxis, no camera).
+// With GBUFFER defined it also passes this and the previous frame's clip position on, for the
+// G-buffer's screen-space velocity.
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
@@ -18,6 +20,13 @@ uniform mat4 uViewProj;
 // into layer uCubeBase + i of the cube-map array.
 uniform mat4 uFaceViewProj[6];
 uniform int uCubeBase;
+#endif
+#ifdef GBUFFER
+uniform mat4 uPrevViewProj;
+uniform mat4 uPrevModel;
+uniform int uHasPrevModel; // 0: the instance did not move (or is new): its previous matrix is uModel
+out vec4 vClip;
+out vec4 vPrevClip;
 #endif
 #ifdef VOXELIZE
 uniform vec3 uGridMin;
@@ -53,5 +62,9 @@ void main()
     gl_Position = uFaceViewProj[gl_InstanceID] * world;
 #else
     gl_Position = uViewProj * world;
+#endif
+#ifdef GBUFFER
+    vClip = gl_Position;
+    vPrevClip = uPrevViewProj * ((uHasPrevModel != 0 ? uPrevModel : uModel) * vec4(inPosition, 1.0));
 #endif
 }

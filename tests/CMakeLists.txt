@@ -100,6 +100,10 @@ add_dependencies(test_environment_map lucent)
 lucent_test(test_traversal_heat renderer/TraversalHeatTest.cpp renderer/PathTracerTestScenes.cpp)
 target_link_libraries(test_traversal_heat PRIVATE lucent_renderer)
 add_dependencies(test_traversal_heat lucent)
+# GPU frustum culling: the compute pass against a double-precision reference, culled indirect
+# draws against direct ones (llvmpipe in CI).
+lucent_test(test_frustum_cull renderer/FrustumCullTest.cpp)
+target_link_libraries(test_frustum_cull PRIVATE lucent_renderer)
 
 add_subdirectory(widgets)
 if(LUCENT_FUZZ)

@@ -40,6 +40,7 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         renderer.updateScene(std::move(rs), RenderChangeAll);
         // raster: direct light and the ambient term; vxgi: direct light and cone traced indirect.
         renderer.settings().vxgi = req.method == "vxgi";
+        renderer.settings().rayTracedShadows = req.rayTracedShadows;
         if (req.voxelResolution > 0)
             renderer.settings().voxels.resolution = req.voxelResolution;
         if (req.hasGridBounds) {

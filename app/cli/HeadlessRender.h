@@ -36,6 +36,7 @@ struct HeadlessRenderRequest
     float environmentRotation = 0.0f; ///< pt: degrees about +Y (a Blender Mapping node's Z rotation)
     bool heat = false; ///< pt: the traversal heat AOV into the EXR (heat.nodes, heat.triangles)
     bool denoise = false; ///< pt: write the denoised image (OIDN if found, else the built-in filter)
+    bool rayTracedShadows = false; ///< raster/vxgi: shadow rays through the scene BVH, not shadow maps
 };
 
 /// Returns an empty string on success, else the error.

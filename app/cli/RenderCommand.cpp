@@ -159,6 +159,8 @@ int runRenderCommand(const std::vector<std::string>& args)
             req.heat = true;
         } else if (a == "--denoise") {
             req.denoise = true;
+        } else if (a == "--ray-traced-shadows") {
+            req.rayTracedShadows = true;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "lucent render: unknown option %s\n", a.c_str());
             return 2;

@@ -9,10 +9,10 @@ ConeTracePass::ConeTracePass(const std::filesystem::path& root)
 {
 }
 
-void ConeTracePass::render(const ForwardPass& forward, const VoxelizePass& voxels, const glm::mat4& viewProj,
+void ConeTracePass::render(const GbufferPass& gbuffer, const VoxelizePass& voxels, const glm::mat4& viewProj,
                            const glm::vec3& cameraPos, const glm::vec3& sky, int scale)
 {
-    const gl::Framebuffer& fb = forward.target();
+    const gl::Framebuffer& fb = gbuffer.target();
     const int w = fb.width(), h = fb.height();
     scale = std::clamp(scale, 1, 4);
     const int tw = (w + scale - 1) / scale, th = (h + scale - 1) / scale;
@@ -23,15 +23,15 @@ void ConeTracePass::render(const ForwardPass& forward, const VoxelizePass& voxel
         m_specularLight.create2D(GL_RGBA16F, tw, th, 1);
     }
     const VoxelGridLayout& g = voxels.layout();
-    if (g.empty() || !forward.hasGbuffer())
+    if (g.empty())
         return;
     // The colour target was written as a render target; the G-buffer is read as textures.
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     const glm::mat4 inverse = glm::inverse(viewProj);
     fb.depth().bind(1);
-    fb.color(1).bind(2);
-    fb.color(2).bind(3);
-    fb.color(3).bind(4);
+    fb.color(GbufferPass::NormalRoughness).bind(2);
+    fb.color(GbufferPass::DiffuseAo).bind(3);
+    fb.color(GbufferPass::Specular).bind(4);
     for (const gl::Program* p : {&m_trace, &m_composite}) {
         p->use();
         p->set("uInvViewProj", inverse);

@@ -42,6 +42,14 @@ int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter&
     for (const Item& it : items) {
         if (it.inst != lastInst) {
             program.set("uModel", it.inst->world);
+            if (filter.previousWorld) {
+                // The instance's matrix of the last frame, for the G-buffer's velocity.
+                const std::size_t i = std::size_t(it.inst - s.instances.data());
+                const bool known = i < filter.previousWorld->size();
+                program.set("uHasPrevModel", known ? 1 : 0);
+                if (known)
+                    program.set("uPrevModel", (*filter.previousWorld)[i]);
+            }
             // Mirrored transforms flip the winding; keep back-face culling correct for them.
             glFrontFace(glm::determinant(glm::mat3(it.inst->world)) < 0.0f ? GL_CW : GL_CCW);
             lastInst = it.inst;

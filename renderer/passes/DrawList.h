@@ -21,6 +21,9 @@ struct DrawFilter
     /// Non-null: each draw goes through its record's indirect command, which the GPU culled
     /// (CullPass::cull for this scene and `instances` first; without that, direct draws).
     const CullPass* cull = nullptr;
+    /// Set: each instance's world matrix of the last frame by instance index (uPrevModel; none
+    /// past the end: uHasPrevModel = 0), for passes that write velocity.
+    const std::vector<glm::mat4>* previousWorld = nullptr;
 };
 
 /// Returns the number of draw calls made; adds drawn triangles to *triangles (submitted ones:

@@ -3,6 +3,7 @@
 // readable shader errors.
 #include "ImageFile.h"
 #include "Renderer.h"
+#include "passes/GbufferPass.h"
 #include "passes/ShadowCubePass.h"
 #include "ShaderRoot.h"
 #include "cli/HeadlessRender.h"
@@ -12,6 +13,7 @@
 #include "document/RenderSceneBuilder.h"
 
 #include <QDir>
+#include <QScopeGuard>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -167,15 +169,20 @@ private slots:
     void pointLightCastsCubeShadow_data()
     {
         QTest::addColumn<bool>("layered");
-        QTest::newRow("one draw per light (ARB_shader_viewport_layer_array)") << true;
-        QTest::newRow("one draw per face (fallback)") << false;
+        QTest::addColumn<bool>("rayTraced");
+        QTest::newRow("one draw per light (ARB_shader_viewport_layer_array)") << true << false;
+        QTest::newRow("one draw per face (fallback)") << false << false;
+        QTest::newRow("ray traced through the BVH") << false << true;
     }
     void pointLightCastsCubeShadow()
     {
         QFETCH(bool, layered);
+        QFETCH(bool, rayTraced);
         m_renderer->pointShadows().setLayered(layered);
         if (layered && !m_renderer->pointShadows().layered())
             QSKIP("no ARB_shader_viewport_layer_array here");
+        m_renderer->settings().rayTracedShadows = rayTraced;
+        auto restore = qScopeGuard([&] { m_renderer->settings().rayTracedShadows = false; });
         // A 1 cd bulb 0.5 m above the floor and a wall 0.6 m high at x = 0.5 beside it: the
         // floor beyond the wall (x > 0.53) is in its shadow, on the near side it is lit as the
         // inverse-square law says. Far points lie on other faces of the bulb's cube (+x, -x).
@@ -207,8 +214,17 @@ private slots:
         m_renderer->pointShadows().setLayered(m_renderer->capabilities().viewportLayerArray);
     }
 
+    void directionalLightShadows_data()
+    {
+        QTest::addColumn<bool>("rayTraced");
+        QTest::newRow("shadow map") << false;
+        QTest::newRow("ray traced through the BVH") << true;
+    }
     void directionalLightShadows()
     {
+        QFETCH(bool, rayTraced);
+        m_renderer->settings().rayTracedShadows = rayTraced;
+        auto restore = qScopeGuard([&] { m_renderer->settings().rayTracedShadows = false; });
         // A box floating 1 m up; a sun at 45 degrees casts its shadow 1 m towards +x.
         Scene s = floorScene();
         Primitive box = shapes::box(glm::vec3(0.5f));
@@ -311,6 +327,132 @@ private slots:
         QVERIFY(std::abs(img[c] - 4.0f) < 0.01f);
         QVERIFY(std::abs(img[c + 1] - 2.0f) < 0.01f);
         QVERIFY(std::abs(img[c + 2] - 1.0f) < 0.01f);
+    }
+
+    void rayTracedShadowsAgreeWithTheShadowMap()
+    {
+        // A floating box and a see-through pane under a 45-degree sun: the two shadow methods
+        // agree but for the map's filtered edge, and the blended pane casts no shadow in either.
+        Scene s = floorScene();
+        Primitive box = shapes::box(glm::vec3(0.5f));
+        box.material = 0;
+        s.meshes.push_back(Mesh{"box", {box}});
+        s.nodes[addNode(s, "box", {-0.5f, 1, 0.5f})].mesh = 1;
+        Material glass;
+        glass.name = "glass";
+        glass.baseColorFactor = glm::vec4(0.8f, 0.9f, 1.0f, 0.3f);
+        glass.alphaMode = AlphaMode::Blend;
+        s.materials.push_back(glass);
+        Primitive pane = shapes::box(glm::vec3(0.8f, 0.02f, 0.8f));
+        pane.material = 1;
+        s.meshes.push_back(Mesh{"pane", {pane}});
+        s.nodes[addNode(s, "pane", {0.2f, 0.8f, -1.1f})].mesh = 2;
+        s.lights.push_back(Light{"sun", Light::Type::Directional, glm::vec3(1.0f), 3.14159265f});
+        glm::vec3 dir = glm::normalize(glm::vec3(1, -1, 0));
+        s.nodes[addNode(s, "sun", {0, 5, 0}, glm::quatLookAtRH(dir, glm::vec3(0, 0, 1)))].light = 0;
+        const std::vector<float> mapped = renderTop(s);
+        m_renderer->settings().rayTracedShadows = true;
+        auto restore = qScopeGuard([&] { m_renderer->settings().rayTracedShadows = false; });
+        const std::vector<float> traced = renderTop(s);
+        const float lit = radianceAt(traced, 1.5f, 1.5f);
+        int differ = 0;
+        for (std::size_t i = 0; i < traced.size(); i += 4)
+            differ += std::abs(traced[i + 1] - mapped[i + 1]) > 0.1f * lit;
+        const double fraction = double(differ) / (kSize * kSize);
+        qInfo("pixels differing by more than 10%% of the lit floor: %.2f%%", 100.0 * fraction);
+        QVERIFY2(fraction < 0.03, qPrintable(QString::number(fraction)));
+        QVERIFY(radianceAt(traced, 0.5f, 0.5f) < 0.05f * lit);   // under the box, 1 m towards +x
+        QVERIFY(radianceAt(traced, 1.0f, -1.1f) > 0.9f * lit);   // under the pane: no shadow
+        QVERIFY(radianceAt(mapped, 1.0f, -1.1f) > 0.9f * lit);
+    }
+
+    void shadowMapsAreRedrawnOnlyWhenTheirSceneChanges()
+    {
+        Scene s = floorScene();
+        s.lights.push_back(Light{"sun", Light::Type::Directional, glm::vec3(1.0f), 3.0f});
+        s.nodes[addNode(s, "sun", {0, 5, 0}, glm::quatLookAtRH(glm::normalize(glm::vec3(1, -1, 0)), glm::vec3(0, 0, 1)))]
+            .light = 0;
+        s.lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 1.0f});
+        s.nodes[addNode(s, "bulb", {0, 1, 0})].light = 1;
+        renderTop(s);
+        QCOMPARE(m_renderer->stats().shadowMapRenders, 2); // the sun's map and the bulb's cube
+        RenderCamera moved = topCamera();
+        moved.view = glm::translate(moved.view, glm::vec3(0.3f, 0, 0));
+        m_renderer->render(moved, kSize, kSize);
+        QCOMPARE(m_renderer->stats().shadowMapRenders, 0); // the camera is not what they see
+        const std::vector<float> cached = m_renderer->readLinear();
+        m_renderer->editScene([](RenderScene& rs) { rs.lights[1].colorIntensity.a *= 2.0f; }, RenderChangeLights);
+        m_renderer->render(moved, kSize, kSize);
+        QCOMPARE(m_renderer->stats().shadowMapRenders, 2);
+        m_renderer->editScene([](RenderScene& rs) { rs.lights[1].colorIntensity.a *= 0.5f; }, RenderChangeLights);
+        m_renderer->render(moved, kSize, kSize);
+        QVERIFY(m_renderer->readLinear() == cached); // the redrawn maps light it as the cached ones did
+    }
+
+    /// The G-buffer's velocity (uv units per frame) of the last frame, RG per pixel.
+    std::vector<float> readVelocity()
+    {
+        const gl::Texture& t = m_renderer->gbuffer().target().color(GbufferPass::VelocityNormal);
+        std::vector<float> px(std::size_t(t.width()) * t.height() * 4);
+        glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
+        return px;
+    }
+
+    void velocityFollowsCameraAndInstances()
+    {
+        Scene s = floorScene();
+        Primitive box = shapes::box(glm::vec3(0.5f));
+        box.material = 0;
+        s.meshes.push_back(Mesh{"box", {box}});
+        s.nodes[addNode(s, "box", {0, 0.25f, 0})].mesh = 1;
+        addBlackLight(s);
+        renderTop(s);
+        renderTop(s); // the same camera twice: nothing moves
+        auto at = [&](const std::vector<float>& v, float x, float z) {
+            int ix = int((x + 2.0f) / 4.0f * kSize), iy = kSize - 1 - int((z + 2.0f) / 4.0f * kSize);
+            std::size_t i = (std::size_t(iy) * kSize + ix) * 4;
+            return glm::vec2(v[i], v[i + 1]);
+        };
+        QVERIFY(glm::length(at(readVelocity(), 1.5f, 1.5f)) < 1e-5f);
+        // The orthographic camera covers 4 m in x: 0.4 m to +x moves the floor 0.1 of the image to -x.
+        RenderCamera moved = topCamera();
+        moved.view = glm::translate(moved.view, glm::vec3(-0.4f, 0, 0));
+        m_renderer->render(moved, kSize, kSize);
+        for (glm::vec2 p : {glm::vec2(1.5f, 1.5f), glm::vec2(0.0f, 0.0f)}) {
+            const glm::vec2 v = at(readVelocity(), p.x, p.y);
+            QVERIFY2(std::abs(v.x + 0.1f) < 1e-3f && std::abs(v.y) < 1e-3f,
+                     qPrintable(QStringLiteral("camera motion at (%1, %2): %3, %4").arg(p.x).arg(p.y).arg(v.x).arg(v.y)));
+        }
+        // The box 0.2 m to +z (down the image) under a still camera: only the box moves.
+        m_renderer->render(moved, kSize, kSize);
+        m_renderer->editScene(
+            [](RenderScene& rs) {
+                for (RenderInstance& inst : rs.instances)
+                    if (inst.mesh == 1)
+                        inst.world = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.2f)) * inst.world;
+            },
+            RenderChangeInstances);
+        m_renderer->render(moved, kSize, kSize);
+        const std::vector<float> v = readVelocity();
+        // The camera sits 0.4 m to +x: world x appears where x - 0.4 would on the unmoved camera.
+        const glm::vec2 onBox = at(v, 0.1f - 0.4f, 0.2f), onFloor = at(v, 0.4f, 1.5f);
+        QVERIFY2(std::abs(onBox.x) < 1e-3f && std::abs(onBox.y + 0.05f) < 1e-3f,
+                 qPrintable(QStringLiteral("box: %1, %2").arg(onBox.x).arg(onBox.y)));
+        QVERIFY(glm::length(onFloor) < 1e-5f);
+    }
+
+    void frustumCullingChangesNoPixel()
+    {
+        RenderScene rs = RenderSceneBuilder::build(makeDefaultScene());
+        m_renderer->updateScene(rs, RenderChangeAll);
+        RenderCamera camera = RenderSceneBuilder::framingCamera(m_renderer->scene());
+        camera.view = glm::rotate(glm::mat4(1.0f), 0.6f, glm::vec3(0, 1, 0)) * camera.view; // part of the room off screen
+        m_renderer->settings().frustumCulling = false;
+        m_renderer->render(camera, 160, 90);
+        const std::vector<float> all = m_renderer->readLinear();
+        m_renderer->settings().frustumCulling = true;
+        m_renderer->render(camera, 160, 90);
+        QVERIFY(m_renderer->readLinear() == all);
     }
 
     void defaultSceneMatchesReference()

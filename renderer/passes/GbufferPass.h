@@ -1,0 +1,50 @@
+#pragma once
+// The deferred renderer's geometry pass: every opaque and alpha-masked surface into a G-buffer
+// once, so lighting, VXGI's cones and the ray-traced shadows run per pixel and not per
+// overdrawn fragment. The framebuffer also holds the HDR colour target the later passes write
+// and the blended surfaces are drawn into.
+
+#include "DrawList.h"
+#include "GpuScene.h"
+#include "gl/Framebuffer.h"
+#include "gl/Program.h"
+
+#include <filesystem>
+#include <vector>
+
+namespace lucent {
+
+class GbufferPass
+{
+public:
+    /// Attachments of target(), with what each holds (shaders/gbuffer.frag).
+    enum Attachment
+    {
+        Color = 0,           ///< RGBA16F linear HDR: the sky colour, then the lit image
+        NormalRoughness = 1, ///< RGBA16F shading normal, roughness
+        DiffuseAo = 2,       ///< RGBA16F (1 - metallic) * albedo, occlusion
+        Specular = 3,        ///< RGBA16F f0, f90
+        Emissive = 4,        ///< RGBA16F emission (unlit surfaces: their colour), a: 1 lit, 0 unlit
+        VelocityNormal = 5,  ///< RGBA16F screen motion since the last frame (uv), geometric normal
+        AttachmentCount = 6
+    };
+
+    explicit GbufferPass(const std::filesystem::path& shaderRoot);
+    void resize(int width, int height);
+    /// Clears colour to `sky` and draws the opaque and masked surfaces. prevViewProj and the
+    /// instances' world matrices at the last render() give the velocity. Returns draw calls;
+    /// adds drawn triangles to *triangles.
+    int render(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj, const glm::vec3& sky,
+               const DrawFilter& filter, long long* triangles);
+
+    const gl::Framebuffer& target() const { return m_fb; }
+    /// Bytes of the attachments at the current size (the G-buffer's memory figure).
+    std::size_t bytes() const;
+
+private:
+    gl::Program m_program;
+    gl::Framebuffer m_fb;
+    std::vector<glm::mat4> m_previousWorld; ///< the instances' matrices at the last render()
+};
+
+} // namespace lucent
