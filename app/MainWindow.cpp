@@ -266,6 +266,17 @@ void MainWindow::createMenus()
         const QSignalBlocker block(gi); // the viewport reads the file's setting itself
         gi->setChecked(m_document->scene().editor.render.vxgi);
     });
+    // Ray-traced shadows: saved with the document too; the BVH is built when first turned on.
+    QAction* rtShadows = view->addAction(tr("Ray-&Traced Shadows"));
+    rtShadows->setObjectName(QStringLiteral("rayTracedShadows"));
+    rtShadows->setCheckable(true);
+    rtShadows->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
+    rtShadows->setChecked(m_document->scene().editor.render.rayTracedShadows);
+    connect(rtShadows, &QAction::toggled, m_viewport, &Viewport::setRayTracedShadows);
+    connect(m_document, &Document::sceneReset, rtShadows, [this, rtShadows] {
+        const QSignalBlocker block(rtShadows);
+        rtShadows->setChecked(m_document->scene().editor.render.rayTracedShadows);
+    });
     view->addAction(m_resetLayout);
 
     m_animationMenu = menuBar()->addMenu(tr("&Animation"));

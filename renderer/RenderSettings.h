@@ -42,6 +42,11 @@ struct RenderSettings
     /// Render pixels per cone-traced pixel along each axis (1-4): 2 traces a quarter of the
     /// pixels and upsamples the light across alike surfaces.
     int coneTraceScale = 2;
+    /// VXGI's temporal accumulation: frames of jittered cones averaged per pixel (reprojected
+    /// across camera and instance motion), 1 = off. The viewport keeps drawing until a still
+    /// view has this many.
+    static constexpr int kMaxConeFrames = 64;
+    int coneTemporalFrames = 8;
     /// Shadows by a ray per pixel and light through the scene BVH (exact, every light, no map
     /// resolution) instead of shadow maps; surfaces whose materials are all blended or masked
     /// cast none. Off by default: the BVH build and the rays cost more than a cached map.

@@ -14,6 +14,7 @@
 #include "passes/VoxelizePass.h"
 #include "pathtrace/GpuSceneBvh.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace lucent {
@@ -71,8 +72,15 @@ void Renderer::updateScene(RenderScene scene, unsigned changes)
     noteChanges(changes);
 }
 
+bool Renderer::needsMoreFrames() const
+{
+    return m_settings.vxgi && m_settings.coneTemporalFrames > 1 && m_stillConeFrames < m_settings.coneTemporalFrames;
+}
+
 void Renderer::noteChanges(unsigned changes)
 {
+    if (changes & RenderChangeInstances)
+        m_sceneEdited = true; // instances move: their pixels' history is reprojected, not still
     if (changes & kVoxelChanges)
         m_voxelsDirty = true;
     if (changes & kShadowChanges)
@@ -190,12 +198,21 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
             m_voxelShadowLight = shadowLight;
             ++m_stats.voxelizations;
         }
+        m_coneTrace->setTemporalFrames(std::clamp(m_settings.coneTemporalFrames, 1, RenderSettings::kMaxConeFrames));
+        // A still view (same camera, same voxels) adds one more frame to every pixel's history.
+        // The history is of the last VXGI frame, which need not be the last frame.
+        if (!m_vxgiLastFrame)
+            m_coneTrace->resetHistory();
+        const bool still = m_vxgiLastFrame && m_viewProj == m_prevViewProj && m_stats.voxelizations == 0 && !m_sceneEdited;
+        m_stillConeFrames = still ? m_stillConeFrames + 1 : 1;
         m_coneTrace->render(*m_gbuffer, *m_voxelize, m_viewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient,
                             m_settings.coneTraceScale);
     }
     m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
     m_prevViewProj = m_viewProj;
     m_hasPrevViewProj = true;
+    m_sceneEdited = false;
+    m_vxgiLastFrame = m_settings.vxgi;
     m_stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -72,6 +72,11 @@ public:
     void setConeSky(const glm::vec3& radiance) { m_coneSky = radiance; m_hasConeSky = true; }
 
     const FrameStats& stats() const { return m_stats; }
+    /// Whether drawing the same view again would still refine it (VXGI's temporal accumulation
+    /// has not yet reached RenderSettings::coneTemporalFrames frames): the viewport keeps
+    /// repainting while this holds.
+    bool needsMoreFrames() const;
+    const ConeTracePass& coneTrace() const { return *m_coneTrace; }
     glm::mat4 viewProj() const { return m_viewProj; }
     /// The G-buffer of the last frame (attachments as GbufferPass::Attachment names them).
     const GbufferPass& gbuffer() const { return *m_gbuffer; }
@@ -98,6 +103,9 @@ private:
     int m_shadowMapLight = -1, m_shadowMapSize = 0;
     glm::mat4 m_prevViewProj{1.0f};
     bool m_hasPrevViewProj = false;
+    bool m_sceneEdited = false; ///< instances changed since the last frame
+    int m_stillConeFrames = 0;
+    bool m_vxgiLastFrame = false;  ///< frames the current view has been drawn unchanged with VXGI
     std::unique_ptr<TonemapPass> m_tonemap;
     std::unique_ptr<OverlayPass> m_overlay;
     bool m_voxelsDirty = true;   ///< geometry, materials, lights or instances changed since

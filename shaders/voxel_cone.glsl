@@ -15,6 +15,12 @@ uniform vec3 uGridMin;
 uniform vec3 uGridMax;
 uniform float uVoxelSize;  // world units per voxel (cubic)
 uniform vec3 uSkyRadiance; // what a cone sees once it leaves the grid unblocked
+// Per-frame jitter for temporal accumulation (ConeTracePass; 0 elsewhere): the diffuse cone set
+// turned about the normal by uConeRotation radians, the first sample moved by uConeStepJitter
+// (-0.5 to 0.5) of a step, so frames sample different directions and distances around the
+// unjittered ones.
+uniform float uConeRotation;
+uniform float uConeStepJitter;
 
 /// The grid at `lod` as a cone travelling along `direction` sees it: the three directional mips
 /// facing it weighted by the direction's squared components (they sum to 1).
@@ -44,7 +50,7 @@ vec4 traceCone(vec3 origin, vec3 direction, float tanHalfAngle, vec3 surfaceNorm
     vec4 sum = vec4(0.0);
     vec3 extent = uGridMax - uGridMin;
     float maxDistance = length(extent);
-    float t = uVoxelSize;
+    float t = uVoxelSize * (1.0 + CONE_STEP * uConeStepJitter);
     while (t < maxDistance && sum.a < 0.99) {
         float height = dot(direction, surfaceNormal) * t + uVoxelSize;
         float diameter = max(uVoxelSize, min(2.0 * tanHalfAngle * t, 0.35 * height));
@@ -72,7 +78,7 @@ vec3 diffuseCones(vec3 origin, vec3 n)
     const float TAN_30 = 0.57735;
     vec3 sum = 0.25 * traceCone(origin, n, TAN_30, n).rgb;
     for (int i = 0; i < 5; ++i) {
-        float phi = 6.2831853 * float(i) / 5.0;
+        float phi = 6.2831853 * float(i) / 5.0 + uConeRotation;
         vec3 d = 0.5 * n + 0.8660254 * (cos(phi) * t + sin(phi) * b);
         sum += 0.15 * traceCone(origin, d, TAN_30, n).rgb;
     }

@@ -33,6 +33,7 @@ Viewport::Viewport(Document* document, QWidget* parent)
     connect(document, &Document::changed, this, &Viewport::onDocumentChanged);
     connect(document, &Document::sceneReset, this, &Viewport::onSceneReset);
     m_globalIllumination = document->scene().editor.render.vxgi;
+    m_rayTracedShadows = document->scene().editor.render.rayTracedShadows;
     // Grid edits (undoable, in the document) reach the renderer's settings.
     connect(document, &Document::voxelGridChanged, this, [this] {
         if (m_renderer)
@@ -70,6 +71,14 @@ void Viewport::onDocumentChanged(ChangeFlags what)
     m_pendingChanges |= changes;
     m_bvhChanges |= changes;
     m_cpuScene.reset();
+    update();
+}
+
+void Viewport::setRayTracedShadows(bool on)
+{
+    m_rayTracedShadows = on;
+    if (m_renderer)
+        m_renderer->settings().rayTracedShadows = on;
     update();
 }
 
@@ -133,6 +142,7 @@ void Viewport::onSceneReset()
     if (m_renderer)
         m_renderer->settings() = m_document->scene().editor.render; // as saved with the file
     m_globalIllumination = m_document->scene().editor.render.vxgi;
+    m_rayTracedShadows = m_document->scene().editor.render.rayTracedShadows;
     m_cameraNeedsReset = true;
     m_sceneBvh.reset(); // another scene: built afresh on the next pick or fly step
     update();
@@ -298,6 +308,7 @@ void Viewport::initializeGL()
     }
     m_renderer->settings() = m_document->scene().editor.render;
     m_renderer->settings().vxgi = m_globalIllumination; // the View menu may have changed it first
+    m_renderer->settings().rayTracedShadows = m_rayTracedShadows;
     m_pendingChanges = RenderChangeAll;
     m_cpuScene.reset(); // the renderer holds the CPU copy from now on
     uploadPending();
@@ -341,6 +352,10 @@ void Viewport::paintGL()
     const FrameStats& stats = m_renderer->stats();
     emit frameRendered(double(timer.nsecsElapsed()) / 1e6, stats.drawCalls,
                        qint64(stats.triangles));
+    // VXGI's temporal accumulation refines a still view over several frames: draw the next one
+    // once the event loop has handled input (a camera move restarts the count anyway).
+    if (m_renderer->needsMoreFrames())
+        QTimer::singleShot(0, this, qOverload<>(&QWidget::update));
 }
 
 // ---- input -----------------------------------------------------------------------------------

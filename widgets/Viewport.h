@@ -46,6 +46,8 @@ public:
     Renderer* renderer() const { return m_renderer.get(); }
     /// VXGI on or off (RenderSettings::vxgi; saved with the document through its render settings).
     void setGlobalIllumination(bool on);
+    /// Shadows by rays through the scene BVH instead of shadow maps (RenderSettings::rayTracedShadows).
+    void setRayTracedShadows(bool on);
     /// World-space line segments (vertex pairs) drawn over the scene, one set per owner (the
     /// voxel-grid dock's bounds, the BVH dock's node boxes); an empty set removes the owner's.
     void setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines);
@@ -115,6 +117,7 @@ private:
     Document* m_document;
     std::unique_ptr<Renderer> m_renderer;
     bool m_globalIllumination = false; ///< what setGlobalIllumination() asked for, kept until GL starts
+    bool m_rayTracedShadows = false;   ///< the same for setRayTracedShadows()
     std::map<QString, std::vector<OverlayVertex>> m_overlayLines; ///< setOverlayLines(), by owner
     ViewportHandles* m_handles = nullptr; ///< setHandles()
     QString m_rendererError;

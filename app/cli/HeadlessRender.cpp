@@ -55,6 +55,9 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
             camera = RenderSceneBuilder::framingCamera(renderer.scene());
         }
         renderer.render(camera, req.width, req.height);
+        // VXGI: the frames its temporal accumulation averages, as a still viewport draws them.
+        while (renderer.needsMoreFrames())
+            renderer.render(camera, req.width, req.height);
         std::string ext = std::filesystem::path(req.output).extension().string();
         if (ext == ".exr" || ext == ".EXR")
             writeLinearImage(req.output, req.width, req.height, renderer.readLinear());

@@ -58,6 +58,8 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     render["shadowMapSize"] = tinygltf::Value(state.render.shadowMapSize);
     render["highlightSelection"] = tinygltf::Value(state.render.highlightSelection);
     render["vxgi"] = tinygltf::Value(state.render.vxgi);
+    render["rayTracedShadows"] = tinygltf::Value(state.render.rayTracedShadows);
+    render["coneTemporalFrames"] = tinygltf::Value(state.render.coneTemporalFrames);
     Object voxels;
     const VoxelGridSettings& g = state.render.voxels;
     voxels["resolution"] = tinygltf::Value(g.resolution);
@@ -111,6 +113,9 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         s.shadowMapSize = (size & (size - 1)) == 0 ? size : s.shadowMapSize;
         s.highlightSelection = readBool(r, "highlightSelection", s.highlightSelection);
         s.vxgi = readBool(r, "vxgi", s.vxgi);
+        s.rayTracedShadows = readBool(r, "rayTracedShadows", s.rayTracedShadows);
+        s.coneTemporalFrames =
+            int(readNumber(r, "coneTemporalFrames", 1, RenderSettings::kMaxConeFrames, s.coneTemporalFrames, warnings));
         if (r.Has("voxelGrid")) {
             const tinygltf::Value& v = r.Get("voxelGrid");
             VoxelGridSettings& g = s.voxels;

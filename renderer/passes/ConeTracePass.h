@@ -24,13 +24,33 @@ public:
     void render(const GbufferPass& gbuffer, const VoxelizePass& voxels, const glm::mat4& viewProj,
                 const glm::vec3& cameraPos, const glm::vec3& sky, int scale = 2);
 
+    /// Temporal accumulation: each frame turns the diffuse cones and moves their first sample
+    /// (a different jitter per frame), and blends the result into the history reprojected by
+    /// the G-buffer's velocity, over up to `frames` frames (1: off, every frame stands alone).
+    /// The history is dropped when the grid is voxelized again or the size changes.
+    void setTemporalFrames(int frames) { m_temporalFrames = frames; }
+    /// The next frame starts a new history (the last one traced is not the last frame drawn).
+    void resetHistory() { m_historyValid = false; }
+    /// Frames the history of the centre pixel holds (1 after a reset), for tests and the
+    /// viewport's decision to keep refining; reads back one texel.
+    int accumulatedFrames() const;
+
     /// The indirect term of the last frame alone (RGBA16F at render resolution).
     const gl::Texture& indirect() const { return m_indirect; }
 
 private:
-    gl::Program m_trace, m_composite;
+    gl::Program m_trace, m_temporal, m_composite;
     gl::Texture m_indirect;
-    gl::Texture m_diffuseLight, m_specularLight; ///< traced resolution: the cones' light
+    gl::Texture m_diffuseLight, m_specularLight; ///< traced resolution: this frame's cone light
+    /// Traced resolution, ping-ponged: the accumulated diffuse (a: distance) and specular (a:
+    /// frames) light; m_current is the one this frame wrote.
+    gl::Texture m_historyDiffuse[2], m_historySpecular[2];
+    int m_current = 0;
+    bool m_historyValid = false;
+    std::uint64_t m_voxelGeneration = 0;
+    int m_temporalFrames = 8;
+    unsigned m_frame = 0;
+    glm::vec3 m_prevCameraPos{0.0f};
 };
 
 } // namespace lucent

@@ -243,6 +243,8 @@ private slots:
         s.editor.render.shadowMapSize = 4096;
         // VXGI and its grid (the voxel-grid bounds the user set) travel with the file too.
         s.editor.render.vxgi = true;
+        s.editor.render.rayTracedShadows = true;
+        s.editor.render.coneTemporalFrames = 4;
         s.editor.render.voxels.resolution = 256;
         s.editor.render.voxels.automaticBounds = false;
         s.editor.render.voxels.min = glm::vec3(-2.5f, 0.0f, -1.25f);

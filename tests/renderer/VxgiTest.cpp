@@ -5,6 +5,7 @@
 #include "PathTracerTestScenes.h"
 
 #include "Renderer.h"
+#include "passes/ConeTracePass.h"
 #include "ShaderRoot.h"
 #include "context/EglContext.h"
 #include "document/RenderSceneBuilder.h"
@@ -409,11 +410,14 @@ private slots:
         pt.environment = glm::vec3(0.0f);
         pt.filter = PixelFilter::Box;
         std::vector<float> film = pttest::render(scene, camera, size, size, pt, 256).radianceImage();
-        auto rasterImage = [&](bool vxgi) {
+        auto rasterImage = [&](bool vxgi, int frames = RenderSettings{}.coneTemporalFrames) {
             m_renderer->settings() = RenderSettings{};
             m_renderer->settings().vxgi = vxgi;
+            m_renderer->settings().coneTemporalFrames = frames;
             m_renderer->setConeSky(glm::vec3(0.0f));
-            m_renderer->render(camera, size, size);
+            do // every frame of the temporal accumulation, as a still viewport shows it
+                m_renderer->render(camera, size, size);
+            while (m_renderer->needsMoreFrames());
             // RGBA bottom-up to the film's RGB top-down.
             std::vector<float> px = m_renderer->readLinear(), rgb(std::size_t(size) * size * 3);
             for (int y = 0; y < size; ++y)
@@ -423,15 +427,16 @@ private slots:
             return rgb;
         };
         m_renderer->updateScene(scene, RenderChangeAll);
-        const std::vector<float> raster = rasterImage(false), vxgi = rasterImage(true);
+        const std::vector<float> raster = rasterImage(false), vxgi = rasterImage(true), vxgiOneFrame = rasterImage(true, 1);
         // The lamp seen directly (radiance 100 in every method) is left out of the figures.
-        std::vector<float> ref, rs, vx;
+        std::vector<float> ref, rs, vx, vx1;
         for (std::size_t i = 0; i < film.size(); i += 3)
             if (std::max({film[i], film[i + 1], film[i + 2]}) < 20.0f)
                 for (int c = 0; c < 3; ++c) {
                     ref.push_back(film[i + c]);
                     rs.push_back(raster[i + c]);
                     vx.push_back(vxgi[i + c]);
+                    vx1.push_back(vxgiOneFrame[i + c]);
                 }
         auto rmse = [&](const std::vector<float>& x) {
             double sum = 0.0;
@@ -448,6 +453,8 @@ private slots:
         qInfo("Cornell box %dx%d against 256 spp path traced (lamp masked): RMSE raster %.4f, vxgi %.4f; relMSE raster "
               "%.4f, vxgi %.4f; mean radiance pt %.4f, raster %.4f, vxgi %.4f",
               size, size, rmse(rs), rmse(vx), relMse(rs, ref), relMse(vx, ref), mean(ref), mean(rs), mean(vx));
+        qInfo("VXGI one frame (no temporal accumulation): RMSE %.4f, relMSE %.4f, mean %.4f", rmse(vx1), relMse(vx1, ref),
+              mean(vx1));
         // The lamp is an emissive quad, no punctual light: without VXGI the box is black, with
         // it the lamp's light arrives through the cones (one bounce: the path tracer's
         // interreflections are missing, so it stays darker).
@@ -458,18 +465,64 @@ private slots:
         QVERIFY(mean(vx) > 0.4 * mean(ref) && mean(vx) < 1.1 * mean(ref));
     }
 
-    void thinWallLeak_data()
+    void temporalAccumulationFollowsTheCamera()
     {
-        QTest::addColumn<bool>("anisotropic");
-        QTest::newRow("anisotropic") << true;
-        QTest::newRow("isotropic") << false;
+        // The Cornell box's indirect light converged at one camera, then the camera turned a
+        // little: the reprojected history must be closer to the converged image there than one
+        // fresh frame is, and the pixels must keep their frame count across the motion.
+        ImportResult r = GltfImporter::load(LUCENT_SCENES_DIR "/cornell-box/CornellBox.glb");
+        QVERIFY(r.ok);
+        RenderScene scene = RenderSceneBuilder::build(r.scene);
+        scene.skyAmbient = scene.groundAmbient = glm::vec3(0.0f);
+        m_renderer->updateScene(scene, RenderChangeAll);
+        m_renderer->settings() = RenderSettings{};
+        m_renderer->settings().vxgi = true;
+        m_renderer->setConeSky(glm::vec3(0.0f));
+        const int size = 48, frames = m_renderer->settings().coneTemporalFrames;
+        auto camera = [](float yawDegrees) {
+            RenderCamera c = lookAt({-278.0f, 273.0f, 800.0f}, {-278.0f, 273.0f, -279.6f}, {0, 1, 0}, 0.6858f);
+            c.view = glm::rotate(glm::mat4(1.0f), glm::radians(yawDegrees), glm::vec3(0, 1, 0)) * c.view;
+            c.znear = 1.0f;
+            c.zfar = 5000.0f;
+            return c;
+        };
+        auto converge = [&](const RenderCamera& c) {
+            do
+                m_renderer->render(c, size, size);
+            while (m_renderer->needsMoreFrames());
+            return m_renderer->readIndirect();
+        };
+        const std::vector<float> convergedB = converge(camera(2.0f));
+        m_renderer->settings().coneTemporalFrames = 1;
+        m_renderer->render(camera(2.0f), size, size);
+        const std::vector<float> freshB = m_renderer->readIndirect();
+        m_renderer->settings().coneTemporalFrames = frames;
+        converge(camera(0.0f));
+        QCOMPARE(m_renderer->coneTrace().accumulatedFrames(), frames);
+        m_renderer->render(camera(2.0f), size, size);
+        QVERIFY(m_renderer->needsMoreFrames()); // a moved view keeps refining
+        QCOMPARE(m_renderer->coneTrace().accumulatedFrames(), frames); // the history followed the surface
+        const std::vector<float> reprojectedB = m_renderer->readIndirect();
+        auto rmse = [&](const std::vector<float>& x) {
+            double sum = 0.0;
+            for (std::size_t i = 0; i < x.size(); ++i)
+                if (i % 4 != 3)
+                    sum += (double(x[i]) - convergedB[i]) * (double(x[i]) - convergedB[i]);
+            return std::sqrt(sum / double(x.size()));
+        };
+        qInfo("indirect light after a 2-degree turn, RMSE against %d frames converged there: reprojected history %.4f, "
+              "one fresh frame %.4f",
+              frames, rmse(reprojectedB), rmse(freshB));
+        // Measured: 0.118 against 0.142. The rest is the bilinear resampling of a 24x24 traced
+        // history and the two runs' different jitter (each average of 8 is still noisy).
+        QVERIFY(rmse(reprojectedB) < 0.9 * rmse(freshB));
     }
+
     void thinWallLeak()
     {
         // VXGI's known failure: a wall of zero thickness (one voxel in the grid) between a lamp
         // and a floor. The floor beyond the wall gets no light at all in truth; what VXGI puts
         // there, against the same floor on the lamp's side, is the leak.
-        QFETCH(bool, anisotropic);
         RenderScene scene = pttest::emptyScene();
         shared::GpuMaterial lamp = pttest::plainMaterial(glm::vec3(0.0f), 0.0f, 1.0f);
         lamp.emissive = glm::vec4(10.0f, 10.0f, 10.0f, 0.0f);
@@ -481,26 +534,37 @@ private slots:
         addSquare(scene, glm::vec3(-0.5f, -0.9f, 0.0f), glm::vec3(0, 1, 0), 0.45f, 1);      // lit floor
         addSquare(scene, glm::vec3(0.5f, -0.9f, 0.0f), glm::vec3(0, 1, 0), 0.45f, 1);       // floor beyond
         m_renderer->updateScene(std::move(scene), RenderChangeAll);
-        m_renderer->settings() = RenderSettings{};
-        m_renderer->settings().vxgi = true;
-        m_renderer->settings().voxels.anisotropic = anisotropic;
         m_renderer->setConeSky(glm::vec3(0.0f));
         const int size = 32;
         // Looking straight down at both floors: the left half of the image is the lit side.
         auto indirectOver = [&](float x) {
-            m_renderer->render(lookAt({x, 0.0f, 0.0f}, {x, -0.9f, 0.0f}, {0, 0, -1}, 0.5f), size, size);
+            // As a still viewport shows it: every frame of the temporal accumulation, whose
+            // cones turn from frame to frame (a leak depends on the cones' azimuth).
+            do
+                m_renderer->render(lookAt({x, 0.0f, 0.0f}, {x, -0.9f, 0.0f}, {0, 0, -1}, 0.5f), size, size);
+            while (m_renderer->needsMoreFrames());
             const std::vector<float> px = m_renderer->readIndirect();
             double sum = 0.0;
             for (int i = 0; i < size * size; ++i)
                 sum += px[std::size_t(i) * 4 + 1];
             return sum / (size * size);
         };
-        const double lit = indirectOver(-0.5f), beyond = indirectOver(0.5f);
-        qInfo("thin wall, %s mips: indirect on the lamp's side %.4f, beyond the wall %.4f (leak %.2f%%)",
-              anisotropic ? "anisotropic" : "isotropic", lit, beyond, 100.0 * beyond / lit);
-        QVERIFY(lit > 0.1);
-        if (anisotropic)
-            QVERIFY2(beyond < 0.02 * lit, "the wall must keep the lamp's light on its side"); // measured 0.85%
+        double leak[2] = {0.0, 0.0};
+        for (bool anisotropic : {false, true}) {
+            m_renderer->settings() = RenderSettings{};
+            m_renderer->settings().vxgi = true;
+            m_renderer->settings().voxels.anisotropic = anisotropic;
+            const double lit = indirectOver(-0.5f), beyond = indirectOver(0.5f);
+            qInfo("thin wall, %s mips: indirect on the lamp's side %.4f, beyond the wall %.4f (leak %.2f%%)",
+                  anisotropic ? "anisotropic" : "isotropic", lit, beyond, 100.0 * beyond / lit);
+            QVERIFY(lit > 0.1);
+            leak[anisotropic] = beyond / lit;
+        }
+        // Measured over eight frames of turned cones: 14.6% isotropic, 9.8% anisotropic. A single
+        // cone orientation can read far less (0.8% when no cone aims at the lamp) or more (17%):
+        // trilinear lookups at coarse levels blur the one-voxel wall into half-opaque cells.
+        QVERIFY2(leak[1] < 0.8 * leak[0], "anisotropic mips must leak less than averaged ones");
+        QVERIFY2(leak[1] < 0.12, "the wall must keep most of the lamp's light on its side");
     }
 };
 
