@@ -17,7 +17,7 @@ set_target_properties(lucent_document PROPERTIES AUTOMOC ON)
 # lucent_app: the main window and the headless subcommands; the executable is a thin main().
 include(${CMAKE_CURRENT_SOURCE_DIR}/MainWindowSources.cmake)
 add_library(lucent_app STATIC
-  cli/CommandLine.cpp cli/RenderCommand.cpp cli/InfoCommand.cpp cli/BenchCommand.cpp cli/BvhStatsCommand.cpp cli/HeadlessRender.cpp cli/PathTraceRender.cpp cli/SceneArgument.cpp
+  cli/CommandLine.cpp cli/RenderCommand.cpp cli/InfoCommand.cpp cli/BenchCommand.cpp cli/BvhStatsCommand.cpp cli/RasterBenchCommand.cpp cli/HeadlessRender.cpp cli/PathTraceRender.cpp cli/SceneArgument.cpp
   ${LUCENT_MAINWINDOW_SOURCES})
 target_include_directories(lucent_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lucent_app PUBLIC lucent_document lucent_widgets Qt6::Widgets PRIVATE lucent_warnings)

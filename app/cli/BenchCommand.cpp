@@ -1,6 +1,7 @@
 #include "BenchCommand.h"
 
 #include "BvhStatsCommand.h"
+#include "RasterBenchCommand.h"
 #include "SceneArgument.h"
 #include "document/DefaultScene.h"
 #include "document/RenderSceneBuilder.h"
@@ -95,7 +96,8 @@ double mib(long long bytes) { return double(bytes) / (1024.0 * 1024.0); }
 int usageError(const char* message)
 {
     std::fprintf(stderr, "lucent bench: %s\nusage: lucent bench load [SCENE] [--repeat N] [--json]\n"
-                         "       lucent bench bvh [SCENE] [--quality fast|medium|high] [--json]\n", message);
+                         "       lucent bench bvh [SCENE] [--quality fast|medium|high] [--json]\n"
+                         "       lucent bench raster [SCENE] [--width W --height H] [--frames N] [--json]\n", message);
     return 2;
 }
 
@@ -105,8 +107,10 @@ int runBenchCommand(const std::vector<std::string>& args)
 {
     if (!args.empty() && args[0] == "bvh")
         return runBvhStatsCommand(args);
+    if (!args.empty() && args[0] == "raster")
+        return runRasterBenchCommand(args);
     if (args.empty() || args[0] != "load")
-        return usageError("the benchmarks are `load` and `bvh`");
+        return usageError("the benchmarks are `load`, `bvh` and `raster`");
     std::string path;
     int repeat = 1;
     bool json = false;

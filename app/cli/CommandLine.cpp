@@ -43,10 +43,14 @@ void printUsage()
               "                                    the environment (FILE, R,G,B or the sky)\n"
               "  lucent info SCENE [--json]        print what the scene holds\n"
               "  lucent bench load [SCENE] [--repeat N] [--json]\n"
-              "  lucent bench bvh [SCENE] [--quality fast|medium|high] [--json]\n"
               "                                    time a load (import, image decoding, render\n"
               "                                    input) and report peak memory against the\n"
               "                                    decoded data size\n"
+              "  lucent bench bvh [SCENE] [--quality fast|medium|high] [--json]\n"
+              "                                    the scene's BVHs: SAH, EPO, size, build time\n"
+              "  lucent bench raster [SCENE] [--width W --height H] [--frames N] [--json]\n"
+              "                                    raster frame times: culling, shadow maps\n"
+              "                                    cached or redrawn, ray-traced shadows, VXGI\n"
               "  lucent --help                     this text");
 }
 } // namespace

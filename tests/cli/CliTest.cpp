@@ -144,6 +144,28 @@ private slots:
         QVERIFY(text.out.contains("SAH cost") && text.out.contains("C_t = 1"));
     }
 
+    void benchRasterTimesEveryVariant()
+    {
+        // Tiny frames: what is checked is the report, not the speed (benchmarks hold no
+        // timing goals in tests). Cached maps are not redrawn; the redrawn variant draws the
+        // sun's map and the two point and spot lights' cubes every frame.
+        Run r = lucent({"bench", "raster", "--frames", "3", "--width", "64", "--height", "36", "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["frames"].toInt(), 3);
+        const QJsonArray variants = o["variants"].toArray();
+        QCOMPARE(variants.size(), 5);
+        for (const QJsonValue& v : variants) {
+            const QJsonObject x = v.toObject();
+            QVERIFY2(x["medianMs"].toDouble() > 0.0 && x["minMs"].toDouble() <= x["medianMs"].toDouble(), r.out.constData());
+        }
+        QCOMPARE(variants[0].toObject()["ratioToDefault"].toDouble(), 1.0);
+        QCOMPARE(variants[0].toObject()["shadowMapRendersPerFrame"].toDouble(), 0.0);
+        QCOMPARE(variants[2].toObject()["shadowMapRendersPerFrame"].toDouble(), 3.0);
+        QCOMPARE(lucent({"bench", "raster", "--frames", "0"}).code, 2);
+        QCOMPARE(lucent({"bench", "raster", "--width", "9000"}).code, 2);
+    }
+
     void editorWithoutADisplaySaysWhatToDo()
     {
         // Not Qt's plugin abort: a clear message naming the headless command, exit status 2.
