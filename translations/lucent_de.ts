@@ -549,6 +549,11 @@
         <translation>&amp;Globale Beleuchtung (VXGI)</translation>
     </message>
     <message>
+        <location line="+11"/>
+        <source>Ray-&amp;Traced Shadows</source>
+        <translation>Schatten per &amp;Raytracing</translation>
+    </message>
+    <message>
         <location line="+16"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
@@ -638,12 +643,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-275"/>
+        <location line="-286"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+132"/>
         <source>&amp;Animation</source>
         <translation>Ani&amp;mation</translation>
     </message>
@@ -1142,7 +1147,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+284"/>
+        <location filename="../widgets/Viewport.cpp" line="+294"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>
@@ -1155,7 +1160,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::VoxelGridDock</name>
     <message>
-        <location filename="../widgets/VoxelGridDock.cpp" line="+32"/>
+        <location filename="../widgets/VoxelGridDock.cpp" line="+33"/>
         <source>Voxel Grid</source>
         <translation>Voxelgitter</translation>
     </message>
@@ -1321,7 +1326,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Globale Beleuchtung ist aus: Ansicht &gt; Globale Beleuchtung (Strg+Umschalt+G) voxelisiert die Szene.</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+40"/>
         <source>%1 x %2 x %3 voxels of %4 · %5 MiB on the GPU · %6% occupied · level %7: %8 x %9 x %10</source>
         <translation>%1 x %2 x %3 Voxel zu %4 · %5 MiB auf der GPU · %6 % belegt · Stufe %7: %8 x %9 x %10</translation>
     </message>
