@@ -22,17 +22,42 @@ uniform vec3 uSkyRadiance; // what a cone sees once it leaves the grid unblocked
 uniform float uConeRotation;
 uniform float uConeStepJitter;
 
-/// The grid at `lod` as a cone travelling along `direction` sees it: the three directional mips
-/// facing it weighted by the direction's squared components (they sum to 1).
+/// Directional mip `grid` (the one facing a cone travelling along axis `axis`, `ahead` = +1 or
+/// -1 its sign) at level `level`, two cells deep: the sample composited over the one a cell's
+/// width further along. Trilinear lookups blur a wall opaque in one cell of the level into
+/// half-opaque cells either side, and a cone sampling every half diameter crossed it keeping
+/// about e^-2 of the light behind; two cells deep, every sample within a cell of the wall reads
+/// it opaque. Looking ahead only keeps the surface the cone leaves out of its own samples.
+vec4 sampleTwoDeep(sampler3D grid, vec3 uvw, float level, int axis, float ahead)
+{
+    vec3 offset = vec3(0.0);
+    offset[axis] = ahead * exp2(level) / float(textureSize(grid, 0)[axis]);
+    vec4 front = textureLod(grid, uvw, level);
+    return front + (1.0 - front.a) * textureLod(grid, uvw + offset, level);
+}
+
+/// The grid at `lod` as a cone travelling along `direction` sees it, from the three directional
+/// mips facing it. Colour: their premultiplied samples weighted by the direction's squared
+/// components (they sum to 1). Opacity: their transmittances multiplied, each raised to the
+/// direction's component along its axis, T = Tx^|dx| Ty^|dy| Tz^|dz|. A surface crosses a cone
+/// travelling at an angle to its normal over 1/|d.n| as many samples as one met head on, so
+/// each sample carries |d.n| of its transmittance and the whole crossing blocks as much as the
+/// head-on one; the squared weights gave a wall only dx^2 of its opacity per sample, and a cone
+/// crossing it at 60 degrees kept a third of the light behind it.
 vec4 sampleGrid(vec3 uvw, float lod, vec3 direction)
 {
     if (uUseAnisotropic == 0 || lod <= 0.0)
         return textureLod(uGrid, uvw, max(lod, 0.0));
-    vec3 w = direction * direction;
     float l = lod - 1.0;
-    vec4 a = w.x * (direction.x > 0.0 ? textureLod(uAnisotropic[0], uvw, l) : textureLod(uAnisotropic[1], uvw, l)) +
-             w.y * (direction.y > 0.0 ? textureLod(uAnisotropic[2], uvw, l) : textureLod(uAnisotropic[3], uvw, l)) +
-             w.z * (direction.z > 0.0 ? textureLod(uAnisotropic[4], uvw, l) : textureLod(uAnisotropic[5], uvw, l));
+    vec4 x = direction.x > 0.0 ? sampleTwoDeep(uAnisotropic[0], uvw, l, 0, 1.0) : sampleTwoDeep(uAnisotropic[1], uvw, l, 0, -1.0);
+    vec4 y = direction.y > 0.0 ? sampleTwoDeep(uAnisotropic[2], uvw, l, 1, 1.0) : sampleTwoDeep(uAnisotropic[3], uvw, l, 1, -1.0);
+    vec4 z = direction.z > 0.0 ? sampleTwoDeep(uAnisotropic[4], uvw, l, 2, 1.0) : sampleTwoDeep(uAnisotropic[5], uvw, l, 2, -1.0);
+    vec3 w = direction * direction;
+    vec4 a = w.x * x + w.y * y + w.z * z;
+    if (a.a > 0.0) {
+        vec3 transmittance = pow(vec3(1.0) - min(vec3(x.a, y.a, z.a), vec3(0.9999)), abs(direction));
+        a *= (1.0 - transmittance.x * transmittance.y * transmittance.z) / a.a;
+    }
     // Between level 0 and the first directional level, blend the two.
     return lod < 1.0 ? mix(textureLod(uGrid, uvw, 0.0), a, lod) : a;
 }

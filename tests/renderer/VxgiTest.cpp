@@ -355,9 +355,10 @@ private slots:
         // A closed box whose six walls emit radiance 1 (and reflect nothing) around a white
         // floor: every cone ends on an emitting wall, so the cosine-weighted radiance the floor
         // sees is 1 and its indirect light is diffuseColour + specularColour = 0.8 * 0.96 + 0.04.
-        // Measured: 0.666 (0.82 of it). Cones near the floor's horizon still pick up its own
-        // voxels and cones crossing a wall edge-on are partly transparent there; before the
-        // footprint was bounded by the height above the surface (voxel_cone.glsl) it was 0.15.
+        // Measured: 0.805 (0.996 of it), every frame of the temporal accumulation. It was 0.15
+        // before the footprint was bounded by the height above the surface (voxel_cone.glsl)
+        // and 0.67 while the directional samples' opacity was blended by squared weights (cones
+        // crossing the walls at an angle saw through them).
         RenderScene scene = pttest::emptyScene();
         shared::GpuMaterial wall = pttest::plainMaterial(glm::vec3(0.0f), 0.0f, 1.0f);
         wall.emissive = glm::vec4(1.0f, 1.0f, 1.0f, 0.0f);
@@ -376,7 +377,9 @@ private slots:
         s.vxgi = true;
         s.voxels = VoxelGridSettings{}; // the scene's box, 128
         const int size = 32;
-        m_renderer->render(lookAt({0, 0.4f, 0}, {0, -0.5f, 0}, {0, 0, -1}, 0.6f), size, size);
+        do
+            m_renderer->render(lookAt({0, 0.4f, 0}, {0, -0.5f, 0}, {0, 0, -1}, 0.6f), size, size);
+        while (m_renderer->needsMoreFrames());
         std::vector<float> indirect = m_renderer->readIndirect();
         const double expected = 0.8 * 0.96 + 0.04;
         double sum = 0.0, lo = 1e9, hi = 0.0;
@@ -391,7 +394,7 @@ private slots:
             }
         const double mean = sum / n;
         qInfo("enclosure: indirect mean %.4f (min %.4f, max %.4f), analytic %.4f", mean, lo, hi, expected);
-        QVERIFY2(mean > 0.75 * expected && mean < 1.05 * expected, qPrintable(QString::number(mean)));
+        QVERIFY2(mean > 0.93 * expected && mean < 1.05 * expected, qPrintable(QString::number(mean)));
         // Uniform over the floor's middle (no pixel-to-pixel artefacts).
         QVERIFY(lo > 0.85 * mean && hi < 1.15 * mean);
     }
@@ -458,17 +461,20 @@ private slots:
         // The lamp is an emissive quad, no punctual light: without VXGI the box is black, with
         // it the lamp's light arrives through the cones (one bounce: the path tracer's
         // interreflections are missing, so it stays darker).
-        // Measured (48x48, 128 voxels, one bounce in the voxels): relMSE 0.589 -> 0.483, mean
-        // 0.47 of the path tracer's. What stays missing: further bounces, the ceiling beside the
-        // lamp (lit through a slit thinner than a voxel) and the banding of coarse mip levels.
-        QVERIFY(relMse(vx, ref) < 0.9 * relMse(rs, ref));
+        // Measured (48x48, 128 voxels, one bounce in the voxels): relMSE 0.589 -> 0.345 with
+        // eight frames of turned cones (0.393 with one), mean 0.48 of the path tracer's. What
+        // stays missing: further bounces; the ceiling beside the lamp is too bright (voxels emit
+        // alike in every direction, so cones along the ceiling see the lamp's 100 edge-on); the
+        // banding of coarse mip levels.
+        QVERIFY(relMse(vx, ref) < 0.7 * relMse(rs, ref));
+        QVERIFY(relMse(vx, ref) < relMse(vx1, ref)); // accumulating turned cones helps
         QVERIFY(mean(vx) > 0.4 * mean(ref) && mean(vx) < 1.1 * mean(ref));
     }
 
     void temporalAccumulationFollowsTheCamera()
     {
-        // The Cornell box's indirect light converged at one camera, then the camera turned a
-        // little: the reprojected history must be closer to the converged image there than one
+        // The Cornell box's indirect light converged at one camera, then the camera turned 5
+        // degrees: the reprojected history must be closer to the converged image there than one
         // fresh frame is, and the pixels must keep their frame count across the motion.
         ImportResult r = GltfImporter::load(LUCENT_SCENES_DIR "/cornell-box/CornellBox.glb");
         QVERIFY(r.ok);
@@ -492,17 +498,19 @@ private slots:
             while (m_renderer->needsMoreFrames());
             return m_renderer->readIndirect();
         };
-        const std::vector<float> convergedB = converge(camera(2.0f));
+        const std::vector<float> convergedB = converge(camera(5.0f));
         m_renderer->settings().coneTemporalFrames = 1;
-        m_renderer->render(camera(2.0f), size, size);
+        m_renderer->render(camera(5.0f), size, size);
         const std::vector<float> freshB = m_renderer->readIndirect();
         m_renderer->settings().coneTemporalFrames = frames;
         converge(camera(0.0f));
         QCOMPARE(m_renderer->coneTrace().accumulatedFrames(), frames);
-        m_renderer->render(camera(2.0f), size, size);
+        m_renderer->render(camera(5.0f), size, size);
         QVERIFY(m_renderer->needsMoreFrames()); // a moved view keeps refining
         QCOMPARE(m_renderer->coneTrace().accumulatedFrames(), frames); // the history followed the surface
         const std::vector<float> reprojectedB = m_renderer->readIndirect();
+        m_renderer->settings().coneTemporalFrames = frames;
+        const std::vector<float> convergedA = converge(camera(0.0f));
         auto rmse = [&](const std::vector<float>& x) {
             double sum = 0.0;
             for (std::size_t i = 0; i < x.size(); ++i)
@@ -510,12 +518,13 @@ private slots:
                     sum += (double(x[i]) - convergedB[i]) * (double(x[i]) - convergedB[i]);
             return std::sqrt(sum / double(x.size()));
         };
-        qInfo("indirect light after a 2-degree turn, RMSE against %d frames converged there: reprojected history %.4f, "
-              "one fresh frame %.4f",
-              frames, rmse(reprojectedB), rmse(freshB));
-        // Measured: 0.118 against 0.142. The rest is the bilinear resampling of a 24x24 traced
-        // history and the two runs' different jitter (each average of 8 is still noisy).
-        QVERIFY(rmse(reprojectedB) < 0.9 * rmse(freshB));
+        qInfo("indirect light after a 5-degree turn, RMSE against %d frames converged there: reprojected history %.4f, "
+              "one fresh frame %.4f, the image before the turn %.4f",
+              frames, rmse(reprojectedB), rmse(freshB), rmse(convergedA));
+        // The history moved with the view: measured 0.020 against 0.095 for one fresh frame and
+        // 0.262 for the image before the turn (history left where it was).
+        QVERIFY(rmse(reprojectedB) < 0.3 * rmse(convergedA));
+        QVERIFY(rmse(reprojectedB) < 0.6 * rmse(freshB));
     }
 
     void thinWallLeak()
@@ -560,11 +569,13 @@ private slots:
             QVERIFY(lit > 0.1);
             leak[anisotropic] = beyond / lit;
         }
-        // Measured over eight frames of turned cones: 14.6% isotropic, 9.8% anisotropic. A single
-        // cone orientation can read far less (0.8% when no cone aims at the lamp) or more (17%):
-        // trilinear lookups at coarse levels blur the one-voxel wall into half-opaque cells.
-        QVERIFY2(leak[1] < 0.8 * leak[0], "anisotropic mips must leak less than averaged ones");
-        QVERIFY2(leak[1] < 0.12, "the wall must keep most of the lamp's light on its side");
+        // Measured over eight frames of turned cones: 14.6% isotropic, 0.87% anisotropic. It was
+        // 9.8% anisotropic while the three directional samples' opacities were blended by the
+        // squared direction (a wall gave a cone at 60 degrees 0.75 of its opacity per sample)
+        // and each sample read one cell deep (trilinear lookups blur a one-voxel wall into
+        // half-opaque cells). One cone orientation alone can read 0.8% or 17% there.
+        QVERIFY2(leak[1] < 0.2 * leak[0], "anisotropic mips must leak far less than averaged ones");
+        QVERIFY2(leak[1] < 0.03, "the wall must keep the lamp's light on its side");
     }
 };
 
