@@ -1,6 +1,7 @@
 # lucent_document: the Document, its commands, and file import/export.
 add_library(lucent_document STATIC
   document/Document.cpp document/Scene.cpp document/RenderSceneBuilder.cpp document/DefaultScene.cpp document/MeshShapes.cpp document/SceneInfo.cpp document/AnimationEvaluator.cpp
+  document/CameraTrack.cpp
   commands/CommandIds.cpp commands/RenameNodeCommand.cpp commands/SetTransformCommand.cpp
   commands/ReparentNodeCommand.cpp commands/DeleteNodeCommand.cpp commands/DuplicateNodeCommand.cpp
   commands/SetMaterialFactorCommand.cpp
@@ -14,13 +15,22 @@ target_link_libraries(lucent_document PUBLIC Qt6::Core Qt6::Gui lucent_renderer 
                       PRIVATE lucent_tinygltf assimp::assimp meshoptimizer::meshoptimizer lucent_warnings)
 set_target_properties(lucent_document PROPERTIES AUTOMOC ON)
 
+# lucent_export: H.264/MP4 video writing and reading through FFmpeg (found by pkg-config).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+add_library(lucent_export STATIC export/VideoEncoder.cpp export/VideoReader.cpp)
+target_include_directories(lucent_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lucent_export PRIVATE PkgConfig::FFMPEG lucent_warnings)
+
 # lucent_app: the main window and the headless subcommands; the executable is a thin main().
 include(${CMAKE_CURRENT_SOURCE_DIR}/MainWindowSources.cmake)
 add_library(lucent_app STATIC
   cli/CommandLine.cpp cli/RenderCommand.cpp cli/InfoCommand.cpp cli/BenchCommand.cpp cli/BvhStatsCommand.cpp cli/RasterBenchCommand.cpp cli/HeadlessRender.cpp cli/PathTraceRender.cpp cli/SceneArgument.cpp
+  cli/VideoCommand.cpp export/SceneFrameRenderer.cpp
   ${LUCENT_MAINWINDOW_SOURCES})
 target_include_directories(lucent_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lucent_app PUBLIC lucent_document lucent_widgets Qt6::Widgets PRIVATE lucent_warnings)
+target_link_libraries(lucent_app PRIVATE lucent_export)
 set_target_properties(lucent_app PROPERTIES AUTOMOC ON AUTORCC ON)
 
 add_executable(lucent main.cpp)

@@ -72,6 +72,13 @@ void Renderer::updateScene(RenderScene scene, unsigned changes)
     noteChanges(changes);
 }
 
+void Renderer::restartAccumulation()
+{
+    m_coneTrace->restartSequence();
+    m_vxgiLastFrame = false;
+    m_stillConeFrames = 0;
+}
+
 bool Renderer::needsMoreFrames() const
 {
     return m_settings.vxgi && m_settings.coneTemporalFrames > 1 && m_stillConeFrames < m_settings.coneTemporalFrames;

@@ -76,6 +76,9 @@ public:
     /// has not yet reached RenderSettings::coneTemporalFrames frames): the viewport keeps
     /// repainting while this holds.
     bool needsMoreFrames() const;
+    /// The next frame starts VXGI's accumulation afresh, jitter sequence included: what a video
+    /// frame calls so it renders alike whatever was rendered before it.
+    void restartAccumulation();
     const ConeTracePass& coneTrace() const { return *m_coneTrace; }
     glm::mat4 viewProj() const { return m_viewProj; }
     /// The G-buffer of the last frame (attachments as GbufferPass::Attachment names them).

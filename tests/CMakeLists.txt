@@ -17,6 +17,8 @@ endfunction()
 lucent_test(test_commands document/CommandsTest.cpp)
 lucent_test(test_render_scene_builder document/RenderSceneBuilderTest.cpp)
 lucent_test(test_animation document/AnimationEvaluatorTest.cpp)
+# Camera paths: spline through the keys, recording reduction, glTF animation round trip.
+lucent_test(test_camera_track document/CameraTrackTest.cpp)
 lucent_test(test_gltf_roundtrip io/GltfRoundTripTest.cpp io/GltfWriterForTests.cpp)
 lucent_test(test_hostile_files io/HostileFilesTest.cpp io/GltfWriterForTests.cpp)
 lucent_test(test_malformed_corpus io/MalformedCorpusTest.cpp)
@@ -36,6 +38,13 @@ target_compile_definitions(test_gltf_validator PRIVATE LUCENT_NODE="${NODE_PROGR
 lucent_test(test_tangents io/TangentGeneratorTest.cpp)
 lucent_test(test_gltf_conformance io/GltfConformanceTest.cpp)
 lucent_test(test_image_decoder io/ImageDecoderTest.cpp)
+# H.264/MP4 export through FFmpeg: round trip, determinism, refusals, no leftovers.
+lucent_test(test_video_encoder export/VideoEncoderTest.cpp)
+target_link_libraries(test_video_encoder PRIVATE lucent_export)
+# `lucent video`: a clip decoded back, shards assembled into the same bytes, cancel, errors.
+lucent_test(test_video_command export/VideoCommandTest.cpp)
+target_link_libraries(test_video_command PRIVATE lucent_export)
+add_dependencies(test_video_command lucent)
 lucent_test(test_cli cli/CliTest.cpp)
 add_dependencies(test_cli lucent)
 lucent_test(test_renderer renderer/RendererTest.cpp)

@@ -3,6 +3,7 @@
 #include "BenchCommand.h"
 #include "InfoCommand.h"
 #include "RenderCommand.h"
+#include "VideoCommand.h"
 
 #include <cstdio>
 #include <cstring>
@@ -41,6 +42,15 @@ void printUsage()
               "                                    FILE: an equirectangular .hdr/.exr, +Y up as\n"
               "                                    Blender maps it, turned DEG about +Y; S scales\n"
               "                                    the environment (FILE, R,G,B or the sky)\n"
+              "  lucent video [SCENE] -o OUT.mp4|DIR [--fps F] [--method raster|vxgi|pt]\n"
+              "               [--spp N] [--denoise] [--width W --height H] [--frames A:B]\n"
+              "               [--animation N] [--camera NAME] [--crf Q]\n"
+              "                                    render the animation (default the first,\n"
+              "                                    all of it) as an H.264 MP4, or as\n"
+              "                                    DIR/frame_00000.png... numbered by absolute\n"
+              "                                    frame; A:B: frames A to B-1 only\n"
+              "  lucent video --from-frames DIR -o OUT.mp4 [--fps F]\n"
+              "                                    assemble rendered frames into a video\n"
               "  lucent info SCENE [--json]        print what the scene holds\n"
               "  lucent bench load [SCENE] [--repeat N] [--json]\n"
               "                                    time a load (import, image decoding, render\n"
@@ -66,6 +76,8 @@ int runCommandLine(int argc, char** argv)
         return runInfoCommand(args);
     if (std::strcmp(argv[1], "bench") == 0)
         return runBenchCommand(args);
+    if (std::strcmp(argv[1], "video") == 0)
+        return runVideoCommand(args);
     if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
         printUsage();
         return 0;

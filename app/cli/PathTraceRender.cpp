@@ -78,10 +78,10 @@ std::string renderPathTracedToFile(const Scene& scene, const HeadlessRenderReque
         }
         RenderScene rs = RenderSceneBuilder::build(scene, &pose);
         RenderCamera camera;
-        if (!RenderSceneBuilder::sceneCamera(scene, req.cameraName, &camera)) {
+        if (!RenderSceneBuilder::sceneCamera(scene, req.cameraName, &camera, &pose)) {
             if (!req.cameraName.empty())
                 return "the scene has no camera named \"" + req.cameraName + "\"";
-            camera = RenderSceneBuilder::framingCamera(rs);
+            camera = RenderSceneBuilder::framingCamera(pose.empty() ? rs : RenderSceneBuilder::build(scene)); // as HeadlessRender
         }
         std::shared_ptr<const EnvironmentMap> environmentMap;
         if (!req.environmentFile.empty()) {

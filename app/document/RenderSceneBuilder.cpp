@@ -341,8 +341,10 @@ unsigned RenderSceneBuilder::renderChanges(unsigned doc)
     return r;
 }
 
-bool RenderSceneBuilder::sceneCamera(const Scene& scene, const std::string& name, RenderCamera* out)
+bool RenderSceneBuilder::sceneCamera(const Scene& scene, const std::string& name, RenderCamera* out, const Pose* pose)
 {
+    // Posed: an animated camera node (or one under an animated parent) moves with the clip.
+    const auto worlds = pose && !pose->empty() ? worldMatrices(scene, pose) : std::unordered_map<NodeId, glm::mat4>{};
     for (NodeId id : scene.depthFirst()) {
         const Node& n = *scene.node(id);
         if (n.camera < 0 || n.camera >= int(scene.cameras.size()))
@@ -350,7 +352,8 @@ bool RenderSceneBuilder::sceneCamera(const Scene& scene, const std::string& name
         const Camera& c = scene.cameras[n.camera];
         if (!name.empty() && n.name != name && c.name != name)
             continue;
-        glm::mat4 world = scene.worldMatrix(id);
+        const auto posed = worlds.find(id);
+        glm::mat4 world = posed != worlds.end() ? posed->second : scene.worldMatrix(id);
         // Cameras look down -Z; drop scale from the node so the view stays orthonormal.
         glm::vec3 pos(world[3]);
         glm::vec3 fwd = glm::normalize(glm::mat3(world) * glm::vec3(0, 0, -1));

@@ -23,8 +23,9 @@ public:
     /// add RenderChangeGeometry where deforms(scene)).
     static unsigned renderChanges(unsigned documentChanges);
     /// The camera a render uses when none is chosen: the scene's first camera node (by
-    /// depth-first order), else a framing of the bounds. `name` picks a camera node by name.
-    static bool sceneCamera(const Scene& scene, const std::string& name, RenderCamera* out);
+    /// depth-first order), else a framing of the bounds. `name` picks a camera node by name;
+    /// with a pose the camera is where the animation puts it.
+    static bool sceneCamera(const Scene& scene, const std::string& name, RenderCamera* out, const Pose* pose = nullptr);
     static RenderCamera framingCamera(const RenderScene& rs, float yfov = 0.8f);
 
 private:

@@ -1,7 +1,9 @@
 #include "VideoEncoder.h"
 
+
 #include "FfmpegHandles.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -9,6 +11,7 @@
 #include <filesystem>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 namespace lucent {
 
@@ -70,6 +73,8 @@ struct VideoEncoder::State {
     ffmpeg::Frame frame;
     ffmpeg::Packet packet;
     ffmpeg::Sws sws;
+    /// One frame of RGBA rows, top-down, 64-byte aligned: what swscale reads (addFrame).
+    std::unique_ptr<std::uint8_t, decltype(&av_free)> staging{nullptr, &av_free};
 
     std::string writeError(int code) const { return "cannot write " + finalPath + ": " + ffmpeg::errorText(code); }
 
@@ -208,8 +213,13 @@ bool VideoEncoder::open(const std::string& path, const VideoOptions& options, st
         // Other encoders have no CRF: about 0.15 bits a pixel, a good-quality rate for H.264.
         c.bit_rate = static_cast<long long>(0.15 * options.width * options.height * av_q2d(c.framerate));
     }
+    // Pictures of 128x128 pixels or fewer without x264's vector code: at 96x64 it reads
+    // uninitialised memory and the bytes came out differently with the heap's contents
+    // (glibc's MALLOC_PERTURB_ showed it); 96x96, 128x64 and larger sizes up to 320x192
+    // encoded alike under any heap. Speed does not matter at such sizes.
     if (x264)
-        av_dict_set(&codecOptions, "x264-params", "non-deterministic=0", 0);
+        av_dict_set(&codecOptions, "x264-params",
+                    options.width * options.height <= 128 * 128 ? "non-deterministic=0:no-asm=1" : "non-deterministic=0", 0);
     rc = avcodec_open2(&c, encoder, &codecOptions);
     av_dict_free(&codecOptions);
     if (rc < 0)
@@ -256,6 +266,10 @@ bool VideoEncoder::open(const std::string& path, const VideoOptions& options, st
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
     // Full-range RGB in, limited-range BT.709 out, matching the tags set on the stream above.
     sws_setColorspaceDetails(s.sws.get(), bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+    // Zeroed, with a row to spare: swscale's vector code reads past the last pixel it uses.
+    s.staging.reset(static_cast<std::uint8_t*>(av_mallocz(std::size_t(c.width) * (c.height + 1) * 4 + 64)));
+    if (!s.staging)
+        return fail("cannot allocate a video frame");
     return true;
 }
 
@@ -270,9 +284,21 @@ bool VideoEncoder::addFrame(const std::uint8_t* rgba, bool bottomUp, std::string
         return abandon("cannot allocate a video frame: " + ffmpeg::errorText(rc), error);
     const int w = s.options.width, h = s.options.height;
     const int rowBytes = w * 4;
-    // GL readback rows run bottom-up: start at the last row and step backwards.
-    const std::uint8_t* source = bottomUp ? rgba + std::ptrdiff_t(h - 1) * rowBytes : rgba;
-    const int stride = bottomUp ? -rowBytes : rowBytes;
+    // Always through one aligned staging copy (bottom-up rows turned the right way up on the
+    // way): swscale picks its code path by the source's stride and alignment, and the paths
+    // round differently, so the same picture handed over from another buffer, or bottom-up
+    // by a negative stride, would encode to other bytes.
+    std::uint8_t* staging = s.staging.get();
+    for (int y = 0; y < h; ++y)
+        std::copy_n(rgba + std::ptrdiff_t(bottomUp ? h - 1 - y : y) * rowBytes, rowBytes, staging + std::ptrdiff_t(y) * rowBytes);
+    const std::uint8_t* source = staging;
+    // The planes' padding (rows are aligned wider than the picture) is never written by
+    // swscale, and x264 reads some of it: left uninitialized it made the bytes of a video
+    // depend on what the heap held before (a render farm's shards would not assemble into the
+    // single run's file). Zeroed each frame: a new buffer may come from av_frame_make_writable.
+    for (int i = 0; i < AV_NUM_DATA_POINTERS && s.frame->buf[i]; ++i)
+        std::memset(s.frame->buf[i]->data, 0, s.frame->buf[i]->size);
+    const int stride = rowBytes;
     sws_scale(s.sws.get(), &source, &stride, 0, h, s.frame->data, s.frame->linesize);
     s.frame->pts = m_frames;
     std::string encodeError;

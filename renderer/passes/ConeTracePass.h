@@ -31,6 +31,14 @@ public:
     void setTemporalFrames(int frames) { m_temporalFrames = frames; }
     /// The next frame starts a new history (the last one traced is not the last frame drawn).
     void resetHistory() { m_historyValid = false; }
+    /// Starts the jitter sequence over as well: the next frames turn the cones as the first
+    /// frames did, so an image does not depend on how many were drawn before it (video frames
+    /// rendered in any order or on any machine come out the same).
+    void restartSequence()
+    {
+        m_historyValid = false;
+        m_frame = 0;
+    }
     /// Frames the history of the centre pixel holds (1 after a reset), for tests and the
     /// viewport's decision to keep refining; reads back one texel.
     int accumulatedFrames() const;

@@ -1,0 +1,109 @@
+#include "SceneFrameRenderer.h"
+
+#include "Renderer.h"
+#include "ShaderRoot.h"
+#include "bvh/SceneBvh.h"
+#include "context/EglContext.h"
+#include "denoise/Denoiser.h"
+#include "document/AnimationEvaluator.h"
+#include "document/RenderSceneBuilder.h"
+#include "pathtrace/CpuPathTracer.h"
+#include "pathtrace/FilmFile.h"
+
+#include <stdexcept>
+
+namespace lucent {
+
+struct SceneFrameRenderer::Raster
+{
+    EglContext context;
+    Renderer renderer{findShaderRoot()};
+    bool uploaded = false;
+};
+
+struct SceneFrameRenderer::FramingCamera
+{
+    RenderCamera camera;
+};
+
+SceneFrameRenderer::SceneFrameRenderer(const Scene& scene, const FrameRenderSettings& settings)
+    : m_scene(scene), m_settings(settings)
+{
+    if (settings.method != "raster" && settings.method != "vxgi" && settings.method != "pt")
+        throw std::runtime_error("unknown render method \"" + settings.method + "\" (raster, vxgi or pt)");
+    if (settings.animation >= int(scene.animations.size()))
+        throw std::runtime_error("the scene has no animation " + std::to_string(settings.animation));
+    if (settings.method != "pt") {
+        m_raster = std::make_unique<Raster>();
+        RenderSettings& rs = m_raster->renderer.settings();
+        rs.vxgi = settings.method == "vxgi";
+        rs.rayTracedShadows = settings.rayTracedShadows;
+        if (settings.voxelResolution > 0)
+            rs.voxels.resolution = settings.voxelResolution;
+    }
+}
+
+SceneFrameRenderer::~SceneFrameRenderer() = default;
+
+/// Tonemapped rows top-down (the path tracer's) to bottom-up (GL's, what the writers take).
+static std::vector<std::uint8_t> flipRows(const std::vector<std::uint8_t>& rgba, int width, int height)
+{
+    std::vector<std::uint8_t> out(rgba.size());
+    const std::size_t row = std::size_t(width) * 4;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(rgba.begin() + std::ptrdiff_t(row * y), row, out.begin() + std::ptrdiff_t(row * (height - 1 - y)));
+    return out;
+}
+
+std::vector<std::uint8_t> SceneFrameRenderer::render(int index, double seconds)
+{
+    Pose pose;
+    if (m_settings.animation >= 0)
+        pose = AnimationEvaluator::evaluate(m_scene, m_scene.animations[m_settings.animation], float(seconds));
+    RenderScene rs = RenderSceneBuilder::build(m_scene, &pose);
+    RenderCamera camera;
+    if (!RenderSceneBuilder::sceneCamera(m_scene, m_settings.cameraName, &camera, &pose)) {
+        if (!m_settings.cameraName.empty())
+            throw std::runtime_error("the scene has no camera named \"" + m_settings.cameraName + "\"");
+        // One framing for the whole video (of the first frame rendered, whichever it is, would
+        // differ between shards): the scene at rest, unposed.
+        if (!m_framing)
+            m_framing = std::make_unique<FramingCamera>(FramingCamera{RenderSceneBuilder::framingCamera(RenderSceneBuilder::build(m_scene))});
+        camera = m_framing->camera;
+    }
+    const int w = m_settings.width, h = m_settings.height;
+    if (m_raster) {
+        Renderer& renderer = m_raster->renderer;
+        // The whole scene the first time; then what a pose changes.
+        unsigned changes = RenderChangeAll;
+        if (m_raster->uploaded)
+            changes = RenderChangeInstances | RenderChangeLights |
+                      (RenderSceneBuilder::deforms(m_scene) ? unsigned(RenderChangeGeometry) : 0u);
+        renderer.updateScene(std::move(rs), changes);
+        m_raster->uploaded = true;
+        renderer.restartAccumulation();
+        renderer.render(camera, w, h);
+        while (renderer.needsMoreFrames())
+            renderer.render(camera, w, h);
+        return renderer.readDisplay();
+    }
+    SceneBvh bvh;
+    bvh.build(rs);
+    PathTraceSettings pt;
+    pt.maxBounces = m_settings.maxBounces;
+    pt.seed = unsigned(index); // per frame, independent of the order frames are rendered in
+    PathTraceScene pts(rs, bvh, pt);
+    CpuPathTracer tracer(pts, camera, w, h, pt);
+    for (int s = 0; s < m_settings.samples; ++s)
+        tracer.renderPass();
+    const Film film = tracer.film();
+    if (!m_settings.denoise)
+        return flipRows(tonemapFilm(film), w, h);
+    auto image = [&](std::vector<float> rgb) { return DenoiseImage(w, h, std::move(rgb)); };
+    Denoiser denoiser;
+    DenoiseResult d = denoiser.denoise(image(film.radianceImage()), image(film.albedoImage()), image(film.normalImage()),
+                                       image(film.emissionImage()));
+    return flipRows(tonemapFilm(film, 1.0f, &d.image.rgb), w, h);
+}
+
+} // namespace lucent

@@ -1,0 +1,51 @@
+#pragma once
+// Renders a scene frame by frame for video export, with one method for all frames: the scene
+// posed by an animation at each frame's time, seen through the scene's camera (animated with
+// it) or a framing of the first frame. The GL context, renderer and programs live as long as
+// this object, so frames after the first cost only their own work. Every frame is rendered
+// from scratch (VXGI's accumulation and the path tracer's seed restart per frame), so a frame
+// comes out the same whichever frames were rendered before it: shards of a range assemble
+// into the same video as one run.
+
+#include "document/Scene.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lucent {
+
+struct FrameRenderSettings
+{
+    std::string method = "raster"; ///< raster, vxgi or pt
+    int width = 1280, height = 720;
+    int animation = -1;          ///< the clip that poses the scene, -1: none (a still scene)
+    std::string cameraName;      ///< empty: the scene's first camera, else a framing
+    int samples = 64;            ///< pt: samples per pixel
+    int maxBounces = 8;          ///< pt
+    bool denoise = false;        ///< pt
+    bool rayTracedShadows = false; ///< raster, vxgi
+    int voxelResolution = 0;     ///< vxgi: 0 keeps the default
+};
+
+class SceneFrameRenderer
+{
+public:
+    /// Throws std::runtime_error when the method is unknown or GL cannot start.
+    SceneFrameRenderer(const Scene& scene, const FrameRenderSettings& settings);
+    ~SceneFrameRenderer();
+
+    /// Frame `index` at `seconds` into the animation: tonemapped sRGB RGBA8, rows bottom-up.
+    std::vector<std::uint8_t> render(int index, double seconds);
+
+private:
+    struct Raster;
+    const Scene& m_scene;
+    FrameRenderSettings m_settings;
+    std::unique_ptr<Raster> m_raster; ///< the GL context and renderer of raster and vxgi
+    struct FramingCamera;
+    std::unique_ptr<FramingCamera> m_framing; ///< without a scene camera: the first frame's framing
+};
+
+} // namespace lucent
