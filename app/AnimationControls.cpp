@@ -27,6 +27,7 @@ AnimationControls::AnimationControls(Document* document, QMenu* menu, QObject* p
     m_timer.setInterval(kTickMs);
     connect(&m_timer, &QTimer::timeout, this, &AnimationControls::tick);
     connect(m_document, &Document::sceneReset, this, &AnimationControls::rebuildMenu);
+    connect(m_document, &Document::animationsChanged, this, &AnimationControls::rebuildMenu);
     connect(m_document, &Document::changed, this, &AnimationControls::onDocumentChanged);
     rebuildMenu();
 }
@@ -76,7 +77,17 @@ void AnimationControls::rebuildMenu()
     m_menu->addSeparator();
     m_menu->addAction(m_play);
     m_menu->addAction(m_rewind);
+    if (!m_extraActions.empty())
+        m_menu->addSeparator();
+    for (QAction* a : m_extraActions)
+        m_menu->addAction(a);
     updateActions();
+}
+
+void AnimationControls::addMenuAction(QAction* action)
+{
+    m_extraActions.push_back(action);
+    rebuildMenu();
 }
 
 void AnimationControls::onDocumentChanged(ChangeFlags what)

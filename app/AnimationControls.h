@@ -11,6 +11,8 @@
 #include <QObject>
 #include <QTimer>
 
+#include <vector>
+
 class QAction;
 class QActionGroup;
 class QMenu;
@@ -28,6 +30,8 @@ public:
 
     QAction* playAction() const { return m_play; }
     QAction* rewindAction() const { return m_rewind; }
+    /// An action of someone else's listed after Play and Rewind, kept when the menu is rebuilt.
+    void addMenuAction(QAction* action);
     bool isPlaying() const { return m_timer.isActive(); }
     /// "<clip>  t = 1.23 / 2.00 s" while a clip is active; empty without one.
     QString statusText() const;
@@ -47,6 +51,7 @@ signals:
 
 private:
     void rebuildMenu();
+    std::vector<QAction*> m_extraActions;
     void onDocumentChanged(ChangeFlags what);
     void tick();
     void updateActions();

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "AnimationControls.h"
+#include "CameraPathRecorder.h"
 #include "Autosave.h"
 #include "BvhDock.h"
 #include "GltfpackOptimizer.h"
@@ -282,6 +283,10 @@ void MainWindow::createMenus()
     m_animationMenu = menuBar()->addMenu(tr("&Animation"));
     m_animationMenu->setObjectName(QStringLiteral("animationMenu"));
     m_animationControls = new AnimationControls(m_document, m_animationMenu, this);
+    m_cameraRecorder = new CameraPathRecorder(m_document, m_viewport, this);
+    m_animationControls->addMenuAction(m_cameraRecorder->action());
+    connect(m_cameraRecorder, &CameraPathRecorder::statusTextChanged, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 8000); });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Controls"), this, [this] {

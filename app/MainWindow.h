@@ -17,6 +17,7 @@ class QUndoView;
 namespace lucent {
 
 class AnimationControls;
+class CameraPathRecorder;
 class Autosave;
 class ImageDecodeQueue;
 class BvhDock;
@@ -47,6 +48,7 @@ public:
     Autosave* autosave() const { return m_autosave; }
     ImageDecodeQueue* imageDecodeQueue() const { return m_imageQueue; }
     AnimationControls* animationControls() const { return m_animationControls; }
+    CameraPathRecorder* cameraRecorder() const { return m_cameraRecorder; }
     QMenu* animationMenu() const { return m_animationMenu; }
     QAction* undoAction() const { return m_undo; }
     QAction* redoAction() const { return m_redo; }
@@ -138,6 +140,7 @@ private:
     ImageDecodeQueue* m_imageQueue = nullptr;
     QProgressBar* m_textureProgress = nullptr;
     AnimationControls* m_animationControls = nullptr;
+    CameraPathRecorder* m_cameraRecorder = nullptr;
     QMenu* m_animationMenu = nullptr;
 
     QAction* m_new = nullptr;

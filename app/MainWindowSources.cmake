@@ -2,6 +2,7 @@
 set(LUCENT_MAINWINDOW_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/AnimationControls.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Autosave.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/CameraPathRecorder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/EditorMain.cpp
   ${CMAKE_CURRENT_LIST_DIR}/GltfpackOptimizer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ImageDecodeQueue.cpp

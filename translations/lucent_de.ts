@@ -43,6 +43,11 @@
         <source>Change voxel grid</source>
         <translation>Voxelgitter ändern</translation>
     </message>
+    <message>
+        <location filename="../app/commands/RecordCameraPathCommand.cpp" line="+28"/>
+        <source>Record camera path &quot;%1&quot;</source>
+        <translation>Kamerapfad „%1“ aufzeichnen</translation>
+    </message>
 </context>
 <context>
     <name>GltfpackOptimizer</name>
@@ -104,12 +109,12 @@
     <name>lucent::AnimationControls</name>
     <message>
         <location filename="../app/AnimationControls.cpp" line="+15"/>
-        <location line="+83"/>
+        <location line="+94"/>
         <source>&amp;Play</source>
         <translation>&amp;Abspielen</translation>
     </message>
     <message>
-        <location line="-80"/>
+        <location line="-91"/>
         <source>Play or pause the selected animation</source>
         <translation>Die gewählte Animation abspielen oder anhalten</translation>
     </message>
@@ -124,7 +129,7 @@
         <translation>Zum Anfang der Animation zurückkehren</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>No animation</source>
         <translation>Keine Animation</translation>
     </message>
@@ -139,7 +144,7 @@
         <translation>%1  t = %2 / %3 s</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+58"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
@@ -371,6 +376,39 @@
     </message>
 </context>
 <context>
+    <name>lucent::CameraPathRecorder</name>
+    <message>
+        <location filename="../app/CameraPathRecorder.cpp" line="+13"/>
+        <source>&amp;Record Camera Path</source>
+        <translation>Kamerapfad auf&amp;zeichnen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Record the viewport camera as you fly; again to stop and keep it as an animation</source>
+        <translation>Zeichnet die Kamera der Ansicht beim Fliegen auf; erneut zum Beenden und Behalten als Animation</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Recording the camera: fly the view, Ctrl+R stops</source>
+        <translation>Die Kamera wird aufgezeichnet: durch die Ansicht fliegen, Strg+R beendet</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Camera path not kept: the recording was too short</source>
+        <translation>Kamerapfad verworfen: die Aufzeichnung war zu kurz</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Camera path %1</source>
+        <translation>Kamerapfad %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Recorded &quot;%1&quot;: %2 s, %3 keys from %4 samples; P plays it</source>
+        <translation>„%1“ aufgezeichnet: %2 s, %3 Schlüssel aus %4 Abtastungen; P spielt ihn ab</translation>
+    </message>
+</context>
+<context>
     <name>lucent::HeatLegend</name>
     <message>
         <location filename="../widgets/HeatLegend.cpp" line="+36"/>
@@ -429,7 +467,7 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+90"/>
+        <location filename="../app/MainWindow.cpp" line="+91"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
@@ -554,7 +592,7 @@
         <translation>Schatten per &amp;Raytracing</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -643,7 +681,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-286"/>
+        <location line="-290"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
@@ -653,7 +691,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Ani&amp;mation</translation>
     </message>
     <message>
-        <location line="+153"/>
+        <location line="+157"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>

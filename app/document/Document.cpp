@@ -123,6 +123,37 @@ void Document::touch(ChangeFlags what)
     emit changed(what);
 }
 
+void Document::appendCamera(const Camera& camera)
+{
+    m_scene.cameras.push_back(camera);
+    touch(ChangeCameras);
+}
+
+void Document::removeLastCamera()
+{
+    if (m_scene.cameras.empty())
+        return;
+    m_scene.cameras.pop_back();
+    touch(ChangeCameras);
+}
+
+void Document::appendAnimation(const Animation& animation)
+{
+    m_scene.animations.push_back(animation);
+    emit animationsChanged();
+}
+
+void Document::removeLastAnimation()
+{
+    if (m_scene.animations.empty())
+        return;
+    // The clip shown goes with it: the scene then shows its own transforms.
+    if (m_animation == int(m_scene.animations.size()) - 1)
+        setAnimation(-1);
+    m_scene.animations.pop_back();
+    emit animationsChanged();
+}
+
 void Document::setVoxelGrid(const VoxelGridSettings& grid)
 {
     if (m_scene.editor.render.voxels == grid)

@@ -98,6 +98,12 @@ public:
     /// VXGI's grid settings in the editor state (saved with the file); emits voxelGridChanged.
     void setVoxelGrid(const VoxelGridSettings& grid);
     NodeId allocateNodeId() { return m_scene.nextNodeId++; }
+    /// Appends to scene().cameras / scene().animations, and takes the last one off again (the
+    /// undo of an append: commands undo in order, so what they appended is last).
+    void appendCamera(const Camera& camera);
+    void removeLastCamera();
+    void appendAnimation(const Animation& animation);
+    void removeLastAnimation();
 
 signals:
     void sceneReset();
@@ -111,6 +117,8 @@ signals:
     void modifiedChanged(bool modified);
     /// setVoxelGrid() changed scene().editor.render.voxels (an undoable edit).
     void voxelGridChanged();
+    /// An animation was added or removed (the clip menus list them again).
+    void animationsChanged();
 
 private:
     void touch(ChangeFlags what);

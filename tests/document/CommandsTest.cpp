@@ -4,11 +4,17 @@
 #include "commands/DeleteNodeCommand.h"
 #include "commands/DuplicateNodeCommand.h"
 #include "commands/RenameNodeCommand.h"
+#include "commands/RecordCameraPathCommand.h"
 #include "commands/ReparentNodeCommand.h"
 #include "commands/SetMaterialFactorCommand.h"
 #include "commands/SetTransformCommand.h"
 #include "document/DefaultScene.h"
 #include "document/Document.h"
+#include "document/RenderSceneBuilder.h"
+#include "io/GltfExporter.h"
+#include "io/GltfImporter.h"
+
+#include <QTemporaryDir>
 
 #include <QSignalSpy>
 #include <QTest>
@@ -337,6 +343,71 @@ private slots:
         while (doc.undoStack()->canRedo())
             doc.undoStack()->redo();
         QVERIFY(doc.scene() == final);
+    }
+
+    void recordedCameraPathPlaysBackAndSurvivesSaving()
+    {
+        // A recording (samples of a camera circling the room at 30 Hz for 4 s, looking at the
+        // centre) kept as a camera, a node and a glTF animation by one undoable command; the
+        // animation posed at each sample's time puts the camera where it was recorded.
+        Document doc;
+        doc.reset(makeDefaultScene(), QString());
+        const std::size_t cameras = doc.scene().cameras.size(), animations = doc.scene().animations.size();
+        std::vector<CameraKey> samples;
+        for (int i = 0; i <= 120; ++i) {
+            const float t = float(i) / 30.0f, a = 0.4f * t;
+            CameraKey k;
+            k.time = t;
+            k.position = glm::vec3(4.0f * std::sin(a), 1.6f, 4.0f * std::cos(a));
+            const glm::mat4 view = glm::lookAt(k.position, glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0, 1, 0));
+            k.rotation = glm::normalize(glm::quat_cast(glm::mat3(glm::inverse(view))));
+            k.yfov = 0.9f;
+            samples.push_back(k);
+        }
+        const CameraTrack track = CameraTrack::fromSamples(samples, 1e-3f);
+        QVERIFY(track.keys().size() < samples.size() / 2);
+        auto* command = new RecordCameraPathCommand(&doc, track, "Camera path 1", 0.05f, 100.0f);
+        doc.undoStack()->push(command);
+        const NodeId node = command->nodeId();
+        QCOMPARE(doc.scene().cameras.size(), cameras + 1);
+        QCOMPARE(doc.scene().animations.size(), animations + 1);
+        QVERIFY(doc.scene().node(node) && doc.scene().node(node)->camera == int(cameras));
+
+        auto checkPlayback = [&](const Scene& scene, double tolerance) {
+            const Animation& clip = scene.animations.back();
+            double worstPosition = 0.0, worstAngle = 0.0;
+            for (const CameraKey& k : samples) {
+                const Pose pose = AnimationEvaluator::evaluate(scene, clip, k.time);
+                RenderCamera c;
+                if (!RenderSceneBuilder::sceneCamera(scene, "Camera path 1", &c, &pose))
+                    return false;
+                const glm::mat4 world = glm::inverse(c.view);
+                worstPosition = std::max(worstPosition, double(glm::distance(glm::vec3(world[3]), k.position)));
+                const glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(world)));
+                worstAngle = std::max(worstAngle, 2.0 * std::acos(std::min(1.0, double(std::abs(glm::dot(q, k.rotation))))));
+                if (std::abs(c.yfov - 0.9f) > 1e-6f)
+                    return false;
+            }
+            qInfo("played back against the recording: worst position %.5f, worst angle %.5f rad", worstPosition, worstAngle);
+            return worstPosition < tolerance && worstAngle < 0.01;
+        };
+        QVERIFY(checkPlayback(doc.scene(), 0.01));
+
+        doc.undoStack()->undo();
+        QCOMPARE(doc.scene().cameras.size(), cameras);
+        QCOMPARE(doc.scene().animations.size(), animations);
+        QVERIFY(!doc.scene().node(node));
+        doc.undoStack()->redo();
+        QVERIFY(doc.scene().node(node)); // the same node again
+        QCOMPARE(doc.scene().animations.size(), animations + 1);
+
+        // Saved and opened again: a standard camera-node animation any glTF viewer plays.
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("path.gltf").toStdString();
+        QVERIFY(GltfExporter::save(doc.scene(), path).empty());
+        const ImportResult again = GltfImporter::load(path);
+        QVERIFY2(again.ok, again.error.c_str());
+        QVERIFY(checkPlayback(again.scene, 0.01));
     }
 };
 

@@ -3,6 +3,7 @@
 // Play advances and loops the clock in real time, Rewind returns to 0, the status bar shows the
 // clock, and none of it is an edit (no undo step, not modified, nothing for the autosave).
 #include "AnimationControls.h"
+#include "CameraPathRecorder.h"
 #include "Autosave.h"
 #include "MainWindow.h"
 #include "SurfaceFormat.h"
@@ -46,7 +47,7 @@ private:
     {
         QList<QAction*> entries;
         for (QAction* a : m_window->animationMenu()->actions())
-            if (a->isCheckable())
+            if (a->isCheckable() && a->objectName() != QLatin1String("actionRecordCameraPath"))
                 entries.append(a);
         return entries;
     }
@@ -170,6 +171,35 @@ private slots:
         doc()->undoStack()->push(
             new RenameNodeCommand(doc(), doc()->scene().roots.front(), "Cesium"));
         QTRY_COMPARE(saved.count(), 2);
+    }
+
+    void recordingTheCameraAddsAClipThatUndoes()
+    {
+        // Ctrl+R, the view turned while samples are taken, Ctrl+R again: a new clip, selected,
+        // playable, one undo step; undo takes it away again.
+        const int clips = int(doc()->scene().animations.size());
+        QAction* record = action("actionRecordCameraPath");
+        QVERIFY(record && record->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_R));
+        CameraPathRecorder* recorder = m_window->cameraRecorder();
+        record->trigger();
+        QVERIFY(recorder->recording());
+        CameraController& camera = m_window->viewport()->cameraController();
+        for (int i = 0; i < 6; ++i) {
+            QTest::qWait(40);
+            camera.look(20.0f, 0.0f);
+            recorder->sample();
+        }
+        record->trigger();
+        QVERIFY(!recorder->recording());
+        QCOMPARE(int(doc()->scene().animations.size()), clips + 1);
+        QCOMPARE(doc()->animation(), clips);
+        QVERIFY(action("actionPlayPause")->isEnabled());
+        QCOMPARE(clipEntries().size(), clips + 2);
+        QVERIFY(doc()->undoStack()->undoText().contains("Camera path 1"));
+        doc()->undoStack()->undo();
+        QCOMPARE(int(doc()->scene().animations.size()), clips);
+        QCOMPARE(doc()->animation(), -1);
+        QCOMPARE(clipEntries().size(), clips + 1);
     }
 };
 

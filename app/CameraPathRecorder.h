@@ -1,0 +1,50 @@
+#pragma once
+// Records the viewport's camera as the user flies it (Animation > Record Camera Path, Ctrl+R):
+// samples the camera's position, orientation and field of view at a fixed rate on the document
+// clock of the recording, and on stop thins them into a CameraTrack (keys the spline through
+// their neighbours already reproduces are dropped) and adds it to the scene as a camera with a
+// glTF animation, through an undoable RecordCameraPathCommand. The clip is then selected, so
+// Play (P) replays it and `lucent video --camera NAME --animation N` renders it.
+
+#include "document/CameraTrack.h"
+#include "document/Document.h"
+
+#include <QAction>
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+namespace lucent {
+
+class Viewport;
+
+class CameraPathRecorder : public QObject
+{
+    Q_OBJECT
+public:
+    static constexpr int kSamplesPerSecond = 30;
+
+    CameraPathRecorder(Document* document, Viewport* viewport, QObject* parent = nullptr);
+    QAction* action() const { return m_action; }
+    bool recording() const { return m_timer.isActive(); }
+    void start();
+    /// Ends the recording; returns the animation index of the path added, -1 when too short.
+    int stop();
+    /// Takes one sample of the viewport camera now (the timer calls it; tests too).
+    void sample();
+    const std::vector<CameraKey>& samples() const { return m_samples; }
+
+signals:
+    void statusTextChanged(const QString& text);
+
+private:
+    Document* m_document;
+    Viewport* m_viewport;
+    QAction* m_action;
+    QTimer m_timer;
+    QElapsedTimer m_clock;
+    std::vector<CameraKey> m_samples;
+    float m_znear = 0.05f, m_zfar = 0.0f;
+};
+
+} // namespace lucent
