@@ -285,6 +285,26 @@ void MainWindow::createMenus()
     m_animationControls = new AnimationControls(m_document, m_animationMenu, this);
     m_cameraRecorder = new CameraPathRecorder(m_document, m_viewport, this);
     m_animationControls->addMenuAction(m_cameraRecorder->action());
+    // Ctrl+Space: the latest clip that animates a camera, played from its start, seen through
+    // that camera (the mouse takes the view back).
+    QAction* replay = new QAction(tr("Re&play Camera Path"), this);
+    replay->setObjectName(QStringLiteral("actionReplayCameraPath"));
+    replay->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space));
+    connect(replay, &QAction::triggered, this, [this] {
+        const Scene& scene = m_document->scene();
+        for (int i = int(scene.animations.size()) - 1; i >= 0; --i)
+            for (const AnimationChannel& ch : scene.animations[std::size_t(i)].channels)
+                if (const Node* n = scene.node(ch.node); n && n->camera >= 0) {
+                    m_animationControls->pause();
+                    m_document->setAnimation(i);
+                    m_document->setAnimationTime(0.0);
+                    m_viewport->setLookThrough(n->id);
+                    m_animationControls->play();
+                    return;
+                }
+        statusBar()->showMessage(tr("No camera path to replay: record one with Ctrl+R"), 8000);
+    });
+    m_animationControls->addMenuAction(replay);
     connect(m_cameraRecorder, &CameraPathRecorder::statusTextChanged, this,
             [this](const QString& text) { statusBar()->showMessage(text, 8000); });
 

@@ -592,7 +592,17 @@
         <translation>Schatten per &amp;Raytracing</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
+        <source>Re&amp;play Camera Path</source>
+        <translation>Kamerapfad &amp;abspielen</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>No camera path to replay: record one with Ctrl+R</source>
+        <translation>Kein Kamerapfad zum Abspielen: mit Strg+R einen aufzeichnen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -681,7 +691,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-290"/>
+        <location line="-310"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
@@ -691,7 +701,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Ani&amp;mation</translation>
     </message>
     <message>
-        <location line="+157"/>
+        <location line="+177"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
@@ -1185,7 +1195,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+294"/>
+        <location filename="../widgets/Viewport.cpp" line="+300"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>

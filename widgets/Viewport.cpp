@@ -74,6 +74,12 @@ void Viewport::onDocumentChanged(ChangeFlags what)
     update();
 }
 
+void Viewport::setLookThrough(NodeId node)
+{
+    m_lookThrough = node;
+    update();
+}
+
 void Viewport::setRayTracedShadows(bool on)
 {
     m_rayTracedShadows = on;
@@ -335,6 +341,12 @@ void Viewport::paintGL()
     }
     uploadPending();
     ensureCamera();
+    if (const Node* n = m_document->scene().node(m_lookThrough); n && n->camera >= 0) {
+        // The view follows the camera node as the clip poses it; it stays there afterwards.
+        RenderCamera c;
+        if (RenderSceneBuilder::sceneCamera(m_document->scene(), n->name, &c, &m_document->pose()))
+            m_camera.setCamera(c, m_sceneRadius);
+    }
     const qreal dpr = devicePixelRatioF();
     const int w = std::max(1, int(width() * dpr)), h = std::max(1, int(height() * dpr));
     m_renderer->render(m_camera.camera(), w, h);
@@ -365,6 +377,7 @@ void Viewport::mousePressEvent(QMouseEvent* event)
     if (m_drag != DragMode::None)
         return; // a second button during a drag changes nothing
     ensureCamera();
+    m_lookThrough = kNoNode; // the user takes the view back
     m_lastMouse = event->position();
     const bool alt = event->modifiers() & Qt::AltModifier;
     if (event->button() == Qt::RightButton) {

@@ -48,6 +48,10 @@ public:
     void setGlobalIllumination(bool on);
     /// Shadows by rays through the scene BVH instead of shadow maps (RenderSettings::rayTracedShadows).
     void setRayTracedShadows(bool on);
+    /// Looks through camera node `node` (posed by the document's animation) until the user
+    /// takes the view back with the mouse; kNoNode stops. Replaying a recorded camera path.
+    void setLookThrough(NodeId node);
+    NodeId lookThrough() const { return m_lookThrough; }
     /// World-space line segments (vertex pairs) drawn over the scene, one set per owner (the
     /// voxel-grid dock's bounds, the BVH dock's node boxes); an empty set removes the owner's.
     void setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines);
@@ -118,6 +122,7 @@ private:
     std::unique_ptr<Renderer> m_renderer;
     bool m_globalIllumination = false; ///< what setGlobalIllumination() asked for, kept until GL starts
     bool m_rayTracedShadows = false;   ///< the same for setRayTracedShadows()
+    NodeId m_lookThrough = kNoNode;
     std::map<QString, std::vector<OverlayVertex>> m_overlayLines; ///< setOverlayLines(), by owner
     ViewportHandles* m_handles = nullptr; ///< setHandles()
     QString m_rendererError;

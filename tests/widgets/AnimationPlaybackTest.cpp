@@ -196,6 +196,12 @@ private slots:
         QVERIFY(action("actionPlayPause")->isEnabled());
         QCOMPARE(clipEntries().size(), clips + 2);
         QVERIFY(doc()->undoStack()->undoText().contains("Camera path 1"));
+        // Ctrl+Space replays it through the recorded camera: the view is the clip's at t = 0.
+        action("actionReplayCameraPath")->trigger();
+        QVERIFY(m_window->animationControls()->isPlaying());
+        QCOMPARE(doc()->animation(), clips);
+        QVERIFY(m_window->viewport()->lookThrough() != kNoNode);
+        m_window->animationControls()->pause();
         doc()->undoStack()->undo();
         QCOMPARE(int(doc()->scene().animations.size()), clips);
         QCOMPARE(doc()->animation(), -1);
