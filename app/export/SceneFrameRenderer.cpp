@@ -21,11 +21,6 @@ struct SceneFrameRenderer::Raster
     bool uploaded = false;
 };
 
-struct SceneFrameRenderer::FramingCamera
-{
-    RenderCamera camera;
-};
-
 SceneFrameRenderer::SceneFrameRenderer(const Scene& scene, const FrameRenderSettings& settings)
     : m_scene(scene), m_settings(settings)
 {
@@ -68,8 +63,8 @@ std::vector<std::uint8_t> SceneFrameRenderer::render(int index, double seconds)
         // One framing for the whole video (of the first frame rendered, whichever it is, would
         // differ between shards): the scene at rest, unposed.
         if (!m_framing)
-            m_framing = std::make_unique<FramingCamera>(FramingCamera{RenderSceneBuilder::framingCamera(RenderSceneBuilder::build(m_scene))});
-        camera = m_framing->camera;
+            m_framing = RenderSceneBuilder::framingCamera(RenderSceneBuilder::build(m_scene));
+        camera = *m_framing;
     }
     const int w = m_settings.width, h = m_settings.height;
     if (m_raster) {

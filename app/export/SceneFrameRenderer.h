@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,7 @@ private:
     const Scene& m_scene;
     FrameRenderSettings m_settings;
     std::unique_ptr<Raster> m_raster; ///< the GL context and renderer of raster and vxgi
-    struct FramingCamera;
-    std::unique_ptr<FramingCamera> m_framing; ///< without a scene camera: the first frame's framing
+    std::optional<RenderCamera> m_framing; ///< without a scene camera: the scene at rest, framed
 };
 
 } // namespace lucent

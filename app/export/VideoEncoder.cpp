@@ -1,9 +1,7 @@
 #include "VideoEncoder.h"
 
-
 #include "FfmpegHandles.h"
 
-#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -11,7 +9,6 @@
 #include <filesystem>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <vector>
 
 namespace lucent {
 
@@ -73,8 +70,6 @@ struct VideoEncoder::State {
     ffmpeg::Frame frame;
     ffmpeg::Packet packet;
     ffmpeg::Sws sws;
-    /// One frame of RGBA rows, top-down, 64-byte aligned: what swscale reads (addFrame).
-    std::unique_ptr<std::uint8_t, decltype(&av_free)> staging{nullptr, &av_free};
 
     std::string writeError(int code) const { return "cannot write " + finalPath + ": " + ffmpeg::errorText(code); }
 
@@ -266,10 +261,6 @@ bool VideoEncoder::open(const std::string& path, const VideoOptions& options, st
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
     // Full-range RGB in, limited-range BT.709 out, matching the tags set on the stream above.
     sws_setColorspaceDetails(s.sws.get(), bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
-    // Zeroed, with a row to spare: swscale's vector code reads past the last pixel it uses.
-    s.staging.reset(static_cast<std::uint8_t*>(av_mallocz(std::size_t(c.width) * (c.height + 1) * 4 + 64)));
-    if (!s.staging)
-        return fail("cannot allocate a video frame");
     return true;
 }
 
@@ -284,21 +275,10 @@ bool VideoEncoder::addFrame(const std::uint8_t* rgba, bool bottomUp, std::string
         return abandon("cannot allocate a video frame: " + ffmpeg::errorText(rc), error);
     const int w = s.options.width, h = s.options.height;
     const int rowBytes = w * 4;
-    // Always through one aligned staging copy (bottom-up rows turned the right way up on the
-    // way): swscale picks its code path by the source's stride and alignment, and the paths
-    // round differently, so the same picture handed over from another buffer, or bottom-up
-    // by a negative stride, would encode to other bytes.
-    std::uint8_t* staging = s.staging.get();
-    for (int y = 0; y < h; ++y)
-        std::copy_n(rgba + std::ptrdiff_t(bottomUp ? h - 1 - y : y) * rowBytes, rowBytes, staging + std::ptrdiff_t(y) * rowBytes);
-    const std::uint8_t* source = staging;
-    // The planes' padding (rows are aligned wider than the picture) is never written by
-    // swscale, and x264 reads some of it: left uninitialized it made the bytes of a video
-    // depend on what the heap held before (a render farm's shards would not assemble into the
-    // single run's file). Zeroed each frame: a new buffer may come from av_frame_make_writable.
-    for (int i = 0; i < AV_NUM_DATA_POINTERS && s.frame->buf[i]; ++i)
-        std::memset(s.frame->buf[i]->data, 0, s.frame->buf[i]->size);
-    const int stride = rowBytes;
+    // GL readback rows run bottom-up: start at the last row and step backwards (the encoder
+    // test checks this gives the same bytes as the picture handed over top-down).
+    const std::uint8_t* source = bottomUp ? rgba + std::ptrdiff_t(h - 1) * rowBytes : rgba;
+    const int stride = bottomUp ? -rowBytes : rowBytes;
     sws_scale(s.sws.get(), &source, &stride, 0, h, s.frame->data, s.frame->linesize);
     s.frame->pts = m_frames;
     std::string encodeError;
