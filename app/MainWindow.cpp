@@ -7,6 +7,7 @@
 #include "GltfpackOptimizer.h"
 #include "ImageDecodeQueue.h"
 #include "InspectorDock.h"
+#include "MemoryReportDialog.h"
 #include "OutlinerDock.h"
 #include "PathTraceDock.h"
 #include "VoxelGridDock.h"
@@ -338,6 +339,16 @@ void MainWindow::createMenus()
                "<p><b>Gizmo:</b> W translate, E rotate, R scale; drag a handle.</p>"
                "<p><b>Animation:</b> P plays or pauses, Shift+P rewinds.</p>"));
     });
+    // One non-modal dialog, kept for the window's life: it follows the viewport's frames.
+    QAction* memory = help->addAction(tr("&Memory Report..."), this, [this] {
+        auto* dialog = findChild<MemoryReportDialog*>();
+        if (!dialog)
+            dialog = new MemoryReportDialog(m_viewport, this);
+        dialog->refresh();
+        dialog->show();
+        dialog->raise();
+    });
+    memory->setObjectName(QStringLiteral("actionMemoryReport"));
     help->addAction(tr("&About Lucent"), this, [this] {
         QMessageBox::about(this, tr("About Lucent"),
                            tr("<p><b>Lucent</b> %1</p><p>A glTF 2.0 scene editor.</p>")

@@ -39,6 +39,8 @@ set_target_properties(lucent_renderer PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_sources(lucent_renderer PRIVATE pathtrace/EnvironmentMap.cpp)
 # Whether a context can run the GPU path tracer (the dock's backend choice).
 target_sources(lucent_renderer PRIVATE pathtrace/GpuPathTraceSupport.cpp)
+# Per-subsystem memory figures summed from the renderer's allocations (lucent info --memory).
+target_sources(lucent_renderer PRIVATE MemoryReport.cpp)
 # Frustum culling on the GPU: a draw table culled into indirect commands that drawScene draws through.
 target_sources(lucent_renderer PRIVATE passes/CullPass.cpp)
 # Image error metrics against a reference (RMSE, relative MSE, SSIM, FLIP) for the quality bench.

@@ -161,6 +161,14 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         m_shadowMapLight = shadowLight;
         m_shadowMapSize = m_settings.shadowMapSize;
     }
+    // Maps nothing reads are given back (drawn again when needed: the light or shadows return).
+    if (!needMaps && (m_shadow->gpuBytes() || m_shadowCube->gpuBytes())) {
+        m_shadow->release();
+        m_shadowCube->release();
+        m_shadowsDirty = true;
+    } else if (shadowLight < 0 && m_shadow->gpuBytes()) {
+        m_shadow->release();
+    }
     const ShadowPass* shadow = needMaps && shadowLight >= 0 ? m_shadow.get() : nullptr;
     const ShadowCubePass* cubes = needMaps && m_shadowCube->lightCount() > 0 ? m_shadowCube.get() : nullptr;
     m_voxelize->setPointShadows(cubes);
@@ -185,6 +193,12 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     lighting.shadowLight = rayTraced ? -1 : shadowLight;
     lighting.pointShadows = rayTraced ? nullptr : cubes;
     lighting.ambient = !m_settings.vxgi;
+    if (!rayTraced && m_gpuShadowBvh) {
+        // Shadow maps again: the BVH is built afresh if ray-traced shadows come back.
+        m_shadowBvh.reset();
+        m_gpuShadowBvh.reset();
+        m_shadowBvhChanges = ~0u;
+    }
     if (rayTraced) {
         updateShadowBvh();
         lighting.shadowBvh = m_gpuShadowBvh.get();
@@ -214,6 +228,11 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         m_stillConeFrames = still ? m_stillConeFrames + 1 : 1;
         m_coneTrace->render(*m_gbuffer, *m_voxelize, m_viewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient,
                             m_settings.coneTraceScale);
+    } else if (m_voxelize->gpuBytes() || m_coneTrace->gpuBytes()) {
+        // VXGI off: its grid and targets are given back, and voxelized afresh when it returns.
+        m_voxelize->release();
+        m_coneTrace->release();
+        m_voxelsDirty = true;
     }
     m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
     m_prevViewProj = m_viewProj;
@@ -230,6 +249,25 @@ void Renderer::present(GLuint targetFbo, int width, int height, std::uint64_t se
     if (m_settings.highlightSelection && selectedNode)
         m_overlay->drawSelection(*m_gpu, selectedNode, m_viewProj, glm::vec4(1.0f, 0.55f, 0.1f, 0.35f));
     m_overlay->drawLines(lines, m_viewProj);
+}
+
+MemoryReport Renderer::memoryReport() const
+{
+    MemoryReport r;
+    m_gpu->reportMemory(r);
+    r.addGpu(MemorySubsystem::Geometry, m_cull->gpuBytes());
+    r.addCpu(MemorySubsystem::Geometry, m_gbuffer->cpuBytes());
+    if (m_shadowBvh)
+        r.addCpu(MemorySubsystem::Bvh, m_shadowBvh->bytes());
+    if (m_gpuShadowBvh) {
+        r.addGpu(MemorySubsystem::Bvh, m_gpuShadowBvh->gpuBytes());
+        r.addCpu(MemorySubsystem::Bvh, m_gpuShadowBvh->cpuBytes());
+    }
+    r.addGpu(MemorySubsystem::VoxelGrid, m_voxelize->gpuBytes());
+    r.addGpu(MemorySubsystem::RenderTargets, m_gbuffer->bytes() + m_coneTrace->gpuBytes() + m_display->bytes());
+    r.addGpu(MemorySubsystem::Shadows, m_shadow->gpuBytes() + m_shadowCube->gpuBytes());
+    r.addGpu(MemorySubsystem::Other, m_overlay->gpuBytes());
+    return r;
 }
 
 std::vector<float> Renderer::readLinear() const

@@ -6,6 +6,7 @@
 // Needs a current GL 4.5 context with glad loaded; knows nothing of Qt or the Document.
 
 #include "GlCapabilities.h"
+#include "MemoryReport.h"
 #include "RenderSettings.h"
 #include "gl/Framebuffer.h"
 #include "passes/OverlayPass.h"
@@ -83,6 +84,11 @@ public:
     glm::mat4 viewProj() const { return m_viewProj; }
     /// The G-buffer of the last frame (attachments as GbufferPass::Attachment names them).
     const GbufferPass& gbuffer() const { return *m_gbuffer; }
+    /// What the renderer holds now, per subsystem, summed from its buffers', textures' and
+    /// vectors' allocations: the scene copy and its GPU upload, the shadow BVH (ray-traced
+    /// shadows), shadow maps, VXGI's grid and targets. What VXGI or ray-traced shadows need is
+    /// given back when they are turned off (at the next render()).
+    MemoryReport memoryReport() const;
 
 private:
     void noteChanges(unsigned changes);

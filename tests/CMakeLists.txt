@@ -121,6 +121,10 @@ add_dependencies(test_traversal_heat lucent)
 # draws against direct ones (llvmpipe in CI).
 lucent_test(test_frustum_cull renderer/FrustumCullTest.cpp)
 target_link_libraries(test_frustum_cull PRIVATE lucent_renderer)
+# The per-subsystem memory report against independently worked sizes, and lucent info --memory.
+lucent_test(test_memory_report renderer/MemoryReportTest.cpp)
+target_link_libraries(test_memory_report PRIVATE lucent_renderer)
+add_dependencies(test_memory_report lucent)
 # Image error metrics (RMSE, relative MSE, SSIM, FLIP) against hand-worked values and their expected behaviour.
 lucent_test(test_image_metrics renderer/ImageMetricsTest.cpp renderer/FlipDirectEvaluation.cpp)
 

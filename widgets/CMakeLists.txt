@@ -6,6 +6,8 @@ add_library(lucent_widgets STATIC
 target_sources(lucent_widgets PRIVATE BvhBoxOverlay.cpp BvhDock.cpp BvhInspection.cpp HeatLegend.cpp)
 target_sources(lucent_widgets PRIVATE VoxelGridDock.cpp VoxelGridImage.cpp VoxelBoundsHandles.cpp)
 target_sources(lucent_widgets PRIVATE TimelineRuler.cpp)
+# Help > Memory Report: the renderer's per-subsystem allocations.
+target_sources(lucent_widgets PRIVATE MemoryReportDialog.cpp)
 target_include_directories(lucent_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lucent_widgets PUBLIC lucent_document Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
                       PRIVATE lucent_warnings)

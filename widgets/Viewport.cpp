@@ -258,6 +258,18 @@ void Viewport::frameSelection()
     update();
 }
 
+MemoryReport Viewport::memoryReport() const
+{
+    MemoryReport r;
+    if (m_renderer)
+        r = m_renderer->memoryReport();
+    else if (m_cpuScene)
+        r.addCpu(MemorySubsystem::Geometry, vectorBytes(m_cpuScene->vertices) + vectorBytes(m_cpuScene->indices));
+    if (m_sceneBvh)
+        r.addCpu(MemorySubsystem::Bvh, m_sceneBvh->bytes());
+    return r;
+}
+
 // ---- picking and collision -------------------------------------------------------------------
 
 const SceneBvh& Viewport::sceneBvh()

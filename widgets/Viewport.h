@@ -8,6 +8,7 @@
 #include <glad/gl.h>
 
 #include "CameraController.h"
+#include "MemoryReport.h"
 #include "Gizmo.h"
 #include "ScreenProjection.h"
 #include "ViewportHandles.h"
@@ -69,6 +70,9 @@ public:
     /// (0..5: +x, -x, +y, -y, +z, -z). Empty before VXGI has run.
     VoxelLevel readVoxelLevel(int level, int direction = 2);
     QString rendererError() const { return m_rendererError; }
+    /// What the viewport holds, per subsystem: its renderer's report (as of the last frame) and
+    /// the picking/collision BVH. Before GL starts, only the CPU scene copy.
+    MemoryReport memoryReport() const;
 
     /// Selects what is under a widget pixel (nothing hit: clears the selection).
     NodeId pickAt(QPointF pixel);

@@ -1,17 +1,24 @@
 #include "InfoCommand.h"
 
+#include "MemoryReportCommand.h"
 #include "SceneArgument.h"
 #include "document/SceneInfo.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace lucent {
 
 int runInfoCommand(const std::vector<std::string>& args)
 {
+    if (std::find(args.begin(), args.end(), "--memory") != args.end()) {
+        std::vector<std::string> rest;
+        std::copy_if(args.begin(), args.end(), std::back_inserter(rest), [](const std::string& a) { return a != "--memory"; });
+        return runMemoryReportCommand(rest);
+    }
     bool json = false;
     std::string path;
     for (const std::string& a : args) {

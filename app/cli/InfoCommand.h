@@ -3,6 +3,6 @@
 #include <vector>
 
 namespace lucent {
-/// `lucent info SCENE [--json]`
+/// `lucent info SCENE [--json]`; with --memory, MemoryReportCommand's report.
 int runInfoCommand(const std::vector<std::string>& args);
 } // namespace lucent

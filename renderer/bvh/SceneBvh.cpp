@@ -3,6 +3,7 @@
 #include "BvhBuildTree.h"
 #include "BvhRefit.h"
 #include "BvhSlabTest.h"
+#include "MemoryReport.h"
 #include "SweepSahBuilder.h"
 
 #include <algorithm>
@@ -68,6 +69,19 @@ SceneBvhReport SceneBvh::update(const RenderScene& scene, unsigned changes)
 std::size_t SceneBvh::builtBlasCount() const
 {
     return std::size_t(std::count_if(blases_.begin(), blases_.end(), [](const SceneBlas& b) { return b.built; }));
+}
+
+static std::size_t treeBytes(const Bvh& bvh) { return vectorBytes(bvh.nodes) + vectorBytes(bvh.triangleRefs); }
+
+std::size_t SceneBvh::bytes() const
+{
+    std::size_t n = vectorBytes(blases_) + treeBytes(tlas_) + vectorBytes(entries_) + vectorBytes(entryInstance_);
+    for (const SceneBlas& b : blases_)
+        n += treeBytes(b.bvh) + vectorBytes(b.wide.nodes4) + vectorBytes(b.wide.nodes8) + vectorBytes(b.wide.groups4) +
+             vectorBytes(b.wide.groups8) + vectorBytes(b.wide.triangle) + vectorBytes(b.triangles) +
+             vectorBytes(b.triangleVertices) + vectorBytes(b.primitiveOf) + vectorBytes(b.firstTriangle) +
+             vectorBytes(b.materials);
+    return n;
 }
 
 SceneBlas SceneBvh::extract(const RenderScene& scene, std::uint32_t mesh) const

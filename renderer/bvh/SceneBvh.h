@@ -116,6 +116,9 @@ public:
     std::size_t builtBlasCount() const;
     /// TLAS leaves hold indices into this list: the instance each entry stands for.
     std::span<const std::uint32_t> tlasInstances() const { return entryInstance_; }
+    /// Bytes allocated for the trees and what they keep per triangle (vector capacities): the
+    /// BLASes' binary and wide nodes, references, triangles and their maps, the TLAS and entries.
+    std::size_t bytes() const;
 
 private:
     struct Entry

@@ -34,6 +34,14 @@ void Framebuffer::create(int width, int height, const std::vector<GLenum>& color
         throw std::runtime_error("framebuffer incomplete: 0x" + std::to_string(status));
 }
 
+std::size_t Framebuffer::bytes() const
+{
+    std::size_t n = m_depth.bytes();
+    for (const Texture& c : m_colors)
+        n += c.bytes();
+    return n;
+}
+
 void Framebuffer::bind() const
 {
     glBindFramebuffer(GL_FRAMEBUFFER, m_handle.id());

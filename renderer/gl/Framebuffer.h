@@ -18,6 +18,8 @@ public:
     const Texture& color(int i) const { return m_colors[i]; }
     const Texture& depth() const { return m_depth; }
     Texture& depth() { return m_depth; }
+    /// Bytes of the attachments' storage.
+    std::size_t bytes() const;
     void bind() const;
 
 private:

@@ -110,6 +110,22 @@ void ConeTracePass::render(const GbufferPass& gbuffer, const VoxelizePass& voxel
     ++m_frame;
 }
 
+std::size_t ConeTracePass::gpuBytes() const
+{
+    std::size_t n = m_indirect.bytes() + m_diffuseLight.bytes() + m_specularLight.bytes();
+    for (int i = 0; i < 2; ++i)
+        n += m_historyDiffuse[i].bytes() + m_historySpecular[i].bytes();
+    return n;
+}
+
+void ConeTracePass::release()
+{
+    for (gl::Texture* t : {&m_indirect, &m_diffuseLight, &m_specularLight, &m_historyDiffuse[0], &m_historyDiffuse[1],
+                           &m_historySpecular[0], &m_historySpecular[1]})
+        *t = gl::Texture();
+    m_historyValid = false;
+}
+
 int ConeTracePass::accumulatedFrames() const
 {
     if (!m_historyValid || m_historySpecular[m_current].id() == 0)

@@ -45,6 +45,10 @@ public:
 
     /// The indirect term of the last frame alone (RGBA16F at render resolution).
     const gl::Texture& indirect() const { return m_indirect; }
+    /// Bytes of its targets as allocated.
+    std::size_t gpuBytes() const;
+    /// Gives the targets back (VXGI turned off); the next render() allocates them again.
+    void release();
 
 private:
     gl::Program m_trace, m_temporal, m_composite;

@@ -59,6 +59,11 @@ public:
     int visibleCount() const;
     /// How often the table was rebuilt (tests: it is not rebuilt when nothing changed).
     int rebuilds() const { return m_rebuilds; }
+    /// Bytes of the draw table, the instances' matrices, the commands and the counter.
+    std::size_t gpuBytes() const
+    {
+        return m_records.capacity() + m_worlds.capacity() + m_commands.capacity() + m_visible.capacity();
+    }
 
 private:
     void rebuild(const RenderScene& scene);

@@ -18,7 +18,7 @@ void GbufferPass::resize(int width, int height)
 
 std::size_t GbufferPass::bytes() const
 {
-    return std::size_t(m_fb.width()) * m_fb.height() * (AttachmentCount * 8 + 4);
+    return m_fb.bytes();
 }
 
 int GbufferPass::render(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj,

@@ -38,8 +38,10 @@ public:
                const DrawFilter& filter, long long* triangles);
 
     const gl::Framebuffer& target() const { return m_fb; }
-    /// Bytes of the attachments at the current size (the G-buffer's memory figure).
+    /// Bytes of the attachments as allocated (the G-buffer's memory figure).
     std::size_t bytes() const;
+    /// CPU bytes: the instances' matrices kept for the velocity.
+    std::size_t cpuBytes() const { return m_previousWorld.capacity() * sizeof(glm::mat4); }
 
 private:
     gl::Program m_program;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <unordered_set>
 
 namespace lucent {
 
@@ -61,14 +62,11 @@ void GpuScene::upload(unsigned changes)
     if (changes & RenderChangeTextures) {
         m_textures.resize(scene.textures.size());
         m_textureSources.resize(scene.textures.size());
-        m_textureBytes = 0;
         for (std::size_t i = 0; i < scene.textures.size(); ++i) {
             const RenderTexture& t = scene.textures[i];
             const bool usable = t.data && t.width > 0 && t.height > 0;
             const TextureSource source{usable ? t.data : nullptr, t.width, t.height, t.srgb,
                                        t.wrapS, t.wrapT, t.minFilter, t.magFilter};
-            if (usable)
-                m_textureBytes += std::size_t(t.width) * t.height * 4 * 4 / 3;
             if (source == m_textureSources[i] && (m_textures[i].id() != 0) == usable)
                 continue;
             m_textureSources[i] = source;
@@ -85,6 +83,38 @@ void GpuScene::upload(unsigned changes)
             tex.setWrap(GLenum(t.wrapS), GLenum(t.wrapT));
         }
     }
+}
+
+std::size_t GpuScene::textureBytes() const
+{
+    std::size_t n = m_white.bytes() + m_flatNormal.bytes();
+    for (const gl::Texture& t : m_textures)
+        n += t.bytes();
+    return n;
+}
+
+void GpuScene::reportMemory(MemoryReport& r) const
+{
+    const RenderScene& s = m_scene;
+    r.addCpu(MemorySubsystem::Geometry, vectorBytes(s.vertices) + vectorBytes(s.indices) + vectorBytes(s.primitives) +
+                                            vectorBytes(s.meshes) + vectorBytes(s.instances));
+    // The node-mesh map: libstdc++ allocates a node (next pointer, value, cached hash) per entry
+    // and a bucket array.
+    r.addCpu(MemorySubsystem::Geometry, s.nodeMeshes.size() * (sizeof(void*) + sizeof(std::pair<const std::uint64_t, std::uint32_t>) + sizeof(std::size_t)) +
+                                            s.nodeMeshes.bucket_count() * sizeof(void*));
+    // Decoded pixels are shared (with the document, between textures naming one image): each
+    // buffer counts once.
+    std::unordered_set<const void*> images;
+    std::size_t pixels = 0;
+    for (const RenderTexture& t : s.textures)
+        if (t.rgba && images.insert(t.rgba.get()).second)
+            pixels += t.rgba->capacity();
+    r.addCpu(MemorySubsystem::Textures, pixels + vectorBytes(s.textures) + vectorBytes(m_textures) + vectorBytes(m_textureSources));
+    r.addCpu(MemorySubsystem::Other, vectorBytes(s.materials) + vectorBytes(s.lights));
+
+    r.addGpu(MemorySubsystem::Geometry, m_vertices.capacity() + m_indices.capacity());
+    r.addGpu(MemorySubsystem::Textures, textureBytes());
+    r.addGpu(MemorySubsystem::Other, m_materials.capacity() + m_lights.capacity());
 }
 
 void GpuScene::bindMaterialTextures(int material) const

@@ -2,6 +2,7 @@
 // The RenderScene on the GPU: vertex/index buffers, material and light tables, textures.
 // Uploads only what the change flags name.
 
+#include "MemoryReport.h"
 #include "gl/Buffer.h"
 #include "gl/GlHandle.h"
 #include "gl/Texture.h"
@@ -30,7 +31,11 @@ public:
     const gl::Buffer& lights() const { return m_lights; }
     /// Binds a primitive's material textures to units 0-4 (neutral textures where unset).
     void bindMaterialTextures(int material) const;
-    std::size_t textureBytes() const { return m_textureBytes; }
+    /// GPU bytes of the scene's textures as allocated (mips included, the neutral ones too).
+    std::size_t textureBytes() const;
+    /// Adds what this holds: the CPU copy (geometry, decoded pixels counted once per image,
+    /// materials and lights) and the GPU buffers and textures.
+    void reportMemory(MemoryReport& report) const;
     /// Changes whenever the geometry or the instances do, and differs between GpuScenes: what
     /// CullPass rebuilds its draw table by.
     std::uint64_t drawGeneration() const { return m_drawGeneration; }
@@ -54,7 +59,6 @@ private:
     };
     std::vector<TextureSource> m_textureSources;
     gl::Texture m_white, m_flatNormal;
-    std::size_t m_textureBytes = 0;
     std::uint64_t m_drawGeneration = 0;
 };
 

@@ -23,6 +23,7 @@ public:
     void drawSelection(const GpuScene& gpu, std::uint64_t node, const glm::mat4& viewProj, glm::vec4 color);
     /// Pairs of vertices, one line each, no depth test.
     void drawLines(const std::vector<OverlayVertex>& lines, const glm::mat4& viewProj);
+    std::size_t gpuBytes() const { return m_lineBuffer.capacity(); }
 
 private:
     gl::Program m_highlight, m_lines;

@@ -26,13 +26,18 @@ int ShadowCubePass::render(const GpuScene& gpu, int size)
         if (type == LIGHT_POINT || type == LIGHT_SPOT)
             m_lights[m_count++] = int(i);
     }
-    if (m_count == 0)
+    if (m_count == 0) {
+        // No point or spot light (left): no cubes kept for one.
+        m_cubes = gl::Texture();
+        m_allocated = 0;
         return 0;
-    if (m_size != size || m_cubes.id() == 0) {
-        m_cubes.createCubeArray(GL_DEPTH_COMPONENT32F, size, kMaxLights);
+    }
+    if (m_size != size || m_cubes.id() == 0 || m_allocated != m_count) {
+        m_cubes.createCubeArray(GL_DEPTH_COMPONENT32F, size, m_count);
         glTextureParameteri(m_cubes.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
         glTextureParameteri(m_cubes.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
         m_size = size;
+        m_allocated = m_count;
     }
     glm::vec3 lo, hi;
     s.worldBounds(lo, hi);

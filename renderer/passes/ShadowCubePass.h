@@ -1,6 +1,6 @@
 #pragma once
 // Point and spot light shadows: a depth cube per light (up to kMaxLights, the first in the
-// scene's order) in one cube-map array, depth = distance to the light / its far distance. With
+// scene's order) in one cube-map array of as many cubes as there are such lights, depth = distance to the light / its far distance. With
 // ARB_shader_viewport_layer_array the six faces are one instanced draw of the scene per light
 // (the vertex shader picks the layer); without it, the fallback draws the scene once per face.
 // Lookups in shadow.glsl compare the distance on a cube-array shadow sampler.
@@ -37,6 +37,15 @@ public:
     int lightIndex(int k) const { return m_lights[k]; } ///< index into RenderScene::lights
     float farDistance(int k) const { return m_far[k]; }
     const gl::Texture& cubes() const { return m_cubes; }
+    /// Bytes of the cube-map array: one cube per shadowed light of the last render().
+    std::size_t gpuBytes() const { return m_cubes.bytes(); }
+    /// Gives the cubes back (shadows off); render() allocates them again.
+    void release()
+    {
+        m_cubes = gl::Texture();
+        m_allocated = 0;
+        m_count = 0;
+    }
 
 private:
     gl::Program m_program;
@@ -46,6 +55,7 @@ private:
     gl::GlHandle<gl::deleteFramebuffer> m_fb;
     int m_size = 0;
     int m_count = 0;
+    int m_allocated = 0; ///< cubes in m_cubes
     int m_lights[kMaxLights] = {-1, -1, -1, -1};
     float m_far[kMaxLights] = {1, 1, 1, 1};
 };

@@ -18,6 +18,9 @@ public:
     const glm::mat4& viewProj() const { return m_viewProj; }
     float worldTexel() const { return m_worldTexel; }
     const gl::Texture& depth() const { return m_fb.depth(); }
+    std::size_t gpuBytes() const { return m_fb.bytes(); }
+    /// Gives the map back (no directional light, or no shadows); render() allocates it again.
+    void release() { m_fb = gl::Framebuffer(); }
     /// Sets shadow.glsl's uniforms on `program` (in use) and binds the map to unit 5; a null
     /// pass sets uShadowLight to -1 (no shadowed light).
     static void bindLookup(const ShadowPass* shadow, const gl::Program& program, int shadowLight);

@@ -1,16 +1,28 @@
 #include "VoxelGridLayout.h"
 
+#include "gl/Texture.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace lucent {
 
+std::array<VoxelTextureSpec, 3> VoxelGridLayout::textures() const
+{
+    if (empty())
+        return {};
+    return {VoxelTextureSpec{GL_R32UI, size, 1, 3}, VoxelTextureSpec{GL_RGBA16F, size, anisotropic ? 1 : 0, 1},
+            VoxelTextureSpec{GL_RGBA16F, size / 2, 0, anisotropic ? 6 : 0}};
+}
+
 std::size_t VoxelGridLayout::gpuBytes() const
 {
-    // rgba16f: 8 bytes a voxel; a mip chain below it adds 1/7 of that, six directional chains
-    // of half the size 6/7; three r32ui: 12 bytes.
-    const std::size_t n = voxelCount();
-    return n * 8 + (anisotropic ? n * 8 * 6 / 7 : n * 8 / 7) + n * 12;
+    std::size_t n = 0;
+    for (const VoxelTextureSpec& t : textures())
+        if (t.count > 0)
+            n += std::size_t(t.count) *
+                 gl::Texture::storageBytes(GL_TEXTURE_3D, t.format, t.size.x, t.size.y, t.size.z, t.levels);
+    return n;
 }
 
 VoxelGridLayout VoxelGridLayout::compute(const VoxelGridSettings& settings, glm::vec3 lo, glm::vec3 hi)

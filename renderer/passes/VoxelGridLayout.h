@@ -7,9 +7,20 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstddef>
 
 namespace lucent {
+
+/// One kind of 3D texture the grid needs: `count` of them, each `size` with `levels` mip
+/// levels (0: a full chain) of `format` (a GL sized internal format).
+struct VoxelTextureSpec
+{
+    unsigned format = 0;
+    glm::ivec3 size{0};
+    int levels = 1;
+    int count = 0;
+};
 
 struct VoxelGridLayout
 {
@@ -22,8 +33,12 @@ struct VoxelGridLayout
     bool anisotropic = true; ///< six directional mip chains (VoxelGridSettings::anisotropic)
     int bounces = 1;         ///< VoxelGridSettings::bounces, clamped to 0..kMaxBounces
 
-    /// The radiance grid (rgba16f: level 0, then six half-size directional mip chains or one
-    /// isotropic chain) and voxelization's three r32ui images.
+    /// What VoxelizePass allocates for this layout: voxelization's three r32ui channels, the
+    /// rgba16f radiance grid (level 0 alone, or its full chain when not anisotropic) and the six
+    /// half-size directional rgba16f chains (count 0 when not anisotropic). Empty layout: none.
+    std::array<VoxelTextureSpec, 3> textures() const;
+    /// Bytes of textures()' storage (gl::Texture::storageBytes, the arithmetic the allocated
+    /// textures report): what the grid costs before it is allocated.
     std::size_t gpuBytes() const;
 
     /// The layout for `settings` over a scene whose world box is [sceneMin, sceneMax] (min > max:

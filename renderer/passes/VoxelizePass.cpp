@@ -27,20 +27,28 @@ VoxelizePass::VoxelizePass(const std::filesystem::path& root, const GlCapabiliti
 int VoxelizePass::voxelize(const GpuScene& gpu, const VoxelGridLayout& layout, const ShadowPass* shadow, int shadowLight)
 {
     if (layout.empty()) {
+        // Nothing to voxelize: the grid of a scene that had geometry is given back.
+        release();
         m_layout = layout;
         return 0;
     }
     const glm::ivec3 n = layout.size;
+    // Allocated as layout.textures() describes them, so VoxelGridLayout::gpuBytes() is what
+    // these textures' bytes() add up to.
+    const auto specs = layout.textures();
+    auto create = [](gl::Texture& t, const VoxelTextureSpec& spec) {
+        t.create3D(spec.format, spec.size.x, spec.size.y, spec.size.z, spec.levels);
+    };
     if (m_layout.size != n || m_grid.id() == 0) {
         for (gl::Texture& c : m_channels)
-            c.create3D(GL_R32UI, n.x, n.y, n.z, 1);
+            create(c, specs[0]);
     }
     if (m_layout.size != n || m_grid.id() == 0 || m_layout.anisotropic != layout.anisotropic) {
-        m_grid.create3D(GL_RGBA16F, n.x, n.y, n.z, layout.anisotropic ? 1 : 0);
-        for (gl::Texture& a : m_anisotropic) {
-            a = gl::Texture();
-            if (layout.anisotropic)
-                a.create3D(GL_RGBA16F, n.x / 2, n.y / 2, n.z / 2, 0);
+        create(m_grid, specs[1]);
+        for (int d = 0; d < 6; ++d) {
+            m_anisotropic[d] = gl::Texture();
+            if (d < specs[2].count)
+                create(m_anisotropic[d], specs[2]);
         }
     }
     m_layout = layout;
@@ -54,6 +62,26 @@ int VoxelizePass::voxelize(const GpuScene& gpu, const VoxelGridLayout& layout, c
     }
     ++m_generation;
     return calls;
+}
+
+void VoxelizePass::release()
+{
+    m_grid = gl::Texture();
+    for (gl::Texture& t : m_channels)
+        t = gl::Texture();
+    for (gl::Texture& t : m_anisotropic)
+        t = gl::Texture();
+    m_layout = VoxelGridLayout{};
+}
+
+std::size_t VoxelizePass::gpuBytes() const
+{
+    std::size_t n = m_grid.bytes();
+    for (const gl::Texture& c : m_channels)
+        n += c.bytes();
+    for (const gl::Texture& a : m_anisotropic)
+        n += a.bytes();
+    return n;
 }
 
 int VoxelizePass::drawScene(const GpuScene& gpu, const ShadowPass* shadow, int shadowLight, bool indirect)

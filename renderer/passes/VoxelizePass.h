@@ -41,6 +41,10 @@ public:
     const gl::Texture& anisotropic(int direction) const { return m_anisotropic[direction]; }
     /// Counts voxelizations that filled the grid: a reader of the grid re-reads when it moves.
     std::uint64_t generation() const { return m_generation; }
+    /// Bytes of the grid's textures as allocated (0 before the first voxelization).
+    std::size_t gpuBytes() const;
+    /// Gives the textures back (VXGI turned off); the next voxelize() allocates them again.
+    void release();
 
     /// What cones of the bounce passes see when they leave the grid (the renderer's sky).
     void setSky(const glm::vec3& radiance) { m_sky = radiance; }

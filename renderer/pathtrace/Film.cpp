@@ -26,6 +26,12 @@ void Film::clear()
         heat_.assign(n, glm::vec2(0.0f));
 }
 
+std::size_t Film::bytes() const
+{
+    return (radiance_.capacity() + albedo_.capacity() + normal_.capacity() + emission_.capacity()) * sizeof(glm::vec3) +
+           depth_.capacity() * sizeof(float) + heat_.capacity() * sizeof(glm::vec2);
+}
+
 glm::vec3 Film::radiance(int x, int y) const
 {
     return samples_ ? radiance_[std::size_t(y) * width_ + x] / float(samples_) : glm::vec3(0.0f);

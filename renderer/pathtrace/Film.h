@@ -44,6 +44,8 @@ public:
     }
     void finishPass() { ++samples_; }
     bool hasHeat() const { return !heat_.empty(); }
+    /// Bytes of its sums as allocated.
+    std::size_t bytes() const;
 
     glm::vec3 radiance(int x, int y) const;
     /// Means over the samples so far, interleaved RGB floats (depth: one float per pixel).

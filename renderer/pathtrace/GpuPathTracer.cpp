@@ -176,6 +176,16 @@ void GpuPathTracer::restart()
     m_film.upload(std::vector<glm::vec4>(std::size_t(m_width) * m_height * kFilmVec4s, glm::vec4(0.0f)));
 }
 
+void GpuPathTracer::reportMemory(MemoryReport& r) const
+{
+    r.addGpu(MemorySubsystem::Geometry, m_vertices.capacity() + m_triangles.capacity());
+    r.addGpu(MemorySubsystem::Textures, m_textures.capacity() + m_texels.capacity());
+    r.addGpu(MemorySubsystem::Bvh, m_bvh.gpuBytes());
+    r.addCpu(MemorySubsystem::Bvh, m_bvh.cpuBytes());
+    r.addGpu(MemorySubsystem::PathTrace, m_paths.capacity() + m_queues.capacity() + m_film.capacity() + m_filter.capacity());
+    r.addGpu(MemorySubsystem::Other, m_materials.capacity() + m_lights.capacity() + m_emissive.capacity() + m_tables.capacity());
+}
+
 void GpuPathTracer::bindAll() const
 {
     m_bvh.bind(0);

@@ -15,6 +15,7 @@
 #include "GpuSceneBvh.h"
 #include "PathTraceScene.h"
 #include "PathTraceSettings.h"
+#include "MemoryReport.h"
 #include "gl/Buffer.h"
 #include "gl/Program.h"
 
@@ -38,6 +39,9 @@ public:
     /// Downloads the sums into a Film (means over samples()).
     Film film() const;
     const PathTraceSettings& settings() const { return m_settings; }
+    /// Adds its GPU buffers: the scene's geometry, textures and BVH copies to those subsystems,
+    /// the path state, queues and film sums to path tracing, the rest to other.
+    void reportMemory(MemoryReport& report) const;
 
 private:
     void uploadScene(const PathTraceScene& scene);

@@ -22,6 +22,12 @@ public:
     /// Per mesh: where its BLAS triangles start in the concatenated triangle order (~0u: none).
     const std::vector<std::uint32_t>& meshTriangleBase() const { return m_meshTriangleBase; }
     std::uint32_t triangleCount() const { return m_triangleCount; }
+    /// Bytes of its four buffers as allocated.
+    std::size_t gpuBytes() const
+    {
+        return m_nodes.capacity() + m_refs.capacity() + m_triangles.capacity() + m_entries.capacity();
+    }
+    std::size_t cpuBytes() const { return m_meshTriangleBase.capacity() * sizeof(std::uint32_t); }
 
 private:
     gl::Buffer m_nodes, m_refs, m_triangles, m_entries;

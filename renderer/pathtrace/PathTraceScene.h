@@ -83,6 +83,14 @@ public:
     const std::vector<EmissiveTriangle>& emissiveTriangles() const { return emissive_; }
     const std::vector<float>& emissiveCdf() const { return emissiveCdf_; }
     const std::vector<float>& emissionWeights() const { return emissionWeight_; }
+    /// CPU bytes of what it keeps besides the scene and the BVH it reads (instance frames,
+    /// lights, emissive triangles and their distribution).
+    std::size_t bytes() const
+    {
+        return alphaMeshes_.capacity() + frames_.capacity() * sizeof(InstanceFrame) +
+               lights_.capacity() * sizeof(shared::GpuLight) + emissive_.capacity() * sizeof(EmissiveTriangle) +
+               (emissiveCdf_.capacity() + emissionWeight_.capacity()) * sizeof(float);
+    }
     float emissiveTotal() const { return emissiveTotal_; }
 
     /// Fills `surface` for a hit of the scene BVH; rng draws nothing here.
