@@ -45,11 +45,19 @@ void GpuScene::upload(unsigned changes)
         m_drawGeneration = ++generations;
     }
     if (changes & RenderChangeGeometry) {
+        // The editor refreshes its scene in place (clear() keeps capacity): a smaller scene
+        // after a large one gives the difference back (a no-op when the sizes match).
+        m_scene.vertices.shrink_to_fit();
+        m_scene.indices.shrink_to_fit();
+        m_scene.primitives.shrink_to_fit();
+        m_scene.meshes.shrink_to_fit();
         m_vertices.upload(scene.vertices);
         m_indices.upload(scene.indices);
         glVertexArrayVertexBuffer(m_vao.id(), 0, m_vertices.id(), 0, sizeof(RenderVertex));
         glVertexArrayElementBuffer(m_vao.id(), m_indices.id());
     }
+    if (changes & RenderChangeInstances)
+        m_scene.instances.shrink_to_fit();
     if (changes & RenderChangeMaterials) {
         // An empty table still needs a buffer bound: upload one default material.
         if (scene.materials.empty())
