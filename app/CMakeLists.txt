@@ -28,7 +28,7 @@ add_library(lucent_app STATIC
   cli/CommandLine.cpp cli/RenderCommand.cpp cli/InfoCommand.cpp cli/BenchCommand.cpp cli/BvhStatsCommand.cpp cli/RasterBenchCommand.cpp cli/HeadlessRender.cpp cli/PathTraceRender.cpp cli/SceneArgument.cpp
   cli/MemoryReportCommand.cpp
   cli/VideoCommand.cpp export/SceneFrameRenderer.cpp
-  cli/QualityBenchCommand.cpp quality/QualityJson.cpp
+  cli/QualityBenchCommand.cpp quality/QualityJson.cpp cli/StabilityCommand.cpp
   quality/QualityChart.cpp cli/ChartCommand.cpp
   ${LUCENT_MAINWINDOW_SOURCES})
 target_include_directories(lucent_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,7 +6,7 @@ add_library(lucent_renderer STATIC
   passes/DrawList.cpp passes/ForwardPass.cpp passes/GbufferPass.cpp passes/DeferredLightingPass.cpp passes/GpuScene.cpp passes/OverlayPass.cpp
   passes/ShadowPass.cpp passes/TonemapPass.cpp
   passes/VoxelGridLayout.cpp passes/VoxelizePass.cpp passes/ConeTracePass.cpp passes/ShadowCubePass.cpp
-  scene/RenderScene.cpp
+  scene/RenderScene.cpp scene/RenderSceneShapes.cpp
   bvh/BinnedSahBuilder.cpp bvh/BvhBuilder.cpp bvh/BvhBuildTree.cpp bvh/BvhReinsertionOptimizer.cpp bvh/BvhTraversal.cpp bvh/RadixSort.cpp
   bvh/SweepSahBuilder.cpp bvh/TrianglePreSplitter.cpp)
 add_library(lucent::renderer ALIAS lucent_renderer)
@@ -46,3 +46,7 @@ target_sources(lucent_renderer PRIVATE passes/CullPass.cpp)
 # Image error metrics against a reference (RMSE, relative MSE, SSIM, FLIP) for the quality bench.
 target_sources(lucent_renderer PRIVATE metrics/DisplayImage.cpp metrics/Flip.cpp metrics/ImageMetrics.cpp
                metrics/ImageView.cpp metrics/Plane.cpp metrics/Ssim.cpp)
+# The stability suite (#8): scenes built to break each method, measured, with bounds (docs/STABILITY.md).
+target_sources(lucent_renderer PRIVATE stability/MethodRenderer.cpp stability/StabilityCase.cpp stability/StabilitySupport.cpp
+               stability/LightTransportCases.cpp stability/GeometryCases.cpp stability/StabilityReport.cpp
+               stability/StabilityBounds.cpp)

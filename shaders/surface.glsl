@@ -2,6 +2,7 @@
 // normal, occlusion and emissive maps, KHR_materials_specular/ior), shared by the G-buffer pass
 // and the forward pass of blended surfaces so the two shade alike. Needs material.glsl and the
 // vertex stage's vWorldPos, vNormal and vTangent.
+#include "usable_normal.glsl"
 
 in vec3 vWorldPos;
 in vec3 vNormal;
@@ -52,7 +53,7 @@ SurfaceParams surfaceParams(GpuMaterial m)
     SurfaceParams s;
     s.albedo = baseColor(m);
     s.unlit = m.unlit != 0;
-    s.geomN = normalize(vNormal);
+    s.geomN = usableNormal(vNormal, vWorldPos);
     if (m.doubleSided != 0 && !gl_FrontFacing)
         s.geomN = -s.geomN;
     s.N = s.unlit ? s.geomN : shadingNormal(m, s.geomN);

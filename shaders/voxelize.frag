@@ -10,6 +10,7 @@
 #define VOXEL_GRID_BINDING 6 // units 0-4: material textures, 5: the shadow map
 #define VOXEL_ANISOTROPIC_BINDING 7
 #include "voxel_cone.glsl"
+#include "usable_normal.glsl"
 
 const float PI = 3.14159265358979;
 
@@ -32,6 +33,7 @@ const float OCCUPIED = 1e-30;
 void main()
 {
     GpuMaterial m = currentMaterial();
+    vec3 N = usableNormal(vNormal, vWorldPos); // before any return: it takes derivatives
     vec4 albedo = baseColor(m);
     // Masked texels are holes; blended surfaces below half coverage let light through.
     if (m.alphaMode == ALPHA_MASK ? albedo.a < m.alphaCutoff : (m.alphaMode == ALPHA_BLEND && albedo.a < 0.5))
@@ -47,7 +49,6 @@ void main()
     } else {
         // Diffuse only: a voxel has no view direction. Metals, which have no diffuse lobe, keep
         // their emission and block light.
-        vec3 N = normalize(vNormal);
         vec3 diffuse = albedo.rgb * (1.0 - clamp(m.metallic, 0.0, 1.0)) / PI;
         for (int i = 0; i < uLightCount; ++i) {
             vec3 L;

@@ -100,6 +100,10 @@ add_dependencies(test_path_tracer lucent)
 # VXGI: voxelization, mips, cone tracing against analytic and path-traced answers (llvmpipe).
 lucent_test(test_vxgi renderer/VxgiTest.cpp renderer/PathTracerTestScenes.cpp)
 target_link_libraries(test_vxgi PRIVATE lucent_renderer)
+# The stability suite: scenes built to break each method, every stated bound asserted (docs/STABILITY.md).
+lucent_test(test_stability renderer/StabilityTest.cpp)
+target_link_libraries(test_stability PRIVATE lucent_renderer)
+target_compile_definitions(test_stability PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The GPU backend against the CPU one (llvmpipe in CI).
 lucent_test(test_gpu_path_tracer renderer/GpuPathTracerTest.cpp renderer/PathTracerTestScenes.cpp
             renderer/VolumeTestScenes.cpp)

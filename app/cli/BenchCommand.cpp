@@ -4,6 +4,7 @@
 #include "QualityBenchCommand.h"
 #include "RasterBenchCommand.h"
 #include "SceneArgument.h"
+#include "StabilityCommand.h"
 #include "document/DefaultScene.h"
 #include "document/RenderSceneBuilder.h"
 #include "io/SceneImporter.h"
@@ -99,7 +100,8 @@ int usageError(const char* message)
     std::fprintf(stderr, "lucent bench: %s\nusage: lucent bench load [SCENE] [--repeat N] [--json]\n"
                          "       lucent bench bvh [SCENE] [--quality fast|medium|high] [--json]\n"
                          "       lucent bench raster [SCENE] [--width W --height H] [--frames N] [--json]\n"
-                         "       lucent bench quality [SCENE...] [--json FILE] [--quick] (see lucent --help)\n", message);
+                         "       lucent bench quality [SCENE...] [--json FILE] [--quick] (see lucent --help)\n"
+                         "       lucent bench stability [--case ID...] [--markdown FILE] [--json FILE] [--list]\n", message);
     return 2;
 }
 
@@ -113,8 +115,10 @@ int runBenchCommand(const std::vector<std::string>& args)
         return runRasterBenchCommand(args);
     if (!args.empty() && args[0] == "quality")
         return runQualityBenchCommand(args);
+    if (!args.empty() && args[0] == "stability")
+        return runStabilityCommand(args);
     if (args.empty() || args[0] != "load")
-        return usageError("the benchmarks are `load`, `bvh`, `raster` and `quality`");
+        return usageError("the benchmarks are `load`, `bvh`, `raster`, `quality` and `stability`");
     std::string path;
     int repeat = 1;
     bool json = false;
