@@ -4,6 +4,7 @@
 #include "CameraPathRecorder.h"
 #include "Autosave.h"
 #include "BvhDock.h"
+#include "ChartsDock.h"
 #include "GltfpackOptimizer.h"
 #include "ImageDecodeQueue.h"
 #include "InspectorDock.h"
@@ -138,6 +139,8 @@ void MainWindow::createDocks()
     // Hidden until asked for too: it builds trees and traces heat images while shown.
     m_bvhDock = new BvhDock(m_viewport, m_document, this);
     m_voxelGridDock = new VoxelGridDock(m_viewport, m_document, this);
+    // Idle until Measure: the bench runs in a child process only then.
+    m_chartsDock = new ChartsDock(m_viewport, m_document, this);
 }
 
 void MainWindow::createActions()
@@ -250,6 +253,9 @@ void MainWindow::createMenus()
     voxelToggle->setObjectName(QStringLiteral("toggle_voxelGridDock"));
     voxelToggle->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
     view->addAction(voxelToggle);
+    QAction* chartsToggle = m_chartsDock->toggleViewAction();
+    chartsToggle->setObjectName(QStringLiteral("toggle_chartsDock"));
+    view->addAction(chartsToggle);
     QAction* dockSeparator = view->addSeparator();
     // The fly camera slides along walls instead of passing through them (remembered).
     QAction* collision = view->addAction(tr("Camera &Collision"));
@@ -749,6 +755,12 @@ void MainWindow::resetLayout()
     m_timelineDock->setFloating(false);
     addDockWidget(Qt::BottomDockWidgetArea, m_timelineDock);
     m_timelineDock->show();
+    // A tab beside the timeline: the chart wants the bottom area's width.
+    m_chartsDock->setFloating(false);
+    addDockWidget(Qt::BottomDockWidgetArea, m_chartsDock);
+    tabifyDockWidget(m_timelineDock, m_chartsDock);
+    m_chartsDock->hide();
+    m_timelineDock->raise();
     resizeDocks({m_outliner, m_inspector}, {260, 360}, Qt::Horizontal);
     resizeDocks({m_inspector, m_undoDock}, {480, 200}, Qt::Vertical);
 }

@@ -22,6 +22,7 @@ class CameraPathRecorder;
 class Autosave;
 class ImageDecodeQueue;
 class BvhDock;
+class ChartsDock;
 class InspectorDock;
 class OutlinerDock;
 class PathTraceDock;
@@ -46,6 +47,7 @@ public:
     PathTraceDock* pathTraceDock() const { return m_pathTraceDock; }
     BvhDock* bvhDock() const { return m_bvhDock; }
     VoxelGridDock* voxelGridDock() const { return m_voxelGridDock; }
+    ChartsDock* chartsDock() const { return m_chartsDock; }
     RecentFiles* recentFiles() const { return m_recent; }
     Autosave* autosave() const { return m_autosave; }
     ImageDecodeQueue* imageDecodeQueue() const { return m_imageQueue; }
@@ -138,6 +140,7 @@ private:
     PathTraceDock* m_pathTraceDock = nullptr;
     BvhDock* m_bvhDock = nullptr;
     VoxelGridDock* m_voxelGridDock = nullptr;
+    ChartsDock* m_chartsDock = nullptr;
     QUndoView* m_undoView = nullptr;
     RecentFiles* m_recent = nullptr;
     Autosave* m_autosave = nullptr;

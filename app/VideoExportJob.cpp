@@ -1,6 +1,6 @@
 #include "VideoExportJob.h"
 
-#include "io/GltfExporter.h"
+#include "SceneSnapshot.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -168,19 +168,7 @@ bool VideoExportJob::start(const Scene& scene, const VideoExportOptions& options
     auto snapshot = std::make_shared<Scene>(scene);
     if (m_options.viewCamera) {
         // A name no node or camera of the scene has, for `lucent video --camera`.
-        auto taken = [&](const std::string& name) {
-            for (const auto& [id, node] : snapshot->nodes)
-                if (node.name == name)
-                    return true;
-            for (const Camera& c : snapshot->cameras)
-                if (c.name == name)
-                    return true;
-            return false;
-        };
-        std::string name = "Viewport view";
-        for (int n = 2; taken(name); ++n)
-            name = "Viewport view " + std::to_string(n);
-        m_options.camera = QString::fromStdString(name);
+        m_options.camera = QString::fromStdString(SceneSnapshot::freeCameraName(*snapshot));
     }
     const std::string path = QFile::encodeName(m_snapshotDir->filePath(QStringLiteral("scene.glb"))).toStdString();
     m_snapshotError = std::make_shared<std::string>();
@@ -205,30 +193,10 @@ std::string VideoExportJob::writeSnapshot(Scene& scene, const VideoExportOptions
     if (options.camera.isEmpty())
         for (auto& [id, node] : scene.nodes)
             node.camera = -1;
-    if (options.viewCamera) {
-        // The view as a glTF camera on a root node: its world matrix is the view's inverse.
-        const RenderCamera& v = *options.viewCamera;
-        Camera camera;
-        camera.name = options.camera.toStdString();
-        camera.type = v.orthographic ? Camera::Type::Orthographic : Camera::Type::Perspective;
-        camera.yfov = v.yfov;
-        camera.ymag = v.ymag;
-        camera.znear = v.znear;
-        camera.zfar = v.zfar;
-        const glm::mat4 world = glm::inverse(v.view);
-        Node node;
-        node.id = scene.nextNodeId++;
-        node.name = camera.name;
-        node.transform.translation = glm::vec3(world[3]);
-        node.transform.rotation = glm::normalize(glm::quat_cast(glm::mat3(world)));
-        node.camera = int(scene.cameras.size());
-        scene.cameras.push_back(camera);
-        scene.roots.push_back(node.id);
-        scene.nodes.emplace(node.id, node);
-    }
-    // A .glb carries the buffers and every image's bytes (those read from files beside the
-    // scene too), so the exporter needs nothing but this one file.
-    return GltfExporter::save(scene, path);
+    if (options.viewCamera)
+        SceneSnapshot::addViewCamera(scene, *options.viewCamera, options.camera.toStdString());
+    // Self-contained: the exporter needs nothing but this one file.
+    return SceneSnapshot::write(scene, path);
 }
 
 void VideoExportJob::onSnapshotWritten()

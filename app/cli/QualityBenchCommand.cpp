@@ -52,8 +52,12 @@ constexpr std::uint32_t kMethodSeed = 0;
 
 const char* kUsage =
     "usage: lucent bench quality [SCENE...] [--json FILE] [--chart FILE.png [--chart-metric relmse|rmse|flip|ssim]]\n"
-    "                            [--width W --height H] [--reference-spp N] [--reference-backend gpu|cpu]\n"
-    "                            [--cpu-max-spp N] [--cache DIR] [--quick]\n";
+    "                            [--camera NAME] [--width W --height H] [--reference-spp N]\n"
+    "                            [--reference-backend gpu|cpu] [--cpu-max-spp N] [--cache DIR] [--quick]\n"
+    "  --camera NAME  look through the scene camera of that node or camera name (default: the\n"
+    "                 scene's first camera, else a framing of the scene)\n"
+    "  stderr gets a line \"progress N/M METHOD SETTING BACKEND\" as each row is measured (N of M\n"
+    "  rows over all scenes) and \"progress N/M reference rendering|cached\" before each scene's rows\n";
 
 int usageError(const std::string& message)
 {
@@ -67,6 +71,7 @@ struct Options
     std::string json, cache;
     std::string chart;                ///< the error-against-time PNG; empty: none
     std::string chartMetric = "relmse";
+    std::string camera;               ///< a scene camera's node or camera name; empty: the default
     int width = 320, height = 180;
     int referenceSpp = 1024;
     std::string referenceBackend = "gpu";
@@ -107,6 +112,49 @@ std::vector<float> toRgbaBottomUp(const Image& im)
 }
 
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// The rows a scene gets, in the order they are measured: what the progress lines count.
+struct RowPlan
+{
+    std::vector<int> grids, gpuSpps, denoiseSpps, cpuSpps;
+    int rows() const { return int(1 + grids.size() + gpuSpps.size() + cpuSpps.size() + denoiseSpps.size()); }
+};
+
+RowPlan planRows(const Options& opt)
+{
+    RowPlan p;
+    p.grids = opt.quick ? std::vector<int>{64} : std::vector<int>{64, 128, 256, 384};
+    p.gpuSpps = opt.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16, 64, 256};
+    // Denoised counts are among the GPU's: the denoiser takes the GPU film at that count.
+    p.denoiseSpps = opt.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16};
+    for (int spp : p.gpuSpps)
+        if (spp <= opt.cpuMaxSpp)
+            p.cpuSpps.push_back(spp);
+    return p;
+}
+
+/// "progress N/M METHOD SETTING BACKEND" on stderr as each row is done, for whoever runs the
+/// bench as a child (the editor's Charts dock) to show how far it is. A line of its own, flushed.
+class Progress
+{
+public:
+    explicit Progress(int total) : m_total(total) {}
+    void reference(bool cached)
+    {
+        std::fprintf(stderr, "progress %d/%d reference %s\n", m_done, m_total, cached ? "cached" : "rendering");
+        std::fflush(stderr);
+    }
+    void row(const std::string& method, const std::string& setting, const std::string& backend)
+    {
+        std::fprintf(stderr, "progress %d/%d %s %s %s\n", ++m_done, m_total, method.c_str(), setting.c_str(),
+                     backend.c_str());
+        std::fflush(stderr);
+    }
+
+private:
+    int m_done = 0;
+    int m_total;
+};
 
 std::string defaultCacheDir()
 {
@@ -176,8 +224,8 @@ struct Checkpoint
 /// Renders passes up to the largest of `spps` (ascending), keeping the film at each. Every
 /// pass has its own random stream (pixel, pass, bounce, seed), so the film after N passes is
 /// exactly a fresh N-spp render.
-template <class Tracer>
-std::vector<Checkpoint> tracePasses(Tracer& tracer, const std::vector<int>& spps)
+template <class Tracer, class OnCheckpoint>
+std::vector<Checkpoint> tracePasses(Tracer& tracer, const std::vector<int>& spps, OnCheckpoint onCheckpoint)
 {
     std::vector<Checkpoint> out;
     double seconds = 0.0;
@@ -193,8 +241,15 @@ std::vector<Checkpoint> tracePasses(Tracer& tracer, const std::vector<int>& spps
             glFinish(); // the passes are queued: wait for them before the clock stops
         seconds += secondsSince(t);
         out.push_back({spp, seconds, tracer.film()});
+        onCheckpoint(spp);
     }
     return out;
+}
+
+template <class Tracer>
+std::vector<Checkpoint> tracePasses(Tracer& tracer, const std::vector<int>& spps)
+{
+    return tracePasses(tracer, spps, [](int) {});
 }
 
 struct Reference
@@ -271,18 +326,21 @@ struct SceneBench
     int vxgiFrames = 0;
 };
 
-SceneBench benchScene(const BenchScene& s, const Options& opt)
+SceneBench benchScene(const BenchScene& s, const Options& opt, Progress& progress)
 {
     const int w = opt.width, h = opt.height;
     const RenderScene rs = RenderSceneBuilder::build(s.scene);
-    RenderCamera camera;
+    // As `lucent render` chooses: the named camera, else the first, else a framing of the bounds.
+    const RenderCamera camera = RenderSceneBuilder::renderCamera(s.scene, opt.camera, Pose{}, &rs);
     SceneBench out;
-    if (RenderSceneBuilder::sceneCamera(s.scene, "", &camera)) {
+    RenderCamera first;
+    if (!opt.camera.empty())
+        out.cameraSource = "\"" + opt.camera + "\"";
+    else if (RenderSceneBuilder::sceneCamera(s.scene, "", &first))
         out.cameraSource = "the scene's first camera";
-    } else {
-        camera = RenderSceneBuilder::framingCamera(rs); // as `lucent render` frames a scene without one
+    else
         out.cameraSource = "a framing of the scene's bounds";
-    }
+    const RowPlan plan = planRows(opt);
 
     EglContext context;
     SceneBvh bvh;
@@ -298,7 +356,9 @@ SceneBench benchScene(const BenchScene& s, const Options& opt)
     const fs::path exr = cacheDir / (key + ".exr"), sidecar = cacheDir / (key + ".json");
     if (std::optional<Reference> cached = readCachedReference(exr, sidecar, w, h)) {
         out.reference = std::move(*cached);
+        progress.reference(true);
     } else {
+        progress.reference(false);
         PathTraceSettings refSettings = settings;
         refSettings.seed = kReferenceSeed;
         std::vector<Checkpoint> c;
@@ -346,35 +406,36 @@ SceneBench benchScene(const BenchScene& s, const Options& opt)
         raster.seconds = draw(false, 0, &frames);
         raster.image = fromRgba(renderer.readLinear(), w, h, true);
         rows.push_back(std::move(raster));
-        const std::vector<int> grids = opt.quick ? std::vector<int>{64} : std::vector<int>{64, 128, 256};
-        for (int grid : grids) {
+        progress.row("raster", "direct", "gpu");
+        for (int grid : plan.grids) {
             Row r{"vxgi", "grid " + std::to_string(grid), "gpu", 0, 0.0, {}};
             r.seconds = draw(true, grid, &frames);
             out.vxgiFrames = frames;
             r.image = fromRgba(renderer.readLinear(), w, h, true);
+            progress.row(r.method, r.setting, r.backend);
             rows.push_back(std::move(r));
         }
     }
 
     // Path tracing, progressive: the film at each sample count.
-    const std::vector<int> gpuSpps = opt.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16, 64, 256};
-    const std::vector<int> denoiseSpps = opt.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16};
-    std::vector<int> cpuSpps;
-    for (int spp : opt.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16, 64, 256})
-        if (spp <= opt.cpuMaxSpp)
-            cpuSpps.push_back(spp);
+    const std::vector<int>& gpuSpps = plan.gpuSpps;
+    const std::vector<int>& denoiseSpps = plan.denoiseSpps;
+    const std::vector<int>& cpuSpps = plan.cpuSpps;
+    auto sppRow = [&](const char* backend) {
+        return [&progress, backend](int spp) { progress.row("pt", std::to_string(spp) + " spp", backend); };
+    };
     std::vector<Checkpoint> gpu;
     {
         GpuPathTracer warm(pts, camera, w, h, settings, findShaderRoot());
         tracePasses(warm, {1}); // untimed: the driver's first compile of the kernels
         GpuPathTracer tracer(pts, camera, w, h, settings, findShaderRoot());
-        gpu = tracePasses(tracer, gpuSpps);
+        gpu = tracePasses(tracer, gpuSpps, sppRow("gpu"));
     }
     for (const Checkpoint& c : gpu)
         rows.push_back({"pt", std::to_string(c.spp) + " spp", "gpu", c.spp, c.seconds, {w, h, c.film.radianceImage()}});
     if (!cpuSpps.empty()) {
         CpuPathTracer tracer(pts, camera, w, h, settings);
-        for (const Checkpoint& c : tracePasses(tracer, cpuSpps))
+        for (const Checkpoint& c : tracePasses(tracer, cpuSpps, sppRow("cpu")))
             rows.push_back({"pt", std::to_string(c.spp) + " spp", "cpu", c.spp, c.seconds, {w, h, c.film.radianceImage()}});
     }
     // Denoised: the GPU film at that count, its time plus the denoiser's.
@@ -389,6 +450,7 @@ SceneBench benchScene(const BenchScene& s, const Options& opt)
                                            image(c.film.normalImage()), image(c.film.emissionImage()));
         const double seconds = c.seconds + secondsSince(t);
         rows.push_back({"pt-denoised", std::to_string(c.spp) + " spp", "gpu", c.spp, seconds, {w, h, std::move(r.image.rgb)}});
+        progress.row("pt-denoised", std::to_string(c.spp) + " spp", "gpu");
     }
 
     metrics::MetricSettings metricSettings;
@@ -445,11 +507,13 @@ int runQualityBenchCommand(const std::vector<std::string>& args)
     Options opt;
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
-        if (a == "--json" || a == "--cache" || a == "--reference-backend" || a == "--chart" || a == "--chart-metric") {
+        if (a == "--json" || a == "--cache" || a == "--reference-backend" || a == "--chart" || a == "--chart-metric" ||
+            a == "--camera") {
             if (i + 1 >= args.size() || args[i + 1].empty())
                 return usageError(a + " needs a value");
             std::string& target = a == "--json" ? opt.json : a == "--cache" ? opt.cache : a == "--chart" ? opt.chart
-                                  : a == "--chart-metric" ? opt.chartMetric : opt.referenceBackend;
+                                  : a == "--chart-metric" ? opt.chartMetric : a == "--camera" ? opt.camera
+                                                                                           : opt.referenceBackend;
             target = args[++i];
         } else if (a == "--width" || a == "--height" || a == "--reference-spp" || a == "--cpu-max-spp") {
             int* target = a == "--width" ? &opt.width : a == "--height" ? &opt.height : a == "--reference-spp" ? &opt.referenceSpp : &opt.cpuMaxSpp;
@@ -488,13 +552,21 @@ int runQualityBenchCommand(const std::vector<std::string>& args)
         }
         if (!loadSceneArgument(path, &s.scene))
             return 1;
+        // A camera the scene lacks fails here too, before any scene is rendered.
+        RenderCamera named;
+        if (!opt.camera.empty() && !RenderSceneBuilder::sceneCamera(s.scene, opt.camera, &named)) {
+            std::fprintf(stderr, "lucent bench quality: error: %s has no camera named \"%s\"\n", s.name.c_str(),
+                         opt.camera.c_str());
+            return 1;
+        }
         scenes.push_back(std::move(s));
     }
 
     std::vector<QualityRecord> records;
+    Progress progress(planRows(opt).rows() * int(scenes.size()));
     try {
         for (const BenchScene& s : scenes) {
-            const SceneBench b = benchScene(s, opt);
+            const SceneBench b = benchScene(s, opt, progress);
             printTable(s, b, opt);
             std::fflush(stdout);
             records.insert(records.end(), b.records.begin(), b.records.end());

@@ -1,14 +1,19 @@
 // `lucent bench quality` as a user runs it: the reference cached between runs, every method
 // measured, the JSON records read back through QualityJson, errors that behave as they must.
 #include "../io/GltfWriterForTests.h"
+#include "SceneSnapshot.h"
+#include "document/DefaultScene.h"
 #include "quality/QualityJson.h"
 
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <set>
@@ -27,6 +32,16 @@ Run runLucent(const QStringList& args)
     p.waitForFinished(300000);
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
             p.readAllStandardError()};
+}
+
+/// The "progress N/M ..." lines of a run's stderr, in order.
+QStringList progressLines(const QByteArray& err)
+{
+    QStringList out;
+    for (const QString& line : QString::fromLocal8Bit(err).split(QLatin1Char('\n')))
+        if (line.startsWith(QLatin1String("progress ")))
+            out << line;
+    return out;
 }
 
 const lucent::QualityRecord* find(const std::vector<lucent::QualityRecord>& records, const char* method,
@@ -185,6 +200,74 @@ private slots:
         QVERIFY(!lucent::QualityJson::fromJson("[]", &back, &error));
         QVERIFY(!lucent::QualityJson::read(m_dir.filePath("none.json").toStdString(), &back, &error));
         QVERIFY(error.find("none.json") != std::string::npos);
+    }
+
+    void progressLinesCountTheRows()
+    {
+        // One line before the reference, then one per row in the records' order, counting to
+        // the number of records: what the editor's Charts dock shows as "row N of M".
+        for (const Run* run : {&m_first, &m_second}) {
+            const QStringList lines = progressLines(run->err);
+            const int total = int(m_records.size());
+            QCOMPARE(lines.size(), total + 1);
+            QCOMPARE(lines.first(), QStringLiteral("progress 0/%1 reference %2")
+                                        .arg(total)
+                                        .arg(run == &m_first ? "rendering" : "cached"));
+            for (int i = 0; i < total; ++i) {
+                const lucent::QualityRecord& r = m_records[std::size_t(i)];
+                QCOMPARE(lines[i + 1], QStringLiteral("progress %1/%2 %3 %4 %5")
+                                           .arg(i + 1)
+                                           .arg(total)
+                                           .arg(QString::fromStdString(r.method), QString::fromStdString(r.setting),
+                                                QString::fromStdString(r.backend)));
+            }
+        }
+    }
+
+    void namedCameraIsTheView()
+    {
+        // The default scene with a second camera looking from the side: named, the bench looks
+        // through it (another reference, other errors); unnamed, through the first camera.
+        lucent::Scene scene = lucent::makeDefaultScene();
+        lucent::RenderCamera side;
+        side.view = glm::lookAt(glm::vec3(6.0f, 1.0f, 0.5f), glm::vec3(0.0f, 0.6f, 0.0f), glm::vec3(0, 1, 0));
+        side.yfov = 0.7f;
+        lucent::SceneSnapshot::addViewCamera(scene, side, "Side");
+        const QString glb = m_dir.filePath("two-cameras.glb");
+        QCOMPARE(lucent::SceneSnapshot::write(scene, glb.toStdString()), std::string());
+        const QString cache = m_dir.filePath("camera-cache");
+        auto bench = [&](const QString& json, const QStringList& extra) {
+            return runLucent(QStringList{"bench", "quality", glb, "--quick", "--width", "32", "--height", "18",
+                                         "--reference-spp", "8", "--cpu-max-spp", "1", "--cache", cache, "--json",
+                                         json} + extra);
+        };
+        const Run named = bench(m_dir.filePath("side.json"), {"--camera", "Side"});
+        QVERIFY2(named.code == 0, named.err.constData());
+        QVERIFY2(named.out.contains("camera: \"Side\""), named.out.constData());
+        const Run first = bench(m_dir.filePath("first-camera.json"), {});
+        QVERIFY2(first.code == 0, first.err.constData());
+        QVERIFY(first.out.contains("camera: the scene's first camera"));
+        QVERIFY(first.out.contains("reference: rendered")); // not the side view's reference
+        QCOMPARE(QDir(cache).entryList({"*.exr"}).size(), 2);
+        std::vector<lucent::QualityRecord> a, b;
+        std::string error;
+        QVERIFY2(lucent::QualityJson::read(m_dir.filePath("side.json").toStdString(), &a, &error), error.c_str());
+        QVERIFY2(lucent::QualityJson::read(m_dir.filePath("first-camera.json").toStdString(), &b, &error), error.c_str());
+        QCOMPARE(a.size(), b.size());
+        QCOMPARE(QString::fromStdString(a[0].method), QStringLiteral("raster"));
+        QVERIFY(a[0].rmse != b[0].rmse);
+        QVERIFY(a[0].flip != b[0].flip);
+    }
+
+    void unknownCameraFailsClearly()
+    {
+        const Run r = runLucent({"bench", "quality", "--camera", "No Such Camera", "--json", m_dir.filePath("nocam.json"),
+                                 "--cache", m_dir.filePath("cache")});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("no camera named \"No Such Camera\""), r.err.constData());
+        QVERIFY2(!r.err.contains("progress"), r.err.constData()); // failed before rendering
+        QVERIFY(!QFileInfo::exists(m_dir.filePath("nocam.json")));
+        QCOMPARE(runLucent({"bench", "quality", "--camera"}).code, 2);
     }
 
     void badSceneFailsClearly()

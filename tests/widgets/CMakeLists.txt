@@ -52,3 +52,7 @@ target_compile_definitions(test_widgets_video_export PRIVATE LUCENT_BINARY="$<TA
 target_include_directories(test_widgets_video_export PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(test_widgets_video_export PRIVATE lucent_export)
 add_dependencies(test_widgets_video_export lucent)
+# The Charts dock: QualityBenchJob runs `lucent bench quality` on the scene through the viewport's view.
+lucent_widget_test(test_widgets_charts ChartsDockTest.cpp GL)
+target_compile_definitions(test_widgets_charts PRIVATE LUCENT_BINARY="$<TARGET_FILE:lucent>")
+add_dependencies(test_widgets_charts lucent)
