@@ -480,6 +480,186 @@
     </message>
 </context>
 <context>
+    <name>lucent::ChartsDock</name>
+    <message>
+        <location filename="../app/ChartsDock.cpp" line="+37"/>
+        <source>Charts</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Measure</source>
+        <translation>Messen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Measure every method&apos;s error against a converged path-traced reference and its render time, for this scene through the viewport&apos;s view</source>
+        <translation>Den Fehler jedes Verfahrens gegenüber einer konvergierten Pfadverfolgungsreferenz und seine Renderzeit messen, für diese Szene aus der Sicht des Ansichtsfensters</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Quick</source>
+        <translation>Schnell</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Full</source>
+        <translation>Vollständig</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Quick: one VXGI grid and 1 and 4 samples per pixel. Full: grids 64 to 384 and 1 to 256 samples per pixel</source>
+        <translation>Schnell: ein VXGI-Gitter und 1 und 4 Samples pro Pixel. Vollständig: Gitter 64 bis 384 und 1 bis 256 Samples pro Pixel</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The size of every image measured</source>
+        <translation>Die Größe jedes gemessenen Bildes</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> spp reference</source>
+        <translation> spp Referenz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Samples per pixel of the path-traced reference (cached: a second measurement of the same scene and view reuses it)</source>
+        <translation>Samples pro Pixel der pfadverfolgten Referenz (zwischengespeichert: eine zweite Messung derselben Szene und Ansicht verwendet sie wieder)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Save Records...</source>
+        <translation>Messwerte speichern...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save Chart...</source>
+        <translation>Diagramm speichern...</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Error:</source>
+        <translation>Fehler:</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <location line="+5"/>
+        <source>Save Records</source>
+        <translation>Messwerte speichern</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>JSON records (*.json)</source>
+        <translation>JSON-Messwerte (*.json)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+5"/>
+        <source>Save Chart</source>
+        <translation>Diagramm speichern</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Measure runs every method on this scene through the viewport&apos;s view and charts its error against its render time.</source>
+        <translation>Messen führt jedes Verfahren für diese Szene aus der Sicht des Ansichtsfensters aus und trägt seinen Fehler gegen seine Renderzeit auf.</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>%1, %2 × %3, %4 spp reference, through the viewport&apos;s view</source>
+        <translation>%1, %2 × %3, %4 spp Referenz, aus der Sicht des Ansichtsfensters</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>quick</source>
+        <translation>schnell</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>full</source>
+        <translation>vollständig</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Writing the scene for the bench...</source>
+        <translation>Szene für die Messung wird geschrieben...</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cancelling...</source>
+        <translation>Wird abgebrochen...</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Reading the cached reference...</source>
+        <translation>Zwischengespeicherte Referenz wird gelesen...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rendering the reference (%1 samples per pixel): the longest step...</source>
+        <translation>Referenz wird gerendert (%1 Samples pro Pixel): der längste Schritt...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Measuring: row %1 of %2 done (%3)</source>
+        <translation>Messung: Zeile %1 von %2 fertig (%3)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Shown: the previous measurement.</source>
+        <translation>Angezeigt: die vorige Messung.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The measurement failed: %1</source>
+        <translation>Die Messung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Measured 1 row (%1) in %2 s.</source>
+        <translation>1 Zeile (%1) in %2 s gemessen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Measured %1 rows (%2) in %3 s.</source>
+        <translation>%1 Zeilen (%2) in %3 s gemessen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stale: the scene changed since this was measured.</source>
+        <translation>Veraltet: die Szene hat sich seit dieser Messung geändert.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Method</source>
+        <translation>Verfahren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Setting</source>
+        <translation>Einstellung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Backend</source>
+        <translation>Backend</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Seconds</source>
+        <translation>Sekunden</translation>
+    </message>
+</context>
+<context>
     <name>lucent::HeatLegend</name>
     <message>
         <location filename="../widgets/HeatLegend.cpp" line="+36"/>
@@ -538,7 +718,7 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+93"/>
+        <location filename="../app/MainWindow.cpp" line="+95"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
@@ -553,7 +733,7 @@
         <translation>&lt;Original&gt;</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
@@ -648,7 +828,7 @@
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+19"/>
         <source>Camera &amp;Collision</source>
         <translation>Kamera-&amp;Kollision</translation>
     </message>
@@ -693,7 +873,12 @@
         <translation>&lt;p&gt;&lt;b&gt;Auswählen:&lt;/b&gt; Linksklick. &lt;b&gt;Auswahl einpassen:&lt;/b&gt; F.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Fliegen:&lt;/b&gt; rechte Maustaste gedrückt halten und die Maus bewegen; W/A/S/D bewegen, Leertaste steigt, C sinkt, Umschalt ist schneller, das Mausrad ändert das Tempo; mit Ansicht &amp;gt; Kamera-Kollision gleitet die Kamera an Wänden entlang.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Umkreisen:&lt;/b&gt; mit der mittleren Maustaste oder Alt + linker Maustaste ziehen. &lt;b&gt;Heranfahren:&lt;/b&gt; Mausrad.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gizmo:&lt;/b&gt; W verschieben, E drehen, R skalieren; einen Griff ziehen.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Animation:&lt;/b&gt; P spielt ab oder hält an, Umschalt+P spult zurück.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
+        <source>&amp;Memory Report...</source>
+        <translation>&amp;Speicherbericht...</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>&amp;About Lucent</source>
         <translation>Ü&amp;ber Lucent</translation>
     </message>
@@ -762,17 +947,17 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-326"/>
+        <location line="-339"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+134"/>
+        <location line="+137"/>
         <source>&amp;Animation</source>
         <translation>Ani&amp;mation</translation>
     </message>
     <message>
-        <location line="+191"/>
+        <location line="+201"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
@@ -939,6 +1124,94 @@ Möchten Sie die Änderungen speichern?</translation>
         <location line="+56"/>
         <source>(unnamed)</source>
         <translation>(unbenannt)</translation>
+    </message>
+</context>
+<context>
+    <name>lucent::MemoryReportDialog</name>
+    <message>
+        <location filename="../widgets/MemoryReportDialog.cpp" line="+32"/>
+        <source>Memory Report</source>
+        <translation>Speicherbericht</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Subsystem</source>
+        <translation>Teilsystem</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>CPU MiB</source>
+        <translation>CPU MiB</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>GPU MiB</source>
+        <translation>GPU MiB</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Refresh</source>
+        <translation>&amp;Aktualisieren</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>What the viewport&apos;s renderer holds for the open document, summed from its buffers, textures and arrays as allocated.</source>
+        <translation>Was der Renderer des Ansichtsfensters für das offene Dokument belegt, summiert aus seinen Puffern, Texturen und Arrays, wie sie angelegt sind.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Geometry</source>
+        <translation>Geometrie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>BVH</source>
+        <translation>BVH</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Textures</source>
+        <translation>Texturen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Voxel grid</source>
+        <translation>Voxelgitter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G-buffer and targets</source>
+        <translation>G-Buffer und Renderziele</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shadow maps</source>
+        <translation>Schattenkarten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Path tracing</source>
+        <translation>Pfadverfolgung</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Other</source>
+        <translation>Sonstiges</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Total</source>
+        <translation>Summe</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 triangles: %2 bytes of geometry and BVH per triangle (CPU and GPU).</source>
+        <translation>%1 Dreiecke: %2 Bytes Geometrie und BVH pro Dreieck (CPU und GPU).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No triangles.</source>
+        <translation>Keine Dreiecke.</translation>
     </message>
 </context>
 <context>
@@ -1228,6 +1501,78 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
 </context>
 <context>
+    <name>lucent::QualityBenchJob</name>
+    <message>
+        <location filename="../app/QualityBenchJob.cpp" line="+92"/>
+        <source>The image size %1x%2 is out of range (11 to 8192 pixels a side).</source>
+        <translation>Die Bildgröße %1x%2 liegt außerhalb des Bereichs (11 bis 8192 Pixel pro Seite).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot make a temporary folder: %1</source>
+        <translation>Kann keinen temporären Ordner anlegen: %1</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>writing the scene</source>
+        <translation>Szene wird geschrieben</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+96"/>
+        <location line="+60"/>
+        <source>The measurement was cancelled.</source>
+        <translation>Die Messung wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <location line="-154"/>
+        <source>Could not write the scene for the bench: %1</source>
+        <translation>Die Szene für die Messung konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <location line="+96"/>
+        <source>The bench crashed.</source>
+        <translation>Die Messung ist abgestürzt.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The bench crashed:
+%1</source>
+        <translation>Die Messung ist abgestürzt:
+%1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The bench stopped with exit code %1.</source>
+        <translation>Die Messung endete mit dem Exit-Code %1.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The bench&apos;s records could not be read: %1</source>
+        <translation>Die Messwerte konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The bench measured nothing.</source>
+        <translation>Die Messung hat nichts gemessen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Measured 1 row.</source>
+        <translation>1 Zeile gemessen.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Measured %1 rows.</source>
+        <translation>%1 Zeilen gemessen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Could not start the bench &quot;%1&quot;: %2</source>
+        <translation>Die Messung „%1“ konnte nicht gestartet werden: %2</translation>
+    </message>
+</context>
+<context>
     <name>lucent::RecentFiles</name>
     <message>
         <location filename="../app/RecentFiles.cpp" line="+68"/>
@@ -1243,7 +1588,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::TimelineDock</name>
     <message>
-        <location filename="../app/TimelineDock.cpp" line="+42"/>
+        <location filename="../app/TimelineDock.cpp" line="+55"/>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
@@ -1308,13 +1653,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Schlüssel bei</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <location line="+14"/>
+        <location line="-117"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location line="-12"/>
+        <location line="+118"/>
         <source>The selected key&apos;s time</source>
         <translation>Die Zeit des gewählten Schlüssels</translation>
     </message>
@@ -1324,12 +1668,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Pfadlänge</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+2"/>
         <source>From the first key to the last: every key is retimed in proportion</source>
         <translation>Vom ersten bis zum letzten Schlüssel: alle Schlüssel werden anteilig neu getaktet</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+91"/>
         <source>%1 s  ·  frame %2</source>
         <translation>%1 s  ·  Bild %2</translation>
     </message>
@@ -1805,7 +2149,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Ein temporärer Ordner kann nicht angelegt werden: %1</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+46"/>
         <location line="+119"/>
         <location line="+5"/>
         <location line="+71"/>
@@ -1863,7 +2207,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+303"/>
+        <location filename="../widgets/Viewport.cpp" line="+315"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>
