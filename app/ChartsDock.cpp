@@ -16,10 +16,13 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace lucent {
 
@@ -31,6 +34,8 @@ struct SizeChoice
 // 16:9 like the viewport mostly is; the smallest is a look in seconds even on software GL.
 constexpr SizeChoice kSizes[] = {{64, 36}, {160, 90}, {320, 180}, {640, 360}};
 constexpr int kDefaultSize = 2;
+const QLatin1String kModeKey("charts/quick"), kSizeKey("charts/size"), kReferenceKey("charts/referenceSpp"),
+    kMetricKey("charts/metric");
 } // namespace
 
 ChartsDock::ChartsDock(Viewport* viewport, Document* document, QWidget* parent)
@@ -121,7 +126,22 @@ ChartsDock::ChartsDock(Viewport* viewport, Document* document, QWidget* parent)
 
     connect(m_measure, &QPushButton::clicked, this, &ChartsDock::measure);
     connect(m_cancel, &QPushButton::clicked, this, &ChartsDock::cancel);
-    connect(m_metric, &QComboBox::currentIndexChanged, this, &ChartsDock::showRecords);
+    // The choices are remembered for the next start, as the other docks remember theirs.
+    const QSettings settings;
+    m_mode->setCurrentIndex(std::max(0, m_mode->findData(settings.value(kModeKey, true).toBool())));
+    const int size = m_size->findData(settings.value(kSizeKey).toSize());
+    m_size->setCurrentIndex(size >= 0 ? size : kDefaultSize);
+    m_referenceSpp->setValue(settings.value(kReferenceKey, 1024).toInt());
+    m_metric->setCurrentIndex(std::max(0, m_metric->findData(settings.value(kMetricKey, QStringLiteral("relmse")))));
+    connect(m_mode, &QComboBox::currentIndexChanged, this,
+            [this] { QSettings().setValue(kModeKey, m_mode->currentData()); });
+    connect(m_size, &QComboBox::currentIndexChanged, this,
+            [this] { QSettings().setValue(kSizeKey, m_size->currentData()); });
+    connect(m_referenceSpp, &QSpinBox::valueChanged, this, [](int spp) { QSettings().setValue(kReferenceKey, spp); });
+    connect(m_metric, &QComboBox::currentIndexChanged, this, [this] {
+        QSettings().setValue(kMetricKey, m_metric->currentData());
+        showRecords();
+    });
     connect(m_job, &QualityBenchJob::progress, this, &ChartsDock::onProgress);
     connect(m_job, &QualityBenchJob::finished, this, &ChartsDock::onFinished);
     connect(m_saveJson, &QPushButton::clicked, this, [this] {

@@ -4,7 +4,8 @@
 // viewport's camera, and shows the error of every method and setting against its render time
 // as a log-log chart (QualityChart) and a table. The measurement runs in a child process: the
 // editor stays usable, Cancel stops it. The results stay when the scene is edited, marked stale,
-// until the next measurement; they can be saved as JSON records or as a PNG of the chart.
+// until the next measurement; they can be saved as JSON records or as a PNG of the chart. Its
+// choices (quick or full, size, reference samples, metric) are remembered in QSettings.
 
 #include "quality/QualityChart.h"
 #include "quality/QualityRecord.h"

@@ -278,8 +278,17 @@ private slots:
         QVERIFY(window->tabifiedDockWidgets(dock).contains(static_cast<QDockWidget*>(window->timelineDock())));
         QVERIFY(!dock->visibleRegion().isEmpty()); // raised, not behind the timeline's tab
         window->saveLayout();
+        // Its choices are remembered too.
+        dock->modeBox()->setCurrentIndex(dock->modeBox()->findData(false));
+        dock->sizeBox()->setCurrentIndex(1);
+        dock->referenceBox()->setValue(333);
+        dock->metricBox()->setCurrentIndex(dock->metricBox()->findData(QStringLiteral("ssim")));
         auto second = showWindow();
         QVERIFY(second->chartsDock()->isVisible());
+        QCOMPARE(second->chartsDock()->modeBox()->currentData().toBool(), false);
+        QCOMPARE(second->chartsDock()->sizeBox()->currentData().toSize(), QSize(160, 90));
+        QCOMPARE(second->chartsDock()->referenceBox()->value(), 333);
+        QCOMPARE(second->chartsDock()->metric(), QualityMetric::OneMinusSsim);
         second->findChild<QAction*>(QStringLiteral("actionResetLayout"))->trigger();
         QVERIFY(!second->chartsDock()->isVisible());
         QSettings().clear();
