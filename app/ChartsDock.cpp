@@ -33,7 +33,11 @@ struct SizeChoice
 };
 // 16:9 like the viewport mostly is; the smallest is a look in seconds even on software GL.
 constexpr SizeChoice kSizes[] = {{64, 36}, {160, 90}, {320, 180}, {640, 360}};
-constexpr int kDefaultSize = 2;
+/// 160 x 90 with a 256 spp reference: the first measurement takes seconds on a software GL
+/// (the reference, the longest step, on the CPU path tracer there: lucent bench quality's
+/// --reference-backend auto); 320 x 180 at 1024 spp took over 16 minutes on llvmpipe.
+constexpr int kDefaultSize = 1;
+constexpr int kDefaultReferenceSpp = 256;
 const QLatin1String kModeKey("charts/quick"), kSizeKey("charts/size"), kReferenceKey("charts/referenceSpp"),
     kMetricKey("charts/metric");
 } // namespace
@@ -68,7 +72,7 @@ ChartsDock::ChartsDock(Viewport* viewport, Document* document, QWidget* parent)
     m_referenceSpp = new QSpinBox(body);
     m_referenceSpp->setObjectName(QStringLiteral("chartsReferenceSpp"));
     m_referenceSpp->setRange(16, 65536);
-    m_referenceSpp->setValue(1024);
+    m_referenceSpp->setValue(kDefaultReferenceSpp);
     m_referenceSpp->setSuffix(tr(" spp reference"));
     m_referenceSpp->setToolTip(tr("Samples per pixel of the path-traced reference (cached: a second measurement "
                                   "of the same scene and view reuses it)"));
@@ -131,7 +135,7 @@ ChartsDock::ChartsDock(Viewport* viewport, Document* document, QWidget* parent)
     m_mode->setCurrentIndex(std::max(0, m_mode->findData(settings.value(kModeKey, true).toBool())));
     const int size = m_size->findData(settings.value(kSizeKey).toSize());
     m_size->setCurrentIndex(size >= 0 ? size : kDefaultSize);
-    m_referenceSpp->setValue(settings.value(kReferenceKey, 1024).toInt());
+    m_referenceSpp->setValue(settings.value(kReferenceKey, kDefaultReferenceSpp).toInt());
     m_metric->setCurrentIndex(std::max(0, m_metric->findData(settings.value(kMetricKey, QStringLiteral("relmse")))));
     connect(m_mode, &QComboBox::currentIndexChanged, this,
             [this] { QSettings().setValue(kModeKey, m_mode->currentData()); });

@@ -26,6 +26,8 @@ GlCapabilities GlCapabilities::probe()
     c.anisotropicFilter = GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic;
     if (c.anisotropicFilter)
         glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &c.maxAnisotropy);
+    for (const char* software : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
+        c.softwareRasterizer = c.softwareRasterizer || c.renderer.find(software) != std::string::npos;
     return c;
 }
 

@@ -19,6 +19,9 @@ struct GlCapabilities
     bool meshShader = false;
     bool anisotropicFilter = false;
     float maxAnisotropy = 1.0f;
+    /// Mesa's CPU rasterizers (llvmpipe, softpipe, swrast): the "GPU" is the CPU, and work that
+    /// has a CPU backend of its own (path tracing) is faster there.
+    bool softwareRasterizer = false;
 
     /// Reads the current context (glad must be loaded).
     static GlCapabilities probe();

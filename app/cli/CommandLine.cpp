@@ -66,7 +66,7 @@ void printUsage()
               "                                    raster frame times: culling, shadow maps\n"
               "                                    cached or redrawn, ray-traced shadows, VXGI\n"
               "  lucent bench quality [SCENE...] [--json FILE] [--chart FILE.png] [--width W --height H]\n"
-              "               [--reference-spp N] [--reference-backend gpu|cpu]\n"
+              "               [--reference-spp N] [--reference-backend auto|gpu|cpu]\n"
               "               [--cpu-max-spp N] [--cache DIR] [--quick]\n"
               "                                    speed against accuracy: a path-traced\n"
               "                                    reference (N spp, default 1024, cached in\n"

@@ -1,5 +1,6 @@
 #include "QualityBenchCommand.h"
 
+#include "GlCapabilities.h"
 #include "ImageFile.h"
 #include "Renderer.h"
 #include "SceneArgument.h"
@@ -53,7 +54,7 @@ constexpr std::uint32_t kMethodSeed = 0;
 const char* kUsage =
     "usage: lucent bench quality [SCENE...] [--json FILE] [--chart FILE.png [--chart-metric relmse|rmse|flip|ssim]]\n"
     "                            [--camera NAME] [--width W --height H] [--reference-spp N]\n"
-    "                            [--reference-backend gpu|cpu] [--cpu-max-spp N] [--cache DIR] [--quick]\n"
+    "                            [--reference-backend auto|gpu|cpu] [--cpu-max-spp N] [--cache DIR] [--quick]\n"
     "  --camera NAME  look through the scene camera of that node or camera name (default: the\n"
     "                 scene's first camera, else a framing of the scene)\n"
     "  stderr gets a line \"progress N/M METHOD SETTING BACKEND\" as each row is measured (N of M\n"
@@ -74,7 +75,8 @@ struct Options
     std::string camera;               ///< a scene camera's node or camera name; empty: the default
     int width = 320, height = 180;
     int referenceSpp = 1024;
-    std::string referenceBackend = "gpu";
+    /// auto: the CPU on a software GL (llvmpipe: about 6x faster there), else the GPU.
+    std::string referenceBackend = "auto";
     int cpuMaxSpp = 16;
     bool quick = false;
 };
@@ -323,6 +325,7 @@ struct SceneBench
     std::vector<QualityRecord> records;
     Reference reference;
     std::string cameraSource, denoiser;
+    std::string referenceBackend; ///< gpu or cpu, "auto" resolved
     int vxgiFrames = 0;
 };
 
@@ -343,6 +346,9 @@ SceneBench benchScene(const BenchScene& s, const Options& opt, Progress& progres
     const RowPlan plan = planRows(opt);
 
     EglContext context;
+    out.referenceBackend = opt.referenceBackend;
+    if (out.referenceBackend == "auto")
+        out.referenceBackend = GlCapabilities::probe().softwareRasterizer ? "cpu" : "gpu";
     SceneBvh bvh;
     bvh.build(rs);
     PathTraceSettings settings;
@@ -351,7 +357,7 @@ SceneBench benchScene(const BenchScene& s, const Options& opt, Progress& progres
     const PathTraceScene pts(rs, bvh, settings);
 
     // The reference, from the cache or rendered.
-    const std::string key = referenceKey(s, rs, camera, w, h, opt.referenceSpp, opt.referenceBackend);
+    const std::string key = referenceKey(s, rs, camera, w, h, opt.referenceSpp, out.referenceBackend);
     const fs::path cacheDir = opt.cache.empty() ? fs::path(defaultCacheDir()) : fs::path(opt.cache);
     const fs::path exr = cacheDir / (key + ".exr"), sidecar = cacheDir / (key + ".json");
     if (std::optional<Reference> cached = readCachedReference(exr, sidecar, w, h)) {
@@ -362,7 +368,7 @@ SceneBench benchScene(const BenchScene& s, const Options& opt, Progress& progres
         PathTraceSettings refSettings = settings;
         refSettings.seed = kReferenceSeed;
         std::vector<Checkpoint> c;
-        if (opt.referenceBackend == "gpu") {
+        if (out.referenceBackend == "gpu") {
             GpuPathTracer tracer(pts, camera, w, h, refSettings, findShaderRoot());
             c = tracePasses(tracer, {opt.referenceSpp});
         } else {
@@ -372,7 +378,7 @@ SceneBench benchScene(const BenchScene& s, const Options& opt, Progress& progres
         out.reference.image = {w, h, c.back().film.radianceImage()};
         out.reference.seconds = c.back().seconds;
         out.reference.path = exr.string();
-        cacheReference(out.reference, exr, sidecar, s, opt.referenceSpp, opt.referenceBackend);
+        cacheReference(out.reference, exr, sidecar, s, opt.referenceSpp, out.referenceBackend);
     }
 
     std::vector<Row> rows;
@@ -469,10 +475,10 @@ void printTable(const BenchScene& s, const SceneBench& b, const Options& opt)
     const Reference& ref = b.reference;
     if (ref.cached)
         std::printf("reference: read from cache %s (%d spp, %s, %d bounces", ref.path.c_str(), opt.referenceSpp,
-                    opt.referenceBackend.c_str(), kMaxBounces);
+                    b.referenceBackend.c_str(), kMaxBounces);
     else
         std::printf("reference: rendered and cached as %s (%d spp, %s, %d bounces", ref.path.c_str(), opt.referenceSpp,
-                    opt.referenceBackend.c_str(), kMaxBounces);
+                    b.referenceBackend.c_str(), kMaxBounces);
     if (ref.seconds >= 0.0)
         std::printf(", rendered in %.2f s)\n", ref.seconds);
     else
@@ -531,8 +537,8 @@ int runQualityBenchCommand(const std::vector<std::string>& args)
         return usageError("--width and --height go up to 8192");
     if (opt.width < 11 || opt.height < 11)
         return usageError("--width and --height must be at least 11 (SSIM's window)");
-    if (opt.referenceBackend != "gpu" && opt.referenceBackend != "cpu")
-        return usageError("--reference-backend is gpu or cpu");
+    if (opt.referenceBackend != "auto" && opt.referenceBackend != "gpu" && opt.referenceBackend != "cpu")
+        return usageError("--reference-backend is auto, gpu or cpu");
     const std::optional<QualityMetric> chartMetric = QualityChart::metricFromName(opt.chartMetric);
     if (!chartMetric)
         return usageError("--chart-metric is relmse, rmse, flip or ssim");

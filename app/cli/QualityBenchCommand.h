@@ -4,7 +4,9 @@
 
 namespace lucent {
 /// `lucent bench quality [SCENE...] [--json FILE] [--camera NAME] [--width W --height H]
-/// [--reference-spp N] [--reference-backend gpu|cpu] [--cpu-max-spp N] [--cache DIR] [--quick]`:
+/// [--reference-spp N] [--reference-backend auto|gpu|cpu] [--cpu-max-spp N] [--cache DIR] [--quick]`
+/// (auto, the default: the CPU path tracer for the reference on a software GL such as llvmpipe,
+/// where it is about 6x faster, else the GPU one; both give the same image):
 /// speed against accuracy (#8). Per scene (the built-in one when none is given), seen through
 /// the camera --camera names (else the scene's first, else a framing of it), a converged
 /// path-traced reference, cached as a float EXR under a hash of what it depends on (the camera
