@@ -19,7 +19,9 @@ layout(binding = 12) uniform sampler2D uEmissive;
 layout(binding = 13) uniform sampler2D uVelocityNormal;
 layout(binding = 0, rgba16f) uniform writeonly image2D uColor;
 
-uniform mat4 uInvViewProj;
+// The inverse of viewProj times a translation to the camera (in double on the CPU): positions
+// come out relative to the camera, small and precise however far the scene is from the origin.
+uniform mat4 uInvViewProjRelative;
 uniform vec3 uCameraPos;
 uniform ivec2 uSize;
 uniform vec3 uSkyAmbient;
@@ -48,16 +50,17 @@ void main()
         return;
     }
     vec2 ndc = (vec2(px) + 0.5) / vec2(uSize) * 2.0 - 1.0;
-    vec4 world = uInvViewProj * vec4(ndc, depth * 2.0 - 1.0, 1.0);
-    vec3 P = world.xyz / world.w;
+    vec4 relative = uInvViewProjRelative * vec4(ndc, depth * 2.0 - 1.0, 1.0);
+    vec3 relativeP = relative.xyz / relative.w;
+    vec3 P = uCameraPos + relativeP;
     vec4 nr = texelFetch(uNormalRoughness, px, 0);
     vec3 N = normalize(nr.xyz);
     vec3 geomN = decodeOctahedral(texelFetch(uVelocityNormal, px, 0).zw);
     vec4 diffuseAo = texelFetch(uDiffuseAo, px, 0);
     vec4 specular = texelFetch(uSpecular, px, 0);
-    vec3 V = normalize(uCameraPos - P);
+    vec3 V = normalize(-relativeP);
 
-    vec3 color = directLight(P, geomN, N, V, diffuseAo.rgb, specular.rgb, specular.a, nr.w);
+    vec3 color = directLight(P, relativeP, geomN, N, V, diffuseAo.rgb, specular.rgb, specular.a, nr.w);
     if (uAmbient != 0)
         color += ambientLight(N, V, diffuseAo.rgb * (1.0 - specular.rgb) * diffuseAo.a, specular.rgb * diffuseAo.a,
                               uSkyAmbient, uGroundAmbient);

@@ -22,8 +22,11 @@ float rayTracedShadow(vec3 p, vec3 L, float dist)
 }
 #endif
 
-/// geomN: the side of the surface the light is judged from (normal offset of the shadow lookup).
-vec3 directLight(vec3 P, vec3 geomN, vec3 N, vec3 V, vec3 diffuseAlbedo, vec3 f0, float f90, float roughness)
+/// P: the surface point; relativeP: the same minus uShadowOrigin, as precise as the caller has it
+/// (the shadow map lookup's position). geomN: the side of the surface the light is judged from
+/// (normal offset of the shadow lookup).
+vec3 directLight(vec3 P, vec3 relativeP, vec3 geomN, vec3 N, vec3 V, vec3 diffuseAlbedo, vec3 f0, float f90,
+                 float roughness)
 {
     vec3 color = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
@@ -40,7 +43,7 @@ vec3 directLight(vec3 P, vec3 geomN, vec3 N, vec3 V, vec3 diffuseAlbedo, vec3 f0
         radiance *= rayTracedShadow(origin, L, max(dist - 2.0 * offset, 0.0));
 #else
         if (i == uShadowLight)
-            radiance *= directionalShadow(P, geomN, L);
+            radiance *= directionalShadow(relativeP, geomN, L);
         else
             radiance *= pointShadow(i, P, geomN, lights[i].positionType.xyz);
 #endif

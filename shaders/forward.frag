@@ -26,7 +26,7 @@ void main()
         return;
     }
     vec3 V = normalize(uCameraPos - vWorldPos);
-    vec3 color = directLight(vWorldPos, s.geomN, s.N, V, s.diffuseAlbedo, s.f0, s.f90, s.roughness);
+    vec3 color = directLight(vWorldPos, vWorldPos - uShadowOrigin, s.geomN, s.N, V, s.diffuseAlbedo, s.f0, s.f90, s.roughness);
     color += ambientLight(s.N, V, s.diffuseAlbedo * (1.0 - s.f0) * s.ao, s.f0 * s.ao, uSkyAmbient, uGroundAmbient);
     outColor = vec4(color + s.emissive, alpha);
 }

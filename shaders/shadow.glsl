@@ -1,15 +1,21 @@
 // Directional shadow map lookup with 3x3 PCF on a hardware comparison sampler.
 layout(binding = 5) uniform sampler2DShadow uShadowMap;
-uniform mat4 uShadowViewProj;
+// The map's view-projection times a translation to uShadowOrigin (the camera, or any point near
+// what is drawn), multiplied in double on the CPU: lookups take positions relative to that
+// origin, small numbers that keep their precision in a scene far from the world's origin, where
+// a world position of 1e4 has only millimetres left and the map's matrix subtracts it again.
+uniform mat4 uShadowViewProjRelative;
+uniform vec3 uShadowOrigin;
 uniform int uShadowLight; // index of the light that casts the map, -1 = none
 uniform float uShadowWorldTexel; // world units per shadow texel: scales the normal offset
 
-float directionalShadow(vec3 worldPos, vec3 N, vec3 L)
+/// relativePos: the surface point minus uShadowOrigin.
+float directionalShadow(vec3 relativePos, vec3 N, vec3 L)
 {
     // Normal offset against acne; scaled with the grazing angle.
     float texel = 1.0 / float(textureSize(uShadowMap, 0).x);
     float slope = clamp(1.0 - dot(N, L), 0.0, 1.0);
-    vec4 p = uShadowViewProj * vec4(worldPos + N * (0.75 + 2.0 * slope) * uShadowWorldTexel, 1.0);
+    vec4 p = uShadowViewProjRelative * vec4(relativePos + N * (0.75 + 2.0 * slope) * uShadowWorldTexel, 1.0);
     vec3 uvz = p.xyz / p.w * 0.5 + 0.5;
     if (uvz.x < 0.0 || uvz.x > 1.0 || uvz.y < 0.0 || uvz.y > 1.0 || uvz.z > 1.0)
         return 1.0;

@@ -60,7 +60,7 @@ void main()
                 continue;
             vec3 side = cosine == dot(N, L) ? N : -N;
             if (i == uShadowLight)
-                incident *= directionalShadow(vWorldPos, side, L);
+                incident *= directionalShadow(vWorldPos - uShadowOrigin, side, L);
             else
                 incident *= pointShadow(i, vWorldPos, side, lights[i].positionType.xyz);
             radiance += diffuse * incident * cosine;

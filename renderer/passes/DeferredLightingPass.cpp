@@ -3,6 +3,8 @@
 #include "ShadowCubePass.h"
 #include "pathtrace/GpuSceneBvh.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace lucent {
 
 DeferredLightingPass::DeferredLightingPass(const std::filesystem::path& root)
@@ -18,7 +20,7 @@ void DeferredLightingPass::bindShadows(const gl::Program& program, const Lightin
         program.set("uSceneRadius", in.sceneRadius);
         return;
     }
-    ShadowPass::bindLookup(in.shadow, program, in.shadowLight);
+    ShadowPass::bindLookup(in.shadow, program, in.shadowLight, in.cameraPos);
     ShadowCubePass::bindLookup(in.pointShadows, program);
 }
 
@@ -30,7 +32,9 @@ void DeferredLightingPass::render(const GbufferPass& gbuffer, const GpuScene& gp
     // The G-buffer was written as render targets and is read as textures.
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     p.use();
-    p.set("uInvViewProj", glm::inverse(in.viewProj));
+    // In double: viewProj holds the camera's position in big terms that cancel for nearby points.
+    const glm::dmat4 relative = glm::dmat4(in.viewProj) * glm::translate(glm::dmat4(1.0), glm::dvec3(in.cameraPos));
+    p.set("uInvViewProjRelative", glm::mat4(glm::inverse(relative)));
     p.set("uCameraPos", in.cameraPos);
     glUniform2i(p.location("uSize"), fb.width(), fb.height());
     p.set("uSkyAmbient", s.skyAmbient);

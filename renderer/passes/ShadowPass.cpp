@@ -50,12 +50,16 @@ int ShadowPass::render(const GpuScene& gpu, int lightIndex, int size)
     return calls;
 }
 
-void ShadowPass::bindLookup(const ShadowPass* shadow, const gl::Program& program, int shadowLight)
+void ShadowPass::bindLookup(const ShadowPass* shadow, const gl::Program& program, int shadowLight,
+                            const glm::vec3& origin)
 {
     program.set("uShadowLight", shadow ? shadowLight : -1);
+    program.set("uShadowOrigin", origin);
     if (!shadow)
         return;
-    program.set("uShadowViewProj", shadow->viewProj());
+    // In double: the float product would round the big translations that cancel here.
+    const glm::dmat4 relative = glm::dmat4(shadow->viewProj()) * glm::translate(glm::dmat4(1.0), glm::dvec3(origin));
+    program.set("uShadowViewProjRelative", glm::mat4(relative));
     program.set("uShadowWorldTexel", shadow->worldTexel());
     shadow->depth().bind(5);
 }

@@ -22,8 +22,10 @@ public:
     /// Gives the map back (no directional light, or no shadows); render() allocates it again.
     void release() { m_fb = gl::Framebuffer(); }
     /// Sets shadow.glsl's uniforms on `program` (in use) and binds the map to unit 5; a null
-    /// pass sets uShadowLight to -1 (no shadowed light).
-    static void bindLookup(const ShadowPass* shadow, const gl::Program& program, int shadowLight);
+    /// pass sets uShadowLight to -1 (no shadowed light). Lookups take positions relative to
+    /// `origin` (the camera, or a point near what is drawn).
+    static void bindLookup(const ShadowPass* shadow, const gl::Program& program, int shadowLight,
+                           const glm::vec3& origin);
 
 private:
     gl::Program m_program;

@@ -113,7 +113,7 @@ int VoxelizePass::drawScene(const GpuScene& gpu, const ShadowPass* shadow, int s
     glUniform3i(m_voxelize.location("uGridSize"), n.x, n.y, n.z);
     m_voxelize.set("uLightCount", int(s.lights.size()));
     gpu.lights().bindBase(GL_SHADER_STORAGE_BUFFER, 1);
-    ShadowPass::bindLookup(shadow, m_voxelize, shadowLight);
+    ShadowPass::bindLookup(shadow, m_voxelize, shadowLight, 0.5f * (m_layout.min + m_layout.max));
     ShadowCubePass::bindLookup(m_pointShadows, m_voxelize);
     m_voxelize.set("uIndirect", indirect ? 1 : 0);
     m_voxelize.set("uUseAnisotropic", m_layout.anisotropic ? 1 : 0);

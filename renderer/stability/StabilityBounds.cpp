@@ -77,14 +77,16 @@ const std::vector<StabilityBound>& stabilityBounds()
             upTo("degenerate-triangles", m, "non-finite", 0.0, noNan);
         }
 
-        upTo("far-from-origin", "raster", "relmse 1e3", 0.01, measured(0.00608));
-        upTo("far-from-origin", "raster", "relmse 1e4", 0.23, measured(0.149));
-        upTo("far-from-origin", "raster", "relmse 1e5", 0.5, measured(0.323));
-        upTo("far-from-origin", "raster", "acne 1e5", 0.08, measured(0.051));
-        upTo("far-from-origin", "vxgi 64", "relmse 1e3", 0.01, measured(0.00558));
-        upTo("far-from-origin", "vxgi 64", "relmse 1e4", 0.2, measured(0.128));
-        upTo("far-from-origin", "vxgi 64", "relmse 1e5", 0.47, measured(0.311));
-        upTo("far-from-origin", "vxgi 64", "acne 1e5", 0.08, measured(0.0518));
+        // Camera-relative lighting and shadow lookups took these from 0.00608 / 0.149 / 0.323
+        // (acne 0.051) for raster and 0.00558 / 0.128 / 0.311 (0.0518) for VXGI.
+        upTo("far-from-origin", "raster", "relmse 1e3", 5e-4, measured(0.000141));
+        upTo("far-from-origin", "raster", "relmse 1e4", 0.004, measured(0.00222));
+        upTo("far-from-origin", "raster", "relmse 1e5", 0.025, measured(0.0167));
+        upTo("far-from-origin", "raster", "acne 1e5", 0.004, measured(0.00122));
+        upTo("far-from-origin", "vxgi 64", "relmse 1e3", 5e-4, measured(9.9e-5));
+        upTo("far-from-origin", "vxgi 64", "relmse 1e4", 0.009, measured(0.00593));
+        upTo("far-from-origin", "vxgi 64", "relmse 1e5", 0.032, measured(0.0212));
+        upTo("far-from-origin", "vxgi 64", "acne 1e5", 0.005, measured(0.0022));
         for (const char* m : {"pt 16 spp", "pt gpu 16 spp"}) {
             upTo("far-from-origin", m, "relmse 1e3", 1e-3, measured(4.63e-5));
             upTo("far-from-origin", m, "relmse 1e4", 0.002, measured(0.00108));
