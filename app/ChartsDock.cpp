@@ -171,6 +171,16 @@ ChartsDock::ChartsDock(Viewport* viewport, Document* document, QWidget* parent)
             onSceneEdited();
     });
     connect(m_document, &Document::sceneReset, this, &ChartsDock::onSceneEdited);
+    // The results are for one view: after the view moves they are marked, like an edit. Checked
+    // after each frame, which is when a moved view shows.
+    connect(m_viewport, &Viewport::frameRendered, this, [this] {
+        if (m_records.empty() || m_viewMoved || m_job->isRunning())
+            return;
+        if (m_viewport->cameraController().camera() != m_measuredView) {
+            m_viewMoved = true;
+            setStatus(summary());
+        }
+    });
     // Shown from the View menu while tabbed behind another dock: bring it to the front.
     connect(toggleViewAction(), &QAction::triggered, this, [this](bool on) {
         if (on)
@@ -205,6 +215,7 @@ void ChartsDock::measure()
     o.referenceSpp = m_referenceSpp->value();
     o.cacheDir = m_cacheDir;
     o.viewCamera = m_viewport->cameraController().camera();
+    m_runningView = *o.viewCamera;
     const QString path = m_document->filePath().isEmpty() ? m_document->importedFrom() : m_document->filePath();
     o.sceneName = path.isEmpty() ? QStringLiteral("untitled") : QFileInfo(path).fileName();
     m_runningWhat = tr("%1, %2 × %3, %4 spp reference, through the viewport's view")
@@ -255,6 +266,8 @@ void ChartsDock::onFinished(bool ok, const QString& message)
         m_measuredWhat = m_runningWhat;
         m_measuredSeconds = seconds;
         m_stale = m_editedWhileMeasuring;
+        m_measuredView = m_runningView;
+        m_viewMoved = false;
         showRecords();
         setStatus(summary());
     } else if (m_job->outcome() == QualityBenchJob::Outcome::Cancelled) {
@@ -285,6 +298,8 @@ QString ChartsDock::summary() const
                              : tr("Measured %1 rows (%2) in %3 s.").arg(QString::number(rows), m_measuredWhat, seconds);
     if (m_stale)
         text += QLatin1Char(' ') + tr("Stale: the scene changed since this was measured.");
+    else if (m_viewMoved)
+        text += QLatin1Char(' ') + tr("Stale: the view moved since this was measured.");
     return text;
 }
 

@@ -9,6 +9,7 @@
 
 #include "quality/QualityChart.h"
 #include "quality/QualityRecord.h"
+#include "scene/RenderScene.h"
 
 #include <QDockWidget>
 #include <QString>
@@ -42,6 +43,8 @@ public:
     const std::vector<QualityRecord>& records() const { return m_records; }
     /// The scene was edited after the records shown were measured.
     bool isStale() const { return m_stale; }
+    /// The viewport's view moved since the shown results were measured through it.
+    bool viewMoved() const { return m_viewMoved; }
     QualityMetric metric() const;
     QString statusText() const;
     /// The live chart (a QChartView), rebuilt when the records or the metric change.
@@ -99,6 +102,8 @@ private:
     std::vector<QualityRecord> m_records;
     bool m_stale = false;
     bool m_editedWhileMeasuring = false;
+    bool m_viewMoved = false;
+    RenderCamera m_runningView, m_measuredView; ///< what the running and the shown measurement look through
     QString m_measuredWhat; ///< "quick, 320x180, 256 spp reference, through the viewport's view"
     double m_measuredSeconds = 0.0;
     QString m_runningWhat;

@@ -482,7 +482,7 @@
 <context>
     <name>lucent::ChartsDock</name>
     <message>
-        <location filename="../app/ChartsDock.cpp" line="+37"/>
+        <location filename="../app/ChartsDock.cpp" line="+46"/>
         <source>Charts</source>
         <translation>Diagramme</translation>
     </message>
@@ -547,7 +547,7 @@
         <translation>Fehler:</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+59"/>
         <location line="+5"/>
         <source>Save Records</source>
         <translation>Messwerte speichern</translation>
@@ -569,12 +569,12 @@
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+30"/>
         <source>Measure runs every method on this scene through the viewport&apos;s view and charts its error against its render time.</source>
         <translation>Messen führt jedes Verfahren für diese Szene aus der Sicht des Ansichtsfensters aus und trägt seinen Fehler gegen seine Renderzeit auf.</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>%1, %2 × %3, %4 spp reference, through the viewport&apos;s view</source>
         <translation>%1, %2 × %3, %4 spp Referenz, aus der Sicht des Ansichtsfensters</translation>
     </message>
@@ -614,7 +614,7 @@
         <translation>Messung: Zeile %1 von %2 fertig (%3)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>Shown: the previous measurement.</source>
         <translation>Angezeigt: die vorige Messung.</translation>
     </message>
@@ -637,6 +637,11 @@
         <location line="+2"/>
         <source>Stale: the scene changed since this was measured.</source>
         <translation>Veraltet: die Szene hat sich seit dieser Messung geändert.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stale: the view moved since this was measured.</source>
+        <translation>Veraltet: die Ansicht hat sich seit dieser Messung bewegt.</translation>
     </message>
     <message>
         <location line="+22"/>

@@ -377,6 +377,18 @@ private slots:
         if (const QByteArray shot = qgetenv("LUCENT_CHARTS_SCREENSHOT"); !shot.isEmpty())
             window->grab().save(QString::fromLocal8Bit(shot));
 
+        // The view moves: the results stay, marked as measured through another view.
+        QVERIFY(!dock->viewMoved());
+        window->viewport()->update();
+        QVERIFY(frames.wait(20000));
+        QVERIFY2(!dock->viewMoved(), "a frame of the same view is not a move");
+        window->viewport()->cameraController().setCamera(viewFrom({-1.0f, 1.8f, 3.5f}), 3.0f);
+        window->viewport()->update();
+        QVERIFY(QTest::qWaitFor([&] { return dock->viewMoved(); }, 20000));
+        QVERIFY2(dock->statusText().contains(QStringLiteral("the view moved since this was measured")),
+                 qPrintable(dock->statusText()));
+        QVERIFY(!dock->isStale());
+
         // An edit: the results stay, marked stale; a rename does not count.
         Document* doc = window->document();
         const NodeId id = doc->scene().roots.front();
