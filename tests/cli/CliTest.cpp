@@ -1,4 +1,6 @@
 // The headless subcommands as a user runs them: exit codes, JSON keys and known counts.
+#include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -164,6 +166,38 @@ private slots:
         QCOMPARE(variants[2].toObject()["shadowMapRendersPerFrame"].toDouble(), 3.0);
         QCOMPARE(lucent({"bench", "raster", "--frames", "0"}).code, 2);
         QCOMPARE(lucent({"bench", "raster", "--width", "9000"}).code, 2);
+    }
+
+    void benchStabilityRunsACaseAndWritesItsReport()
+    {
+        // The whole suite is test_stability's; here the command: its list, one fast case with its
+        // JSON, Markdown and images, and refusals.
+        Run list = lucent({"bench", "stability", "--list"});
+        QCOMPARE(list.code, 0);
+        QCOMPARE(list.out.trimmed().split('\n').size(), 10);
+        QVERIFY(list.out.contains("thin-wall-leak\n"));
+        QTemporaryDir dir;
+        const QString json = dir.filePath("s.json"), md = dir.filePath("s.md"), images = dir.filePath("images");
+        Run r = lucent({"bench", "stability", "--case", "empty-scene", "--json", json, "--markdown", md, "--images", images});
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.out.contains("1 cases in") && r.out.contains("0 bounds fail"), r.out.constData());
+        QFile f(json);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonArray cases = QJsonDocument::fromJson(f.readAll()).object()["cases"].toArray();
+        QCOMPARE(cases.size(), 1);
+        const QJsonObject c = cases[0].toObject();
+        QCOMPARE(c["id"].toString(), QStringLiteral("empty-scene"));
+        const QJsonArray measures = c["measures"].toArray();
+        QCOMPARE(measures.size(), 10); // five methods, two quantities each
+        for (const QJsonValue& m : measures)
+            QVERIFY(m.toObject()["holds"].toBool() && m.toObject()["bounded"].toBool());
+        QFile report(md);
+        QVERIFY(report.open(QIODevice::ReadOnly));
+        QVERIFY(report.readAll().contains("## empty-scene\n"));
+        // An image per render: the 64 spp reference and five methods.
+        QCOMPARE(QDir(images).entryList({"empty-scene-*.png"}, QDir::Files).size(), 6);
+        QCOMPARE(lucent({"bench", "stability", "--case", "no-such-case"}).code, 2);
+        QCOMPARE(lucent({"bench", "stability", "--markdown"}).code, 2);
     }
 
     void editorWithoutADisplaySaysWhatToDo()
