@@ -34,6 +34,9 @@
 // Final error (the paper's combination of the two): dE = dEc^(1 - dEf); the pooled score is the
 // mean of dE over all pixels.
 //
+// Checked against the published constants of the authors' implementation (NVlabs/flip): the
+// same qc, pc, pt, w and qf and the same CSF terms; the cmax it hard-codes, 41.2761, agrees with
+// the one computed here (41.2755) to 1.5e-5, the difference of a float and a double D65 white.
 // Viewing condition: 67 pixels per degree, the paper's default (a 0.7 m wide 3840-pixel monitor
 // seen from 0.7 m). Borders: every filter reads the nearest edge pixel beyond the image, so the
 // map has the input's size and mirroring both images mirrors it.
