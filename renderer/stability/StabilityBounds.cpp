@@ -103,13 +103,13 @@ const std::vector<StabilityBound>& stabilityBounds()
             atLeast("coplanar-faces", m + ", lifted 1 mm", "green", 0.99, "the lifted face must win everywhere (measured 1)");
         }
 
-        for (const std::string& m : {"raster", "vxgi 64", "pt 16 spp", "pt gpu 16 spp", "pt 16 spp denoised"})
+        for (const char* m : {"raster", "vxgi 64", "pt 16 spp", "pt gpu 16 spp", "pt 16 spp denoised"})
             upTo("nan-inputs", m, "non-finite", 0.0, noNan);
         upTo("nan-inputs", "raster", "damaged", 0.02, measured(0.0095));
-        for (const std::string& m : {"vxgi 64", "pt 16 spp", "pt gpu 16 spp", "pt 16 spp denoised"})
+        for (const char* m : {"vxgi 64", "pt 16 spp", "pt gpu 16 spp", "pt 16 spp denoised"})
             upTo("nan-inputs", m, "damaged", 0.01, "measured 0.0027 or less");
 
-        for (const std::string& m : {"raster", "vxgi 64", "pt 4 spp", "pt gpu 4 spp", "pt 4 spp denoised"}) {
+        for (const char* m : {"raster", "vxgi 64", "pt 4 spp", "pt gpu 4 spp", "pt 4 spp denoised"}) {
             upTo("empty-scene", m, "non-finite", 0.0, noNan);
             upTo("empty-scene", m, "relmse", 1e-5, "the sky alone: measured 8.2e-08 or less");
         }
