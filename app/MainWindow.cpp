@@ -289,6 +289,17 @@ void MainWindow::createMenus()
         const QSignalBlocker block(rtShadows);
         rtShadows->setChecked(m_document->scene().editor.render.rayTracedShadows);
     });
+    // Bloom: saved with the document too; a display effect (EXR and the metrics read the image before it).
+    QAction* bloom = view->addAction(tr("&Bloom"));
+    bloom->setObjectName(QStringLiteral("bloom"));
+    bloom->setCheckable(true);
+    bloom->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
+    bloom->setChecked(m_document->scene().editor.render.bloom);
+    connect(bloom, &QAction::toggled, m_viewport, &Viewport::setBloom);
+    connect(m_document, &Document::sceneReset, bloom, [this, bloom] {
+        const QSignalBlocker block(bloom);
+        bloom->setChecked(m_document->scene().editor.render.bloom);
+    });
     view->addAction(m_resetLayout);
 
     m_animationMenu = menuBar()->addMenu(tr("&Animation"));

@@ -51,6 +51,11 @@ struct RenderSettings
     /// resolution) instead of shadow maps; surfaces whose materials are all blended or masked
     /// cast none. Off by default: the BVH build and the rays cost more than a cached map.
     bool rayTracedShadows = false;
+    /// Bloom (BloomPass): light above `bloomThreshold` (linear radiance, before exposure) spreads
+    /// into its surroundings through a chain of half-size blurs, added at `bloomStrength`.
+    bool bloom = false;
+    float bloomThreshold = 1.0f;
+    float bloomStrength = 0.5f;
     /// The camera's draws culled against its frustum on the GPU (CullPass) before they are drawn.
     bool frustumCulling = true;
     bool operator==(const RenderSettings&) const = default;

@@ -9,6 +9,7 @@
 #include "passes/GpuScene.h"
 #include "passes/ShadowCubePass.h"
 #include "passes/ShadowPass.h"
+#include "passes/BloomPass.h"
 #include "passes/TonemapPass.h"
 #include "passes/VoxelGridLayout.h"
 #include "passes/VoxelizePass.h"
@@ -23,7 +24,7 @@ Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
       m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
       m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
-      m_tonemap(std::make_unique<TonemapPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
+      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
@@ -235,6 +236,10 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         m_voxelsDirty = true;
     }
     m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
+    if (m_settings.bloom)
+        m_bloom->render(m_gbuffer->target().color(GbufferPass::Color), m_settings.bloomThreshold);
+    else if (m_bloom->gpuBytes())
+        m_bloom->release(); // off: the chain is given back
     m_prevViewProj = m_viewProj;
     m_hasPrevViewProj = true;
     m_sceneEdited = false;
@@ -245,10 +250,19 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
 void Renderer::present(GLuint targetFbo, int width, int height, std::uint64_t selectedNode,
                        const std::vector<OverlayVertex>& lines)
 {
-    m_tonemap->render(m_gbuffer->target().color(GbufferPass::Color), targetFbo, 0, 0, width, height, m_settings.exposure);
+    tonemap(targetFbo, width, height);
     if (m_settings.highlightSelection && selectedNode)
         m_overlay->drawSelection(*m_gpu, selectedNode, m_viewProj, glm::vec4(1.0f, 0.55f, 0.1f, 0.35f));
     m_overlay->drawLines(lines, m_viewProj);
+}
+
+void Renderer::tonemap(GLuint targetFbo, int width, int height)
+{
+    // The chain sums its levels: divided by their count, the strength is that of one blur.
+    const bool bloom = m_settings.bloom && m_bloom->levelCount() > 0;
+    m_tonemap->render(m_gbuffer->target().color(GbufferPass::Color), targetFbo, 0, 0, width, height, m_settings.exposure,
+                      bloom ? &m_bloom->result() : nullptr,
+                      bloom ? m_settings.bloomStrength / float(m_bloom->levelCount()) : 0.0f);
 }
 
 MemoryReport Renderer::memoryReport() const
@@ -264,7 +278,8 @@ MemoryReport Renderer::memoryReport() const
         r.addCpu(MemorySubsystem::Bvh, m_gpuShadowBvh->cpuBytes());
     }
     r.addGpu(MemorySubsystem::VoxelGrid, m_voxelize->gpuBytes());
-    r.addGpu(MemorySubsystem::RenderTargets, m_gbuffer->bytes() + m_coneTrace->gpuBytes() + m_display->bytes());
+    r.addGpu(MemorySubsystem::RenderTargets, m_gbuffer->bytes() + m_coneTrace->gpuBytes() + m_display->bytes() +
+                                                     m_bloom->gpuBytes());
     r.addGpu(MemorySubsystem::Shadows, m_shadow->gpuBytes() + m_shadowCube->gpuBytes());
     r.addGpu(MemorySubsystem::Other, m_overlay->gpuBytes());
     return r;
@@ -293,7 +308,7 @@ std::vector<std::uint8_t> Renderer::readDisplay()
 {
     if (m_display->width() != m_width || m_display->height() != m_height)
         m_display->create(m_width, m_height, {GL_RGBA8}, 0);
-    m_tonemap->render(m_gbuffer->target().color(GbufferPass::Color), m_display->id(), 0, 0, m_width, m_height, m_settings.exposure);
+    tonemap(m_display->id(), m_width, m_height);
     std::vector<std::uint8_t> px(std::size_t(m_width) * m_height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glGetTextureImage(m_display->color(0).id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(px.size()), px.data());

@@ -29,6 +29,7 @@ class DeferredLightingPass;
 class SceneBvh;
 class GpuSceneBvh;
 class TonemapPass;
+class BloomPass;
 class VoxelizePass;
 class ConeTracePass;
 struct VoxelGridLayout;
@@ -91,6 +92,8 @@ public:
     MemoryReport memoryReport() const;
 
 private:
+    /// The HDR target (plus bloom when it is on) tonemapped into `targetFbo`.
+    void tonemap(GLuint targetFbo, int width, int height);
     void noteChanges(unsigned changes);
     void updateShadowBvh();
 
@@ -116,6 +119,7 @@ private:
     int m_stillConeFrames = 0;
     bool m_vxgiLastFrame = false;  ///< frames the current view has been drawn unchanged with VXGI
     std::unique_ptr<TonemapPass> m_tonemap;
+    std::unique_ptr<BloomPass> m_bloom;
     std::unique_ptr<OverlayPass> m_overlay;
     bool m_voxelsDirty = true;   ///< geometry, materials, lights or instances changed since
     int m_voxelShadowLight = -2; ///< the shadow light the grid was lit with

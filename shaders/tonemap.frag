@@ -2,6 +2,8 @@
 // Exposure, ACES filmic curve (Narkowicz's fit) and the sRGB transfer function.
 layout(binding = 0) uniform sampler2D uHdr;
 uniform float uExposure;
+layout(binding = 1) uniform sampler2D uBloom; // BloomPass's result, half size; unread at strength 0
+uniform float uBloomStrength;
 in vec2 vUv;
 layout(location = 0) out vec4 outColor;
 
@@ -18,7 +20,10 @@ vec3 linearToSrgb(vec3 c)
 
 void main()
 {
-    vec3 hdr = texture(uHdr, vUv).rgb * uExposure;
+    vec3 hdr = texture(uHdr, vUv).rgb;
+    if (uBloomStrength > 0.0)
+        hdr += uBloomStrength * texture(uBloom, vUv).rgb;
+    hdr *= uExposure;
     // NaN or Inf from a bad input must not spread through the image: show it black.
     if (any(isnan(hdr)) || any(isinf(hdr)))
         hdr = vec3(0.0);

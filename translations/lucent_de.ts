@@ -848,6 +848,11 @@
         <translation>Schatten per &amp;Raytracing</translation>
     </message>
     <message>
+        <location line="+11"/>
+        <source>&amp;Bloom</source>
+        <translation>Über&amp;strahlung (Bloom)</translation>
+    </message>
+    <message>
         <location line="+23"/>
         <source>Re&amp;play Camera Path</source>
         <translation>Kamerapfad &amp;abspielen</translation>
@@ -952,12 +957,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-339"/>
+        <location line="-350"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+137"/>
+        <location line="+148"/>
         <source>&amp;Animation</source>
         <translation>Ani&amp;mation</translation>
     </message>
@@ -2212,7 +2217,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+315"/>
+        <location filename="../widgets/Viewport.cpp" line="+325"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>

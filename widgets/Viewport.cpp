@@ -34,6 +34,7 @@ Viewport::Viewport(Document* document, QWidget* parent)
     connect(document, &Document::sceneReset, this, &Viewport::onSceneReset);
     m_globalIllumination = document->scene().editor.render.vxgi;
     m_rayTracedShadows = document->scene().editor.render.rayTracedShadows;
+    m_bloom = document->scene().editor.render.bloom;
     // Grid edits (undoable, in the document) reach the renderer's settings.
     connect(document, &Document::voxelGridChanged, this, [this] {
         if (m_renderer)
@@ -88,6 +89,14 @@ void Viewport::setRayTracedShadows(bool on)
     m_rayTracedShadows = on;
     if (m_renderer)
         m_renderer->settings().rayTracedShadows = on;
+    update();
+}
+
+void Viewport::setBloom(bool on)
+{
+    m_bloom = on;
+    if (m_renderer)
+        m_renderer->settings().bloom = on;
     update();
 }
 
@@ -152,6 +161,7 @@ void Viewport::onSceneReset()
         m_renderer->settings() = m_document->scene().editor.render; // as saved with the file
     m_globalIllumination = m_document->scene().editor.render.vxgi;
     m_rayTracedShadows = m_document->scene().editor.render.rayTracedShadows;
+    m_bloom = m_document->scene().editor.render.bloom;
     m_cameraNeedsReset = true;
     m_sceneBvh.reset(); // another scene: built afresh on the next pick or fly step
     update();
@@ -330,6 +340,7 @@ void Viewport::initializeGL()
     m_renderer->settings() = m_document->scene().editor.render;
     m_renderer->settings().vxgi = m_globalIllumination; // the View menu may have changed it first
     m_renderer->settings().rayTracedShadows = m_rayTracedShadows;
+    m_renderer->settings().bloom = m_bloom;
     m_pendingChanges = RenderChangeAll;
     m_cpuScene.reset(); // the renderer holds the CPU copy from now on
     uploadPending();

@@ -49,6 +49,8 @@ public:
     void setGlobalIllumination(bool on);
     /// Shadows by rays through the scene BVH instead of shadow maps (RenderSettings::rayTracedShadows).
     void setRayTracedShadows(bool on);
+    /// Bloom around bright light (RenderSettings::bloom; saved with the document's render settings).
+    void setBloom(bool on);
     /// Looks through camera node `node` (posed by the document's animation) until the user
     /// takes the view back with the mouse; kNoNode stops. Replaying a recorded camera path.
     void setLookThrough(NodeId node);
@@ -128,6 +130,7 @@ private:
     std::unique_ptr<Renderer> m_renderer;
     bool m_globalIllumination = false; ///< what setGlobalIllumination() asked for, kept until GL starts
     bool m_rayTracedShadows = false;   ///< the same for setRayTracedShadows()
+    bool m_bloom = false;              ///< the same for setBloom()
     NodeId m_lookThrough = kNoNode;
     std::map<QString, std::vector<OverlayVertex>> m_overlayLines; ///< setOverlayLines(), by owner
     ViewportHandles* m_handles = nullptr; ///< setHandles()

@@ -41,6 +41,9 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         // raster: direct light and the ambient term; vxgi: direct light and cone traced indirect.
         renderer.settings().vxgi = req.method == "vxgi";
         renderer.settings().rayTracedShadows = req.rayTracedShadows;
+        renderer.settings().bloom = req.bloom;
+        renderer.settings().bloomStrength = req.bloomStrength;
+        renderer.settings().bloomThreshold = req.bloomThreshold;
         if (req.voxelResolution > 0)
             renderer.settings().voxels.resolution = req.voxelResolution;
         if (req.hasGridBounds) {

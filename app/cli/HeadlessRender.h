@@ -37,6 +37,9 @@ struct HeadlessRenderRequest
     bool heat = false; ///< pt: the traversal heat AOV into the EXR (heat.nodes, heat.triangles)
     bool denoise = false; ///< pt: write the denoised image (OIDN if found, else the built-in filter)
     bool rayTracedShadows = false; ///< raster/vxgi: shadow rays through the scene BVH, not shadow maps
+    bool bloom = false;            ///< raster/vxgi, PNG: bloom (RenderSettings::bloom) before tonemapping
+    float bloomStrength = RenderSettings{}.bloomStrength;
+    float bloomThreshold = RenderSettings{}.bloomThreshold;
 };
 
 /// Returns an empty string on success, else the error.

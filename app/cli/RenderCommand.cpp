@@ -161,6 +161,19 @@ int runRenderCommand(const std::vector<std::string>& args)
             req.denoise = true;
         } else if (a == "--ray-traced-shadows") {
             req.rayTracedShadows = true;
+        } else if (a == "--bloom") {
+            req.bloom = true;
+        } else if (a == "--bloom-strength" || a == "--bloom-threshold") {
+            float v = 0.0f;
+            int used = -1;
+            if (i + 1 >= args.size() || std::sscanf(args[i + 1].c_str(), "%f%n", &v, &used) != 1 ||
+                used != int(args[i + 1].size()) || !(v >= 0.0f && v <= 1e4f)) {
+                std::fprintf(stderr, "lucent render: %s needs a number from 0 to 10000\n", a.c_str());
+                return 2;
+            }
+            ++i;
+            (a == "--bloom-strength" ? req.bloomStrength : req.bloomThreshold) = v;
+            req.bloom = true;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "lucent render: unknown option %s\n", a.c_str());
             return 2;

@@ -59,6 +59,9 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     render["highlightSelection"] = tinygltf::Value(state.render.highlightSelection);
     render["vxgi"] = tinygltf::Value(state.render.vxgi);
     render["rayTracedShadows"] = tinygltf::Value(state.render.rayTracedShadows);
+    render["bloom"] = tinygltf::Value(state.render.bloom);
+    render["bloomThreshold"] = number(state.render.bloomThreshold);
+    render["bloomStrength"] = number(state.render.bloomStrength);
     render["coneTemporalFrames"] = tinygltf::Value(state.render.coneTemporalFrames);
     Object voxels;
     const VoxelGridSettings& g = state.render.voxels;
@@ -114,6 +117,9 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         s.highlightSelection = readBool(r, "highlightSelection", s.highlightSelection);
         s.vxgi = readBool(r, "vxgi", s.vxgi);
         s.rayTracedShadows = readBool(r, "rayTracedShadows", s.rayTracedShadows);
+        s.bloom = readBool(r, "bloom", s.bloom);
+        s.bloomThreshold = float(readNumber(r, "bloomThreshold", 0.0, 1e4, s.bloomThreshold, warnings));
+        s.bloomStrength = float(readNumber(r, "bloomStrength", 0.0, 100.0, s.bloomStrength, warnings));
         s.coneTemporalFrames =
             int(readNumber(r, "coneTemporalFrames", 1, RenderSettings::kMaxConeFrames, s.coneTemporalFrames, warnings));
         if (r.Has("voxelGrid")) {

@@ -11,7 +11,7 @@ TonemapPass::TonemapPass(const std::filesystem::path& root)
 }
 
 void TonemapPass::render(const gl::Texture& hdr, GLuint targetFbo, int x, int y, int width, int height,
-                         float exposure)
+                         float exposure, const gl::Texture* bloom, float bloomStrength)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, targetFbo);
     glViewport(x, y, width, height);
@@ -21,6 +21,8 @@ void TonemapPass::render(const gl::Texture& hdr, GLuint targetFbo, int x, int y,
     m_program.use();
     m_program.set("uExposure", exposure);
     hdr.bind(0);
+    m_program.set("uBloomStrength", bloom ? bloomStrength : 0.0f);
+    (bloom ? *bloom : hdr).bind(1);
     glBindVertexArray(m_emptyVao.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }

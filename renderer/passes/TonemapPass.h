@@ -6,12 +6,14 @@
 
 namespace lucent {
 
-/// Exposure + ACES + sRGB from the HDR target into a display framebuffer.
+/// Exposure + ACES + sRGB from the HDR target into a display framebuffer, with BloomPass's result
+/// added first when one is given.
 class TonemapPass
 {
 public:
     explicit TonemapPass(const std::filesystem::path& shaderRoot);
-    void render(const gl::Texture& hdr, GLuint targetFbo, int x, int y, int width, int height, float exposure);
+    void render(const gl::Texture& hdr, GLuint targetFbo, int x, int y, int width, int height, float exposure,
+                const gl::Texture* bloom = nullptr, float bloomStrength = 0.0f);
 
 private:
     gl::Program m_program;

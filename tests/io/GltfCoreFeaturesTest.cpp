@@ -245,6 +245,9 @@ private slots:
         s.editor.render.vxgi = true;
         s.editor.render.rayTracedShadows = true;
         s.editor.render.coneTemporalFrames = 4;
+        s.editor.render.bloom = true;
+        s.editor.render.bloomThreshold = 2.5f;
+        s.editor.render.bloomStrength = 0.25f;
         s.editor.render.voxels.resolution = 256;
         s.editor.render.voxels.automaticBounds = false;
         s.editor.render.voxels.min = glm::vec3(-2.5f, 0.0f, -1.25f);
