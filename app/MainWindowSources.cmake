@@ -8,6 +8,7 @@ set(LUCENT_MAINWINDOW_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/GltfpackOptimizer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ImageDecodeQueue.cpp
   ${CMAKE_CURRENT_LIST_DIR}/MainWindow.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ChildProcess.cpp
   ${CMAKE_CURRENT_LIST_DIR}/QualityBenchJob.cpp
   ${CMAKE_CURRENT_LIST_DIR}/RecentFiles.cpp
   ${CMAKE_CURRENT_LIST_DIR}/SceneLoadTask.cpp

@@ -1,5 +1,7 @@
 #include "QualityBenchJob.h"
 
+#include "ChildProcess.h"
+
 #include "SceneSnapshot.h"
 #include "quality/QualityJson.h"
 
@@ -10,12 +12,6 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QThread>
-
-#ifdef Q_OS_LINUX
-#include <csignal>
-#include <sys/prctl.h>
-#include <sys/resource.h>
-#endif
 
 namespace lucent {
 
@@ -50,14 +46,7 @@ QualityBenchJob::QualityBenchJob(QObject* parent) : QObject(parent)
 QualityBenchJob::~QualityBenchJob()
 {
     // The editor is closing: stop the bench rather than leave it measuring for nobody.
-    if (m_process && m_process->state() != QProcess::NotRunning) {
-        m_process->disconnect(this);
-        m_process->terminate();
-        if (!m_process->waitForFinished(3000)) {
-            m_process->kill();
-            m_process->waitForFinished(3000);
-        }
-    }
+    ChildProcess::stop(m_process, this);
     if (m_snapshotThread) {
         m_snapshotThread->wait();
         delete m_snapshotThread;
@@ -158,14 +147,7 @@ void QualityBenchJob::launch()
     m_arguments = args;
 
     m_process = new QProcess(this);
-#ifdef Q_OS_LINUX
-    m_process->setChildProcessModifier([] {
-        // Should the editor die without stopping it, the bench is told to.
-        ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-        // A little below the editor, so that editing stays smooth while it measures.
-        ::setpriority(PRIO_PROCESS, 0, 5);
-    });
-#endif
+    ChildProcess::prepare(*m_process);
     connect(m_process, &QProcess::readyReadStandardError, this, &QualityBenchJob::readErrors);
     connect(m_process, &QProcess::readyReadStandardOutput, this,
             [this] { m_stdout += m_process->readAllStandardOutput(); });

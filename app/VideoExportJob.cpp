@@ -1,5 +1,7 @@
 #include "VideoExportJob.h"
 
+#include "ChildProcess.h"
+
 #include "SceneSnapshot.h"
 
 #include <QCoreApplication>
@@ -12,12 +14,6 @@
 
 #include <cmath>
 #include <filesystem>
-
-#ifdef Q_OS_LINUX
-#include <csignal>
-#include <sys/prctl.h>
-#include <sys/resource.h>
-#endif
 
 namespace lucent {
 
@@ -54,14 +50,7 @@ VideoExportJob::VideoExportJob(QObject* parent) : QObject(parent)
 VideoExportJob::~VideoExportJob()
 {
     // The editor is closing: stop the exporter rather than leave it running without us.
-    if (m_process && m_process->state() != QProcess::NotRunning) {
-        m_process->disconnect(this);
-        m_process->terminate();
-        if (!m_process->waitForFinished(3000)) {
-            m_process->kill();
-            m_process->waitForFinished(3000);
-        }
-    }
+    ChildProcess::stop(m_process, this);
     if (m_snapshotThread) {
         m_snapshotThread->wait();
         delete m_snapshotThread;
@@ -247,17 +236,7 @@ void VideoExportJob::launch()
 
     m_process = new QProcess(this);
     m_process->setStandardOutputFile(QProcess::nullDevice()); // "wrote ...": we say it ourselves
-#ifdef Q_OS_LINUX
-    m_process->setChildProcessModifier([] {
-        // Should the editor die without stopping it, the exporter is told to (and removes its
-        // partial file) instead of rendering on for nobody. Its progress then goes into a pipe
-        // nobody reads: ignored, SIGPIPE would kill it before it could clean up.
-        ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-        ::signal(SIGPIPE, SIG_IGN);
-        // A little below the editor, so that editing stays smooth while it renders.
-        ::setpriority(PRIO_PROCESS, 0, 5);
-    });
-#endif
+    ChildProcess::prepare(*m_process); // SIGTERM should the editor die: it removes its partial file
     connect(m_process, &QProcess::readyReadStandardError, this, &VideoExportJob::readErrors);
     connect(m_process, &QProcess::finished, this, &VideoExportJob::onProcessFinished);
     connect(m_process, &QProcess::errorOccurred, this, &VideoExportJob::onProcessError);
