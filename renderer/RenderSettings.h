@@ -27,6 +27,13 @@ struct VoxelGridSettings
     bool operator==(const VoxelGridSettings&) const = default;
 };
 
+/// The curve from scene radiance (after exposure) to display values.
+enum class Tonemapper
+{
+    Aces, ///< Narkowicz's fit of ACES's filmic curve: contrasty, saturated highlights shift hue
+    Agx,  ///< Sobotka's AgX: bright saturated light desaturates towards white as film does
+};
+
 /// User-tunable render settings (saved with the document from #3 on).
 struct RenderSettings
 {
@@ -56,6 +63,13 @@ struct RenderSettings
     bool bloom = false;
     float bloomThreshold = 1.0f;
     float bloomStrength = 0.5f;
+    /// Screen-space ambient occlusion (SsaoPass): the ambient and indirect light of each pixel
+    /// scaled by how much of its hemisphere the depth buffer shows open within `ssaoRadius`
+    /// (world units); `ssaoIntensity` 0 leaves it unchanged, 1 applies it fully, up to 4 more.
+    bool ssao = false;
+    float ssaoRadius = 0.5f;
+    float ssaoIntensity = 1.0f;
+    Tonemapper tonemapper = Tonemapper::Aces;
     /// The camera's draws culled against its frustum on the GPU (CullPass) before they are drawn.
     bool frustumCulling = true;
     bool operator==(const RenderSettings&) const = default;
