@@ -10,6 +10,7 @@
 #include "passes/ShadowCubePass.h"
 #include "passes/ShadowPass.h"
 #include "passes/BloomPass.h"
+#include "passes/SsaoPass.h"
 #include "passes/TonemapPass.h"
 #include "passes/VoxelGridLayout.h"
 #include "passes/VoxelizePass.h"
@@ -24,7 +25,7 @@ Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
       m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
       m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
-      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
+      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
@@ -186,6 +187,12 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         cameraDraws.cull = m_cull.get();
     }
     m_stats.drawCalls += m_gbuffer->render(*m_gpu, m_viewProj, m_prevViewProj, s.skyAmbient, cameraDraws, &m_stats.triangles);
+    // SSAO scales the G-buffer's occlusion, which the ambient term below and VXGI's indirect
+    // light read; off, its image is given back.
+    if (m_settings.ssao)
+        m_ssao->render(*m_gbuffer, m_viewProj, camera.position(), m_settings.ssaoRadius, m_settings.ssaoIntensity);
+    else if (m_ssao->gpuBytes())
+        m_ssao->release();
 
     LightingInputs lighting;
     lighting.viewProj = m_viewProj;
@@ -262,7 +269,7 @@ void Renderer::tonemap(GLuint targetFbo, int width, int height)
     const bool bloom = m_settings.bloom && m_bloom->levelCount() > 0;
     m_tonemap->render(m_gbuffer->target().color(GbufferPass::Color), targetFbo, 0, 0, width, height, m_settings.exposure,
                       bloom ? &m_bloom->result() : nullptr,
-                      bloom ? m_settings.bloomStrength / float(m_bloom->levelCount()) : 0.0f);
+                      bloom ? m_settings.bloomStrength / float(m_bloom->levelCount()) : 0.0f, m_settings.tonemapper);
 }
 
 MemoryReport Renderer::memoryReport() const
@@ -279,7 +286,7 @@ MemoryReport Renderer::memoryReport() const
     }
     r.addGpu(MemorySubsystem::VoxelGrid, m_voxelize->gpuBytes());
     r.addGpu(MemorySubsystem::RenderTargets, m_gbuffer->bytes() + m_coneTrace->gpuBytes() + m_display->bytes() +
-                                                     m_bloom->gpuBytes());
+                                                     m_bloom->gpuBytes() + m_ssao->gpuBytes());
     r.addGpu(MemorySubsystem::Shadows, m_shadow->gpuBytes() + m_shadowCube->gpuBytes());
     r.addGpu(MemorySubsystem::Other, m_overlay->gpuBytes());
     return r;

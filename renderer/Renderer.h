@@ -30,6 +30,7 @@ class SceneBvh;
 class GpuSceneBvh;
 class TonemapPass;
 class BloomPass;
+class SsaoPass;
 class VoxelizePass;
 class ConeTracePass;
 struct VoxelGridLayout;
@@ -120,6 +121,7 @@ private:
     bool m_vxgiLastFrame = false;  ///< frames the current view has been drawn unchanged with VXGI
     std::unique_ptr<TonemapPass> m_tonemap;
     std::unique_ptr<BloomPass> m_bloom;
+    std::unique_ptr<SsaoPass> m_ssao;
     std::unique_ptr<OverlayPass> m_overlay;
     bool m_voxelsDirty = true;   ///< geometry, materials, lights or instances changed since
     int m_voxelShadowLight = -2; ///< the shadow light the grid was lit with

@@ -10,6 +10,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "lights.glsl"
 #include "shadow.glsl"
 #include "direct_light.glsl"
+#include "octahedral.glsl"
 
 layout(binding = 8) uniform sampler2D uDepth;
 layout(binding = 9) uniform sampler2D uNormalRoughness;
@@ -27,14 +28,6 @@ uniform ivec2 uSize;
 uniform vec3 uSkyAmbient;
 uniform vec3 uGroundAmbient;
 uniform int uAmbient; // 1: the sky/ground ambient term here; 0: VXGI adds indirect light later
-
-vec3 decodeOctahedral(vec2 e)
-{
-    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    if (n.z < 0.0)
-        n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
-    return normalize(n);
-}
 
 void main()
 {

@@ -3,6 +3,7 @@
 // VXGI's cones and the temporal passes need of every opaque or alpha-masked surface.
 #include "material.glsl"
 #include "surface.glsl"
+#include "octahedral.glsl"
 
 in vec4 vClip;
 in vec4 vPrevClip;
@@ -12,17 +13,6 @@ layout(location = 2) out vec4 outDiffuseAo;       // (1 - metallic) * albedo, oc
 layout(location = 3) out vec4 outSpecular;        // f0, f90
 layout(location = 4) out vec4 outEmissive;        // emission (unlit: the colour), 1 lit / 0 unlit
 layout(location = 5) out vec4 outVelocityNormal;  // screen motion since last frame (uv units), geometric normal (octahedral)
-
-/// A unit vector in two numbers (octahedral mapping), exact enough in half floats for the
-/// shadow lookups' normal offset.
-vec2 encodeOctahedral(vec3 n)
-{
-    n /= abs(n.x) + abs(n.y) + abs(n.z);
-    vec2 e = n.xy;
-    if (n.z < 0.0)
-        e = (1.0 - abs(n.yx)) * vec2(e.x >= 0.0 ? 1.0 : -1.0, e.y >= 0.0 ? 1.0 : -1.0);
-    return e;
-}
 
 void main()
 {

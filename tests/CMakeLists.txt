@@ -103,6 +103,8 @@ target_link_libraries(test_vxgi PRIVATE lucent_renderer)
 # Bloom: the glow around a bright light, nothing far away, the threshold, the chain's memory.
 lucent_test(test_bloom renderer/BloomTest.cpp)
 target_link_libraries(test_bloom PRIVATE lucent_renderer)
+lucent_test(test_ssao renderer/SsaoTest.cpp)
+target_link_libraries(test_ssao PRIVATE lucent_renderer)
 # The stability suite: scenes built to break each method, every stated bound asserted (docs/STABILITY.md).
 lucent_test(test_stability renderer/StabilityTest.cpp)
 target_link_libraries(test_stability PRIVATE lucent_renderer)

@@ -11,7 +11,7 @@ TonemapPass::TonemapPass(const std::filesystem::path& root)
 }
 
 void TonemapPass::render(const gl::Texture& hdr, GLuint targetFbo, int x, int y, int width, int height,
-                         float exposure, const gl::Texture* bloom, float bloomStrength)
+                         float exposure, const gl::Texture* bloom, float bloomStrength, Tonemapper tonemapper)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, targetFbo);
     glViewport(x, y, width, height);
@@ -20,6 +20,7 @@ void TonemapPass::render(const gl::Texture& hdr, GLuint targetFbo, int x, int y,
     glDisable(GL_CULL_FACE);
     m_program.use();
     m_program.set("uExposure", exposure);
+    m_program.set("uTonemapper", tonemapper == Tonemapper::Agx ? 1 : 0);
     hdr.bind(0);
     m_program.set("uBloomStrength", bloom ? bloomStrength : 0.0f);
     (bloom ? *bloom : hdr).bind(1);
