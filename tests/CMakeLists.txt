@@ -47,6 +47,8 @@ target_link_libraries(test_video_command PRIVATE lucent_export)
 add_dependencies(test_video_command lucent)
 lucent_test(test_cli cli/CliTest.cpp)
 add_dependencies(test_cli lucent)
+lucent_test(test_cli_render_effects cli/RenderEffectsCliTest.cpp)
+add_dependencies(test_cli_render_effects lucent)
 # `lucent bench quality --quick` at 64x36: records, cached reference, error behaviour.
 lucent_test(test_quality_bench cli/QualityBenchTest.cpp io/GltfWriterForTests.cpp)
 target_link_libraries(test_quality_bench PRIVATE lucent_app)

@@ -44,6 +44,11 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         renderer.settings().bloom = req.bloom;
         renderer.settings().bloomStrength = req.bloomStrength;
         renderer.settings().bloomThreshold = req.bloomThreshold;
+        renderer.settings().ssao = req.ssao;
+        renderer.settings().ssaoRadius = req.ssaoRadius;
+        renderer.settings().ssaoIntensity = req.ssaoIntensity;
+        renderer.settings().tonemapper = req.tonemapper;
+        renderer.settings().exposure = req.exposure;
         if (req.voxelResolution > 0)
             renderer.settings().voxels.resolution = req.voxelResolution;
         if (req.hasGridBounds) {

@@ -40,6 +40,12 @@ struct HeadlessRenderRequest
     bool bloom = false;            ///< raster/vxgi, PNG: bloom (RenderSettings::bloom) before tonemapping
     float bloomStrength = RenderSettings{}.bloomStrength;
     float bloomThreshold = RenderSettings{}.bloomThreshold;
+    bool ssao = false; ///< raster/vxgi: screen-space ambient occlusion (RenderSettings::ssao)
+    float ssaoRadius = RenderSettings{}.ssaoRadius;
+    float ssaoIntensity = RenderSettings{}.ssaoIntensity;
+    /// PNG (every method): the display transform after exposure; EXR stays linear, exposure 1.
+    Tonemapper tonemapper = Tonemapper::Aces;
+    float exposure = RenderSettings{}.exposure;
 };
 
 /// Returns an empty string on success, else the error.

@@ -61,7 +61,7 @@ void runPasses(Tracer& tracer, const HeadlessRenderRequest& req, double bvhSecon
     if (ext == ".exr" || ext == ".EXR")
         writeFilmExr(req.output, film, true, beauty);
     else
-        writeFilmDisplay(req.output, film, 1.0f, beauty);
+        writeFilmDisplay(req.output, film, req.exposure, beauty, req.tonemapper);
 }
 
 } // namespace

@@ -174,6 +174,33 @@ int runRenderCommand(const std::vector<std::string>& args)
             ++i;
             (a == "--bloom-strength" ? req.bloomStrength : req.bloomThreshold) = v;
             req.bloom = true;
+        } else if (a == "--ssao") {
+            req.ssao = true;
+        } else if (a == "--ssao-radius" || a == "--ssao-intensity" || a == "--exposure") {
+            // Radius in scene units (above 0), intensity 0-4, exposure above 0.
+            const float hi = a == "--ssao-intensity" ? 4.0f : 1e4f;
+            float v = 0.0f;
+            int used = -1;
+            if (i + 1 >= args.size() || std::sscanf(args[i + 1].c_str(), "%f%n", &v, &used) != 1 ||
+                used != int(args[i + 1].size()) || !(v >= 0.0f && v <= hi) || (a != "--ssao-intensity" && v == 0.0f)) {
+                std::fprintf(stderr, "lucent render: %s needs a number %s %g\n", a.c_str(),
+                             a == "--ssao-intensity" ? "from 0 to" : "above 0, at most", double(hi));
+                return 2;
+            }
+            ++i;
+            if (a == "--exposure") {
+                req.exposure = v;
+            } else {
+                (a == "--ssao-radius" ? req.ssaoRadius : req.ssaoIntensity) = v;
+                req.ssao = true;
+            }
+        } else if (a == "--tonemapper") {
+            const std::string v = i + 1 < args.size() ? args[++i] : std::string();
+            if (v != "aces" && v != "agx") {
+                std::fprintf(stderr, "lucent render: --tonemapper needs aces or agx\n");
+                return 2;
+            }
+            req.tonemapper = v == "agx" ? Tonemapper::Agx : Tonemapper::Aces;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "lucent render: unknown option %s\n", a.c_str());
             return 2;

@@ -86,22 +86,24 @@ void writeFilmExr(const std::string& path, const Film& film, bool withAovs, cons
     writeTopDown(path, film.width(), film.height(), int(channels), OIIO::TypeDesc::FLOAT, all.data(), names);
 }
 
-std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure, const std::vector<float>* beauty)
+std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure, const std::vector<float>* beauty,
+                                      Tonemapper tonemapper)
 {
     std::vector<float> rgb = beautyOf(film, beauty);
     const std::size_t n = std::size_t(film.width()) * film.height();
     std::vector<std::uint8_t> out(n * 4, 255);
-    for (std::size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) {
-            const float s = displayValue(rgb[i * 3 + c], exposure);
-            out[i * 4 + c] = std::uint8_t(std::clamp(int(std::lround(s * 255.0f)), 0, 255));
-        }
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 s = displayColor({rgb[i * 3], rgb[i * 3 + 1], rgb[i * 3 + 2]}, exposure, tonemapper);
+        for (int c = 0; c < 3; ++c)
+            out[i * 4 + c] = std::uint8_t(std::clamp(int(std::lround(s[c] * 255.0f)), 0, 255));
+    }
     return out;
 }
 
-void writeFilmDisplay(const std::string& path, const Film& film, float exposure, const std::vector<float>* beauty)
+void writeFilmDisplay(const std::string& path, const Film& film, float exposure, const std::vector<float>* beauty,
+                      Tonemapper tonemapper)
 {
-    std::vector<std::uint8_t> rgba = tonemapFilm(film, exposure, beauty);
+    std::vector<std::uint8_t> rgba = tonemapFilm(film, exposure, beauty, tonemapper);
     writeTopDown(path, film.width(), film.height(), 4, OIIO::TypeDesc::UINT8, rgba.data(), {});
 }
 

@@ -5,6 +5,7 @@
 // formats get the rasterizer's display transform (ACES fit, then sRGB).
 
 #include "Film.h"
+#include "RenderSettings.h"
 
 #include <cstdint>
 #include <string>
@@ -18,8 +19,9 @@ namespace lucent {
 void writeFilmExr(const std::string& path, const Film& film, bool withAovs = true,
                   const std::vector<float>* beauty = nullptr);
 void writeFilmDisplay(const std::string& path, const Film& film, float exposure = 1.0f,
-                      const std::vector<float>* beauty = nullptr);
+                      const std::vector<float>* beauty = nullptr, Tonemapper tonemapper = Tonemapper::Aces);
 /// The display transform of shaders/tonemap.frag: RGBA8, rows top-down.
-std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure = 1.0f, const std::vector<float>* beauty = nullptr);
+std::vector<std::uint8_t> tonemapFilm(const Film& film, float exposure = 1.0f, const std::vector<float>* beauty = nullptr,
+                                      Tonemapper tonemapper = Tonemapper::Aces);
 
 } // namespace lucent

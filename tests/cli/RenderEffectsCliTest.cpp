@@ -1,0 +1,114 @@
+// `lucent render`'s display options as a user runs them: --ssao darkens the built-in scene's
+// contact regions and brightens nothing, --tonemapper agx changes the PNG (raster and path
+// traced) but not the EXR's linear radiance, --exposure brightens, bad values exit 2 and write
+// nothing.
+#include <QFileInfo>
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+int lucent(const QStringList& args, QByteArray* err = nullptr)
+{
+    QProcess p;
+    p.start(QStringLiteral(LUCENT_BINARY), args);
+    p.waitForFinished(300000);
+    if (err)
+        *err = p.readAllStandardError();
+    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+}
+
+/// Per-pixel comparison of two images of one size: how many pixels got darker or brighter by
+/// more than 2 levels in green, and the mean green of each.
+struct Comparison
+{
+    int darker = 0, brighter = 0;
+    double meanA = 0.0, meanB = 0.0;
+};
+
+Comparison compare(const QString& a, const QString& b)
+{
+    const QImage ia(a), ib(b);
+    Comparison c;
+    if (ia.isNull() || ia.size() != ib.size())
+        return c;
+    for (int y = 0; y < ia.height(); ++y)
+        for (int x = 0; x < ia.width(); ++x) {
+            const int ga = qGreen(ia.pixel(x, y)), gb = qGreen(ib.pixel(x, y));
+            c.darker += gb < ga - 2;
+            c.brighter += gb > ga + 2;
+            c.meanA += ga;
+            c.meanB += gb;
+        }
+    const double n = double(ia.width()) * ia.height();
+    c.meanA /= n;
+    c.meanB /= n;
+    return c;
+}
+} // namespace
+
+class RenderEffectsCliTest : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    QString path(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
+    int render(const char* name, QStringList extra)
+    {
+        QByteArray err;
+        const int code = lucent(QStringList{"render", "-o", path(name), "--width", "160", "--height", "90"} + extra, &err);
+        if (code != 0)
+            qWarning("%s", err.constData());
+        return code;
+    }
+
+private slots:
+    void ssaoOnlyDarkens()
+    {
+        QCOMPARE(render("plain.png", {}), 0);
+        QCOMPARE(render("ssao.png", {"--ssao", "--ssao-radius", "0.5"}), 0);
+        const Comparison c = compare(path("plain.png"), path("ssao.png"));
+        qInfo("--ssao: %d of 14400 pixels darker, %d brighter; mean green %.2f -> %.2f", c.darker, c.brighter, c.meanA, c.meanB);
+        QVERIFY2(c.darker > 50, "the built-in scene's contact regions darken");
+        QCOMPARE(c.brighter, 0);
+        QVERIFY(c.meanB < c.meanA);
+    }
+
+    void tonemapperAndExposureChangeOnlyTheDisplay()
+    {
+        QCOMPARE(render("aces.png", {}), 0);
+        QCOMPARE(render("agx.png", {"--tonemapper", "agx"}), 0);
+        const Comparison t = compare(path("aces.png"), path("agx.png"));
+        QVERIFY2(t.darker + t.brighter > 1000, "AgX is a different curve");
+        QCOMPARE(render("bright.png", {"--exposure", "4"}), 0);
+        const Comparison e = compare(path("aces.png"), path("bright.png"));
+        QVERIFY(e.brighter > 1000 && e.darker == 0);
+        // The path tracer's PNG takes the same display transform.
+        QCOMPARE(render("pt-aces.png", {"--method", "pt", "--spp", "2", "--seed", "3"}), 0);
+        QCOMPARE(render("pt-agx.png", {"--method", "pt", "--spp", "2", "--seed", "3", "--tonemapper", "agx"}), 0);
+        const Comparison p = compare(path("pt-aces.png"), path("pt-agx.png"));
+        QVERIFY2(p.darker + p.brighter > 1000, "the path tracer's PNG follows --tonemapper");
+        // EXR is linear radiance: the display transform does not enter it.
+        QCOMPARE(render("aces.exr", {}), 0);
+        QCOMPARE(render("agx.exr", {"--tonemapper", "agx", "--exposure", "4"}), 0);
+        QFile a(path("aces.exr")), b(path("agx.exr"));
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        QVERIFY(a.readAll() == b.readAll());
+    }
+
+    void badValuesAreRefused()
+    {
+        for (const QStringList& bad : {QStringList{"--tonemapper", "filmic"}, QStringList{"--tonemapper"},
+                                       QStringList{"--ssao-radius", "0"}, QStringList{"--ssao-radius", "-1"},
+                                       QStringList{"--ssao-intensity", "5"}, QStringList{"--exposure", "0"},
+                                       QStringList{"--exposure", "bright"}}) {
+            QByteArray err;
+            QCOMPARE(lucent(QStringList{"render", "-o", path("bad.png")} + bad, &err), 2);
+            QVERIFY2(err.contains(bad.front().toLatin1()), err.constData());
+        }
+        QVERIFY(!QFileInfo::exists(path("bad.png")));
+    }
+};
+
+QTEST_GUILESS_MAIN(RenderEffectsCliTest)
+#include "RenderEffectsCliTest.moc"
