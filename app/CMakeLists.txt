@@ -25,7 +25,7 @@ target_link_libraries(lucent_export PRIVATE PkgConfig::FFMPEG lucent_warnings)
 # lucent_app: the main window and the headless subcommands; the executable is a thin main().
 include(${CMAKE_CURRENT_SOURCE_DIR}/MainWindowSources.cmake)
 add_library(lucent_app STATIC
-  cli/CommandLine.cpp cli/RenderCommand.cpp cli/InfoCommand.cpp cli/BenchCommand.cpp cli/BvhStatsCommand.cpp cli/RasterBenchCommand.cpp cli/HeadlessRender.cpp cli/PathTraceRender.cpp cli/SceneArgument.cpp
+  cli/CommandLine.cpp cli/RenderCommand.cpp cli/InfoCommand.cpp cli/GpuInfoCommand.cpp cli/BenchCommand.cpp cli/BvhStatsCommand.cpp cli/RasterBenchCommand.cpp cli/HeadlessRender.cpp cli/PathTraceRender.cpp cli/SceneArgument.cpp
   cli/MemoryReportCommand.cpp
   cli/VideoCommand.cpp export/SceneFrameRenderer.cpp
   cli/QualityBenchCommand.cpp quality/QualityJson.cpp cli/StabilityCommand.cpp

@@ -1,5 +1,5 @@
 add_library(lucent_renderer STATIC
-  GlCapabilities.cpp ImageFile.cpp Renderer.cpp ShaderRoot.cpp
+  GlCapabilities.cpp ImageFile.cpp Renderer.cpp RenderFeatures.cpp ShaderRoot.cpp
   context/EglContext.cpp
   bvh/BvhStatistics.cpp bvh/ConvexPolygon.cpp
   gl/Buffer.cpp gl/Framebuffer.cpp gl/GlHandle.cpp gl/Program.cpp gl/ShaderSource.cpp gl/Texture.cpp

@@ -23,6 +23,7 @@ GlCapabilities GlCapabilities::probe()
     c.drawParameters = GLAD_GL_ARB_shader_draw_parameters;
     c.indirectParameters = GLAD_GL_ARB_indirect_parameters;
     c.meshShader = GLAD_GL_NV_mesh_shader;
+    c.shadingRateImage = GLAD_GL_NV_shading_rate_image;
     c.anisotropicFilter = GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic;
     if (c.anisotropicFilter)
         glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &c.maxAnisotropy);

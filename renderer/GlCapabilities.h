@@ -17,6 +17,7 @@ struct GlCapabilities
     bool drawParameters = false;
     bool indirectParameters = false;
     bool meshShader = false;
+    bool shadingRateImage = false;
     bool anisotropicFilter = false;
     float maxAnisotropy = 1.0f;
     /// Mesa's CPU rasterizers (llvmpipe, softpipe, swrast): the "GPU" is the CPU, and work that

@@ -1,5 +1,6 @@
 #include "InfoCommand.h"
 
+#include "GpuInfoCommand.h"
 #include "MemoryReportCommand.h"
 #include "SceneArgument.h"
 #include "document/SceneInfo.h"
@@ -14,6 +15,8 @@ namespace lucent {
 
 int runInfoCommand(const std::vector<std::string>& args)
 {
+    if (std::find(args.begin(), args.end(), "--gpu") != args.end())
+        return runGpuInfoCommand(args);
     if (std::find(args.begin(), args.end(), "--memory") != args.end()) {
         std::vector<std::string> rest;
         std::copy_if(args.begin(), args.end(), std::back_inserter(rest), [](const std::string& a) { return a != "--memory"; });

@@ -1,9 +1,12 @@
 // `lucent render`'s display options as a user runs them: --ssao darkens the built-in scene's
 // contact regions and brightens nothing, --tonemapper agx changes the PNG (raster and path
 // traced) but not the EXR's linear radiance, --exposure brightens, bad values exit 2 and write
-// nothing.
+// nothing. `lucent info --gpu` lists every effect and optional GL path.
 #include <QFileInfo>
 #include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -94,6 +97,29 @@ private slots:
         QFile a(path("aces.exr")), b(path("agx.exr"));
         QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
         QVERIFY(a.readAll() == b.readAll());
+    }
+
+    void infoGpuListsEffectsAndPaths()
+    {
+        QProcess p;
+        p.start(QStringLiteral(LUCENT_BINARY), {"info", "--gpu", "--json"});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        const QJsonObject o = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        QVERIFY(o["glVersion"].toString().startsWith("4."));
+        QVERIFY(!o["glRenderer"].toString().isEmpty());
+        QStringList effects, active;
+        for (const QJsonValue& v : o["effects"].toArray())
+            effects << v["id"].toString();
+        for (const char* id : {"taa", "upscaler", "bloom", "ssao", "ssr", "volumetric", "atmosphere", "oit", "hiz culling"})
+            QVERIFY2(effects.contains(id), id);
+        for (const QJsonValue& v : o["optionalPaths"].toArray())
+            if (v["state"].toString() == "active")
+                active << v["id"].toString();
+        QCOMPARE(o["activePaths"].toString(), active.join(", "));
+        // The scene's saved settings, when one is given; a scene that cannot be read is exit 1.
+        QCOMPARE(lucent({"info", "--gpu", path("missing.glb")}), 1);
+        QCOMPARE(lucent({"info", "--gpu", "--verbose"}), 2);
     }
 
     void badValuesAreRefused()
