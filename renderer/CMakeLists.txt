@@ -50,3 +50,5 @@ target_sources(lucent_renderer PRIVATE metrics/DisplayImage.cpp metrics/Flip.cpp
 target_sources(lucent_renderer PRIVATE stability/MethodRenderer.cpp stability/StabilityCase.cpp stability/StabilitySupport.cpp
                stability/LightTransportCases.cpp stability/GeometryCases.cpp stability/StabilityReport.cpp
                stability/StabilityBounds.cpp)
+# Per-pass GPU timings (GL_TIME_ELAPSED ring, CPU fallback): the viewport overlay and `lucent bench frame`.
+target_sources(lucent_renderer PRIVATE gl/GpuTimer.cpp)

@@ -132,6 +132,7 @@ void Renderer::updateShadowBvh()
 void Renderer::render(const RenderCamera& camera, int width, int height)
 {
     auto t0 = std::chrono::steady_clock::now();
+    m_timer->beginFrame(); // present() adds its passes to this frame
     width = std::max(width, 1);
     height = std::max(height, 1);
     m_width = width;
@@ -153,12 +154,14 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     const bool redrawMaps = needMaps && (m_shadowsDirty || shadowLight != m_shadowMapLight ||
                                          m_settings.shadowMapSize != m_shadowMapSize);
     if (redrawMaps) {
+        m_timer->begin("shadows");
         if (shadowLight >= 0) {
             m_stats.drawCalls += m_shadow->render(*m_gpu, shadowLight, m_settings.shadowMapSize);
             ++m_stats.shadowMapRenders;
         }
         m_stats.drawCalls += m_shadowCube->render(*m_gpu, std::max(m_settings.shadowMapSize / 4, 128));
         m_stats.shadowMapRenders += m_shadowCube->lightCount();
+        m_timer->end();
         m_shadowsDirty = false;
         m_shadowMapLight = shadowLight;
         m_shadowMapSize = m_settings.shadowMapSize;
@@ -183,15 +186,21 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     // One cull of the camera's frustum serves the opaque and the blended draws.
     DrawFilter cameraDraws;
     if (m_settings.frustumCulling) {
+        m_timer->begin("cull");
         m_cull->cull(*m_gpu, m_viewProj);
+        m_timer->end();
         cameraDraws.cull = m_cull.get();
     }
+    m_timer->begin("gbuffer");
     m_stats.drawCalls += m_gbuffer->render(*m_gpu, m_viewProj, m_prevViewProj, s.skyAmbient, cameraDraws, &m_stats.triangles);
+    m_timer->end();
     // SSAO scales the G-buffer's occlusion, which the ambient term below and VXGI's indirect
     // light read; off, its image is given back.
-    if (m_settings.ssao)
+    if (m_settings.ssao) {
+        m_timer->begin("ssao");
         m_ssao->render(*m_gbuffer, m_viewProj, camera.position(), m_settings.ssaoRadius, m_settings.ssaoIntensity);
-    else if (m_ssao->gpuBytes())
+        m_timer->end();
+    } else if (m_ssao->gpuBytes())
         m_ssao->release();
 
     LightingInputs lighting;
@@ -214,7 +223,9 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         s.boundingSphere(center, lighting.sceneRadius);
         lighting.sceneRadius = std::max(lighting.sceneRadius + glm::length(center - camera.position()), 1e-3f);
     }
+    m_timer->begin("lighting");
     m_lighting->render(*m_gbuffer, *m_gpu, lighting);
+    m_timer->end();
 
     if (m_settings.vxgi) {
         glm::vec3 lo, hi;
@@ -222,7 +233,9 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         const VoxelGridLayout layout = VoxelGridLayout::compute(m_settings.voxels, lo, hi, camera.position());
         if (m_voxelsDirty || layout != m_voxelize->layout() || shadowLight != m_voxelShadowLight) {
             m_voxelize->setSky(m_hasConeSky ? m_coneSky : s.skyAmbient);
+            m_timer->begin("voxelize");
             m_stats.drawCalls += m_voxelize->voxelize(*m_gpu, layout, shadow, shadowLight);
+            m_timer->end();
             m_voxelsDirty = false;
             m_voxelShadowLight = shadowLight;
             ++m_stats.voxelizations;
@@ -234,18 +247,24 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
             m_coneTrace->resetHistory();
         const bool still = m_vxgiLastFrame && m_viewProj == m_prevViewProj && m_stats.voxelizations == 0 && !m_sceneEdited;
         m_stillConeFrames = still ? m_stillConeFrames + 1 : 1;
+        m_timer->begin("conetrace");
         m_coneTrace->render(*m_gbuffer, *m_voxelize, m_viewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient,
                             m_settings.coneTraceScale);
+        m_timer->end();
     } else if (m_voxelize->gpuBytes() || m_coneTrace->gpuBytes()) {
         // VXGI off: its grid and targets are given back, and voxelized afresh when it returns.
         m_voxelize->release();
         m_coneTrace->release();
         m_voxelsDirty = true;
     }
+    m_timer->begin("forward");
     m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
-    if (m_settings.bloom)
+    m_timer->end();
+    if (m_settings.bloom) {
+        m_timer->begin("bloom");
         m_bloom->render(m_gbuffer->target().color(GbufferPass::Color), m_settings.bloomThreshold);
-    else if (m_bloom->gpuBytes())
+        m_timer->end();
+    } else if (m_bloom->gpuBytes())
         m_bloom->release(); // off: the chain is given back
     m_prevViewProj = m_viewProj;
     m_hasPrevViewProj = true;
@@ -257,10 +276,14 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
 void Renderer::present(GLuint targetFbo, int width, int height, std::uint64_t selectedNode,
                        const std::vector<OverlayVertex>& lines)
 {
+    m_timer->begin("tonemap");
     tonemap(targetFbo, width, height);
+    m_timer->end();
+    m_timer->begin("overlay");
     if (m_settings.highlightSelection && selectedNode)
         m_overlay->drawSelection(*m_gpu, selectedNode, m_viewProj, glm::vec4(1.0f, 0.55f, 0.1f, 0.35f));
     m_overlay->drawLines(lines, m_viewProj);
+    m_timer->end();
 }
 
 void Renderer::tonemap(GLuint targetFbo, int width, int height)

@@ -9,6 +9,7 @@
 #include "MemoryReport.h"
 #include "RenderSettings.h"
 #include "gl/Framebuffer.h"
+#include "gl/GpuTimer.h"
 #include "passes/OverlayPass.h"
 #include "scene/RenderScene.h"
 
@@ -75,6 +76,11 @@ public:
     void setConeSky(const glm::vec3& radiance) { m_coneSky = radiance; m_hasConeSky = true; }
 
     const FrameStats& stats() const { return m_stats; }
+    /// GPU and CPU time per pass of the newest frame (a render() and its present()) whose timer
+    /// queries have come back: in the editor a frame or a few behind, never waiting for the GPU.
+    const FrameTimings& passTimings() const { return m_timer->results(); }
+    /// The pass timer: a benchmark finishes passes or waits for a frame through it.
+    gl::GpuTimer& passTimer() { return *m_timer; }
     /// Whether drawing the same view again would still refine it (VXGI's temporal accumulation
     /// has not yet reached RenderSettings::coneTemporalFrames frames): the viewport keeps
     /// repainting while this holds.
@@ -132,6 +138,7 @@ private:
     std::unique_ptr<VoxelizePass> m_voxelize;
     std::unique_ptr<ConeTracePass> m_coneTrace;
     FrameStats m_stats;
+    std::unique_ptr<gl::GpuTimer> m_timer = std::make_unique<gl::GpuTimer>(); ///< passTimings()
     glm::mat4 m_viewProj{1.0f};
     int m_width = 0, m_height = 0;
 };

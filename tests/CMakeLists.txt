@@ -140,6 +140,9 @@ target_link_libraries(test_memory_report PRIVATE lucent_renderer)
 add_dependencies(test_memory_report lucent)
 # Image error metrics (RMSE, relative MSE, SSIM, FLIP) against hand-worked values and their expected behaviour.
 lucent_test(test_image_metrics renderer/ImageMetricsTest.cpp renderer/FlipDirectEvaluation.cpp)
+# Per-pass timings: every pass named, finite, more pixels slower, editor reads lag, CPU fallback.
+lucent_test(test_pass_timings renderer/PassTimingsTest.cpp)
+target_link_libraries(test_pass_timings PRIVATE lucent_renderer)
 
 add_subdirectory(widgets)
 if(LUCENT_FUZZ)
