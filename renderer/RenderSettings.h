@@ -70,6 +70,9 @@ struct RenderSettings
     float ssaoRadius = 0.5f;
     float ssaoIntensity = 1.0f;
     Tonemapper tonemapper = Tonemapper::Aces;
+    /// Temporal anti-aliasing (TaaPass): a sub-pixel jitter per frame resolved against the
+    /// reprojected history; a still view converges over TaaPass::kSequenceLength frames.
+    bool taa = false;
     /// The camera's draws culled against its frustum on the GPU (CullPass) before they are drawn.
     bool frustumCulling = true;
     bool operator==(const RenderSettings&) const = default;

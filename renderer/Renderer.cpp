@@ -11,10 +11,13 @@
 #include "passes/ShadowPass.h"
 #include "passes/BloomPass.h"
 #include "passes/SsaoPass.h"
+#include "passes/TaaPass.h"
 #include "passes/TonemapPass.h"
 #include "passes/VoxelGridLayout.h"
 #include "passes/VoxelizePass.h"
 #include "pathtrace/GpuSceneBvh.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -25,7 +28,7 @@ Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
       m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
       m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
-      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
+      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
@@ -77,13 +80,18 @@ void Renderer::updateScene(RenderScene scene, unsigned changes)
 void Renderer::restartAccumulation()
 {
     m_coneTrace->restartSequence();
+    m_taa->restart();
+    m_stillTaaFrames = 0;
+    m_taaLastFrame = false;
     m_vxgiLastFrame = false;
     m_stillConeFrames = 0;
 }
 
 bool Renderer::needsMoreFrames() const
 {
-    return m_settings.vxgi && m_settings.coneTemporalFrames > 1 && m_stillConeFrames < m_settings.coneTemporalFrames;
+    const bool cones = m_settings.vxgi && m_settings.coneTemporalFrames > 1 && m_stillConeFrames < m_settings.coneTemporalFrames;
+    // TAA: a still view converges once every offset of the jitter cycle has been drawn.
+    return cones || (m_settings.taa && m_stillTaaFrames < TaaPass::kSequenceLength);
 }
 
 void Renderer::noteChanges(unsigned changes)
@@ -180,6 +188,10 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
 
     glm::mat4 proj = camera.projection(float(width) / float(height));
     m_viewProj = proj * camera.view;
+    // TAA moves the projection by a sub-pixel offset each frame. m_viewProj stays unjittered
+    // (velocity, overlays, picking, the still-view tests); what is drawn uses drawViewProj.
+    const glm::vec2 jitter = m_settings.taa ? m_taa->jitterNdc(width, height) : glm::vec2(0.0f);
+    const glm::mat4 drawViewProj = glm::translate(glm::mat4(1.0f), glm::vec3(jitter, 0.0f)) * m_viewProj;
     if (!m_hasPrevViewProj)
         m_prevViewProj = m_viewProj;
     m_gbuffer->resize(width, height);
@@ -192,19 +204,19 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         cameraDraws.cull = m_cull.get();
     }
     m_timer->begin("gbuffer");
-    m_stats.drawCalls += m_gbuffer->render(*m_gpu, m_viewProj, m_prevViewProj, s.skyAmbient, cameraDraws, &m_stats.triangles);
+    m_stats.drawCalls += m_gbuffer->render(*m_gpu, drawViewProj, m_prevViewProj, s.skyAmbient, cameraDraws, &m_stats.triangles, jitter);
     m_timer->end();
     // SSAO scales the G-buffer's occlusion, which the ambient term below and VXGI's indirect
     // light read; off, its image is given back.
     if (m_settings.ssao) {
         m_timer->begin("ssao");
-        m_ssao->render(*m_gbuffer, m_viewProj, camera.position(), m_settings.ssaoRadius, m_settings.ssaoIntensity);
+        m_ssao->render(*m_gbuffer, drawViewProj, camera.position(), m_settings.ssaoRadius, m_settings.ssaoIntensity);
         m_timer->end();
     } else if (m_ssao->gpuBytes())
         m_ssao->release();
 
     LightingInputs lighting;
-    lighting.viewProj = m_viewProj;
+    lighting.viewProj = drawViewProj;
     lighting.cameraPos = camera.position();
     lighting.shadow = rayTraced ? nullptr : shadow;
     lighting.shadowLight = rayTraced ? -1 : shadowLight;
@@ -248,7 +260,7 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         const bool still = m_vxgiLastFrame && m_viewProj == m_prevViewProj && m_stats.voxelizations == 0 && !m_sceneEdited;
         m_stillConeFrames = still ? m_stillConeFrames + 1 : 1;
         m_timer->begin("conetrace");
-        m_coneTrace->render(*m_gbuffer, *m_voxelize, m_viewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient,
+        m_coneTrace->render(*m_gbuffer, *m_voxelize, drawViewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient,
                             m_settings.coneTraceScale);
         m_timer->end();
     } else if (m_voxelize->gpuBytes() || m_coneTrace->gpuBytes()) {
@@ -259,6 +271,17 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     }
     m_timer->begin("forward");
     m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
+    // TAA resolves the whole lit image, blended surfaces included, before bloom reads it.
+    if (m_settings.taa) {
+        const bool still = m_taaLastFrame && m_viewProj == m_prevViewProj && !m_sceneEdited && m_taaSize == glm::ivec2(width, height);
+        m_stillTaaFrames = still ? m_stillTaaFrames + 1 : 1;
+        m_taaSize = glm::ivec2(width, height);
+        m_timer->begin("taa");
+        m_taa->resolve(*m_gbuffer, m_viewProj, m_prevViewProj);
+        m_timer->end();
+    } else if (m_taa->gpuBytes()) {
+        m_taa->release(); // off: the history is given back
+    }
     m_timer->end();
     if (m_settings.bloom) {
         m_timer->begin("bloom");
@@ -270,6 +293,7 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     m_hasPrevViewProj = true;
     m_sceneEdited = false;
     m_vxgiLastFrame = m_settings.vxgi;
+    m_taaLastFrame = m_settings.taa;
     m_stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -309,7 +333,7 @@ MemoryReport Renderer::memoryReport() const
     }
     r.addGpu(MemorySubsystem::VoxelGrid, m_voxelize->gpuBytes());
     r.addGpu(MemorySubsystem::RenderTargets, m_gbuffer->bytes() + m_coneTrace->gpuBytes() + m_display->bytes() +
-                                                     m_bloom->gpuBytes() + m_ssao->gpuBytes());
+                                                     m_bloom->gpuBytes() + m_ssao->gpuBytes() + m_taa->gpuBytes());
     r.addGpu(MemorySubsystem::Shadows, m_shadow->gpuBytes() + m_shadowCube->gpuBytes());
     r.addGpu(MemorySubsystem::Other, m_overlay->gpuBytes());
     return r;

@@ -32,6 +32,7 @@ class GpuSceneBvh;
 class TonemapPass;
 class BloomPass;
 class SsaoPass;
+class TaaPass;
 class VoxelizePass;
 class ConeTracePass;
 struct VoxelGridLayout;
@@ -128,6 +129,10 @@ private:
     std::unique_ptr<TonemapPass> m_tonemap;
     std::unique_ptr<BloomPass> m_bloom;
     std::unique_ptr<SsaoPass> m_ssao;
+    std::unique_ptr<TaaPass> m_taa;
+    bool m_taaLastFrame = false; ///< the last frame was resolved by TAA
+    int m_stillTaaFrames = 0;    ///< frames TAA has resolved of the current still view
+    glm::ivec2 m_taaSize{0};     ///< the size TAA last resolved at
     std::unique_ptr<OverlayPass> m_overlay;
     bool m_voxelsDirty = true;   ///< geometry, materials, lights or instances changed since
     int m_voxelShadowLight = -2; ///< the shadow light the grid was lit with

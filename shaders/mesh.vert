@@ -25,6 +25,7 @@ uniform int uCubeBase;
 uniform mat4 uPrevViewProj;
 uniform mat4 uPrevModel;
 uniform int uHasPrevModel; // 0: the instance did not move (or is new): its previous matrix is uModel
+uniform vec2 uJitter;      // the NDC offset uViewProj holds (TAA), kept out of the velocity
 out vec4 vClip;
 out vec4 vPrevClip;
 #endif
@@ -64,7 +65,7 @@ void main()
     gl_Position = uViewProj * world;
 #endif
 #ifdef GBUFFER
-    vClip = gl_Position;
+    vClip = vec4(gl_Position.xy - uJitter * gl_Position.w, gl_Position.zw);
     vPrevClip = uPrevViewProj * ((uHasPrevModel != 0 ? uPrevModel : uModel) * vec4(inPosition, 1.0));
 #endif
 }

@@ -22,7 +22,7 @@ std::size_t GbufferPass::bytes() const
 }
 
 int GbufferPass::render(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj,
-                        const glm::vec3& sky, const DrawFilter& filter, long long* triangles)
+                        const glm::vec3& sky, const DrawFilter& filter, long long* triangles, glm::vec2 jitter)
 {
     m_fb.bind();
     const float clear[4] = {sky.r, sky.g, sky.b, 1.0f}; // the sky behind everything
@@ -45,6 +45,7 @@ int GbufferPass::render(const GpuScene& gpu, const glm::mat4& viewProj, const gl
     m_program.use();
     m_program.set("uViewProj", viewProj);
     m_program.set("uPrevViewProj", prevViewProj);
+    m_program.set("uJitter", jitter);
     m_program.set("uHasPrevModel", 0);
     // Velocity from the instances' own motion: last frame's matrices while the instance list
     // keeps its shape (an animation moves instances, it does not reorder them).
