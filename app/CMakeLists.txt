@@ -38,6 +38,9 @@ target_link_libraries(lucent_app PRIVATE lucent_export)
 target_link_libraries(lucent_app PUBLIC Qt6::Charts)
 set_target_properties(lucent_app PROPERTIES AUTOMOC ON AUTORCC ON)
 
+# lucent bench frame: the frame's passes timed (Renderer::passTimings).
+target_sources(lucent_app PRIVATE cli/FrameBenchCommand.cpp)
+
 add_executable(lucent main.cpp)
 target_link_libraries(lucent PRIVATE lucent_app lucent_warnings)
 

@@ -1,6 +1,7 @@
 #include "BenchCommand.h"
 
 #include "BvhStatsCommand.h"
+#include "FrameBenchCommand.h"
 #include "QualityBenchCommand.h"
 #include "RasterBenchCommand.h"
 #include "SceneArgument.h"
@@ -100,6 +101,8 @@ int usageError(const char* message)
     std::fprintf(stderr, "lucent bench: %s\nusage: lucent bench load [SCENE] [--repeat N] [--json]\n"
                          "       lucent bench bvh [SCENE] [--quality fast|medium|high] [--json]\n"
                          "       lucent bench raster [SCENE] [--width W --height H] [--frames N] [--json]\n"
+                         "       lucent bench frame [SCENE] [--size WxH] [--frames N] [--warmup N] [--vxgi] [--bloom]\n"
+                         "                          [--shadows on|off] [--json FILE]\n"
                          "       lucent bench quality [SCENE...] [--json FILE] [--quick] (see lucent --help)\n"
                          "       lucent bench stability [--case ID...] [--markdown FILE] [--json FILE] [--list]\n", message);
     return 2;
@@ -113,12 +116,14 @@ int runBenchCommand(const std::vector<std::string>& args)
         return runBvhStatsCommand(args);
     if (!args.empty() && args[0] == "raster")
         return runRasterBenchCommand(args);
+    if (!args.empty() && args[0] == "frame")
+        return runFrameBenchCommand(args);
     if (!args.empty() && args[0] == "quality")
         return runQualityBenchCommand(args);
     if (!args.empty() && args[0] == "stability")
         return runStabilityCommand(args);
     if (args.empty() || args[0] != "load")
-        return usageError("the benchmarks are `load`, `bvh`, `raster`, `quality` and `stability`");
+        return usageError("the benchmarks are `load`, `bvh`, `raster`, `frame`, `quality` and `stability`");
     std::string path;
     int repeat = 1;
     bool json = false;

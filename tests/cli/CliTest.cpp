@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 namespace {
 struct Run
 {
@@ -166,6 +168,54 @@ private slots:
         QCOMPARE(variants[2].toObject()["shadowMapRendersPerFrame"].toDouble(), 3.0);
         QCOMPARE(lucent({"bench", "raster", "--frames", "0"}).code, 2);
         QCOMPARE(lucent({"bench", "raster", "--width", "9000"}).code, 2);
+    }
+
+    void benchFrameTimesEveryPass()
+    {
+        // The report, not the speed: the default scene at a small size. Passes run to their ends
+        // one by one lie inside their frame's wall time: on one clock exactly, by their timer
+        // queries within 2% + 0.25 ms (two clocks). Pipelined, llvmpipe's queries of one pass
+        // and the next can overlap (their sum seen 5% over the frame's wall time on a loaded
+        // machine): there the sum is held to 1.5 x the wall time + 2 ms.
+        QTemporaryDir dir;
+        const QString json = dir.filePath("frame.json");
+        Run r = lucent({"bench", "frame", "--size", "96x54", "--frames", "4", "--warmup", "1", "--bloom", "--json", json});
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.out.contains("gbuffer") && r.out.contains("GL: "), r.out.constData());
+        QFile f(json);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(o["width"].toInt(), 96);
+        QCOMPARE(o["frames"].toInt(), 4);
+        QVERIFY(!o["glRenderer"].toString().isEmpty());
+        QStringList names;
+        for (const QJsonValue& v : o["passes"].toArray()) {
+            const QJsonObject p = v.toObject();
+            names << p["name"].toString();
+            for (const char* key : {"gpuMedianMs", "gpuMinMs", "finishedMedianMs", "finishedMinMs", "gpuShare"}) {
+                const double x = p[key].toDouble(-1.0);
+                QVERIFY2(std::isfinite(x) && x >= 0.0, qPrintable(names.last() + " " + key));
+            }
+            QVERIFY(p["gpuMinMs"].toDouble() <= p["gpuMedianMs"].toDouble());
+            QCOMPARE(p["runs"].toInt(), 4);
+        }
+        for (const char* pass : {"cull", "gbuffer", "lighting", "forward", "bloom", "tonemap", "overlay"})
+            QVERIFY2(names.contains(pass), qPrintable(names.join(' ')));
+        // The shadow maps are drawn once, in the warm-up, and named as cached.
+        QVERIFY(o["cachedPasses"].toArray().contains(QJsonValue("shadows")));
+        const QJsonArray frames = o["perFrame"].toArray();
+        QCOMPARE(frames.size(), 4);
+        for (const QJsonValue& v : frames) {
+            const QJsonObject fr = v.toObject();
+            QVERIFY2(fr["gpuSumMs"].toDouble() <= fr["wallMs"].toDouble() * 1.5 + 2.0, qPrintable(QJsonDocument(fr).toJson()));
+            QVERIFY2(fr["finishedGpuSumMs"].toDouble() <= fr["finishedWallMs"].toDouble() * 1.02 + 0.25,
+                     qPrintable(QJsonDocument(fr).toJson()));
+            QVERIFY2(fr["finishedSumMs"].toDouble() <= fr["finishedWallMs"].toDouble() + 1e-3, qPrintable(QJsonDocument(fr).toJson()));
+            QVERIFY(fr["cpuMs"].toDouble() <= fr["wallMs"].toDouble());
+        }
+        QCOMPARE(lucent({"bench", "frame", "--size", "96"}).code, 2);
+        QCOMPARE(lucent({"bench", "frame", "--shadows", "maybe"}).code, 2);
+        QCOMPARE(lucent({"bench", "frame", "--frames", "0"}).code, 2);
     }
 
     void benchStabilityRunsACaseAndWritesItsReport()
