@@ -21,7 +21,7 @@ std::vector<RenderFeature> RenderFeatures::effects(const RenderSettings& s, cons
 {
     const char* tonemapper = s.tonemapper == Tonemapper::Agx ? "AgX" : "ACES (Narkowicz fit)";
     return {
-        {"taa", State::NotBuilt, "temporal anti-aliasing (Halton jitter, reprojection, neighbourhood clamp)"},
+        {"taa", onOff(s.taa), "16-offset Halton jitter, velocity reprojection, YCoCg variance clipping, compute"},
         {"upscaler", State::NotBuilt, "temporal upscaler (Lucent's own, in the spirit of FSR2)"},
         {"bloom", onOff(s.bloom), "half-size mip chain down (13-tap, thresholded) and up (tent), compute"},
         {"ssao", onOff(s.ssao), "16 depth-buffer samples within a world radius, 4x4 depth-aware blur, compute"},

@@ -45,6 +45,7 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         renderer.settings().bloomStrength = req.bloomStrength;
         renderer.settings().bloomThreshold = req.bloomThreshold;
         renderer.settings().ssao = req.ssao;
+        renderer.settings().taa = req.taa;
         renderer.settings().ssaoRadius = req.ssaoRadius;
         renderer.settings().ssaoIntensity = req.ssaoIntensity;
         renderer.settings().tonemapper = req.tonemapper;
@@ -59,7 +60,7 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         const RenderCamera camera =
             RenderSceneBuilder::renderCamera(scene, req.cameraName, pose, pose.empty() ? &renderer.scene() : nullptr);
         renderer.render(camera, req.width, req.height);
-        // VXGI: the frames its temporal accumulation averages, as a still viewport draws them.
+        // VXGI and TAA: the frames their temporal accumulation averages, as a still viewport draws them.
         while (renderer.needsMoreFrames())
             renderer.render(camera, req.width, req.height);
         std::string ext = std::filesystem::path(req.output).extension().string();

@@ -176,6 +176,8 @@ int runRenderCommand(const std::vector<std::string>& args)
             req.bloom = true;
         } else if (a == "--ssao") {
             req.ssao = true;
+        } else if (a == "--taa") {
+            req.taa = true;
         } else if (a == "--ssao-radius" || a == "--ssao-intensity" || a == "--exposure") {
             // Radius in scene units (above 0), intensity 0-4, exposure above 0.
             const float hi = a == "--ssao-intensity" ? 4.0f : 1e4f;

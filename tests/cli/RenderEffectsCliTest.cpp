@@ -1,5 +1,5 @@
 // `lucent render`'s display options as a user runs them: --ssao darkens the built-in scene's
-// contact regions and brightens nothing, --tonemapper agx changes the PNG (raster and path
+// contact regions and brightens nothing, --taa changes the edges and keeps the mean, --tonemapper agx changes the PNG (raster and path
 // traced) but not the EXR's linear radiance, --exposure brightens, bad values exit 2 and write
 // nothing. `lucent info --gpu` lists every effect and optional GL path.
 #include <QFileInfo>
@@ -10,6 +10,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
 
 namespace {
 int lucent(const QStringList& args, QByteArray* err = nullptr)
@@ -75,6 +77,17 @@ private slots:
         QVERIFY2(c.darker > 50, "the built-in scene's contact regions darken");
         QCOMPARE(c.brighter, 0);
         QVERIFY(c.meanB < c.meanA);
+    }
+
+    void taaSmoothsEdgesAndKeepsTheMean()
+    {
+        QCOMPARE(render("plain.png", {}), 0);
+        QCOMPARE(render("taa.png", {"--taa"}), 0);
+        const Comparison c = compare(path("plain.png"), path("taa.png"));
+        qInfo("--taa: %d pixels darker, %d brighter; mean green %.2f -> %.2f", c.darker, c.brighter, c.meanA, c.meanB);
+        QVERIFY2(c.darker + c.brighter > 100, "edges are resolved from 16 jittered frames");
+        QVERIFY2(c.darker + c.brighter < 14400 / 4, "flat regions stay as they were");
+        QVERIFY(std::abs(c.meanA - c.meanB) < 1.5);
     }
 
     void tonemapperAndExposureChangeOnlyTheDisplay()

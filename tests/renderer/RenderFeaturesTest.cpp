@@ -38,13 +38,14 @@ private slots:
         const GlCapabilities caps;
         QCOMPARE(find(RenderFeatures::effects(s, caps), "bloom")->state, State::Off);
         QCOMPARE(find(RenderFeatures::effects(s, caps), "ssao")->state, State::Off);
-        s.bloom = s.ssao = s.vxgi = true;
+        s.bloom = s.ssao = s.vxgi = s.taa = true;
         s.frustumCulling = false;
         s.tonemapper = Tonemapper::Agx;
         s.exposure = 2.5f;
         const std::vector<RenderFeature> on = RenderFeatures::effects(s, caps);
         QCOMPARE(find(on, "bloom")->state, State::On);
         QCOMPARE(find(on, "ssao")->state, State::On);
+        QCOMPARE(find(on, "taa")->state, State::On);
         QCOMPARE(find(on, "vxgi")->state, State::On);
         QCOMPARE(find(on, "frustum culling")->state, State::Off);
         QVERIFY(find(on, "tonemap")->detail.find("AgX") != std::string::npos);
