@@ -267,6 +267,17 @@ void MainWindow::createMenus()
         m_viewport->setCameraCollision(on);
         QSettings().setValue(QStringLiteral("viewport/cameraCollision"), on);
     });
+    // The renderer's pass timings over the viewport (Dear ImGui), remembered like the collision.
+    QAction* passTimings = view->addAction(tr("&Pass Timings"));
+    passTimings->setObjectName(QStringLiteral("passTimings"));
+    passTimings->setCheckable(true);
+    passTimings->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
+    passTimings->setChecked(QSettings().value(QStringLiteral("viewport/passTimings"), false).toBool());
+    m_viewport->setPassTimingsShown(passTimings->isChecked());
+    connect(passTimings, &QAction::toggled, this, [this](bool on) {
+        m_viewport->setPassTimingsShown(on);
+        QSettings().setValue(QStringLiteral("viewport/passTimings"), on);
+    });
     // VXGI: saved with the document (its render settings); off by default, slow on software GL.
     QAction* gi = view->addAction(tr("&Global Illumination (VXGI)"));
     gi->setObjectName(QStringLiteral("globalIllumination"));

@@ -8,6 +8,11 @@ target_sources(lucent_widgets PRIVATE VoxelGridDock.cpp VoxelGridImage.cpp Voxel
 target_sources(lucent_widgets PRIVATE TimelineRuler.cpp)
 # Help > Memory Report: the renderer's per-subsystem allocations.
 target_sources(lucent_widgets PRIVATE MemoryReportDialog.cpp)
+# View > Pass Timings: Dear ImGui over the viewport (Debian's static libimgui with its GL3 backend).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+target_sources(lucent_widgets PRIVATE PassTimingsOverlay.cpp)
+target_link_libraries(lucent_widgets PRIVATE PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 target_include_directories(lucent_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lucent_widgets PUBLIC lucent_document Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
                       PRIVATE lucent_warnings)

@@ -4,6 +4,7 @@
 
 #include "Aabb.h"
 #include "Picker.h"
+#include "PassTimingsOverlay.h"
 #include "Renderer.h"
 #include "bvh/SceneBvh.h"
 #include "bvh/SceneCollider.h"
@@ -140,6 +141,17 @@ void Viewport::setHandles(ViewportHandles* handles)
         stopDrag();
     m_handles = handles;
     update();
+}
+
+void Viewport::setPassTimingsShown(bool on)
+{
+    m_showPassTimings = on;
+    update();
+}
+
+QRect Viewport::passTimingsRect() const
+{
+    return m_showPassTimings && m_passTimings ? m_passTimings->lastRect() : QRect();
 }
 
 void Viewport::setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines)
@@ -351,6 +363,9 @@ void Viewport::releaseGl()
     if (!m_renderer)
         return;
     makeCurrent();
+    if (m_passTimings)
+        m_passTimings->release(); // its GL objects go with this context
+    m_passTimings.reset();
     m_renderer.reset();
     m_pendingChanges = RenderChangeAll; // a new context starts from scratch
     doneCurrent();
@@ -384,6 +399,12 @@ void Viewport::paintGL()
         lines.insert(lines.end(), handles.begin(), handles.end());
     }
     m_renderer->present(defaultFramebufferObject(), w, h, m_document->selectedNode(), lines);
+    if (m_showPassTimings) {
+        if (!m_passTimings)
+            m_passTimings = std::make_unique<PassTimingsOverlay>();
+        m_passTimings->draw(m_renderer->passTimings(), defaultFramebufferObject(), w, h, float(dpr),
+                            m_renderer->capabilities().softwareRasterizer);
+    }
     // Leave no program or vertex array bound for Qt's own compositing of the widget.
     glBindVertexArray(0);
     glUseProgram(0);

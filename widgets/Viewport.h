@@ -28,6 +28,7 @@ namespace lucent {
 
 class Renderer;
 class SceneBvh;
+class PassTimingsOverlay;
 
 class Viewport : public QOpenGLWidget
 {
@@ -58,6 +59,11 @@ public:
     /// World-space line segments (vertex pairs) drawn over the scene, one set per owner (the
     /// voxel-grid dock's bounds, the BVH dock's node boxes); an empty set removes the owner's.
     void setOverlayLines(const QString& owner, std::vector<OverlayVertex> lines);
+    /// The renderer's pass timings in a Dear ImGui window in the top-right corner (View > Pass
+    /// Timings). passTimingsRect(): where the last frame drew it, device pixels; empty when off.
+    void setPassTimingsShown(bool on);
+    bool passTimingsShown() const { return m_showPassTimings; }
+    QRect passTimingsRect() const;
     /// Handles that get left-button drags starting on them before the gizmo (null: none); the
     /// caller keeps them alive while set.
     void setHandles(ViewportHandles* handles);
@@ -133,6 +139,8 @@ private:
     bool m_bloom = false;              ///< the same for setBloom()
     NodeId m_lookThrough = kNoNode;
     std::map<QString, std::vector<OverlayVertex>> m_overlayLines; ///< setOverlayLines(), by owner
+    bool m_showPassTimings = false;
+    std::unique_ptr<PassTimingsOverlay> m_passTimings; ///< made in the first frame that shows it
     ViewportHandles* m_handles = nullptr; ///< setHandles()
     QString m_rendererError;
     unsigned m_pendingChanges = 0;         ///< RenderChange bits not yet uploaded

@@ -56,3 +56,5 @@ add_dependencies(test_widgets_video_export lucent)
 lucent_widget_test(test_widgets_charts ChartsDockTest.cpp GL)
 target_compile_definitions(test_widgets_charts PRIVATE LUCENT_BINARY="$<TARGET_FILE:lucent>")
 add_dependencies(test_widgets_charts lucent)
+# View > Pass Timings: the Dear ImGui window changes its corner only, and the action is remembered.
+lucent_widget_test(test_widgets_pass_timings PassTimingsOverlayTest.cpp GL)
