@@ -271,6 +271,7 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     }
     m_timer->begin("forward");
     m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
+    m_timer->end();
     // TAA resolves the whole lit image, blended surfaces included, before bloom reads it.
     if (m_settings.taa) {
         const bool still = m_taaLastFrame && m_viewProj == m_prevViewProj && !m_sceneEdited && m_taaSize == glm::ivec2(width, height);
@@ -282,7 +283,6 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     } else if (m_taa->gpuBytes()) {
         m_taa->release(); // off: the history is given back
     }
-    m_timer->end();
     if (m_settings.bloom) {
         m_timer->begin("bloom");
         m_bloom->render(m_gbuffer->target().color(GbufferPass::Color), m_settings.bloomThreshold);
