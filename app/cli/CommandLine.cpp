@@ -37,7 +37,6 @@ void printUsage()
               "                                    ambient occlusion from the depth buffer within\n"
               "                                    R scene units (default 0.5), I 0-4 (default 1)\n"
               "               [--taa]                 temporal anti-aliasing: 16 jittered frames\n"
-              "               [--taa]                 temporal anti-aliasing: 16 jittered frames\n"
               "               [--tonemapper aces|agx] [--exposure E]\n"
               "                                    PNG's display transform (default aces, 1)\n"
               "               [--backend cpu|gpu] [--spp N | --time-limit S]\n"
