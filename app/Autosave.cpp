@@ -97,6 +97,9 @@ Autosave::Autosave(Document* document, QObject* parent)
         if (what & ~ChangePose)
             m_pending = true;
     });
+    // Render settings and the voxel grid are saved data too, edited without changed().
+    connect(m_document, &Document::renderSettingsChanged, this, [this] { m_pending = true; });
+    connect(m_document, &Document::voxelGridChanged, this, [this] { m_pending = true; });
     if (m_document->isModified())
         onModifiedChanged(true);
 }

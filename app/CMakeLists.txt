@@ -6,6 +6,7 @@ add_library(lucent_document STATIC
   commands/ReparentNodeCommand.cpp commands/DeleteNodeCommand.cpp commands/DuplicateNodeCommand.cpp
   commands/SetMaterialFactorCommand.cpp
   commands/SetVoxelGridCommand.cpp commands/RecordCameraPathCommand.cpp commands/EditCameraTrackCommand.cpp
+  commands/SetRenderSettingsCommand.cpp
   io/AtomicFile.cpp io/GltfImporter.cpp io/GltfExporter.cpp io/SceneFileAccess.cpp io/AccessorReader.cpp
   io/TinyGltfImplementation.cpp io/ImageDecoder.cpp io/ConfinedIOSystem.cpp
   io/AssimpImporter.cpp io/SceneImporter.cpp io/TangentGenerator.cpp io/GltfConformance.cpp

@@ -6,6 +6,7 @@ enum CommandId : int {
     kSetMaterialCommandId = 2,
     kSetVoxelGridCommandId = 3,
     kEditCameraTrackCommandId = 4,
+    kSetRenderSettingsCommandId = 5,
 };
 /// A new number for each press-to-release interaction (one gizmo drag, one spin box edit), so
 /// commands merge within it and never across two of them.

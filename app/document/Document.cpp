@@ -172,6 +172,16 @@ void Document::setVoxelGrid(const VoxelGridSettings& grid)
     emit voxelGridChanged();
 }
 
+void Document::setRenderSettings(const RenderSettings& settings)
+{
+    RenderSettings next = settings;
+    next.voxels = m_scene.editor.render.voxels; // the grid is SetVoxelGridCommand's to change
+    if (m_scene.editor.render == next)
+        return;
+    m_scene.editor.render = next;
+    emit renderSettingsChanged();
+}
+
 void Document::setNodeName(NodeId id, const std::string& name)
 {
     Node* n = m_scene.node(id);

@@ -97,6 +97,9 @@ public:
     void setMaterial(int index, const Material& m);
     /// VXGI's grid settings in the editor state (saved with the file); emits voxelGridChanged.
     void setVoxelGrid(const VoxelGridSettings& grid);
+    /// The render settings in the editor state (saved with the file), all but the voxel grid,
+    /// which stays setVoxelGrid()'s; emits renderSettingsChanged when something differs.
+    void setRenderSettings(const RenderSettings& settings);
     NodeId allocateNodeId() { return m_scene.nextNodeId++; }
     /// Appends to scene().cameras / scene().animations, and takes the last one off again (the
     /// undo of an append: commands undo in order, so what they appended is last).
@@ -120,6 +123,9 @@ signals:
     void modifiedChanged(bool modified);
     /// setVoxelGrid() changed scene().editor.render.voxels (an undoable edit).
     void voxelGridChanged();
+    /// setRenderSettings() changed scene().editor.render (an undoable edit; the viewport and
+    /// the View menu and render-settings panel follow it).
+    void renderSettingsChanged();
     /// An animation was added or removed (the clip menus list them again).
     void animationsChanged();
     /// Clip `index` was replaced by replaceAnimation (its keys or duration may differ).

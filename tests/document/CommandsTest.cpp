@@ -8,6 +8,8 @@
 #include "commands/RecordCameraPathCommand.h"
 #include "commands/ReparentNodeCommand.h"
 #include "commands/SetMaterialFactorCommand.h"
+#include "commands/SetRenderSettingsCommand.h"
+#include "commands/SetVoxelGridCommand.h"
 #include "commands/SetTransformCommand.h"
 #include "document/DefaultScene.h"
 #include "document/Document.h"
@@ -158,6 +160,86 @@ private slots:
         doc.reset(makeDefaultScene(), {});
         checkRedoUndoRedo(doc, new SetMaterialFactorCommand(&doc, 4, MaterialFactor::Roughness, glm::vec4(0.9f)));
         checkRedoUndoRedo(doc, new SetMaterialFactorCommand(&doc, 1, MaterialFactor::BaseColor, glm::vec4(0.1f, 0.2f, 0.3f, 1.0f)));
+    }
+
+    void renderSettingsAreUndoableEditsSavedWithTheFile()
+    {
+        Document doc;
+        doc.reset(makeDefaultScene(), {});
+        QSignalSpy spy(&doc, &Document::renderSettingsChanged);
+        RenderSettings s = doc.scene().editor.render;
+        s.exposure = 2.0f;
+        s.tonemapper = Tonemapper::Agx;
+        s.ssao = true;
+        checkRedoUndoRedo(doc, new SetRenderSettingsCommand(&doc, s));
+        QCOMPARE(spy.count(), 4); // redo, undo, redo, undo
+        doc.undoStack()->push(new SetRenderSettingsCommand(&doc, s));
+        QVERIFY(doc.isModified()); // it is saved with the file: an edit
+        QCOMPARE(doc.scene().editor.render, s);
+
+        // Nothing to change: no step. The voxel grid is not this command's.
+        const int steps = doc.undoStack()->count();
+        doc.undoStack()->push(new SetRenderSettingsCommand(&doc, s));
+        RenderSettings otherGrid = s;
+        otherGrid.voxels.resolution = 256;
+        doc.undoStack()->push(new SetRenderSettingsCommand(&doc, otherGrid));
+        QCOMPARE(doc.undoStack()->count(), steps);
+        QCOMPARE(doc.scene().editor.render.voxels.resolution, 128);
+
+        // One spin-box session on one field is one step; another field or session is another.
+        const int session = nextInteractionId();
+        for (int i = 1; i <= 10; ++i) {
+            s.bloomStrength = 0.1f * float(i);
+            doc.undoStack()->push(new SetRenderSettingsCommand(&doc, s, session));
+        }
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        s.bloomThreshold = 3.0f;
+        doc.undoStack()->push(new SetRenderSettingsCommand(&doc, s, session));
+        QCOMPARE(doc.undoStack()->count(), steps + 2);
+        s.bloomThreshold = 4.0f;
+        doc.undoStack()->push(new SetRenderSettingsCommand(&doc, s, nextInteractionId()));
+        QCOMPARE(doc.undoStack()->count(), steps + 3);
+        doc.undoStack()->undo();
+        doc.undoStack()->undo();
+        QCOMPARE(doc.scene().editor.render.bloomThreshold, 1.0f);
+        QCOMPARE(doc.scene().editor.render.bloomStrength, 1.0f);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.scene().editor.render.bloomStrength, RenderSettings{}.bloomStrength);
+        // A session that ends where it began leaves no step.
+        const int back = nextInteractionId();
+        RenderSettings t = doc.scene().editor.render;
+        const int before = doc.undoStack()->index();
+        t.ssaoRadius = 2.0f;
+        doc.undoStack()->push(new SetRenderSettingsCommand(&doc, t, back));
+        t.ssaoRadius = RenderSettings{}.ssaoRadius;
+        doc.undoStack()->push(new SetRenderSettingsCommand(&doc, t, back));
+        QCOMPARE(doc.undoStack()->index(), before);
+        QCOMPARE(doc.scene().editor.render, t);
+
+        // Grid and settings edits interleaved undo exactly.
+        const Scene start = doc.scene();
+        VoxelGridSettings grid = doc.scene().editor.render.voxels;
+        grid.bounces = 3;
+        doc.undoStack()->push(new SetVoxelGridCommand(&doc, grid));
+        t.vxgi = true;
+        doc.undoStack()->push(new SetRenderSettingsCommand(&doc, t));
+        QCOMPARE(doc.scene().editor.render.voxels.bounces, 3);
+        QVERIFY(doc.scene().editor.render.vxgi);
+        const Scene edited = doc.scene();
+        doc.undoStack()->undo();
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene() == start);
+        doc.undoStack()->redo();
+        doc.undoStack()->redo();
+        QVERIFY(doc.scene() == edited);
+
+        // Saved with the file, and back on open.
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("settings.gltf").toStdString();
+        QVERIFY(GltfExporter::save(doc.scene(), path).empty());
+        ImportResult again = GltfImporter::load(path);
+        QVERIFY2(again.ok, again.error.c_str());
+        QCOMPARE(again.scene.editor.render, doc.scene().editor.render);
     }
 
     void dragMergesIntoOneStep()
