@@ -63,6 +63,13 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     render["bloomThreshold"] = number(state.render.bloomThreshold);
     render["bloomStrength"] = number(state.render.bloomStrength);
     render["coneTemporalFrames"] = tinygltf::Value(state.render.coneTemporalFrames);
+    render["coneTraceScale"] = tinygltf::Value(state.render.coneTraceScale);
+    render["ssao"] = tinygltf::Value(state.render.ssao);
+    render["ssaoRadius"] = number(state.render.ssaoRadius);
+    render["ssaoIntensity"] = number(state.render.ssaoIntensity);
+    render["tonemapper"] = tinygltf::Value(std::string(state.render.tonemapper == Tonemapper::Agx ? "agx" : "aces"));
+    render["frustumCulling"] = tinygltf::Value(state.render.frustumCulling);
+    render["taa"] = tinygltf::Value(state.render.taa);
     Object voxels;
     const VoxelGridSettings& g = state.render.voxels;
     voxels["resolution"] = tinygltf::Value(g.resolution);
@@ -113,7 +120,10 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         s.shadows = readBool(r, "shadows", s.shadows);
         // Shadow maps are square powers of two the GPU can allocate.
         const int size = int(readNumber(r, "shadowMapSize", 256, 8192, s.shadowMapSize, warnings));
-        s.shadowMapSize = (size & (size - 1)) == 0 ? size : s.shadowMapSize;
+        if ((size & (size - 1)) == 0)
+            s.shadowMapSize = size;
+        else
+            warnings->push_back(std::string(kExtension) + ".shadowMapSize is not a power of two: ignored");
         s.highlightSelection = readBool(r, "highlightSelection", s.highlightSelection);
         s.vxgi = readBool(r, "vxgi", s.vxgi);
         s.rayTracedShadows = readBool(r, "rayTracedShadows", s.rayTracedShadows);
@@ -122,6 +132,20 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         s.bloomStrength = float(readNumber(r, "bloomStrength", 0.0, 100.0, s.bloomStrength, warnings));
         s.coneTemporalFrames =
             int(readNumber(r, "coneTemporalFrames", 1, RenderSettings::kMaxConeFrames, s.coneTemporalFrames, warnings));
+        s.coneTraceScale = int(readNumber(r, "coneTraceScale", 1, 4, s.coneTraceScale, warnings));
+        s.ssao = readBool(r, "ssao", s.ssao);
+        s.ssaoRadius = float(readNumber(r, "ssaoRadius", 1e-3, 1e3, s.ssaoRadius, warnings));
+        s.ssaoIntensity = float(readNumber(r, "ssaoIntensity", 0.0, 5.0, s.ssaoIntensity, warnings));
+        if (r.Has("tonemapper")) {
+            const tinygltf::Value& t = r.Get("tonemapper");
+            const std::string name = t.IsString() ? t.Get<std::string>() : std::string();
+            if (name == "aces" || name == "agx")
+                s.tonemapper = name == "agx" ? Tonemapper::Agx : Tonemapper::Aces;
+            else
+                warnings->push_back(std::string(kExtension) + ".tonemapper is not \"aces\" or \"agx\": ignored");
+        }
+        s.frustumCulling = readBool(r, "frustumCulling", s.frustumCulling);
+        s.taa = readBool(r, "taa", s.taa);
         if (r.Has("voxelGrid")) {
             const tinygltf::Value& v = r.Get("voxelGrid");
             VoxelGridSettings& g = s.voxels;

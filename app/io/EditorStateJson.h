@@ -2,7 +2,12 @@
 // EditorState <-> the glTF root extension LUCENT_editor:
 //   {"view": {"matrix": [16 numbers, column-major view matrix], "yfov", "znear", "zfar",
 //             "orthographic", "ymag"},
-//    "render": {"exposure", "shadows", "shadowMapSize", "highlightSelection"},
+//    "render": {"exposure", "tonemapper" ("aces" or "agx"), "taa", "shadows", "shadowMapSize",
+//               "rayTracedShadows", "highlightSelection", "frustumCulling", "vxgi",
+//               "coneTraceScale", "coneTemporalFrames", "bloom", "bloomThreshold",
+//               "bloomStrength", "ssao", "ssaoRadius", "ssaoIntensity",
+//               "voxelGrid": {"resolution", "automaticBounds", "min", "max", "anisotropic",
+//                             "bounces", "followCamera"}},
 //    "animation": clip index}
 // Reading is forgiving: a value of the wrong type or out of range keeps its default, with a
 // warning, so a hand-edited file still opens.

@@ -18,6 +18,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
+
 using namespace lucent;
 
 namespace {
@@ -248,6 +250,15 @@ private slots:
         s.editor.render.bloom = true;
         s.editor.render.bloomThreshold = 2.5f;
         s.editor.render.bloomStrength = 0.25f;
+        // The inspector's render settings: SSAO, the tonemapper, cone scale, culling.
+        s.editor.render.ssao = true;
+        s.editor.render.ssaoRadius = 1.25f;
+        s.editor.render.ssaoIntensity = 2.5f;
+        s.editor.render.tonemapper = Tonemapper::Agx;
+        s.editor.render.coneTraceScale = 3;
+        s.editor.render.frustumCulling = false;
+        s.editor.render.highlightSelection = false;
+        s.editor.render.taa = true;
         s.editor.render.voxels.resolution = 256;
         s.editor.render.voxels.automaticBounds = false;
         s.editor.render.voxels.min = glm::vec3(-2.5f, 0.0f, -1.25f);
@@ -277,6 +288,11 @@ private slots:
         QJsonObject render = ext["render"].toObject();
         render["exposure"] = "bright";
         render["shadowMapSize"] = 1000; // not a power of two
+        QCOMPARE(render["tonemapper"].toString(), QStringLiteral("agx"));
+        render["tonemapper"] = "filmic"; // no such curve
+        render["ssaoRadius"] = -1.0;     // below the smallest radius
+        render["ssaoIntensity"] = 7.0;   // beyond 5
+        render["coneTraceScale"] = 0;    // below 1
         QJsonObject grid = render["voxelGrid"].toObject();
         grid["resolution"] = 100000;                // beyond 512
         grid["min"] = QJsonArray{0.0, 5.0, 0.0};    // above max in y: not a box
@@ -302,6 +318,18 @@ private slots:
         QCOMPARE(bad.scene.editor.render.exposure, 1.0f);
         QCOMPARE(bad.scene.editor.render.shadowMapSize, 2048);
         QCOMPARE(bad.scene.editor.render.shadows, false); // the valid value is kept
+        QCOMPARE(bad.scene.editor.render.tonemapper, Tonemapper::Aces);
+        QCOMPARE(bad.scene.editor.render.ssaoRadius, RenderSettings{}.ssaoRadius);
+        QCOMPARE(bad.scene.editor.render.ssaoIntensity, RenderSettings{}.ssaoIntensity);
+        QCOMPARE(bad.scene.editor.render.coneTraceScale, RenderSettings{}.coneTraceScale);
+        QVERIFY(bad.scene.editor.render.ssao); // valid values next to them are kept
+        QVERIFY(!bad.scene.editor.render.frustumCulling);
+        auto warned = [&bad](const char* what) {
+            return std::any_of(bad.warnings.begin(), bad.warnings.end(),
+                               [what](const std::string& w) { return w.find(what) != std::string::npos; });
+        };
+        for (const char* key : {"tonemapper", "ssaoRadius", "ssaoIntensity", "coneTraceScale", "shadowMapSize"})
+            QVERIFY2(warned(key), key);
         QCOMPARE(bad.scene.editor.render.voxels.resolution, 128);
         QVERIFY(bad.scene.editor.render.voxels.automaticBounds); // bad bounds: the scene's box
         QCOMPARE(bad.scene.editor.render.voxels.bounces, 2);
