@@ -20,6 +20,7 @@
 #include "Viewport.h"
 #include "commands/DeleteNodeCommand.h"
 #include "commands/DuplicateNodeCommand.h"
+#include "commands/SetRenderSettingsCommand.h"
 #include "document/DefaultScene.h"
 #include "io/AssimpImporter.h"
 #include "io/GltfExporter.h"
@@ -278,39 +279,37 @@ void MainWindow::createMenus()
         m_viewport->setPassTimingsShown(on);
         QSettings().setValue(QStringLiteral("viewport/passTimings"), on);
     });
-    // VXGI: saved with the document (its render settings); off by default, slow on software GL.
-    QAction* gi = view->addAction(tr("&Global Illumination (VXGI)"));
-    gi->setObjectName(QStringLiteral("globalIllumination"));
-    gi->setCheckable(true);
-    gi->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_G));
-    gi->setChecked(m_document->scene().editor.render.vxgi);
-    connect(gi, &QAction::toggled, m_viewport, &Viewport::setGlobalIllumination);
-    connect(m_document, &Document::sceneReset, gi, [this, gi] {
-        const QSignalBlocker block(gi); // the viewport reads the file's setting itself
-        gi->setChecked(m_document->scene().editor.render.vxgi);
-    });
-    // Ray-traced shadows: saved with the document too; the BVH is built when first turned on.
-    QAction* rtShadows = view->addAction(tr("Ray-&Traced Shadows"));
-    rtShadows->setObjectName(QStringLiteral("rayTracedShadows"));
-    rtShadows->setCheckable(true);
-    rtShadows->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
-    rtShadows->setChecked(m_document->scene().editor.render.rayTracedShadows);
-    connect(rtShadows, &QAction::toggled, m_viewport, &Viewport::setRayTracedShadows);
-    connect(m_document, &Document::sceneReset, rtShadows, [this, rtShadows] {
-        const QSignalBlocker block(rtShadows);
-        rtShadows->setChecked(m_document->scene().editor.render.rayTracedShadows);
-    });
-    // Bloom: saved with the document too; a display effect (EXR and the metrics read the image before it).
-    QAction* bloom = view->addAction(tr("&Bloom"));
-    bloom->setObjectName(QStringLiteral("bloom"));
-    bloom->setCheckable(true);
-    bloom->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
-    bloom->setChecked(m_document->scene().editor.render.bloom);
-    connect(bloom, &QAction::toggled, m_viewport, &Viewport::setBloom);
-    connect(m_document, &Document::sceneReset, bloom, [this, bloom] {
-        const QSignalBlocker block(bloom);
-        bloom->setChecked(m_document->scene().editor.render.bloom);
-    });
+    // Render settings the View menu switches: the document's (undoable, saved with the file, also
+    // in the inspector's Render tab). An action pushes a SetRenderSettingsCommand and shows the
+    // document's value, after an undo or a load too.
+    auto renderToggle = [this, view](const QString& text, const QString& name, const QKeySequence& key,
+                                     bool RenderSettings::*field) {
+        QAction* action = view->addAction(text);
+        action->setObjectName(name);
+        action->setCheckable(true);
+        action->setShortcut(key);
+        auto follow = [this, action, field] {
+            const QSignalBlocker block(action);
+            action->setChecked(m_document->scene().editor.render.*field);
+        };
+        follow();
+        connect(m_document, &Document::renderSettingsChanged, action, follow);
+        connect(m_document, &Document::sceneReset, action, follow);
+        connect(action, &QAction::toggled, this, [this, field](bool on) {
+            RenderSettings settings = m_document->scene().editor.render;
+            settings.*field = on;
+            m_document->undoStack()->push(new SetRenderSettingsCommand(m_document, settings));
+        });
+    };
+    // VXGI: off by default, slow on software GL.
+    renderToggle(tr("&Global Illumination (VXGI)"), QStringLiteral("globalIllumination"),
+                 QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_G), &RenderSettings::vxgi);
+    // Ray-traced shadows: the BVH is built when first turned on.
+    renderToggle(tr("Ray-&Traced Shadows"), QStringLiteral("rayTracedShadows"),
+                 QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T), &RenderSettings::rayTracedShadows);
+    // Bloom: a display effect (EXR and the metrics read the image before it).
+    renderToggle(tr("&Bloom"), QStringLiteral("bloom"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L),
+                 &RenderSettings::bloom);
     view->addAction(m_resetLayout);
 
     m_animationMenu = menuBar()->addMenu(tr("&Animation"));
@@ -660,8 +659,7 @@ EditorState MainWindow::editorState()
 {
     EditorState state;
     state.view = m_viewport->cameraController().camera();
-    if (const Renderer* renderer = m_viewport->renderer())
-        state.render = renderer->settings();
+    state.render = m_document->scene().editor.render; // edited through commands, never elsewhere
     state.animation = m_document->animation();
     return state;
 }

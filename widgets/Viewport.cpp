@@ -33,15 +33,10 @@ Viewport::Viewport(Document* document, QWidget* parent)
     connect(&m_flyTimer, &QTimer::timeout, this, &Viewport::flyTick);
     connect(document, &Document::changed, this, &Viewport::onDocumentChanged);
     connect(document, &Document::sceneReset, this, &Viewport::onSceneReset);
-    m_globalIllumination = document->scene().editor.render.vxgi;
-    m_rayTracedShadows = document->scene().editor.render.rayTracedShadows;
-    m_bloom = document->scene().editor.render.bloom;
-    // Grid edits (undoable, in the document) reach the renderer's settings.
-    connect(document, &Document::voxelGridChanged, this, [this] {
-        if (m_renderer)
-            m_renderer->settings().voxels = m_document->scene().editor.render.voxels;
-        update();
-    });
+    // Render settings and grid edits (undoable, in the document) reach the renderer: the
+    // document's settings are the only ones, the renderer draws with a copy of them.
+    connect(document, &Document::voxelGridChanged, this, &Viewport::applyRenderSettings);
+    connect(document, &Document::renderSettingsChanged, this, &Viewport::applyRenderSettings);
     connect(document, &Document::selectionChanged, this, [this] { update(); });
     m_camera.setMoveFilter([this](const glm::vec3& from, const glm::vec3& delta) {
         if (!m_cameraCollision)
@@ -85,27 +80,10 @@ void Viewport::setLookThrough(NodeId node)
     emit lookThroughChanged(node);
 }
 
-void Viewport::setRayTracedShadows(bool on)
+void Viewport::applyRenderSettings()
 {
-    m_rayTracedShadows = on;
     if (m_renderer)
-        m_renderer->settings().rayTracedShadows = on;
-    update();
-}
-
-void Viewport::setBloom(bool on)
-{
-    m_bloom = on;
-    if (m_renderer)
-        m_renderer->settings().bloom = on;
-    update();
-}
-
-void Viewport::setGlobalIllumination(bool on)
-{
-    m_globalIllumination = on;
-    if (m_renderer)
-        m_renderer->settings().vxgi = on;
+        m_renderer->settings() = m_document->scene().editor.render;
     update();
 }
 
@@ -171,9 +149,6 @@ void Viewport::onSceneReset()
         stopDrag();
     if (m_renderer)
         m_renderer->settings() = m_document->scene().editor.render; // as saved with the file
-    m_globalIllumination = m_document->scene().editor.render.vxgi;
-    m_rayTracedShadows = m_document->scene().editor.render.rayTracedShadows;
-    m_bloom = m_document->scene().editor.render.bloom;
     m_cameraNeedsReset = true;
     m_sceneBvh.reset(); // another scene: built afresh on the next pick or fly step
     update();
@@ -350,9 +325,6 @@ void Viewport::initializeGL()
         return;
     }
     m_renderer->settings() = m_document->scene().editor.render;
-    m_renderer->settings().vxgi = m_globalIllumination; // the View menu may have changed it first
-    m_renderer->settings().rayTracedShadows = m_rayTracedShadows;
-    m_renderer->settings().bloom = m_bloom;
     m_pendingChanges = RenderChangeAll;
     m_cpuScene.reset(); // the renderer holds the CPU copy from now on
     uploadPending();

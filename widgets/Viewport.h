@@ -46,12 +46,6 @@ public:
     const RenderScene& renderScene();
     /// Null until initializeGL ran, or when the renderer failed to start (see rendererError()).
     Renderer* renderer() const { return m_renderer.get(); }
-    /// VXGI on or off (RenderSettings::vxgi; saved with the document through its render settings).
-    void setGlobalIllumination(bool on);
-    /// Shadows by rays through the scene BVH instead of shadow maps (RenderSettings::rayTracedShadows).
-    void setRayTracedShadows(bool on);
-    /// Bloom around bright light (RenderSettings::bloom; saved with the document's render settings).
-    void setBloom(bool on);
     /// Looks through camera node `node` (posed by the document's animation) until the user
     /// takes the view back with the mouse; kNoNode stops. Replaying a recorded camera path.
     void setLookThrough(NodeId node);
@@ -122,6 +116,9 @@ private:
 
     void onDocumentChanged(ChangeFlags what);
     void onSceneReset();
+    /// The document's render settings (SetRenderSettingsCommand, SetVoxelGridCommand, their
+    /// undo) copied into the renderer.
+    void applyRenderSettings();
     void releaseGl();
     /// Uploads pending changes; the context must be current.
     void uploadPending();
@@ -134,9 +131,6 @@ private:
 
     Document* m_document;
     std::unique_ptr<Renderer> m_renderer;
-    bool m_globalIllumination = false; ///< what setGlobalIllumination() asked for, kept until GL starts
-    bool m_rayTracedShadows = false;   ///< the same for setRayTracedShadows()
-    bool m_bloom = false;              ///< the same for setBloom()
     NodeId m_lookThrough = kNoNode;
     std::map<QString, std::vector<OverlayVertex>> m_overlayLines; ///< setOverlayLines(), by owner
     bool m_showPassTimings = false;

@@ -16,6 +16,7 @@
 #include "SurfaceFormat.h"
 #include "TestScenes.h"
 #include "Viewport.h"
+#include "commands/SetRenderSettingsCommand.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -364,10 +365,12 @@ private slots:
         camera.dolly(3.0f);
         const RenderCamera before = camera.camera();
         QVERIFY(m_window->viewport()->renderer());
-        m_window->viewport()->renderer()->settings().exposure = 1.75f;
+        RenderSettings settings = doc()->scene().editor.render;
+        settings.exposure = 1.75f; // an undoable edit of the document, as the Render tab makes it
+        doc()->undoStack()->push(new SetRenderSettingsCommand(doc(), settings));
         const QString path = m_dir.filePath("view.gltf");
         QVERIFY2(m_window->saveFile(path), qPrintable(m_window->lastError()));
-        QVERIFY(!doc()->isModified()); // the state is written, not an edit
+        QVERIFY(!doc()->isModified()); // the view is written too, which is not an edit
 
         m_window->newDocument();
         m_window->viewport()->grabFramebuffer();

@@ -7,6 +7,7 @@
 #include "VoxelBoundsHandles.h"
 #include "VoxelGridDock.h"
 #include "VoxelGridImage.h"
+#include "commands/SetRenderSettingsCommand.h"
 #include "document/DefaultScene.h"
 #include "document/Document.h"
 #include "passes/VoxelGridLayout.h"
@@ -148,7 +149,9 @@ private slots:
         m_dock->refresh();
         QVERIFY(m_dock->image().isNull());
         QVERIFY(m_dock->figures().contains("Ctrl+Shift+G"));
-        m_viewport->setGlobalIllumination(true);
+        RenderSettings withVxgi = m_doc.scene().editor.render;
+        withVxgi.vxgi = true; // as View > Global Illumination does
+        m_doc.undoStack()->push(new SetRenderSettingsCommand(&m_doc, withVxgi));
         QVERIFY(frame());
     }
 
