@@ -8,6 +8,8 @@ target_sources(lucent_widgets PRIVATE VoxelGridDock.cpp VoxelGridImage.cpp Voxel
 target_sources(lucent_widgets PRIVATE TimelineRuler.cpp)
 # Help > Memory Report: the renderer's per-subsystem allocations.
 target_sources(lucent_widgets PRIVATE MemoryReportDialog.cpp)
+# The inspector's Render tab: every render setting, edited through the document.
+target_sources(lucent_widgets PRIVATE RenderSettingsPanel.cpp)
 # View > Pass Timings: Dear ImGui over the viewport (Debian's static libimgui with its GL3 backend).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

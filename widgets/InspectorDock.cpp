@@ -1,6 +1,7 @@
 #include "InspectorDock.h"
 
 #include "MaterialPanel.h"
+#include "RenderSettingsPanel.h"
 #include "TransformPanel.h"
 #include "commands/RenameNodeCommand.h"
 
@@ -9,14 +10,18 @@
 #include <QLineEdit>
 #include <QScrollArea>
 #include <QStackedWidget>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace lucent {
 
 InspectorDock::InspectorDock(Document* document, QWidget* parent)
-    : QDockWidget(tr("Inspector"), parent), m_document(document), m_pages(new QStackedWidget(this))
+    : QDockWidget(tr("Inspector"), parent), m_document(document), m_tabs(new QTabWidget(this)),
+      m_pages(new QStackedWidget(m_tabs))
 {
     setObjectName(QStringLiteral("inspectorDock"));
+    m_tabs->setObjectName(QStringLiteral("inspectorTabs"));
+    m_tabs->setDocumentMode(true);
 
     auto* empty = new QLabel(tr("Select a node in the viewport or the outliner."), m_pages);
     empty->setAlignment(Qt::AlignCenter);
@@ -43,7 +48,16 @@ InspectorDock::InspectorDock(Document* document, QWidget* parent)
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     m_pages->addWidget(scroll);
-    setWidget(m_pages);
+    m_tabs->addTab(m_pages, tr("Selection"));
+
+    m_render = new RenderSettingsPanel(document);
+    m_render->setObjectName(QStringLiteral("renderSettingsPanel"));
+    auto* renderScroll = new QScrollArea(m_tabs);
+    renderScroll->setWidget(m_render);
+    renderScroll->setWidgetResizable(true);
+    renderScroll->setFrameShape(QFrame::NoFrame);
+    m_tabs->addTab(renderScroll, tr("Render"));
+    setWidget(m_tabs);
 
     connect(m_name, &QLineEdit::editingFinished, this, &InspectorDock::commitName);
     connect(document, &Document::selectionChanged, this, &InspectorDock::showNode);
@@ -64,6 +78,11 @@ InspectorDock::InspectorDock(Document* document, QWidget* parent)
             m_material->refresh();
     });
     showNode(document->selectedNode());
+}
+
+void InspectorDock::showRenderSettings()
+{
+    m_tabs->setCurrentIndex(1);
 }
 
 int InspectorDock::materialOf(NodeId id) const

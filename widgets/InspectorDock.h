@@ -1,6 +1,7 @@
 #pragma once
-// Dock showing the selected node: its name, transform and the material of its mesh's first
-// primitive. Edits push commands; the panels re-read the Document after every change.
+// Dock with two tabs: Selection shows the selected node (its name, transform and the material of
+// its mesh's first primitive), Render the document's render settings. Edits push commands; the
+// panels re-read the Document after every change.
 
 #include "document/Document.h"
 
@@ -9,10 +10,12 @@
 class QLabel;
 class QLineEdit;
 class QStackedWidget;
+class QTabWidget;
 
 namespace lucent {
 
 class MaterialPanel;
+class RenderSettingsPanel;
 class TransformPanel;
 
 class InspectorDock : public QDockWidget
@@ -25,6 +28,11 @@ public:
     QLineEdit* nameEdit() const { return m_name; }
     TransformPanel* transformPanel() const { return m_transform; }
     MaterialPanel* materialPanel() const { return m_material; }
+    RenderSettingsPanel* renderSettingsPanel() const { return m_render; }
+    /// The Selection and Render tabs (objectName "inspectorTabs").
+    QTabWidget* tabs() const { return m_tabs; }
+    /// Brings the Render tab forward.
+    void showRenderSettings();
 
 private:
     void showNode(NodeId id);
@@ -35,11 +43,13 @@ private:
 
     Document* m_document;
     NodeId m_node = kNoNode;
+    QTabWidget* m_tabs;
     QStackedWidget* m_pages;
     QLabel* m_kind;
     QLineEdit* m_name;
     TransformPanel* m_transform;
     MaterialPanel* m_material;
+    RenderSettingsPanel* m_render;
 };
 
 } // namespace lucent

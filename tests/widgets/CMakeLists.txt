@@ -43,6 +43,8 @@ lucent_widget_test(test_widgets_animation_playback AnimationPlaybackTest.cpp GL)
 # The timeline dock: keying, scrubbing, key drags, loop and frame rate.
 lucent_widget_test(test_widgets_timeline TimelineDockTest.cpp GL)
 lucent_widget_test(test_widgets_voxel_grid VoxelGridDockTest.cpp GL)
+# The inspector's Render tab and View menu switches: render settings edited through the document.
+lucent_widget_test(test_widgets_render_settings RenderSettingsPanelTest.cpp GL)
 # Help > Memory Report over a live viewport (GL).
 lucent_widget_test(test_widgets_memory_report MemoryReportDialogTest.cpp GL)
 lucent_widget_test(test_translations TranslationTest.cpp)

@@ -1,0 +1,228 @@
+#include "RenderSettingsPanel.h"
+
+#include "SessionSpinBox.h"
+#include "commands/SetRenderSettingsCommand.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QEvent>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace lucent {
+
+RenderSettingsPanel::RenderSettingsPanel(Document* document, QWidget* parent)
+    : QWidget(parent), m_document(document)
+{
+    auto* column = new QVBoxLayout(this);
+
+    QGroupBox* image = addGroup(tr("Image"));
+    auto* imageForm = static_cast<QFormLayout*>(image->layout());
+    SessionSpinBox* exposure =
+        addNumber(imageForm, tr("Exposure"), QStringLiteral("renderExposure"), &RenderSettings::exposure, 0.001, 10000.0, 0.1);
+    exposure->setToolTip(tr("Scene radiance is multiplied by this before the tonemapper"));
+    auto* tonemapper = new QComboBox(image);
+    tonemapper->setObjectName(QStringLiteral("renderTonemapper"));
+    tonemapper->addItem(tr("ACES"), int(Tonemapper::Aces));
+    tonemapper->addItem(tr("AgX"), int(Tonemapper::Agx));
+    tonemapper->setToolTip(tr("ACES: contrasty and saturated; AgX: bright saturated light turns white as on film"));
+    imageForm->addRow(tr("Tonemapper"), tonemapper);
+    guardWheel(tonemapper);
+    connect(tonemapper, &QComboBox::currentIndexChanged, this, [this, tonemapper](int index) {
+        const auto t = Tonemapper(tonemapper->itemData(index).toInt());
+        change([t](RenderSettings& s) { s.tonemapper = t; });
+    });
+    m_refreshers.push_back([tonemapper](const RenderSettings& s) {
+        const QSignalBlocker block(tonemapper);
+        tonemapper->setCurrentIndex(tonemapper->findData(int(s.tonemapper)));
+    });
+    addCheck(imageForm, tr("Temporal anti-aliasing (TAA)"), QStringLiteral("renderTaa"), &RenderSettings::taa);
+    column->addWidget(image);
+
+    QGroupBox* shadows = addSection(tr("Shadows"), QStringLiteral("renderShadows"), &RenderSettings::shadows);
+    auto* shadowForm = static_cast<QFormLayout*>(shadows->layout());
+    addCheck(shadowForm, tr("Ray-traced (exact, through the scene BVH)"), QStringLiteral("renderRayTracedShadows"),
+             &RenderSettings::rayTracedShadows);
+    auto* mapSize = new QComboBox(shadows);
+    mapSize->setObjectName(QStringLiteral("renderShadowMapSize"));
+    for (int size = 256; size <= 8192; size *= 2)
+        mapSize->addItem(QStringLiteral("%1 x %1").arg(size), size);
+    mapSize->setToolTip(tr("Texels per side of the sun's shadow map (point and spot lights: a quarter); "
+                           "used without ray-traced shadows, and by VXGI's light injection"));
+    shadowForm->addRow(tr("Shadow map"), mapSize);
+    guardWheel(mapSize);
+    connect(mapSize, &QComboBox::currentIndexChanged, this, [this, mapSize](int index) {
+        const int size = mapSize->itemData(index).toInt();
+        change([size](RenderSettings& s) { s.shadowMapSize = size; });
+    });
+    m_refreshers.push_back([mapSize](const RenderSettings& s) {
+        const QSignalBlocker block(mapSize);
+        mapSize->setCurrentIndex(mapSize->findData(s.shadowMapSize));
+        // The renderer draws maps only where something reads them (see Renderer::render).
+        mapSize->setEnabled(s.shadows && (!s.rayTracedShadows || s.vxgi));
+    });
+    column->addWidget(shadows);
+
+    QGroupBox* vxgi = addSection(tr("Global illumination (VXGI)"), QStringLiteral("renderVxgi"), &RenderSettings::vxgi);
+    auto* vxgiForm = static_cast<QFormLayout*>(vxgi->layout());
+    addInteger(vxgiForm, tr("Cone trace scale"), QStringLiteral("renderConeTraceScale"), &RenderSettings::coneTraceScale, 1, 4)
+        ->setToolTip(tr("Pixels per cone-traced pixel along each axis: 2 traces a quarter of them"));
+    addInteger(vxgiForm, tr("Temporal frames"), QStringLiteral("renderConeTemporalFrames"),
+               &RenderSettings::coneTemporalFrames, 1, RenderSettings::kMaxConeFrames)
+        ->setToolTip(tr("Frames of jittered cones averaged per pixel (1: no accumulation)"));
+    auto* gridHint = new QLabel(tr("The voxel grid: View > Voxel Grid (Ctrl+Shift+V)."), vxgi);
+    gridHint->setWordWrap(true);
+    vxgiForm->addRow(gridHint);
+    column->addWidget(vxgi);
+
+    QGroupBox* bloom = addSection(tr("Bloom"), QStringLiteral("renderBloom"), &RenderSettings::bloom);
+    auto* bloomForm = static_cast<QFormLayout*>(bloom->layout());
+    addNumber(bloomForm, tr("Threshold"), QStringLiteral("renderBloomThreshold"), &RenderSettings::bloomThreshold, 0.0,
+              10000.0, 0.1)
+        ->setToolTip(tr("Linear radiance (before exposure) above which light spreads"));
+    addNumber(bloomForm, tr("Strength"), QStringLiteral("renderBloomStrength"), &RenderSettings::bloomStrength, 0.0,
+              100.0, 0.05);
+    column->addWidget(bloom);
+
+    QGroupBox* ssao = addSection(tr("Ambient occlusion (SSAO)"), QStringLiteral("renderSsao"), &RenderSettings::ssao);
+    auto* ssaoForm = static_cast<QFormLayout*>(ssao->layout());
+    addNumber(ssaoForm, tr("Radius"), QStringLiteral("renderSsaoRadius"), &RenderSettings::ssaoRadius, 0.001, 1000.0, 0.05)
+        ->setToolTip(tr("How far around each pixel occluders count, in world units"));
+    addNumber(ssaoForm, tr("Intensity"), QStringLiteral("renderSsaoIntensity"), &RenderSettings::ssaoIntensity, 0.0,
+              5.0, 0.1)
+        ->setToolTip(tr("0 leaves the ambient light unchanged, 1 applies the occlusion fully"));
+    column->addWidget(ssao);
+
+    QGroupBox* viewport = addGroup(tr("Viewport"));
+    auto* viewportForm = static_cast<QFormLayout*>(viewport->layout());
+    addCheck(viewportForm, tr("Frustum culling on the GPU"), QStringLiteral("renderFrustumCulling"),
+             &RenderSettings::frustumCulling);
+    addCheck(viewportForm, tr("Highlight the selection"), QStringLiteral("renderHighlightSelection"),
+             &RenderSettings::highlightSelection);
+    column->addWidget(viewport);
+    column->addStretch(1);
+
+    connect(document, &Document::renderSettingsChanged, this, &RenderSettingsPanel::refresh);
+    connect(document, &Document::sceneReset, this, [this] {
+        for (SessionSpinBox* box : m_sessions)
+            box->endSession();
+        refresh();
+    });
+    refresh();
+}
+
+QGroupBox* RenderSettingsPanel::addGroup(const QString& title)
+{
+    auto* group = new QGroupBox(title, this);
+    new QFormLayout(group);
+    return group;
+}
+
+QGroupBox* RenderSettingsPanel::addSection(const QString& title, const QString& name, bool RenderSettings::*on)
+{
+    QGroupBox* group = addGroup(title);
+    group->setObjectName(name);
+    // A checkable group box disables its children while unchecked: the effect's own controls.
+    group->setCheckable(true);
+    connect(group, &QGroupBox::toggled, this, [this, on](bool checked) {
+        change([on, checked](RenderSettings& s) { s.*on = checked; });
+    });
+    m_refreshers.push_back([group, on](const RenderSettings& s) {
+        const QSignalBlocker block(group);
+        group->setChecked(s.*on);
+    });
+    return group;
+}
+
+void RenderSettingsPanel::addCheck(QFormLayout* form, const QString& text, const QString& name,
+                                   bool RenderSettings::*field)
+{
+    auto* box = new QCheckBox(text, form->parentWidget());
+    box->setObjectName(name);
+    form->addRow(box);
+    connect(box, &QCheckBox::toggled, this, [this, field](bool checked) {
+        change([field, checked](RenderSettings& s) { s.*field = checked; });
+    });
+    m_refreshers.push_back([box, field](const RenderSettings& s) {
+        const QSignalBlocker block(box);
+        box->setChecked(s.*field);
+    });
+}
+
+SessionSpinBox* RenderSettingsPanel::addNumber(QFormLayout* form, const QString& label, const QString& name,
+                                               float RenderSettings::*field, double minimum, double maximum,
+                                               double step)
+{
+    auto* box = new SessionSpinBox(form->parentWidget());
+    box->setObjectName(name);
+    box->setDecimals(3);
+    box->setRange(minimum, maximum);
+    box->setSingleStep(step);
+    form->addRow(label, box);
+    guardWheel(box);
+    connect(box, &SessionSpinBox::edited, this, [this, field](double value, int interaction) {
+        change([field, value](RenderSettings& s) { s.*field = float(value); }, interaction);
+    });
+    m_refreshers.push_back([box, field](const RenderSettings& s) { box->setValueQuietly(s.*field); });
+    m_sessions.push_back(box);
+    return box;
+}
+
+QSpinBox* RenderSettingsPanel::addInteger(QFormLayout* form, const QString& label, const QString& name,
+                                     int RenderSettings::*field, int minimum, int maximum)
+{
+    auto* box = new QSpinBox(form->parentWidget());
+    box->setObjectName(name);
+    box->setRange(minimum, maximum);
+    box->setKeyboardTracking(false); // typing "16" is one edit, not 1 then 16
+    form->addRow(label, box);
+    guardWheel(box);
+    connect(box, &QSpinBox::valueChanged, this, [this, field](int value) {
+        change([field, value](RenderSettings& s) { s.*field = value; });
+    });
+    m_refreshers.push_back([box, field](const RenderSettings& s) {
+        const QSignalBlocker block(box);
+        box->setValue(s.*field);
+    });
+    return box;
+}
+
+void RenderSettingsPanel::guardWheel(QWidget* control)
+{
+    control->setFocusPolicy(Qt::StrongFocus); // a wheel turn alone gives no focus
+    control->installEventFilter(this);
+}
+
+bool RenderSettingsPanel::eventFilter(QObject* watched, QEvent* event)
+{
+    if (event->type() == QEvent::Wheel && watched->isWidgetType() && !static_cast<QWidget*>(watched)->hasFocus()) {
+        // To the scroll area's viewport the panel sits in, which scrolls.
+        if (QWidget* outer = parentWidget())
+            QCoreApplication::sendEvent(outer, event);
+        return true;
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void RenderSettingsPanel::change(const std::function<void(RenderSettings&)>& edit, int interaction)
+{
+    RenderSettings settings = m_document->scene().editor.render;
+    edit(settings);
+    if (settings == m_document->scene().editor.render)
+        return;
+    m_document->undoStack()->push(new SetRenderSettingsCommand(m_document, settings, interaction));
+}
+
+void RenderSettingsPanel::refresh()
+{
+    const RenderSettings& s = m_document->scene().editor.render;
+    for (const auto& show : m_refreshers)
+        show(s);
+}
+
+} // namespace lucent
