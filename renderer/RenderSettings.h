@@ -73,6 +73,11 @@ struct RenderSettings
     /// Temporal anti-aliasing (TaaPass): a sub-pixel jitter per frame resolved against the
     /// reprojected history; a still view converges over TaaPass::kSequenceLength frames.
     bool taa = false;
+    /// Rendered pixels per output pixel along each axis (kMinRenderScale..1). Below 1 the frame
+    /// is drawn smaller; with TAA on, its temporal upscaler reconstructs the output over a
+    /// longer jitter cycle, else the image is stretched bilinearly.
+    static constexpr float kMinRenderScale = 0.5f;
+    float renderScale = 1.0f;
     /// The camera's draws culled against its frustum on the GPU (CullPass) before they are drawn.
     bool frustumCulling = true;
     bool operator==(const RenderSettings&) const = default;

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace lucent {
 
@@ -28,7 +29,7 @@ Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
       m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
       m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
-      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_overlay(std::make_unique<OverlayPass>(root)),
+      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
@@ -91,7 +92,7 @@ bool Renderer::needsMoreFrames() const
 {
     const bool cones = m_settings.vxgi && m_settings.coneTemporalFrames > 1 && m_stillConeFrames < m_settings.coneTemporalFrames;
     // TAA: a still view converges once every offset of the jitter cycle has been drawn.
-    return cones || (m_settings.taa && m_stillTaaFrames < TaaPass::kSequenceLength);
+    return cones || (m_settings.taa && m_stillTaaFrames < m_taa->sequenceLength());
 }
 
 void Renderer::noteChanges(unsigned changes)
@@ -114,6 +115,11 @@ void Renderer::editScene(const std::function<void(RenderScene&)>& edit, unsigned
         },
         changes);
     noteChanges(changes);
+}
+
+const gl::Texture& Renderer::finalHdr() const
+{
+    return m_finalHdr ? *m_finalHdr : m_gbuffer->target().color(GbufferPass::Color);
 }
 
 const VoxelGridLayout& Renderer::voxelLayout() const { return m_voxelize->layout(); }
@@ -190,11 +196,18 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     m_viewProj = proj * camera.view;
     // TAA moves the projection by a sub-pixel offset each frame. m_viewProj stays unjittered
     // (velocity, overlays, picking, the still-view tests); what is drawn uses drawViewProj.
-    const glm::vec2 jitter = m_settings.taa ? m_taa->jitterNdc(width, height) : glm::vec2(0.0f);
+    // A render scale below 1 draws fewer pixels than the output: TAA then upscales them
+    // temporally; without TAA the image is stretched bilinearly.
+    const float scale = std::clamp(m_settings.renderScale, RenderSettings::kMinRenderScale, 1.0f);
+    const int renderWidth = scale < 1.0f ? std::max(1, int(std::lround(float(width) * scale))) : width;
+    const int renderHeight = scale < 1.0f ? std::max(1, int(std::lround(float(height) * scale))) : height;
+    m_taa->setScale(scale);
+    const glm::vec2 jitter = m_settings.taa ? m_taa->jitterNdc(renderWidth, renderHeight) : glm::vec2(0.0f);
+    const float lodBias = m_settings.taa && scale < 1.0f ? std::log2(scale) : 0.0f;
     const glm::mat4 drawViewProj = glm::translate(glm::mat4(1.0f), glm::vec3(jitter, 0.0f)) * m_viewProj;
     if (!m_hasPrevViewProj)
         m_prevViewProj = m_viewProj;
-    m_gbuffer->resize(width, height);
+    m_gbuffer->resize(renderWidth, renderHeight);
     // One cull of the camera's frustum serves the opaque and the blended draws.
     DrawFilter cameraDraws;
     if (m_settings.frustumCulling) {
@@ -204,7 +217,8 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         cameraDraws.cull = m_cull.get();
     }
     m_timer->begin("gbuffer");
-    m_stats.drawCalls += m_gbuffer->render(*m_gpu, drawViewProj, m_prevViewProj, s.skyAmbient, cameraDraws, &m_stats.triangles, jitter);
+    m_stats.drawCalls += m_gbuffer->render(*m_gpu, drawViewProj, m_prevViewProj, s.skyAmbient, cameraDraws, &m_stats.triangles, jitter,
+                                           lodBias);
     m_timer->end();
     // SSAO scales the G-buffer's occlusion, which the ambient term below and VXGI's indirect
     // light read; off, its image is given back.
@@ -217,6 +231,7 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
 
     LightingInputs lighting;
     lighting.viewProj = drawViewProj;
+    lighting.textureLodBias = lodBias;
     lighting.cameraPos = camera.position();
     lighting.shadow = rayTraced ? nullptr : shadow;
     lighting.shadowLight = rayTraced ? -1 : shadowLight;
@@ -278,14 +293,29 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         m_stillTaaFrames = still ? m_stillTaaFrames + 1 : 1;
         m_taaSize = glm::ivec2(width, height);
         m_timer->begin("taa");
-        m_taa->resolve(*m_gbuffer, m_viewProj, m_prevViewProj);
+        m_taa->resolve(*m_gbuffer, m_viewProj, m_prevViewProj, width, height);
         m_timer->end();
     } else if (m_taa->gpuBytes()) {
         m_taa->release(); // off: the history is given back
     }
+    const bool stretched = !m_settings.taa && (renderWidth != width || renderHeight != height);
+    if (stretched) {
+        m_timer->begin("upscale");
+        if (m_upsampled->width() != width || m_upsampled->height() != height)
+            m_upsampled->create(width, height, {GL_RGBA16F}, 0);
+        const gl::Framebuffer& g = m_gbuffer->target();
+        glNamedFramebufferReadBuffer(g.id(), GL_COLOR_ATTACHMENT0 + GbufferPass::Color);
+        glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+        glBlitNamedFramebuffer(g.id(), m_upsampled->id(), 0, 0, renderWidth, renderHeight, 0, 0, width, height,
+                               GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        m_timer->end();
+    } else if (m_upsampled->bytes()) {
+        *m_upsampled = gl::Framebuffer();
+    }
+    m_finalHdr = m_settings.taa ? &m_taa->output() : stretched ? &m_upsampled->color(0) : &m_gbuffer->target().color(GbufferPass::Color);
     if (m_settings.bloom) {
         m_timer->begin("bloom");
-        m_bloom->render(m_gbuffer->target().color(GbufferPass::Color), m_settings.bloomThreshold);
+        m_bloom->render(*m_finalHdr, m_settings.bloomThreshold);
         m_timer->end();
     } else if (m_bloom->gpuBytes())
         m_bloom->release(); // off: the chain is given back
@@ -314,7 +344,7 @@ void Renderer::tonemap(GLuint targetFbo, int width, int height)
 {
     // The chain sums its levels: divided by their count, the strength is that of one blur.
     const bool bloom = m_settings.bloom && m_bloom->levelCount() > 0;
-    m_tonemap->render(m_gbuffer->target().color(GbufferPass::Color), targetFbo, 0, 0, width, height, m_settings.exposure,
+    m_tonemap->render(finalHdr(), targetFbo, 0, 0, width, height, m_settings.exposure,
                       bloom ? &m_bloom->result() : nullptr,
                       bloom ? m_settings.bloomStrength / float(m_bloom->levelCount()) : 0.0f, m_settings.tonemapper);
 }
@@ -333,7 +363,8 @@ MemoryReport Renderer::memoryReport() const
     }
     r.addGpu(MemorySubsystem::VoxelGrid, m_voxelize->gpuBytes());
     r.addGpu(MemorySubsystem::RenderTargets, m_gbuffer->bytes() + m_coneTrace->gpuBytes() + m_display->bytes() +
-                                                     m_bloom->gpuBytes() + m_ssao->gpuBytes() + m_taa->gpuBytes());
+                                                     m_bloom->gpuBytes() + m_ssao->gpuBytes() + m_taa->gpuBytes() +
+                                                     m_upsampled->bytes());
     r.addGpu(MemorySubsystem::Shadows, m_shadow->gpuBytes() + m_shadowCube->gpuBytes());
     r.addGpu(MemorySubsystem::Other, m_overlay->gpuBytes());
     return r;
@@ -343,7 +374,7 @@ std::vector<float> Renderer::readLinear() const
 {
     std::vector<float> px(std::size_t(m_width) * m_height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(m_gbuffer->target().color(GbufferPass::Color).id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
+    glGetTextureImage(finalHdr().id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
     return px;
 }
 

@@ -60,6 +60,9 @@ public:
     void present(GLuint targetFbo, int width, int height, std::uint64_t selectedNode = 0,
                  const std::vector<OverlayVertex>& lines = {});
 
+    /// The last frame's linear image at the output's size: the G-buffer's colour target, or
+    /// at a render scale below 1 the upscaled (TAA) or stretched image.
+    const gl::Texture& finalHdr() const;
     /// Linear scene radiance of the last frame, RGBA float, rows bottom-up.
     std::vector<float> readLinear() const;
     /// Tonemapped sRGB RGBA8 of the last frame, rows bottom-up.
@@ -133,6 +136,9 @@ private:
     bool m_taaLastFrame = false; ///< the last frame was resolved by TAA
     int m_stillTaaFrames = 0;    ///< frames TAA has resolved of the current still view
     glm::ivec2 m_taaSize{0};     ///< the size TAA last resolved at
+    /// The render scale's image stretched to the output when TAA does not upscale it.
+    std::unique_ptr<gl::Framebuffer> m_upsampled;
+    const gl::Texture* m_finalHdr = nullptr; ///< the last frame's linear image at the output's size
     std::unique_ptr<OverlayPass> m_overlay;
     bool m_voxelsDirty = true;   ///< geometry, materials, lights or instances changed since
     int m_voxelShadowLight = -2; ///< the shadow light the grid was lit with

@@ -10,6 +10,9 @@ layout(binding = 1) uniform sampler2D uMetallicRoughnessTex;
 layout(binding = 2) uniform sampler2D uNormalTex;
 layout(binding = 3) uniform sampler2D uOcclusionTex;
 layout(binding = 4) uniform sampler2D uEmissiveTex;
+// Mip level bias for material textures: log2 of the render scale under the temporal upscaler,
+// so a half-size frame samples the mips the output needs (its jitter keeps them from aliasing).
+uniform float uTextureLodBias;
 
 // Interpolated vertex attributes every material lookup needs (written by mesh.vert).
 in vec2 vUv;
@@ -33,6 +36,6 @@ vec4 baseColor(GpuMaterial m)
 {
     vec4 c = m.baseColorFactor * vColor;
     if (m.baseColorTexture >= 0)
-        c *= texture(uBaseColorTex, slotUv(m, TEXTURE_SLOT_BASE_COLOR));
+        c *= texture(uBaseColorTex, slotUv(m, TEXTURE_SLOT_BASE_COLOR), uTextureLodBias);
     return c;
 }

@@ -27,7 +27,7 @@ vec3 shadingNormal(GpuMaterial m, vec3 geomN)
     if (m.normalTexture < 0)
         return geomN;
     vec2 uv = slotUv(m, TEXTURE_SLOT_NORMAL);
-    vec3 t = texture(uNormalTex, uv).xyz * 2.0 - 1.0;
+    vec3 t = texture(uNormalTex, uv, uTextureLodBias).xyz * 2.0 - 1.0;
     t.xy *= m.normalScale;
     vec3 T, B;
     if (dot(vTangent.xyz, vTangent.xyz) > 1e-12) {
@@ -60,7 +60,7 @@ SurfaceParams surfaceParams(GpuMaterial m)
 
     float metallic = m.metallic, roughness = m.roughness;
     if (m.metallicRoughnessTexture >= 0) {
-        vec4 mr = texture(uMetallicRoughnessTex, slotUv(m, TEXTURE_SLOT_METALLIC_ROUGHNESS));
+        vec4 mr = texture(uMetallicRoughnessTex, slotUv(m, TEXTURE_SLOT_METALLIC_ROUGHNESS), uTextureLodBias);
         roughness *= mr.g;
         metallic *= mr.b;
     }
@@ -68,7 +68,7 @@ SurfaceParams surfaceParams(GpuMaterial m)
     metallic = clamp(metallic, 0.0, 1.0);
     s.ao = 1.0;
     if (m.occlusionTexture >= 0)
-        s.ao = 1.0 + m.occlusionStrength * (texture(uOcclusionTex, slotUv(m, TEXTURE_SLOT_OCCLUSION)).r - 1.0);
+        s.ao = 1.0 + m.occlusionStrength * (texture(uOcclusionTex, slotUv(m, TEXTURE_SLOT_OCCLUSION), uTextureLodBias).r - 1.0);
 
     // Dielectric reflectance at normal incidence from the IOR, tinted and scaled by
     // KHR_materials_specular (1.5 and white give glTF's default 0.04).
@@ -80,6 +80,6 @@ SurfaceParams surfaceParams(GpuMaterial m)
 
     s.emissive = m.emissive.rgb;
     if (m.emissiveTexture >= 0)
-        s.emissive *= texture(uEmissiveTex, slotUv(m, TEXTURE_SLOT_EMISSIVE)).rgb;
+        s.emissive *= texture(uEmissiveTex, slotUv(m, TEXTURE_SLOT_EMISSIVE), uTextureLodBias).rgb;
     return s;
 }

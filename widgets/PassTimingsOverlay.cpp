@@ -27,6 +27,8 @@ constexpr PassLabel kLabels[] = {
     {"voxelize", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Voxelize")},
     {"conetrace", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Cone trace")},
     {"forward", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Blended")},
+    {"taa", QT_TRANSLATE_NOOP("PassTimingsOverlay", "TAA")},
+    {"upscale", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Upscale")},
     {"bloom", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Bloom")},
     {"tonemap", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Tonemap")},
     {"overlay", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Overlays")},

@@ -15,6 +15,7 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 
@@ -25,7 +26,8 @@ int usageError(const char* message)
 {
     std::fprintf(stderr,
                  "lucent bench: %s\nusage: lucent bench frame [SCENE] [--size WxH] [--frames N] [--warmup N] [--vxgi]\n"
-                 "                          [--bloom] [--shadows on|off] [--json FILE]\n",
+                 "                          [--bloom] [--ssao] [--taa] [--render-scale S] [--shadows on|off]\n"
+                 "                          [--json FILE]\n",
                  message);
     return 2;
 }
@@ -86,7 +88,8 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
 {
     std::string path, jsonPath;
     int width = 1280, height = 720, frames = 20, warmup = 3;
-    bool vxgi = false, bloom = false, shadows = true;
+    bool vxgi = false, bloom = false, shadows = true, taa = false, ssao = false;
+    float renderScale = 1.0f;
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
         if (a == "--size") {
@@ -110,6 +113,15 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
             vxgi = true;
         } else if (a == "--bloom") {
             bloom = true;
+        } else if (a == "--taa") {
+            taa = true;
+        } else if (a == "--ssao") {
+            ssao = true;
+        } else if (a == "--render-scale") {
+            char* end = nullptr;
+            renderScale = i + 1 < args.size() ? std::strtof(args[++i].c_str(), &end) : 0.0f;
+            if (!end || *end || !(renderScale >= RenderSettings::kMinRenderScale && renderScale <= 1.0f))
+                return usageError("--render-scale needs a number from 0.5 to 1");
         } else if (!a.empty() && a[0] == '-') {
             return usageError(("unknown option " + a).c_str());
         } else if (path.empty()) {
@@ -128,6 +140,9 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
         renderer.updateScene(RenderSceneBuilder::build(scene), RenderChangeAll);
         renderer.settings().vxgi = vxgi;
         renderer.settings().bloom = bloom;
+        renderer.settings().taa = taa;
+        renderer.settings().ssao = ssao;
+        renderer.settings().renderScale = renderScale;
         renderer.settings().shadows = shadows;
         const RenderCamera camera = RenderSceneBuilder::renderCamera(scene, {}, Pose{}, &renderer.scene());
         gl::Framebuffer target; // present() draws here, as the viewport's own framebuffer
@@ -201,8 +216,10 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
         const std::string name = path.empty() ? std::string("(built-in scene)") : std::filesystem::path(path).filename().string();
         const char* method = vxgi ? "VXGI" : "raster";
 
-        std::printf("%s, %dx%d, %d frames after %d warm-up; %s, bloom %s, shadows %s\nGL: %s, %s; timer queries: %s\n\n",
-                    name.c_str(), width, height, frames, warmup, method, bloom ? "on" : "off", shadows ? "on" : "off",
+        std::printf("%s, %dx%d, %d frames after %d warm-up; %s, bloom %s, ssao %s, taa %s, render scale %g, shadows %s\n"
+                    "GL: %s, %s; timer queries: %s\n\n",
+                    name.c_str(), width, height, frames, warmup, method, bloom ? "on" : "off", ssao ? "on" : "off",
+                    taa ? "on" : "off", double(renderScale), shadows ? "on" : "off",
                     caps.renderer.c_str(), caps.version.c_str(),
                     queries ? "yes" : "none (GPU columns are the CPU clock around each pass's calls)");
         std::printf("%-10s %5s %11s %9s %7s %15s %7s\n", "pass", "runs", "GPU median", "GPU min", "share",
@@ -271,6 +288,9 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
                                   {"warmup", warmup},
                                   {"method", method},
                                   {"bloom", bloom},
+                                  {"ssao", ssao},
+                                  {"taa", taa},
+                                  {"renderScale", renderScale},
                                   {"shadows", shadows},
                                   {"glRenderer", QString::fromStdString(caps.renderer)},
                                   {"glVersion", QString::fromStdString(caps.version)},

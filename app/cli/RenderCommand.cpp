@@ -178,6 +178,17 @@ int runRenderCommand(const std::vector<std::string>& args)
             req.ssao = true;
         } else if (a == "--taa") {
             req.taa = true;
+        } else if (a == "--render-scale") {
+            float v = 0.0f;
+            int used = -1;
+            if (i + 1 >= args.size() || std::sscanf(args[i + 1].c_str(), "%f%n", &v, &used) != 1 ||
+                used != int(args[i + 1].size()) || !(v >= RenderSettings::kMinRenderScale && v <= 1.0f)) {
+                std::fprintf(stderr, "lucent render: --render-scale needs a number from %g to 1\n",
+                             double(RenderSettings::kMinRenderScale));
+                return 2;
+            }
+            ++i;
+            req.renderScale = v;
         } else if (a == "--ssao-radius" || a == "--ssao-intensity" || a == "--exposure") {
             // Radius in scene units (above 0), intensity 0-4, exposure above 0.
             const float hi = a == "--ssao-intensity" ? 4.0f : 1e4f;

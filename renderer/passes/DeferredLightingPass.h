@@ -26,6 +26,7 @@ struct LightingInputs
     const GpuSceneBvh* shadowBvh = nullptr;
     float sceneRadius = 1.0f; ///< how far a shadow ray towards a directional light goes (x4)
     bool ambient = true;      ///< false: VXGI adds indirect light afterwards
+    float textureLodBias = 0.0f; ///< material textures' mip bias (the upscaler's log2 scale)
 };
 
 class DeferredLightingPass

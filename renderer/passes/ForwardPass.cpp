@@ -21,6 +21,7 @@ int ForwardPass::renderBlended(const GpuScene& gpu, const GbufferPass& target, c
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     p.use();
     p.set("uViewProj", in.viewProj);
+    p.set("uTextureLodBias", in.textureLodBias);
     p.set("uCameraPos", in.cameraPos);
     p.set("uSkyAmbient", s.skyAmbient);
     p.set("uGroundAmbient", s.groundAmbient);

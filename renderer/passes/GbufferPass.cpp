@@ -22,7 +22,8 @@ std::size_t GbufferPass::bytes() const
 }
 
 int GbufferPass::render(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj,
-                        const glm::vec3& sky, const DrawFilter& filter, long long* triangles, glm::vec2 jitter)
+                        const glm::vec3& sky, const DrawFilter& filter, long long* triangles, glm::vec2 jitter,
+                        float textureLodBias)
 {
     m_fb.bind();
     const float clear[4] = {sky.r, sky.g, sky.b, 1.0f}; // the sky behind everything
@@ -46,6 +47,7 @@ int GbufferPass::render(const GpuScene& gpu, const glm::mat4& viewProj, const gl
     m_program.set("uViewProj", viewProj);
     m_program.set("uPrevViewProj", prevViewProj);
     m_program.set("uJitter", jitter);
+    m_program.set("uTextureLodBias", textureLodBias);
     m_program.set("uHasPrevModel", 0);
     // Velocity from the instances' own motion: last frame's matrices while the instance list
     // keeps its shape (an animation moves instances, it does not reorder them).

@@ -34,9 +34,10 @@ public:
     /// Clears colour to `sky` and draws the opaque and masked surfaces. prevViewProj and the
     /// instances' world matrices at the last render() give the velocity. `jitter` is the NDC
     /// offset viewProj holds (TAA's), taken out of the velocity so that it is the surfaces'
-    /// motion alone. Returns draw calls; adds drawn triangles to *triangles.
+    /// motion alone; `textureLodBias` biases the material textures' mips. Returns draw calls; adds drawn triangles to *triangles.
     int render(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj, const glm::vec3& sky,
-               const DrawFilter& filter, long long* triangles, glm::vec2 jitter = glm::vec2(0.0f));
+               const DrawFilter& filter, long long* triangles, glm::vec2 jitter = glm::vec2(0.0f),
+               float textureLodBias = 0.0f);
 
     const gl::Framebuffer& target() const { return m_fb; }
     /// Bytes of the attachments as allocated (the G-buffer's memory figure).

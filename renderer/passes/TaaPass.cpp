@@ -2,6 +2,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace lucent {
 
 namespace {
@@ -18,8 +21,19 @@ float halton(int i, int base)
 } // namespace
 
 TaaPass::TaaPass(const std::filesystem::path& root)
-    : m_resolve(gl::Program::compute(root, "taa_resolve.comp")), m_store(gl::Program::compute(root, "taa_store.comp"))
+    : m_resolve(gl::Program::compute(root, "taa_resolve.comp")), m_store(gl::Program::compute(root, "taa_store.comp")),
+      m_upscale(gl::Program::compute(root, "taa_upscale.comp"))
 {
+}
+
+void TaaPass::setScale(float scale)
+{
+    const float s = std::clamp(scale, 0.25f, 1.0f);
+    const int length = std::clamp(int(std::lround(float(kSequenceLength) / (s * s))), kSequenceLength, kMaxSequenceLength);
+    if (length != m_length) {
+        m_length = length;
+        restart();
+    }
 }
 
 glm::vec2 TaaPass::jitterPixels() const
@@ -50,10 +64,12 @@ void TaaPass::release()
     restart();
 }
 
-void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, const glm::mat4& prevViewProj)
+void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, const glm::mat4& prevViewProj, int outWidth,
+                      int outHeight)
 {
     const gl::Framebuffer& fb = gbuffer.target();
-    const int w = fb.width(), h = fb.height();
+    const int w = outWidth, h = outHeight;
+    const bool upscale = fb.width() != w || fb.height() != h;
     if (m_history[0].width() != w || m_history[0].height() != h || m_history[0].id() == 0) {
         for (gl::Texture& t : m_history) {
             t = {};
@@ -71,16 +87,32 @@ void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, con
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     };
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    m_resolve.use();
-    glUniform2i(m_resolve.location("uSize"), w, h);
-    m_resolve.set("uHasHistory", m_hasHistory ? 1 : 0);
-    m_resolve.set("uMaxFrames", float(kSequenceLength));
-    m_resolve.set("uReproject", reproject);
     fb.color(GbufferPass::Color).bind(1);
     m_history[previous].bind(2);
     fb.depth().bind(3);
     fb.color(GbufferPass::VelocityNormal).bind(4);
     glBindImageTexture(0, m_history[next].id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    if (upscale) {
+        m_upscale.use();
+        glUniform2i(m_upscale.location("uSize"), w, h);
+        glUniform2i(m_upscale.location("uInputSize"), fb.width(), fb.height());
+        m_upscale.set("uJitter", jitterPixels());
+        m_upscale.set("uHasHistory", m_hasHistory ? 1 : 0);
+        // About 0.36 of a centred sample's weight reaches a pixel per frame at scale 1/2: the
+        // cap holds most of a cycle's samples.
+        m_upscale.set("uMaxWeight", 0.4f * float(m_length));
+        m_upscale.set("uReproject", reproject);
+        dispatch();
+        m_current = next;
+        m_hasHistory = true;
+        m_index = (m_index + 1) % m_length;
+        return;
+    }
+    m_resolve.use();
+    glUniform2i(m_resolve.location("uSize"), w, h);
+    m_resolve.set("uHasHistory", m_hasHistory ? 1 : 0);
+    m_resolve.set("uMaxFrames", float(kSequenceLength));
+    m_resolve.set("uReproject", reproject);
     dispatch();
 
     m_store.use();
@@ -91,7 +123,7 @@ void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, con
 
     m_current = next;
     m_hasHistory = true;
-    m_index = (m_index + 1) % kSequenceLength;
+    m_index = (m_index + 1) % m_length;
 }
 
 } // namespace lucent

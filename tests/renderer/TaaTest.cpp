@@ -1,8 +1,10 @@
 // Temporal anti-aliasing (TaaPass, RenderSettings::taa) on headless EGL. A black square turned
 // 30 degrees against a white sky: a still view converges, over the 16 offsets of the jitter
 // cycle, to within a third of the error of the plain image against a 4x4 supersampled reference (22% measured), and
-// only the edges change; a first frame after a restart is the plain image; a bright square
-// moving over black leaves no ghost behind; no NaN; the history is given back when off.
+// only the edges change; at render scale 1/2 the upscaler, over its 64-offset cycle, beats both
+// the stretched half-size image and the native one; a first frame after a restart is the plain
+// image; a bright square moving over black leaves no ghost behind, native or upscaled; no NaN;
+// the history is given back when off.
 #include "Renderer.h"
 #include "ShaderRoot.h"
 #include "context/EglContext.h"
@@ -87,16 +89,23 @@ private slots:
         m_context.reset();
     }
 
-    void stillViewConvergesToSupersampling()
+    /// The plain image at 4x4 the pixels, box-filtered down.
+    std::vector<float> supersampled()
     {
-        // The reference: the plain image at 4x4 the pixels, box-filtered down.
         m_renderer->settings().taa = false;
+        m_renderer->settings().renderScale = 1.0f;
         m_renderer->render(m_camera, kSize * 4, kSize * 4);
         const std::vector<float> fine = green(m_renderer->readLinear());
         std::vector<float> reference(std::size_t(kSize) * kSize, 0.0f);
         for (int y = 0; y < kSize * 4; ++y)
             for (int x = 0; x < kSize * 4; ++x)
                 reference[std::size_t(y / 4) * kSize + x / 4] += fine[std::size_t(y) * kSize * 4 + x] / 16.0f;
+        return reference;
+    }
+
+    void stillViewConvergesToSupersampling()
+    {
+        const std::vector<float> reference = supersampled();
 
         const std::vector<float> plain = converged(false), taa = converged(true);
         const double plainError = rmse(plain, reference), taaError = rmse(taa, reference);
@@ -128,6 +137,26 @@ private slots:
         QCOMPARE(nonFinite, 0);
     }
 
+    void upscalerReconstructsFromAQuarterOfThePixels()
+    {
+        const std::vector<float> reference = supersampled();
+        const std::vector<float> plain = converged(false);
+        m_renderer->settings().renderScale = 0.5f;
+        const std::vector<float> stretched = converged(false);
+        QCOMPARE(stretched.size(), plain.size()); // the output keeps its size
+        const std::vector<float> upscaled = converged(true);
+        m_renderer->settings().renderScale = 1.0f;
+        const double ePlain = rmse(plain, reference), eStretched = rmse(stretched, reference), eUp = rmse(upscaled, reference);
+        qInfo("RMSE against 4x4 supersampling at 64x64: native %.4f, 32x32 stretched %.4f, 32x32 upscaled over the "
+              "64-offset cycle %.4f", ePlain, eStretched, eUp);
+        QVERIFY2(eUp < 0.6 * eStretched, "the upscaler recovers detail the stretched image lacks");
+        QVERIFY2(eUp < ePlain, "and beats the native image's aliasing");
+        int nonFinite = 0;
+        for (float v : upscaled)
+            nonFinite += !std::isfinite(v);
+        QCOMPARE(nonFinite, 0);
+    }
+
     void firstFrameAfterARestartIsThePlainImage()
     {
         m_renderer->settings().taa = false;
@@ -141,8 +170,17 @@ private slots:
         QCOMPARE(rmse(first, plain), 0.0);
     }
 
+    void movingSquareLeavesNoGhost_data()
+    {
+        QTest::addColumn<float>("scale");
+        QTest::newRow("native") << 1.0f;
+        QTest::newRow("upscaled from half") << 0.5f;
+    }
+
     void movingSquareLeavesNoGhost()
     {
+        QFETCH(float, scale);
+        m_renderer->settings().renderScale = scale;
         // A bright square sliding right over black, 3 pixels a frame, for 12 frames.
         m_renderer->updateScene(square(0.0f, 1.0f, 0.0f, 0.15f), RenderChangeAll);
         m_renderer->settings().taa = true;
@@ -170,11 +208,12 @@ private slots:
                     ++nInside;
                 }
             }
-        qInfo("moving square: brightest pixel of its trail %.4f over %d pixels; inside it %.4f", ghost, nGhost,
-              inside / nInside);
+        qInfo("moving square at render scale %.2f: brightest pixel of its trail %.4f over %d pixels; inside it %.4f",
+              m_renderer->settings().renderScale, ghost, nGhost, inside / nInside);
         QVERIFY(nGhost > 50 && nInside > 20);
         QVERIFY2(ghost < 0.05, "no ghost where the square was");
         QVERIFY2(inside / nInside > 0.9, "the square keeps its brightness while it moves");
+        m_renderer->settings().renderScale = 1.0f;
         m_renderer->updateScene(square(1.0f, 0.0f, 30.0f, 0.4f), RenderChangeAll);
     }
 
