@@ -25,7 +25,7 @@ std::vector<RenderFeature> RenderFeatures::effects(const RenderSettings& s, cons
         {"upscaler", State::NotBuilt, "temporal upscaler (Lucent's own, in the spirit of FSR2)"},
         {"bloom", onOff(s.bloom), "half-size mip chain down (13-tap, thresholded) and up (tent), compute"},
         {"ssao", onOff(s.ssao), "16 depth-buffer samples within a world radius, 4x4 depth-aware blur, compute"},
-        {"ssr", State::NotBuilt, "screen-space reflections (hierarchical depth march)"},
+        {"ssr", onOff(s.ssr), "32-step linear depth march, 6 halvings; sky or VXGI specular where it misses, compute"},
         {"volumetric", State::NotBuilt, "ray-marched volumetric light with shadows"},
         {"atmosphere", State::NotBuilt, "atmospheric scattering sky"},
         {"tonemap", State::On, std::string(tonemapper) + ", exposure " + number(s.exposure)},

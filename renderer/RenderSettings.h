@@ -70,6 +70,12 @@ struct RenderSettings
     float ssaoRadius = 0.5f;
     float ssaoIntensity = 1.0f;
     Tonemapper tonemapper = Tonemapper::Aces;
+    /// Screen-space reflections (SsrPass): glossy surfaces (roughness under ssrMaxRoughness)
+    /// reflect what the depth buffer shows within ssrMaxDistance (world units) of them; the
+    /// sky or VXGI's specular light elsewhere.
+    bool ssr = false;
+    float ssrMaxDistance = 10.0f;
+    float ssrMaxRoughness = 0.5f;
     /// Temporal anti-aliasing (TaaPass): a sub-pixel jitter per frame resolved against the
     /// reprojected history; a still view converges over TaaPass::kSequenceLength frames.
     bool taa = false;

@@ -12,6 +12,7 @@
 #include "passes/BloomPass.h"
 #include "passes/SsaoPass.h"
 #include "passes/TaaPass.h"
+#include "passes/SsrPass.h"
 #include "passes/TonemapPass.h"
 #include "passes/VoxelGridLayout.h"
 #include "passes/VoxelizePass.h"
@@ -29,7 +30,7 @@ Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
       m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
       m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
-      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
+      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_ssr(std::make_unique<SsrPass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
@@ -284,6 +285,15 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         m_coneTrace->release();
         m_voxelsDirty = true;
     }
+    // SSR replaces the specular ambient (the sky's or VXGI's) where its rays find the screen.
+    if (m_settings.ssr) {
+        m_timer->begin("ssr");
+        m_ssr->render(*m_gbuffer, drawViewProj, camera.position(), m_settings.ssrMaxDistance, m_settings.ssrMaxRoughness,
+                      m_settings.vxgi ? &m_coneTrace->specularLight() : nullptr, s.skyAmbient, s.groundAmbient);
+        m_timer->end();
+    } else if (m_ssr->gpuBytes()) {
+        m_ssr->release();
+    }
     m_timer->begin("forward");
     m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
     m_timer->end();
@@ -364,7 +374,7 @@ MemoryReport Renderer::memoryReport() const
     r.addGpu(MemorySubsystem::VoxelGrid, m_voxelize->gpuBytes());
     r.addGpu(MemorySubsystem::RenderTargets, m_gbuffer->bytes() + m_coneTrace->gpuBytes() + m_display->bytes() +
                                                      m_bloom->gpuBytes() + m_ssao->gpuBytes() + m_taa->gpuBytes() +
-                                                     m_upsampled->bytes());
+                                                     m_upsampled->bytes() + m_ssr->gpuBytes());
     r.addGpu(MemorySubsystem::Shadows, m_shadow->gpuBytes() + m_shadowCube->gpuBytes());
     r.addGpu(MemorySubsystem::Other, m_overlay->gpuBytes());
     return r;

@@ -33,6 +33,7 @@ class TonemapPass;
 class BloomPass;
 class SsaoPass;
 class TaaPass;
+class SsrPass;
 class VoxelizePass;
 class ConeTracePass;
 struct VoxelGridLayout;
@@ -133,6 +134,7 @@ private:
     std::unique_ptr<BloomPass> m_bloom;
     std::unique_ptr<SsaoPass> m_ssao;
     std::unique_ptr<TaaPass> m_taa;
+    std::unique_ptr<SsrPass> m_ssr;
     bool m_taaLastFrame = false; ///< the last frame was resolved by TAA
     int m_stillTaaFrames = 0;    ///< frames TAA has resolved of the current still view
     glm::ivec2 m_taaSize{0};     ///< the size TAA last resolved at

@@ -178,6 +178,8 @@ int runRenderCommand(const std::vector<std::string>& args)
             req.ssao = true;
         } else if (a == "--taa") {
             req.taa = true;
+        } else if (a == "--ssr") {
+            req.ssr = true;
         } else if (a == "--render-scale") {
             float v = 0.0f;
             int used = -1;

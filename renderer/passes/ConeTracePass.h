@@ -43,6 +43,9 @@ public:
     /// viewport's decision to keep refining; reads back one texel.
     int accumulatedFrames() const;
 
+    /// The specular cone light of the last frame, at the traced resolution, before the pixel's
+    /// own f0 and occlusion (what SSR replaces where its ray finds a surface on screen).
+    const gl::Texture& specularLight() const { return m_historyValid ? m_historySpecular[m_current] : m_specularLight; }
     /// The indirect term of the last frame alone (RGBA16F at render resolution).
     const gl::Texture& indirect() const { return m_indirect; }
     /// Bytes of its targets as allocated.

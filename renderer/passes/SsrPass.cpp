@@ -1,0 +1,51 @@
+#include "SsrPass.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+
+namespace lucent {
+
+SsrPass::SsrPass(const std::filesystem::path& root) : m_program(gl::Program::compute(root, "ssr.comp")) {}
+
+void SsrPass::render(const GbufferPass& gbuffer, const glm::mat4& viewProj, const glm::vec3& cameraPos, float maxDistance,
+                     float maxRoughness, const gl::Texture* coneSpecular, const glm::vec3& skyAmbient,
+                     const glm::vec3& groundAmbient)
+{
+    const gl::Framebuffer& fb = gbuffer.target();
+    const int w = fb.width(), h = fb.height();
+    if (m_lit.width() != w || m_lit.height() != h || m_lit.id() == 0) {
+        m_lit = {};
+        m_lit.create2D(GL_RGBA16F, w, h, 1);
+        m_lit.setFilter(GL_LINEAR, GL_LINEAR);
+        m_lit.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    }
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                    GL_TEXTURE_UPDATE_BARRIER_BIT);
+    // The rays read the image as lit so far while each pixel adds its reflection to its own.
+    glCopyImageSubData(fb.color(GbufferPass::Color).id(), GL_TEXTURE_2D, 0, 0, 0, 0, m_lit.id(), GL_TEXTURE_2D, 0, 0, 0, 0, w,
+                       h, 1);
+    // In double: viewProj holds the camera's position in big terms that cancel nearby.
+    const glm::dmat4 relative = glm::dmat4(viewProj) * glm::translate(glm::dmat4(1.0), glm::dvec3(cameraPos));
+    m_program.use();
+    m_program.set("uViewProjRelative", glm::mat4(relative));
+    m_program.set("uInvViewProjRelative", glm::mat4(glm::inverse(relative)));
+    glUniform2i(m_program.location("uSize"), w, h);
+    m_program.set("uMaxDistance", std::max(maxDistance, 1e-3f));
+    m_program.set("uMaxRoughness", std::clamp(maxRoughness, 0.01f, 1.0f));
+    m_program.set("uVxgi", coneSpecular ? 1 : 0);
+    m_program.set("uSkyAmbient", skyAmbient);
+    m_program.set("uGroundAmbient", groundAmbient);
+    fb.depth().bind(1);
+    fb.color(GbufferPass::NormalRoughness).bind(2);
+    fb.color(GbufferPass::DiffuseAo).bind(3);
+    fb.color(GbufferPass::Specular).bind(4);
+    fb.color(GbufferPass::Emissive).bind(5);
+    m_lit.bind(6);
+    (coneSpecular ? *coneSpecular : m_lit).bind(7);
+    glBindImageTexture(0, fb.color(GbufferPass::Color).id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
+    glDispatchCompute(GLuint((w + 7) / 8), GLuint((h + 7) / 8), 1);
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+}
+
+} // namespace lucent
