@@ -42,6 +42,7 @@ RenderSettingsPanel::RenderSettingsPanel(Document* document, QWidget* parent)
         tonemapper->setCurrentIndex(tonemapper->findData(int(s.tonemapper)));
     });
     addCheck(imageForm, tr("Temporal anti-aliasing (TAA)"), QStringLiteral("renderTaa"), &RenderSettings::taa);
+    addRenderScale(imageForm);
     column->addWidget(image);
 
     QGroupBox* shadows = addSection(tr("Shadows"), QStringLiteral("renderShadows"), &RenderSettings::shadows);
@@ -114,6 +115,41 @@ RenderSettingsPanel::RenderSettingsPanel(Document* document, QWidget* parent)
         refresh();
     });
     refresh();
+}
+
+void RenderSettingsPanel::addRenderScale(QFormLayout* form)
+{
+    // In percent: the steps a user picks (50, 75, ...) read better than 0.5, 0.75.
+    auto* box = new SessionSpinBox(form->parentWidget());
+    box->setObjectName(QStringLiteral("renderRenderScale"));
+    box->setDecimals(0);
+    box->setRange(100.0 * RenderSettings::kMinRenderScale, 100.0);
+    box->setSingleStep(5.0);
+    box->setSuffix(QStringLiteral(" %"));
+    form->addRow(tr("Render scale"), box);
+    guardWheel(box);
+    // What happens to the missing pixels depends on TAA: said beside the control, not only in
+    // a tooltip, so that nobody takes the stretched image for an upscaler.
+    auto* how = new QLabel(form->parentWidget());
+    how->setObjectName(QStringLiteral("renderScaleMode"));
+    how->setWordWrap(true);
+    form->addRow(how);
+    connect(box, &SessionSpinBox::edited, this, [this](double percent, int interaction) {
+        change([percent](RenderSettings& s) { s.renderScale = float(percent / 100.0); }, interaction);
+    });
+    m_refreshers.push_back([box, how](const RenderSettings& s) {
+        box->setValueQuietly(100.0 * s.renderScale);
+        const QString upscaled =
+            tr("Reconstructed by Lucent's own temporal upscaler (in the spirit of AMD FSR2, which is not used)");
+        const QString stretched = tr("Stretched bilinearly to the output (turn on TAA to upscale temporally)");
+        box->setToolTip(tr("Rendered pixels per output pixel along each axis.") + QLatin1Char('\n') +
+                        tr("Below 100 %: %1.").arg(s.taa ? upscaled : stretched));
+        if (s.renderScale >= 1.0f)
+            how->setText(tr("Every output pixel is rendered."));
+        else
+            how->setText(s.taa ? upscaled : stretched);
+    });
+    m_sessions.push_back(box);
 }
 
 QGroupBox* RenderSettingsPanel::addGroup(const QString& title)

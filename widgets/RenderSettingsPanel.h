@@ -1,6 +1,6 @@
 #pragma once
 // The document's render settings, every effect switchable (the inspector's Render tab): exposure,
-// tonemapper and TAA, shadows, VXGI, bloom, SSAO, culling, the selection highlight. Each change is a
+// tonemapper, TAA and the render scale, shadows, VXGI, bloom, SSAO, culling, the selection highlight. Each change is a
 // SetRenderSettingsCommand (one spin-box session, one undo step); the controls show the document's
 // settings again after every change, undo and load. A section's controls are disabled while its
 // effect is off.
@@ -42,6 +42,8 @@ private:
     void addCheck(QFormLayout* form, const QString& text, const QString& name, bool RenderSettings::*field);
     SessionSpinBox* addNumber(QFormLayout* form, const QString& label, const QString& name,
                               float RenderSettings::*field, double minimum, double maximum, double step);
+    /// RenderSettings::renderScale in percent, and a line saying what fills the missing pixels.
+    void addRenderScale(QFormLayout* form);
     QSpinBox* addInteger(QFormLayout* form, const QString& label, const QString& name, int RenderSettings::*field,
                     int minimum, int maximum);
     /// Pushes the document's settings with `edit` applied, unless that changes nothing.

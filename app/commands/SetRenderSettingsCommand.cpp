@@ -28,6 +28,7 @@ const char* editName(unsigned fields)
     case RenderFrustumCulling: return QT_TRANSLATE_NOOP("Commands", "Switch frustum culling");
     case RenderHighlightSelection: return QT_TRANSLATE_NOOP("Commands", "Switch selection highlight");
     case RenderTaa: return QT_TRANSLATE_NOOP("Commands", "Switch temporal anti-aliasing");
+    case RenderScale: return QT_TRANSLATE_NOOP("Commands", "Change render scale");
     default: return QT_TRANSLATE_NOOP("Commands", "Change render settings");
     }
 }
@@ -68,6 +69,7 @@ unsigned SetRenderSettingsCommand::changedFields(const RenderSettings& a, const 
     mark(a.frustumCulling != b.frustumCulling, RenderFrustumCulling);
     mark(a.highlightSelection != b.highlightSelection, RenderHighlightSelection);
     mark(a.taa != b.taa, RenderTaa);
+    mark(a.renderScale != b.renderScale, RenderScale);
     return f;
 }
 

@@ -25,6 +25,7 @@ enum RenderSettingField : unsigned {
     RenderFrustumCulling = 1u << 14,
     RenderHighlightSelection = 1u << 15,
     RenderTaa = 1u << 16,
+    RenderScale = 1u << 17,
 };
 
 /// Replaces the document's render settings (all but the voxel grid), so that they are undoable

@@ -70,6 +70,7 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     render["tonemapper"] = tinygltf::Value(std::string(state.render.tonemapper == Tonemapper::Agx ? "agx" : "aces"));
     render["frustumCulling"] = tinygltf::Value(state.render.frustumCulling);
     render["taa"] = tinygltf::Value(state.render.taa);
+    render["renderScale"] = number(state.render.renderScale);
     Object voxels;
     const VoxelGridSettings& g = state.render.voxels;
     voxels["resolution"] = tinygltf::Value(g.resolution);
@@ -146,6 +147,8 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         }
         s.frustumCulling = readBool(r, "frustumCulling", s.frustumCulling);
         s.taa = readBool(r, "taa", s.taa);
+        s.renderScale =
+            float(readNumber(r, "renderScale", RenderSettings::kMinRenderScale, 1.0, s.renderScale, warnings));
         if (r.Has("voxelGrid")) {
             const tinygltf::Value& v = r.Get("voxelGrid");
             VoxelGridSettings& g = s.voxels;

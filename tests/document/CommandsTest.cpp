@@ -233,6 +233,16 @@ private slots:
         doc.undoStack()->redo();
         QVERIFY(doc.scene() == edited);
 
+        // The render scale is a field of its own: a step named after it.
+        RenderSettings scaled = doc.scene().editor.render;
+        scaled.renderScale = 0.5f;
+        QCOMPARE(SetRenderSettingsCommand::changedFields(doc.scene().editor.render, scaled), unsigned(RenderScale));
+        const int beforeScale = doc.undoStack()->index();
+        doc.undoStack()->push(new SetRenderSettingsCommand(&doc, scaled));
+        QCOMPARE(doc.undoStack()->index(), beforeScale + 1);
+        QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("Change render scale"));
+        QCOMPARE(doc.scene().editor.render.renderScale, 0.5f);
+
         // Saved with the file, and back on open.
         QTemporaryDir dir;
         const std::string path = dir.filePath("settings.gltf").toStdString();

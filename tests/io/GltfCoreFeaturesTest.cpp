@@ -259,6 +259,7 @@ private slots:
         s.editor.render.frustumCulling = false;
         s.editor.render.highlightSelection = false;
         s.editor.render.taa = true;
+        s.editor.render.renderScale = 0.75f;
         s.editor.render.voxels.resolution = 256;
         s.editor.render.voxels.automaticBounds = false;
         s.editor.render.voxels.min = glm::vec3(-2.5f, 0.0f, -1.25f);
@@ -293,6 +294,8 @@ private slots:
         render["ssaoRadius"] = -1.0;     // below the smallest radius
         render["ssaoIntensity"] = 7.0;   // beyond 5
         render["coneTraceScale"] = 0;    // below 1
+        QCOMPARE(render["renderScale"].toDouble(), 0.75);
+        render["renderScale"] = 0.25;    // below RenderSettings::kMinRenderScale
         QJsonObject grid = render["voxelGrid"].toObject();
         grid["resolution"] = 100000;                // beyond 512
         grid["min"] = QJsonArray{0.0, 5.0, 0.0};    // above max in y: not a box
@@ -322,13 +325,15 @@ private slots:
         QCOMPARE(bad.scene.editor.render.ssaoRadius, RenderSettings{}.ssaoRadius);
         QCOMPARE(bad.scene.editor.render.ssaoIntensity, RenderSettings{}.ssaoIntensity);
         QCOMPARE(bad.scene.editor.render.coneTraceScale, RenderSettings{}.coneTraceScale);
+        QCOMPARE(bad.scene.editor.render.renderScale, RenderSettings{}.renderScale);
+        QVERIFY(bad.scene.editor.render.taa);
         QVERIFY(bad.scene.editor.render.ssao); // valid values next to them are kept
         QVERIFY(!bad.scene.editor.render.frustumCulling);
         auto warned = [&bad](const char* what) {
             return std::any_of(bad.warnings.begin(), bad.warnings.end(),
                                [what](const std::string& w) { return w.find(what) != std::string::npos; });
         };
-        for (const char* key : {"tonemapper", "ssaoRadius", "ssaoIntensity", "coneTraceScale", "shadowMapSize"})
+        for (const char* key : {"tonemapper", "ssaoRadius", "ssaoIntensity", "coneTraceScale", "renderScale", "shadowMapSize"})
             QVERIFY2(warned(key), key);
         QCOMPARE(bad.scene.editor.render.voxels.resolution, 128);
         QVERIFY(bad.scene.editor.render.voxels.automaticBounds); // bad bounds: the scene's box

@@ -14,6 +14,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QGroupBox>
+#include <QLabel>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -47,6 +48,18 @@ private:
         return c;
     }
     QAction* action(const char* name) const { return m_window->findChild<QAction*>(QString::fromLatin1(name)); }
+    /// Sum of squared differences of horizontally and vertically adjacent pixels (grey).
+    static double edgeEnergy(const QImage& image)
+    {
+        double sum = 0.0;
+        for (int y = 0; y + 1 < image.height(); ++y)
+            for (int x = 0; x + 1 < image.width(); ++x) {
+                const int g = qGray(image.pixel(x, y));
+                const int dx = qGray(image.pixel(x + 1, y)) - g, dy = qGray(image.pixel(x, y + 1)) - g;
+                sum += double(dx * dx + dy * dy);
+            }
+        return sum;
+    }
     /// A spin-box session as the user has it: a value typed, then Enter.
     static void edit(SessionSpinBox* box, double value)
     {
@@ -103,6 +116,8 @@ private slots:
              [](const RenderSettings& s) { return s.tonemapper == Tonemapper::Agx; }},
             {"taa", [this] { control<QCheckBox>("renderTaa")->setChecked(true); },
              [](const RenderSettings& s) { return s.taa; }},
+            {"render scale", [this] { edit(control<SessionSpinBox>("renderRenderScale"), 50.0); },
+             [](const RenderSettings& s) { return s.renderScale == 0.5f; }},
             {"shadows", [this] { control<QGroupBox>("renderShadows")->setChecked(false); },
              [](const RenderSettings& s) { return !s.shadows; }},
             {"ray-traced shadows", [this] { control<QCheckBox>("renderRayTracedShadows")->setChecked(true); },
@@ -161,7 +176,50 @@ private slots:
         QCOMPARE(control<QGroupBox>("renderShadows")->isChecked(), true);
         QCOMPARE(control<QGroupBox>("renderBloom")->isChecked(), false);
         QCOMPARE(control<QCheckBox>("renderFrustumCulling")->isChecked(), true);
+        QCOMPARE(control<SessionSpinBox>("renderRenderScale")->value(), 100.0);
         QVERIFY(!doc()->isModified());
+    }
+
+    void renderScaleSaysWhatFillsThePixels()
+    {
+        auto* scale = control<SessionSpinBox>("renderRenderScale");
+        auto* how = control<QLabel>("renderScaleMode");
+        QCOMPARE(scale->minimum(), 100.0 * RenderSettings::kMinRenderScale);
+        QCOMPARE(scale->maximum(), 100.0);
+        QCOMPARE(how->text(), QStringLiteral("Every output pixel is rendered."));
+        const QImage full = m_window->viewport()->grabFramebuffer();
+
+        // Without TAA the smaller image is stretched, and says so: no upscaler is claimed.
+        edit(scale, 50.0);
+        QCOMPARE(settings().renderScale, 0.5f);
+        QCOMPARE(drawn().renderScale, 0.5f);
+        QCOMPARE(doc()->undoStack()->undoText(), QStringLiteral("Change render scale"));
+        QVERIFY2(how->text().startsWith(QStringLiteral("Stretched bilinearly")), qPrintable(how->text()));
+        QVERIFY(!how->text().contains(QStringLiteral("upscaler")));
+        QVERIFY(scale->toolTip().contains(QStringLiteral("Stretched bilinearly")));
+        const QImage half = m_window->viewport()->grabFramebuffer();
+        QCOMPARE(half.size(), full.size()); // the output keeps its size
+        QVERIFY(half != full);
+        // Stretched: each rendered step spreads over two pixels, so the image has less edge energy.
+        const double fullEdges = edgeEnergy(full), halfEdges = edgeEnergy(half);
+        QVERIFY2(halfEdges < 0.9 * fullEdges, qPrintable(QStringLiteral("%1 vs %2").arg(halfEdges).arg(fullEdges)));
+
+        // With TAA, Lucent's own upscaler, named as such.
+        control<QCheckBox>("renderTaa")->setChecked(true);
+        const QString upscaler =
+            QStringLiteral("Lucent's own temporal upscaler (in the spirit of AMD FSR2, which is not used)");
+        QVERIFY2(how->text().contains(upscaler), qPrintable(how->text()));
+        QVERIFY(scale->toolTip().contains(upscaler));
+        control<QCheckBox>("renderTaa")->setChecked(false);
+        QVERIFY(how->text().startsWith(QStringLiteral("Stretched bilinearly")));
+
+        doc()->undoStack()->undo(); // TAA off
+        doc()->undoStack()->undo(); // TAA on
+        doc()->undoStack()->undo(); // the scale
+        QCOMPARE(settings().renderScale, 1.0f);
+        QCOMPARE(scale->value(), 100.0);
+        QCOMPARE(how->text(), QStringLiteral("Every output pixel is rendered."));
+        QCOMPARE(m_window->viewport()->grabFramebuffer(), full);
     }
 
     void sessionIsOneUndoStep()
@@ -277,6 +335,7 @@ private slots:
     void settingsComeBackWithTheFile()
     {
         edit(control<SessionSpinBox>("renderExposure"), 1.75);
+        edit(control<SessionSpinBox>("renderRenderScale"), 75.0);
         control<QComboBox>("renderTonemapper")->setCurrentIndex(1);
         control<QGroupBox>("renderSsao")->setChecked(true);
         edit(control<SessionSpinBox>("renderSsaoRadius"), 0.8);
@@ -300,6 +359,7 @@ private slots:
         QCOMPARE(control<QComboBox>("renderTonemapper")->currentIndex(), 1);
         QCOMPARE(control<SessionSpinBox>("renderExposure")->value(), 1.75);
         QCOMPARE(control<SessionSpinBox>("renderSsaoRadius")->value(), 0.8);
+        QCOMPARE(control<SessionSpinBox>("renderRenderScale")->value(), 75.0);
         QVERIFY(!doc()->isModified());
         QVERIFY(!doc()->undoStack()->canUndo());
     }
