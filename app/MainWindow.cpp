@@ -5,6 +5,7 @@
 #include "Autosave.h"
 #include "BvhDock.h"
 #include "ChartsDock.h"
+#include "GlPathsLabel.h"
 #include "GltfpackOptimizer.h"
 #include "ImageDecodeQueue.h"
 #include "InspectorDock.h"
@@ -403,6 +404,7 @@ void MainWindow::createStatusBar()
     m_drawCallLabel = addLabel(QStringLiteral("drawCallLabel"));
     m_triangleLabel = addLabel(QStringLiteral("triangleLabel"));
     m_nodeLabel = addLabel(QStringLiteral("nodeCountLabel"));
+    statusBar()->addPermanentWidget(new GlPathsLabel(m_viewport, this));
     // Before the statistics: it changes width every tick, and the left end moves the least.
     m_animationLabel = new QLabel(this);
     m_animationLabel->setObjectName(QStringLiteral("animationLabel"));

@@ -10,6 +10,8 @@ target_sources(lucent_widgets PRIVATE TimelineRuler.cpp)
 target_sources(lucent_widgets PRIVATE MemoryReportDialog.cpp)
 # The inspector's Render tab: every render setting, edited through the document.
 target_sources(lucent_widgets PRIVATE RenderSettingsPanel.cpp)
+# The status bar's optional GL paths (RenderFeatures) of the viewport's renderer.
+target_sources(lucent_widgets PRIVATE GlPathsLabel.cpp)
 # View > Pass Timings: Dear ImGui over the viewport (Debian's static libimgui with its GL3 backend).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -4,6 +4,7 @@
 // by mouse events.
 #include "MainWindow.h"
 #include "GltfpackOptimizer.h"
+#include "RenderFeatures.h"
 #include "Renderer.h"
 #include "CameraController.h"
 #include "ImageDecodeQueue.h"
@@ -124,6 +125,35 @@ private slots:
                     ->text()
                     .contains(QString::number(doc()->scene().nodes.size())));
         QCOMPARE(m_window->windowTitle(), QStringLiteral("Untitled[*] - Lucent"));
+    }
+
+    void statusBarNamesTheActiveGlPaths()
+    {
+        auto* label = m_window->findChild<QLabel*>(QStringLiteral("glPathsLabel"));
+        QVERIFY(label);
+        QSignalSpy frames(m_window->viewport(), &Viewport::frameRendered);
+        m_window->viewport()->update();
+        QVERIFY(frames.wait(20000));
+        const Renderer* renderer = m_window->viewport()->renderer();
+        QVERIFY2(renderer, qPrintable(m_window->viewport()->rendererError()));
+        QVERIFY(label->isVisible());
+        const GlCapabilities& caps = renderer->capabilities();
+        const QString active = QString::fromStdString(RenderFeatures::activeSummary(caps));
+        QCOMPARE(label->text(), active.isEmpty() ? QStringLiteral("GL paths: none (fallbacks)")
+                                                 : QStringLiteral("GL paths: ") + active);
+        // Exactly the active paths are named; the tooltip gives every path with its state.
+        const QStringList named = label->text().section(QStringLiteral(": "), 1).split(QStringLiteral(", "));
+        for (const RenderFeature& path : RenderFeatures::optionalPaths(caps)) {
+            const QString id = QString::fromStdString(path.id);
+            QCOMPARE(named.contains(id), path.state == RenderFeature::State::Active);
+            QVERIFY2(label->toolTip().contains(id + QStringLiteral(": ") +
+                                               QString::fromLatin1(RenderFeatures::stateName(path.state))),
+                     qPrintable(id));
+        }
+        // The capabilities themselves, not only the list: the layered cube-shadow path is used
+        // wherever the GL has it (llvmpipe does), conservative voxelization where it has that.
+        QCOMPARE(named.contains(QStringLiteral("GL_ARB_shader_viewport_layer_array")), caps.viewportLayerArray);
+        QCOMPARE(named.contains(QStringLiteral("GL_NV_conservative_raster")), caps.conservativeRaster);
     }
 
     void layoutRoundTrips()
