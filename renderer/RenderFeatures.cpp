@@ -27,7 +27,7 @@ std::vector<RenderFeature> RenderFeatures::effects(const RenderSettings& s, cons
         {"ssao", onOff(s.ssao), "16 depth-buffer samples within a world radius, 4x4 depth-aware blur, compute"},
         {"ssr", onOff(s.ssr), "32-step linear depth march, 6 halvings; sky or VXGI specular where it misses, compute"},
         {"volumetric", State::NotBuilt, "ray-marched volumetric light with shadows"},
-        {"atmosphere", State::NotBuilt, "atmospheric scattering sky"},
+        {"atmosphere", onOff(s.atmosphere), "single-scattering sky (Rayleigh and Mie) as the raster background, compute"},
         {"tonemap", State::On, std::string(tonemapper) + ", exposure " + number(s.exposure)},
         {"oit", State::NotBuilt, "order-independent transparency (blended draws are sorted back to front instead)"},
         {"frustum culling", onOff(s.frustumCulling), "per-instance GPU cull into indirect draws, compute"},

@@ -74,6 +74,9 @@ struct RenderSettings
     /// reflect what the depth buffer shows within ssrMaxDistance (world units) of them; the
     /// sky or VXGI's specular light elsewhere.
     bool ssr = false;
+    /// An atmospheric scattering sky (AtmospherePass) behind the scene instead of the flat sky
+    /// colour, lit by the scene's first directional light.
+    bool atmosphere = false;
     float ssrMaxDistance = 10.0f;
     float ssrMaxRoughness = 0.5f;
     /// Temporal anti-aliasing (TaaPass): a sub-pixel jitter per frame resolved against the

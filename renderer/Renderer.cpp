@@ -13,6 +13,7 @@
 #include "passes/SsaoPass.h"
 #include "passes/TaaPass.h"
 #include "passes/SsrPass.h"
+#include "passes/AtmospherePass.h"
 #include "passes/TonemapPass.h"
 #include "passes/VoxelGridLayout.h"
 #include "passes/VoxelizePass.h"
@@ -30,7 +31,7 @@ Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
       m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
       m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
-      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_ssr(std::make_unique<SsrPass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
+      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_ssr(std::make_unique<SsrPass>(root)), m_atmosphere(std::make_unique<AtmospherePass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
@@ -251,6 +252,13 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         s.boundingSphere(center, lighting.sceneRadius);
         lighting.sceneRadius = std::max(lighting.sceneRadius + glm::length(center - camera.position()), 1e-3f);
     }
+    if (m_settings.atmosphere) {
+        m_timer->begin("atmosphere");
+        m_atmosphere->render(*m_gbuffer, s, drawViewProj, camera.position());
+        m_timer->end();
+    } else if (m_atmosphere->gpuBytes()) {
+        m_atmosphere->release();
+    }
     m_timer->begin("lighting");
     m_lighting->render(*m_gbuffer, *m_gpu, lighting);
     m_timer->end();
@@ -374,7 +382,8 @@ MemoryReport Renderer::memoryReport() const
     r.addGpu(MemorySubsystem::VoxelGrid, m_voxelize->gpuBytes());
     r.addGpu(MemorySubsystem::RenderTargets, m_gbuffer->bytes() + m_coneTrace->gpuBytes() + m_display->bytes() +
                                                      m_bloom->gpuBytes() + m_ssao->gpuBytes() + m_taa->gpuBytes() +
-                                                     m_upsampled->bytes() + m_ssr->gpuBytes());
+                                                     m_upsampled->bytes() + m_ssr->gpuBytes() +
+                                                     m_atmosphere->gpuBytes());
     r.addGpu(MemorySubsystem::Shadows, m_shadow->gpuBytes() + m_shadowCube->gpuBytes());
     r.addGpu(MemorySubsystem::Other, m_overlay->gpuBytes());
     return r;

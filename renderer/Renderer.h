@@ -34,6 +34,7 @@ class BloomPass;
 class SsaoPass;
 class TaaPass;
 class SsrPass;
+class AtmospherePass;
 class VoxelizePass;
 class ConeTracePass;
 struct VoxelGridLayout;
@@ -135,6 +136,7 @@ private:
     std::unique_ptr<SsaoPass> m_ssao;
     std::unique_ptr<TaaPass> m_taa;
     std::unique_ptr<SsrPass> m_ssr;
+    std::unique_ptr<AtmospherePass> m_atmosphere;
     bool m_taaLastFrame = false; ///< the last frame was resolved by TAA
     int m_stillTaaFrames = 0;    ///< frames TAA has resolved of the current still view
     glm::ivec2 m_taaSize{0};     ///< the size TAA last resolved at

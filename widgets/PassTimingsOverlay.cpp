@@ -27,6 +27,7 @@ constexpr PassLabel kLabels[] = {
     {"voxelize", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Voxelize")},
     {"conetrace", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Cone trace")},
     {"forward", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Blended")},
+    {"atmosphere", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Sky")},
     {"ssr", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Reflections")},
     {"taa", QT_TRANSLATE_NOOP("PassTimingsOverlay", "TAA")},
     {"upscale", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Upscale")},

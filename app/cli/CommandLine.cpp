@@ -38,6 +38,7 @@ void printUsage()
               "                                    R scene units (default 0.5), I 0-4 (default 1)\n"
               "               [--taa]                 temporal anti-aliasing: 16 jittered frames\n"
               "               [--ssr]                 screen-space reflections on glossy surfaces\n"
+              "               [--atmosphere]          a scattering sky behind the scene\n"
               "               [--render-scale S]      draw S x S of the pixels (0.5-1); with --taa\n"
               "                                    upscaled temporally, else stretched\n"
               "               [--tonemapper aces|agx] [--exposure E]\n"

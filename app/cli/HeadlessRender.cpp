@@ -47,6 +47,7 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         renderer.settings().ssao = req.ssao;
         renderer.settings().taa = req.taa;
         renderer.settings().ssr = req.ssr;
+        renderer.settings().atmosphere = req.atmosphere;
         renderer.settings().renderScale = req.renderScale;
         renderer.settings().ssaoRadius = req.ssaoRadius;
         renderer.settings().ssaoIntensity = req.ssaoIntensity;

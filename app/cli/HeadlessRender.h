@@ -43,6 +43,7 @@ struct HeadlessRenderRequest
     bool ssao = false; ///< raster/vxgi: screen-space ambient occlusion (RenderSettings::ssao)
     bool taa = false;  ///< raster/vxgi: temporal anti-aliasing, the still view's 16 jittered frames resolved
     bool ssr = false;  ///< raster/vxgi: screen-space reflections
+    bool atmosphere = false; ///< raster/vxgi: the scattering sky behind the scene
     float renderScale = 1.0f; ///< raster/vxgi: pixels drawn per output pixel per axis (with taa: upscaled)
     float ssaoRadius = RenderSettings{}.ssaoRadius;
     float ssaoIntensity = RenderSettings{}.ssaoIntensity;

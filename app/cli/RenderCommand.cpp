@@ -180,6 +180,8 @@ int runRenderCommand(const std::vector<std::string>& args)
             req.taa = true;
         } else if (a == "--ssr") {
             req.ssr = true;
+        } else if (a == "--atmosphere") {
+            req.atmosphere = true;
         } else if (a == "--render-scale") {
             float v = 0.0f;
             int used = -1;
