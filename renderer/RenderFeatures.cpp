@@ -22,7 +22,8 @@ std::vector<RenderFeature> RenderFeatures::effects(const RenderSettings& s, cons
     const char* tonemapper = s.tonemapper == Tonemapper::Agx ? "AgX" : "ACES (Narkowicz fit)";
     return {
         {"taa", onOff(s.taa), "16-offset Halton jitter, velocity reprojection, YCoCg variance clipping, compute"},
-        {"upscaler", State::NotBuilt, "temporal upscaler (Lucent's own, in the spirit of FSR2)"},
+        {"upscaler", onOff(s.taa && s.renderScale < 1.0f),
+         "Lucent's own temporal upscaler (not AMD FSR2) from render scale " + number(s.renderScale) + ", compute"},
         {"bloom", onOff(s.bloom), "half-size mip chain down (13-tap, thresholded) and up (tent), compute"},
         {"ssao", onOff(s.ssao), "16 depth-buffer samples within a world radius, 4x4 depth-aware blur, compute"},
         {"ssr", onOff(s.ssr), "32-step linear depth march, 6 halvings; sky or VXGI specular where it misses, compute"},

@@ -99,6 +99,23 @@ RenderSettingsPanel::RenderSettingsPanel(Document* document, QWidget* parent)
         ->setToolTip(tr("0 leaves the ambient light unchanged, 1 applies the occlusion fully"));
     column->addWidget(ssao);
 
+    QGroupBox* ssr = addSection(tr("Reflections (SSR)"), QStringLiteral("renderSsr"), &RenderSettings::ssr);
+    auto* ssrForm = static_cast<QFormLayout*>(ssr->layout());
+    addNumber(ssrForm, tr("Distance"), QStringLiteral("renderSsrMaxDistance"), &RenderSettings::ssrMaxDistance, 0.01,
+              100000.0, 0.5)
+        ->setToolTip(tr("How far a reflected ray is marched through the depth buffer, in world units"));
+    addNumber(ssrForm, tr("Roughness limit"), QStringLiteral("renderSsrMaxRoughness"), &RenderSettings::ssrMaxRoughness,
+              0.01, 1.0, 0.05)
+        ->setToolTip(tr("Surfaces rougher than this keep the sky's or VXGI's reflection"));
+    column->addWidget(ssr);
+
+    QGroupBox* sky = addGroup(tr("Sky"));
+    auto* skyForm = static_cast<QFormLayout*>(sky->layout());
+    // The raster image's background only: the ambient term and the path tracer keep the flat sky.
+    addCheck(skyForm, tr("Atmospheric scattering behind the scene"), QStringLiteral("renderAtmosphere"),
+             &RenderSettings::atmosphere);
+    column->addWidget(sky);
+
     QGroupBox* viewport = addGroup(tr("Viewport"));
     auto* viewportForm = static_cast<QFormLayout*>(viewport->layout());
     addCheck(viewportForm, tr("Frustum culling on the GPU"), QStringLiteral("renderFrustumCulling"),

@@ -29,6 +29,10 @@ const char* editName(unsigned fields)
     case RenderHighlightSelection: return QT_TRANSLATE_NOOP("Commands", "Switch selection highlight");
     case RenderTaa: return QT_TRANSLATE_NOOP("Commands", "Switch temporal anti-aliasing");
     case RenderScale: return QT_TRANSLATE_NOOP("Commands", "Change render scale");
+    case RenderSsr: return QT_TRANSLATE_NOOP("Commands", "Switch reflections");
+    case RenderSsrMaxDistance: return QT_TRANSLATE_NOOP("Commands", "Change reflection distance");
+    case RenderSsrMaxRoughness: return QT_TRANSLATE_NOOP("Commands", "Change reflection roughness limit");
+    case RenderAtmosphere: return QT_TRANSLATE_NOOP("Commands", "Switch atmosphere");
     default: return QT_TRANSLATE_NOOP("Commands", "Change render settings");
     }
 }
@@ -70,6 +74,10 @@ unsigned SetRenderSettingsCommand::changedFields(const RenderSettings& a, const 
     mark(a.highlightSelection != b.highlightSelection, RenderHighlightSelection);
     mark(a.taa != b.taa, RenderTaa);
     mark(a.renderScale != b.renderScale, RenderScale);
+    mark(a.ssr != b.ssr, RenderSsr);
+    mark(a.ssrMaxDistance != b.ssrMaxDistance, RenderSsrMaxDistance);
+    mark(a.ssrMaxRoughness != b.ssrMaxRoughness, RenderSsrMaxRoughness);
+    mark(a.atmosphere != b.atmosphere, RenderAtmosphere);
     return f;
 }
 

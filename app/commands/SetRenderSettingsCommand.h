@@ -26,6 +26,10 @@ enum RenderSettingField : unsigned {
     RenderHighlightSelection = 1u << 15,
     RenderTaa = 1u << 16,
     RenderScale = 1u << 17,
+    RenderSsr = 1u << 18,
+    RenderSsrMaxDistance = 1u << 19,
+    RenderSsrMaxRoughness = 1u << 20,
+    RenderAtmosphere = 1u << 21,
 };
 
 /// Replaces the document's render settings (all but the voxel grid), so that they are undoable

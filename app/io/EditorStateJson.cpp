@@ -67,6 +67,10 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     render["ssao"] = tinygltf::Value(state.render.ssao);
     render["ssaoRadius"] = number(state.render.ssaoRadius);
     render["ssaoIntensity"] = number(state.render.ssaoIntensity);
+    render["ssr"] = tinygltf::Value(state.render.ssr);
+    render["ssrMaxDistance"] = number(state.render.ssrMaxDistance);
+    render["ssrMaxRoughness"] = number(state.render.ssrMaxRoughness);
+    render["atmosphere"] = tinygltf::Value(state.render.atmosphere);
     render["tonemapper"] = tinygltf::Value(std::string(state.render.tonemapper == Tonemapper::Agx ? "agx" : "aces"));
     render["frustumCulling"] = tinygltf::Value(state.render.frustumCulling);
     render["taa"] = tinygltf::Value(state.render.taa);
@@ -137,6 +141,10 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         s.ssao = readBool(r, "ssao", s.ssao);
         s.ssaoRadius = float(readNumber(r, "ssaoRadius", 1e-3, 1e3, s.ssaoRadius, warnings));
         s.ssaoIntensity = float(readNumber(r, "ssaoIntensity", 0.0, 5.0, s.ssaoIntensity, warnings));
+        s.ssr = readBool(r, "ssr", s.ssr);
+        s.ssrMaxDistance = float(readNumber(r, "ssrMaxDistance", 1e-3, 1e6, s.ssrMaxDistance, warnings));
+        s.ssrMaxRoughness = float(readNumber(r, "ssrMaxRoughness", 0.01, 1.0, s.ssrMaxRoughness, warnings));
+        s.atmosphere = readBool(r, "atmosphere", s.atmosphere);
         if (r.Has("tonemapper")) {
             const tinygltf::Value& t = r.Get("tonemapper");
             const std::string name = t.IsString() ? t.Get<std::string>() : std::string();

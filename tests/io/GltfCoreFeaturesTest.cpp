@@ -260,6 +260,10 @@ private slots:
         s.editor.render.highlightSelection = false;
         s.editor.render.taa = true;
         s.editor.render.renderScale = 0.75f;
+        s.editor.render.ssr = true;
+        s.editor.render.ssrMaxDistance = 4.5f;
+        s.editor.render.ssrMaxRoughness = 0.25f;
+        s.editor.render.atmosphere = true;
         s.editor.render.voxels.resolution = 256;
         s.editor.render.voxels.automaticBounds = false;
         s.editor.render.voxels.min = glm::vec3(-2.5f, 0.0f, -1.25f);
@@ -296,6 +300,7 @@ private slots:
         render["coneTraceScale"] = 0;    // below 1
         QCOMPARE(render["renderScale"].toDouble(), 0.75);
         render["renderScale"] = 0.25;    // below RenderSettings::kMinRenderScale
+        render["ssrMaxRoughness"] = 2.0; // beyond 1
         QJsonObject grid = render["voxelGrid"].toObject();
         grid["resolution"] = 100000;                // beyond 512
         grid["min"] = QJsonArray{0.0, 5.0, 0.0};    // above max in y: not a box
@@ -327,13 +332,17 @@ private slots:
         QCOMPARE(bad.scene.editor.render.coneTraceScale, RenderSettings{}.coneTraceScale);
         QCOMPARE(bad.scene.editor.render.renderScale, RenderSettings{}.renderScale);
         QVERIFY(bad.scene.editor.render.taa);
+        QCOMPARE(bad.scene.editor.render.ssrMaxRoughness, RenderSettings{}.ssrMaxRoughness);
+        QCOMPARE(bad.scene.editor.render.ssrMaxDistance, 4.5f);
+        QVERIFY(bad.scene.editor.render.ssr && bad.scene.editor.render.atmosphere);
         QVERIFY(bad.scene.editor.render.ssao); // valid values next to them are kept
         QVERIFY(!bad.scene.editor.render.frustumCulling);
         auto warned = [&bad](const char* what) {
             return std::any_of(bad.warnings.begin(), bad.warnings.end(),
                                [what](const std::string& w) { return w.find(what) != std::string::npos; });
         };
-        for (const char* key : {"tonemapper", "ssaoRadius", "ssaoIntensity", "coneTraceScale", "renderScale", "shadowMapSize"})
+        for (const char* key : {"tonemapper", "ssaoRadius", "ssaoIntensity", "coneTraceScale", "renderScale", "shadowMapSize",
+                                "ssrMaxRoughness"})
             QVERIFY2(warned(key), key);
         QCOMPARE(bad.scene.editor.render.voxels.resolution, 128);
         QVERIFY(bad.scene.editor.render.voxels.automaticBounds); // bad bounds: the scene's box

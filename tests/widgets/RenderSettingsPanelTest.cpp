@@ -21,6 +21,8 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
 #include <QWheelEvent>
 
 #include <bit>
@@ -142,6 +144,14 @@ private slots:
              [](const RenderSettings& s) { return s.ssaoRadius == 1.5f; }},
             {"ssao intensity", [this] { edit(control<SessionSpinBox>("renderSsaoIntensity"), 2.0); },
              [](const RenderSettings& s) { return s.ssaoIntensity == 2.0f; }},
+            {"ssr", [this] { control<QGroupBox>("renderSsr")->setChecked(true); },
+             [](const RenderSettings& s) { return s.ssr; }},
+            {"ssr distance", [this] { edit(control<SessionSpinBox>("renderSsrMaxDistance"), 4.0); },
+             [](const RenderSettings& s) { return s.ssrMaxDistance == 4.0f; }},
+            {"ssr roughness", [this] { edit(control<SessionSpinBox>("renderSsrMaxRoughness"), 0.3); },
+             [](const RenderSettings& s) { return std::abs(s.ssrMaxRoughness - 0.3f) < 1e-6f; }},
+            {"atmosphere", [this] { control<QCheckBox>("renderAtmosphere")->setChecked(true); },
+             [](const RenderSettings& s) { return s.atmosphere; }},
             {"culling", [this] { control<QCheckBox>("renderFrustumCulling")->setChecked(false); },
              [](const RenderSettings& s) { return !s.frustumCulling; }},
             {"highlight", [this] { control<QCheckBox>("renderHighlightSelection")->setChecked(false); },
@@ -150,6 +160,7 @@ private slots:
         // Sections are switched on first where their controls are disabled while off.
         QVERIFY(!control<SessionSpinBox>("renderBloomThreshold")->isEnabled());
         QVERIFY(!control<SessionSpinBox>("renderSsaoRadius")->isEnabled());
+        QVERIFY(!control<SessionSpinBox>("renderSsrMaxDistance")->isEnabled());
         QVERIFY(!control<QSpinBox>("renderConeTraceScale")->isEnabled());
         for (const Step& step : steps) {
             if (QByteArray(step.what) == "ray-traced shadows" || QByteArray(step.what) == "shadow map")
