@@ -48,6 +48,121 @@
         <source>Record camera path &quot;%1&quot;</source>
         <translation>Kamerapfad „%1“ aufzeichnen</translation>
     </message>
+    <message>
+        <location filename="../app/commands/SetRenderSettingsCommand.cpp" line="+14"/>
+        <source>Change exposure</source>
+        <translation>Belichtung ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change tonemapper</source>
+        <translation>Tonemapper ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch shadows</source>
+        <translation>Schatten umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change shadow map size</source>
+        <translation>Schattenkartengröße ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch ray-traced shadows</source>
+        <translation>Raytracing-Schatten umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch global illumination</source>
+        <translation>Globale Beleuchtung umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change cone trace scale</source>
+        <translation>Cone-Tracing-Maßstab ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change temporal frames</source>
+        <translation>Zeitliche Bilder ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch bloom</source>
+        <translation>Bloom umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change bloom threshold</source>
+        <translation>Bloom-Schwelle ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change bloom strength</source>
+        <translation>Bloom-Stärke ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch ambient occlusion</source>
+        <translation>Umgebungsverdeckung umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change ambient occlusion radius</source>
+        <translation>Radius der Umgebungsverdeckung ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change ambient occlusion intensity</source>
+        <translation>Stärke der Umgebungsverdeckung ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch frustum culling</source>
+        <translation>Frustum-Culling umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch selection highlight</source>
+        <translation>Auswahlhervorhebung umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch temporal anti-aliasing</source>
+        <translation>Temporales Anti-Aliasing umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change render scale</source>
+        <translation>Renderskalierung ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch reflections</source>
+        <translation>Spiegelungen umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change reflection distance</source>
+        <translation>Spiegelungsreichweite ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change reflection roughness limit</source>
+        <translation>Rauheitsgrenze der Spiegelungen ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch atmosphere</source>
+        <translation>Atmosphäre umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change render settings</source>
+        <translation>Rendereinstellungen ändern</translation>
+    </message>
 </context>
 <context>
     <name>GltfpackOptimizer</name>
@@ -85,6 +200,129 @@
         <location line="+0"/>
         <source>exit code %1</source>
         <translation>Exit-Code %1</translation>
+    </message>
+</context>
+<context>
+    <name>PassTimingsOverlay</name>
+    <message>
+        <location filename="../widgets/PassTimingsOverlay.cpp" line="+22"/>
+        <source>Shadow maps</source>
+        <translation>Schattenkarten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frustum cull</source>
+        <translation>Frustum-Culling</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G-buffer</source>
+        <translation>G-Buffer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SSAO</source>
+        <translation>SSAO</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lighting</source>
+        <translation>Beleuchtung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Voxelize</source>
+        <translation>Voxelisieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cone trace</source>
+        <translation>Cone-Tracing</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blended</source>
+        <translation>Transparent</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sky</source>
+        <translation>Himmel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reflections</source>
+        <translation>Spiegelungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>TAA</source>
+        <translation>TAA</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Upscale</source>
+        <translation>Hochskalieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bloom</source>
+        <translation>Bloom</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tonemap</source>
+        <translation>Tonemapping</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Overlays</source>
+        <translation>Overlays</translation>
+    </message>
+    <message>
+        <location line="+57"/>
+        <source>Pass timings</source>
+        <translation>Pass-Zeiten</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Waiting for the first frame&apos;s timings</source>
+        <translation>Warte auf die Zeiten des ersten Bildes</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pass</source>
+        <translation>Pass</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>GPU ms</source>
+        <translation>GPU ms</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>CPU ms</source>
+        <translation>CPU ms</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Share</source>
+        <translation>Anteil</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Frame</source>
+        <translation>Bild</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>No GPU timer queries: GPU ms are the CPU clock&apos;s</source>
+        <translation>Keine GPU-Timer-Abfragen: GPU ms sind die der CPU-Uhr</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Software rasterizer: draws are timed as submitted, not as rasterized</source>
+        <translation>Software-Rasterizer: Zeichenaufrufe werden beim Absenden gemessen, nicht beim Rastern</translation>
     </message>
 </context>
 <context>
@@ -223,7 +461,7 @@
 <context>
     <name>lucent::Autosave</name>
     <message>
-        <location filename="../app/Autosave.cpp" line="+159"/>
+        <location filename="../app/Autosave.cpp" line="+162"/>
         <source>Cannot create the recovery folder &quot;%1&quot;.</source>
         <translation>Der Wiederherstellungsordner „%1“ kann nicht angelegt werden.</translation>
     </message>
@@ -665,6 +903,29 @@
     </message>
 </context>
 <context>
+    <name>lucent::GlPathsLabel</name>
+    <message>
+        <location filename="../widgets/GlPathsLabel.cpp" line="+18"/>
+        <source>GL paths: no renderer</source>
+        <translation>GL-Pfade: kein Renderer</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>GL paths: none (fallbacks)</source>
+        <translation>GL-Pfade: keine (Ausweichpfade)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>GL paths: %1</source>
+        <translation>GL-Pfade: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Optional OpenGL paths on %1:</source>
+        <translation>Optionale OpenGL-Pfade auf %1:</translation>
+    </message>
+</context>
+<context>
     <name>lucent::HeatLegend</name>
     <message>
         <location filename="../widgets/HeatLegend.cpp" line="+36"/>
@@ -675,12 +936,12 @@
 <context>
     <name>lucent::InspectorDock</name>
     <message>
-        <location filename="../widgets/InspectorDock.cpp" line="+17"/>
+        <location filename="../widgets/InspectorDock.cpp" line="+19"/>
         <source>Inspector</source>
         <translation>Eigenschaften</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>Select a node in the viewport or the outliner.</source>
         <translation>Wählen Sie einen Knoten in der Ansicht oder in der Szenenübersicht aus.</translation>
     </message>
@@ -695,7 +956,17 @@
         <translation>Inhalt</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+12"/>
+        <source>Selection</source>
+        <translation>Auswahl</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Render</source>
+        <translation>Rendern</translation>
+    </message>
+    <message>
+        <location line="+55"/>
         <source>Mesh &quot;%1&quot;</source>
         <translation>Mesh „%1“</translation>
     </message>
@@ -723,7 +994,7 @@
 <context>
     <name>lucent::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="+95"/>
+        <location filename="../app/MainWindow.cpp" line="+97"/>
         <source>Renderer Error</source>
         <translation>Renderer-Fehler</translation>
     </message>
@@ -839,21 +1110,26 @@
     </message>
     <message>
         <location line="+10"/>
+        <source>&amp;Pass Timings</source>
+        <translation>&amp;Pass-Zeiten</translation>
+    </message>
+    <message>
+        <location line="+33"/>
         <source>&amp;Global Illumination (VXGI)</source>
         <translation>&amp;Globale Beleuchtung (VXGI)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+3"/>
         <source>Ray-&amp;Traced Shadows</source>
         <translation>Schatten per &amp;Raytracing</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+3"/>
         <source>&amp;Bloom</source>
         <translation>Über&amp;strahlung (Bloom)</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+15"/>
         <source>Re&amp;play Camera Path</source>
         <translation>Kamerapfad &amp;abspielen</translation>
     </message>
@@ -908,7 +1184,7 @@
         <translation>Texturen %v/%m</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -925,12 +1201,12 @@
     <message>
         <location line="+13"/>
         <location line="+198"/>
-        <location line="+68"/>
+        <location line="+67"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location line="-261"/>
+        <location line="-260"/>
         <source>%1[*] - Lucent</source>
         <translation>%1[*] – Lucent</translation>
     </message>
@@ -957,17 +1233,17 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-350"/>
+        <location line="-360"/>
         <source>Open a glTF scene or import another 3D format</source>
         <translation>Eine glTF-Szene öffnen oder ein anderes 3D-Format importieren</translation>
     </message>
     <message>
-        <location line="+148"/>
+        <location line="+157"/>
         <source>&amp;Animation</source>
         <translation>Ani&amp;mation</translation>
     </message>
     <message>
-        <location line="+201"/>
+        <location line="+202"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
@@ -1034,7 +1310,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Binäres glTF (*.glb)</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+31"/>
         <source>Save Failed</source>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
@@ -1513,7 +1789,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::QualityBenchJob</name>
     <message>
-        <location filename="../app/QualityBenchJob.cpp" line="+92"/>
+        <location filename="../app/QualityBenchJob.cpp" line="+81"/>
         <source>The image size %1x%2 is out of range (11 to 8192 pixels a side).</source>
         <translation>Die Bildgröße %1x%2 liegt außerhalb des Bereichs (11 bis 8192 Pixel pro Seite).</translation>
     </message>
@@ -1529,18 +1805,18 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+96"/>
+        <location line="+89"/>
         <location line="+60"/>
         <source>The measurement was cancelled.</source>
         <translation>Die Messung wurde abgebrochen.</translation>
     </message>
     <message>
-        <location line="-154"/>
+        <location line="-147"/>
         <source>Could not write the scene for the bench: %1</source>
         <translation>Die Szene für die Messung konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location line="+96"/>
+        <location line="+89"/>
         <source>The bench crashed.</source>
         <translation>Die Messung ist abgestürzt.</translation>
     </message>
@@ -1593,6 +1869,224 @@ Möchten Sie die Änderungen speichern?</translation>
         <location line="+4"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
+    </message>
+</context>
+<context>
+    <name>lucent::RenderSettingsPanel</name>
+    <message>
+        <location filename="../widgets/RenderSettingsPanel.cpp" line="+24"/>
+        <source>Image</source>
+        <translation>Bild</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Exposure</source>
+        <translation>Belichtung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scene radiance is multiplied by this before the tonemapper</source>
+        <translation>Die Strahldichte der Szene wird vor dem Tonemapper damit multipliziert</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>ACES</source>
+        <translation>ACES</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>AgX</source>
+        <translation>AgX</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ACES: contrasty and saturated; AgX: bright saturated light turns white as on film</source>
+        <translation>ACES: kontrastreich und gesättigt; AgX: helles gesättigtes Licht wird wie auf Film weiß</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tonemapper</source>
+        <translation>Tonemapper</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Temporal anti-aliasing (TAA)</source>
+        <translation>Temporales Anti-Aliasing (TAA)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Shadows</source>
+        <translation>Schatten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Ray-traced (exact, through the scene BVH)</source>
+        <translation>Raytracing (exakt, durch die BVH der Szene)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Texels per side of the sun&apos;s shadow map (point and spot lights: a quarter); used without ray-traced shadows, and by VXGI&apos;s light injection</source>
+        <translation>Texel je Seite der Schattenkarte der Sonne (Punkt- und Spotlichter: ein Viertel); genutzt ohne Raytracing-Schatten und von der Lichteinspeisung von VXGI</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shadow map</source>
+        <translation>Schattenkarte</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Global illumination (VXGI)</source>
+        <translation>Globale Beleuchtung (VXGI)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cone trace scale</source>
+        <translation>Cone-Tracing-Maßstab</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pixels per cone-traced pixel along each axis: 2 traces a quarter of them</source>
+        <translation>Pixel je Cone-Tracing-Pixel pro Achse: 2 verfolgt ein Viertel davon</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Temporal frames</source>
+        <translation>Zeitliche Bilder</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frames of jittered cones averaged per pixel (1: no accumulation)</source>
+        <translation>Bilder mit versetzten Kegeln, je Pixel gemittelt (1: keine Akkumulation)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The voxel grid: View &gt; Voxel Grid (Ctrl+Shift+V).</source>
+        <translation>Das Voxelgitter: Ansicht &gt; Voxelgitter (Strg+Umschalt+V).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Bloom</source>
+        <translation>Bloom</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Threshold</source>
+        <translation>Schwelle</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Linear radiance (before exposure) above which light spreads</source>
+        <translation>Lineare Strahldichte (vor der Belichtung), ab der sich Licht ausbreitet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Strength</source>
+        <translation>Stärke</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Ambient occlusion (SSAO)</source>
+        <translation>Umgebungsverdeckung (SSAO)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Radius</source>
+        <translation>Radius</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far around each pixel occluders count, in world units</source>
+        <translation>Wie weit um jedes Pixel Verdecker zählen, in Welteinheiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Intensity</source>
+        <translation>Stärke</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>0 leaves the ambient light unchanged, 1 applies the occlusion fully</source>
+        <translation>0 lässt das Umgebungslicht unverändert, 1 wendet die Verdeckung voll an</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reflections (SSR)</source>
+        <translation>Spiegelungen (SSR)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Distance</source>
+        <translation>Reichweite</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How far a reflected ray is marched through the depth buffer, in world units</source>
+        <translation>Wie weit ein gespiegelter Strahl durch den Tiefenpuffer verfolgt wird, in Welteinheiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Roughness limit</source>
+        <translation>Rauheitsgrenze</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Surfaces rougher than this keep the sky&apos;s or VXGI&apos;s reflection</source>
+        <translation>Rauere Oberflächen behalten die Spiegelung des Himmels oder von VXGI</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Sky</source>
+        <translation>Himmel</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Atmospheric scattering behind the scene</source>
+        <translation>Atmosphärische Streuung hinter der Szene</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Viewport</source>
+        <translation>Ansichtsfenster</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frustum culling on the GPU</source>
+        <translation>Frustum-Culling auf der GPU</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Highlight the selection</source>
+        <translation>Auswahl hervorheben</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Render scale</source>
+        <translation>Renderskalierung</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Reconstructed by Lucent&apos;s own temporal upscaler (in the spirit of AMD FSR2, which is not used)</source>
+        <translation>Rekonstruiert von Lucents eigenem temporalen Upscaler (im Sinne von AMD FSR2, das nicht verwendet wird)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stretched bilinearly to the output (turn on TAA to upscale temporally)</source>
+        <translation>Bilinear auf die Ausgabe gestreckt (TAA einschalten, um temporal hochzuskalieren)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rendered pixels per output pixel along each axis.</source>
+        <translation>Gerenderte Pixel je Ausgabepixel pro Achse.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Below 100 %: %1.</source>
+        <translation>Unter 100 %: %1.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Every output pixel is rendered.</source>
+        <translation>Jedes Ausgabepixel wird gerendert.</translation>
     </message>
 </context>
 <context>
@@ -2104,12 +2598,12 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::VideoExportJob</name>
     <message>
-        <location filename="../app/VideoExportJob.cpp" line="+36"/>
+        <location filename="../app/VideoExportJob.cpp" line="+32"/>
         <source>Could not move the export to &quot;%1&quot;: %2</source>
         <translation>Der Export konnte nicht nach „%1“ verschoben werden: %2</translation>
     </message>
     <message>
-        <location line="+69"/>
+        <location line="+62"/>
         <source>The scene has no animation %1.</source>
         <translation>Die Szene hat keine Animation %1.</translation>
     </message>
@@ -2160,19 +2654,19 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+46"/>
-        <location line="+119"/>
+        <location line="+109"/>
         <location line="+5"/>
         <location line="+71"/>
         <source>The export was cancelled.</source>
         <translation>Der Export wurde abgebrochen.</translation>
     </message>
     <message>
-        <location line="-192"/>
+        <location line="-182"/>
         <source>Could not write the scene for the exporter: %1</source>
         <translation>Die Szene für den Exporter konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location line="+118"/>
+        <location line="+108"/>
         <source>The exporter crashed.</source>
         <translation>Der Exporter ist abgestürzt.</translation>
     </message>
@@ -2217,7 +2711,7 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::Viewport</name>
     <message>
-        <location filename="../widgets/Viewport.cpp" line="+325"/>
+        <location filename="../widgets/Viewport.cpp" line="+312"/>
         <source>Could not load the OpenGL 4.5 functions.</source>
         <translation>Die OpenGL-4.5-Funktionen konnten nicht geladen werden.</translation>
     </message>
