@@ -27,7 +27,7 @@ std::vector<RenderFeature> RenderFeatures::effects(const RenderSettings& s, cons
         {"bloom", onOff(s.bloom), "half-size mip chain down (13-tap, thresholded) and up (tent), compute"},
         {"ssao", onOff(s.ssao), "16 depth-buffer samples within a world radius, 4x4 depth-aware blur, compute"},
         {"ssr", onOff(s.ssr), "32-step linear depth march, 6 halvings; sky or VXGI specular where it misses, compute"},
-        {"volumetric", State::NotBuilt, "ray-marched volumetric light with shadows"},
+        {"volumetric", onOff(s.volumetric), "24-step fog march lit by the sun through its shadow map and by the sky, compute"},
         {"atmosphere", onOff(s.atmosphere), "single-scattering sky (Rayleigh and Mie) as the raster background, compute"},
         {"tonemap", State::On, std::string(tonemapper) + ", exposure " + number(s.exposure)},
         {"oit", State::NotBuilt, "order-independent transparency (blended draws are sorted back to front instead)"},

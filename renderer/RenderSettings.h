@@ -77,6 +77,12 @@ struct RenderSettings
     /// An atmospheric scattering sky (AtmospherePass) behind the scene instead of the flat sky
     /// colour, lit by the scene's first directional light.
     bool atmosphere = false;
+    /// Ray-marched volumetric light (VolumetricPass): a uniform fog of `fogDensity` (extinction
+    /// per world unit) lit by the sun through its shadow map and by the sky; `fogAnisotropy` is
+    /// its Henyey-Greenstein g (0 scatters evenly, towards 1 forward).
+    bool volumetric = false;
+    float fogDensity = 0.05f;
+    float fogAnisotropy = 0.6f;
     float ssrMaxDistance = 10.0f;
     float ssrMaxRoughness = 0.5f;
     /// Temporal anti-aliasing (TaaPass): a sub-pixel jitter per frame resolved against the

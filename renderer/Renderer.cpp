@@ -14,6 +14,7 @@
 #include "passes/TaaPass.h"
 #include "passes/SsrPass.h"
 #include "passes/AtmospherePass.h"
+#include "passes/VolumetricPass.h"
 #include "passes/TonemapPass.h"
 #include "passes/VoxelGridLayout.h"
 #include "passes/VoxelizePass.h"
@@ -31,7 +32,7 @@ Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
       m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
       m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
-      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_ssr(std::make_unique<SsrPass>(root)), m_atmosphere(std::make_unique<AtmospherePass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
+      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_ssr(std::make_unique<SsrPass>(root)), m_atmosphere(std::make_unique<AtmospherePass>(root)), m_volumetric(std::make_unique<VolumetricPass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
@@ -305,6 +306,17 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     m_timer->begin("forward");
     m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
     m_timer->end();
+    // The fog lies over everything drawn, blended surfaces included, before TAA averages its noise.
+    if (m_settings.volumetric) {
+        m_timer->begin("volumetric");
+        glm::vec3 centre;
+        float radius = 0.0f;
+        s.boundingSphere(centre, radius);
+        const float reach = std::max(radius + glm::length(centre - camera.position()), 1.0f);
+        m_volumetric->render(*m_gbuffer, s, drawViewProj, camera.position(), shadow, shadowLight, m_settings.fogDensity,
+                             m_settings.fogAnisotropy, reach);
+        m_timer->end();
+    }
     // TAA resolves the whole lit image, blended surfaces included, before bloom reads it.
     if (m_settings.taa) {
         const bool still = m_taaLastFrame && m_viewProj == m_prevViewProj && !m_sceneEdited && m_taaSize == glm::ivec2(width, height);

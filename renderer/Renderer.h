@@ -35,6 +35,7 @@ class SsaoPass;
 class TaaPass;
 class SsrPass;
 class AtmospherePass;
+class VolumetricPass;
 class VoxelizePass;
 class ConeTracePass;
 struct VoxelGridLayout;
@@ -137,6 +138,7 @@ private:
     std::unique_ptr<TaaPass> m_taa;
     std::unique_ptr<SsrPass> m_ssr;
     std::unique_ptr<AtmospherePass> m_atmosphere;
+    std::unique_ptr<VolumetricPass> m_volumetric;
     bool m_taaLastFrame = false; ///< the last frame was resolved by TAA
     int m_stillTaaFrames = 0;    ///< frames TAA has resolved of the current still view
     glm::ivec2 m_taaSize{0};     ///< the size TAA last resolved at

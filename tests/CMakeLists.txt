@@ -113,6 +113,8 @@ lucent_test(test_ssr renderer/SsrTest.cpp)
 target_link_libraries(test_ssr PRIVATE lucent_renderer)
 lucent_test(test_atmosphere renderer/AtmosphereTest.cpp)
 target_link_libraries(test_atmosphere PRIVATE lucent_renderer)
+lucent_test(test_volumetric renderer/VolumetricTest.cpp)
+target_link_libraries(test_volumetric PRIVATE lucent_renderer)
 lucent_test(test_render_features renderer/RenderFeaturesTest.cpp)
 target_link_libraries(test_render_features PRIVATE lucent_renderer)
 # The stability suite: scenes built to break each method, every stated bound asserted (docs/STABILITY.md).

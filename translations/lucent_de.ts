@@ -160,6 +160,21 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Switch volumetric light</source>
+        <translation>Volumetrisches Licht umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change fog density</source>
+        <translation>Nebeldichte ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change fog anisotropy</source>
+        <translation>Nebelanisotropie ändern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Change render settings</source>
         <translation>Rendereinstellungen ändern</translation>
     </message>
@@ -253,6 +268,11 @@
         <location line="+1"/>
         <source>Reflections</source>
         <translation>Spiegelungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fog</source>
+        <translation>Nebel</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2032,6 +2052,31 @@ Möchten Sie die Änderungen speichern?</translation>
         <location line="+2"/>
         <source>Surfaces rougher than this keep the sky&apos;s or VXGI&apos;s reflection</source>
         <translation>Rauere Oberflächen behalten die Spiegelung des Himmels oder von VXGI</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Volumetric light (fog)</source>
+        <translation>Volumetrisches Licht (Nebel)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Density</source>
+        <translation>Dichte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Extinction per world unit: light keeps e^(-density x distance) through the fog</source>
+        <translation>Extinktion je Welteinheit: Licht behält durch den Nebel e^(-Dichte x Entfernung)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Anisotropy</source>
+        <translation>Anisotropie</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>0 scatters the sunlight evenly, towards 1 forward (bright around the sun)</source>
+        <translation>0 streut das Sonnenlicht gleichmäßig, gegen 1 nach vorn (hell um die Sonne)</translation>
     </message>
     <message>
         <location line="+3"/>

@@ -29,6 +29,7 @@ constexpr PassLabel kLabels[] = {
     {"forward", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Blended")},
     {"atmosphere", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Sky")},
     {"ssr", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Reflections")},
+    {"volumetric", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Fog")},
     {"taa", QT_TRANSLATE_NOOP("PassTimingsOverlay", "TAA")},
     {"upscale", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Upscale")},
     {"bloom", QT_TRANSLATE_NOOP("PassTimingsOverlay", "Bloom")},

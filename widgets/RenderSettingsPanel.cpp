@@ -109,6 +109,15 @@ RenderSettingsPanel::RenderSettingsPanel(Document* document, QWidget* parent)
         ->setToolTip(tr("Surfaces rougher than this keep the sky's or VXGI's reflection"));
     column->addWidget(ssr);
 
+    QGroupBox* fog = addSection(tr("Volumetric light (fog)"), QStringLiteral("renderVolumetric"), &RenderSettings::volumetric);
+    auto* fogForm = static_cast<QFormLayout*>(fog->layout());
+    addNumber(fogForm, tr("Density"), QStringLiteral("renderFogDensity"), &RenderSettings::fogDensity, 0.0001, 100.0, 0.01)
+        ->setToolTip(tr("Extinction per world unit: light keeps e^(-density x distance) through the fog"));
+    addNumber(fogForm, tr("Anisotropy"), QStringLiteral("renderFogAnisotropy"), &RenderSettings::fogAnisotropy, -0.95,
+              0.95, 0.05)
+        ->setToolTip(tr("0 scatters the sunlight evenly, towards 1 forward (bright around the sun)"));
+    column->addWidget(fog);
+
     QGroupBox* sky = addGroup(tr("Sky"));
     auto* skyForm = static_cast<QFormLayout*>(sky->layout());
     // The raster image's background only: the ambient term and the path tracer keep the flat sky.

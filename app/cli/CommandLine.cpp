@@ -39,6 +39,8 @@ void printUsage()
               "               [--taa]                 temporal anti-aliasing: 16 jittered frames\n"
               "               [--ssr]                 screen-space reflections on glossy surfaces\n"
               "               [--atmosphere]          a scattering sky behind the scene\n"
+              "               [--fog [--fog-density D]]  volumetric light: fog lit by the sun\n"
+              "                                    through its shadow map (D per unit, 0.05)\n"
               "               [--render-scale S]      draw S x S of the pixels (0.5-1); with --taa\n"
               "                                    upscaled temporally, else stretched\n"
               "               [--tonemapper aces|agx] [--exposure E]\n"

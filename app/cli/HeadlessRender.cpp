@@ -48,6 +48,8 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         renderer.settings().taa = req.taa;
         renderer.settings().ssr = req.ssr;
         renderer.settings().atmosphere = req.atmosphere;
+        renderer.settings().volumetric = req.volumetric;
+        renderer.settings().fogDensity = req.fogDensity;
         renderer.settings().renderScale = req.renderScale;
         renderer.settings().ssaoRadius = req.ssaoRadius;
         renderer.settings().ssaoIntensity = req.ssaoIntensity;

@@ -44,6 +44,8 @@ struct HeadlessRenderRequest
     bool taa = false;  ///< raster/vxgi: temporal anti-aliasing, the still view's 16 jittered frames resolved
     bool ssr = false;  ///< raster/vxgi: screen-space reflections
     bool atmosphere = false; ///< raster/vxgi: the scattering sky behind the scene
+    bool volumetric = false; ///< raster/vxgi: fog lit by the sun through its shadow map
+    float fogDensity = RenderSettings{}.fogDensity;
     float renderScale = 1.0f; ///< raster/vxgi: pixels drawn per output pixel per axis (with taa: upscaled)
     float ssaoRadius = RenderSettings{}.ssaoRadius;
     float ssaoIntensity = RenderSettings{}.ssaoIntensity;

@@ -182,6 +182,19 @@ int runRenderCommand(const std::vector<std::string>& args)
             req.ssr = true;
         } else if (a == "--atmosphere") {
             req.atmosphere = true;
+        } else if (a == "--fog") {
+            req.volumetric = true;
+        } else if (a == "--fog-density") {
+            float v = 0.0f;
+            int used = -1;
+            if (i + 1 >= args.size() || std::sscanf(args[i + 1].c_str(), "%f%n", &v, &used) != 1 ||
+                used != int(args[i + 1].size()) || !(v > 0.0f && v <= 100.0f)) {
+                std::fprintf(stderr, "lucent render: --fog-density needs a number above 0, at most 100\n");
+                return 2;
+            }
+            ++i;
+            req.fogDensity = v;
+            req.volumetric = true;
         } else if (a == "--render-scale") {
             float v = 0.0f;
             int used = -1;

@@ -33,6 +33,9 @@ const char* editName(unsigned fields)
     case RenderSsrMaxDistance: return QT_TRANSLATE_NOOP("Commands", "Change reflection distance");
     case RenderSsrMaxRoughness: return QT_TRANSLATE_NOOP("Commands", "Change reflection roughness limit");
     case RenderAtmosphere: return QT_TRANSLATE_NOOP("Commands", "Switch atmosphere");
+    case RenderVolumetric: return QT_TRANSLATE_NOOP("Commands", "Switch volumetric light");
+    case RenderFogDensity: return QT_TRANSLATE_NOOP("Commands", "Change fog density");
+    case RenderFogAnisotropy: return QT_TRANSLATE_NOOP("Commands", "Change fog anisotropy");
     default: return QT_TRANSLATE_NOOP("Commands", "Change render settings");
     }
 }
@@ -78,6 +81,9 @@ unsigned SetRenderSettingsCommand::changedFields(const RenderSettings& a, const 
     mark(a.ssrMaxDistance != b.ssrMaxDistance, RenderSsrMaxDistance);
     mark(a.ssrMaxRoughness != b.ssrMaxRoughness, RenderSsrMaxRoughness);
     mark(a.atmosphere != b.atmosphere, RenderAtmosphere);
+    mark(a.volumetric != b.volumetric, RenderVolumetric);
+    mark(a.fogDensity != b.fogDensity, RenderFogDensity);
+    mark(a.fogAnisotropy != b.fogAnisotropy, RenderFogAnisotropy);
     return f;
 }
 

@@ -30,6 +30,9 @@ enum RenderSettingField : unsigned {
     RenderSsrMaxDistance = 1u << 19,
     RenderSsrMaxRoughness = 1u << 20,
     RenderAtmosphere = 1u << 21,
+    RenderVolumetric = 1u << 22,
+    RenderFogDensity = 1u << 23,
+    RenderFogAnisotropy = 1u << 24,
 };
 
 /// Replaces the document's render settings (all but the voxel grid), so that they are undoable

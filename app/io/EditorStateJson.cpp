@@ -71,6 +71,9 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     render["ssrMaxDistance"] = number(state.render.ssrMaxDistance);
     render["ssrMaxRoughness"] = number(state.render.ssrMaxRoughness);
     render["atmosphere"] = tinygltf::Value(state.render.atmosphere);
+    render["volumetric"] = tinygltf::Value(state.render.volumetric);
+    render["fogDensity"] = number(state.render.fogDensity);
+    render["fogAnisotropy"] = number(state.render.fogAnisotropy);
     render["tonemapper"] = tinygltf::Value(std::string(state.render.tonemapper == Tonemapper::Agx ? "agx" : "aces"));
     render["frustumCulling"] = tinygltf::Value(state.render.frustumCulling);
     render["taa"] = tinygltf::Value(state.render.taa);
@@ -145,6 +148,9 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         s.ssrMaxDistance = float(readNumber(r, "ssrMaxDistance", 1e-3, 1e6, s.ssrMaxDistance, warnings));
         s.ssrMaxRoughness = float(readNumber(r, "ssrMaxRoughness", 0.01, 1.0, s.ssrMaxRoughness, warnings));
         s.atmosphere = readBool(r, "atmosphere", s.atmosphere);
+        s.volumetric = readBool(r, "volumetric", s.volumetric);
+        s.fogDensity = float(readNumber(r, "fogDensity", 1e-6, 100.0, s.fogDensity, warnings));
+        s.fogAnisotropy = float(readNumber(r, "fogAnisotropy", -0.95, 0.95, s.fogAnisotropy, warnings));
         if (r.Has("tonemapper")) {
             const tinygltf::Value& t = r.Get("tonemapper");
             const std::string name = t.IsString() ? t.Get<std::string>() : std::string();

@@ -264,6 +264,9 @@ private slots:
         s.editor.render.ssrMaxDistance = 4.5f;
         s.editor.render.ssrMaxRoughness = 0.25f;
         s.editor.render.atmosphere = true;
+        s.editor.render.volumetric = true;
+        s.editor.render.fogDensity = 0.125f;
+        s.editor.render.fogAnisotropy = -0.25f;
         s.editor.render.voxels.resolution = 256;
         s.editor.render.voxels.automaticBounds = false;
         s.editor.render.voxels.min = glm::vec3(-2.5f, 0.0f, -1.25f);
@@ -301,6 +304,7 @@ private slots:
         QCOMPARE(render["renderScale"].toDouble(), 0.75);
         render["renderScale"] = 0.25;    // below RenderSettings::kMinRenderScale
         render["ssrMaxRoughness"] = 2.0; // beyond 1
+        render["fogAnisotropy"] = 1.0;   // beyond 0.95
         QJsonObject grid = render["voxelGrid"].toObject();
         grid["resolution"] = 100000;                // beyond 512
         grid["min"] = QJsonArray{0.0, 5.0, 0.0};    // above max in y: not a box
@@ -335,6 +339,8 @@ private slots:
         QCOMPARE(bad.scene.editor.render.ssrMaxRoughness, RenderSettings{}.ssrMaxRoughness);
         QCOMPARE(bad.scene.editor.render.ssrMaxDistance, 4.5f);
         QVERIFY(bad.scene.editor.render.ssr && bad.scene.editor.render.atmosphere);
+        QCOMPARE(bad.scene.editor.render.fogAnisotropy, RenderSettings{}.fogAnisotropy);
+        QCOMPARE(bad.scene.editor.render.fogDensity, 0.125f);
         QVERIFY(bad.scene.editor.render.ssao); // valid values next to them are kept
         QVERIFY(!bad.scene.editor.render.frustumCulling);
         auto warned = [&bad](const char* what) {
@@ -342,7 +348,7 @@ private slots:
                                [what](const std::string& w) { return w.find(what) != std::string::npos; });
         };
         for (const char* key : {"tonemapper", "ssaoRadius", "ssaoIntensity", "coneTraceScale", "renderScale", "shadowMapSize",
-                                "ssrMaxRoughness"})
+                                "ssrMaxRoughness", "fogAnisotropy"})
             QVERIFY2(warned(key), key);
         QCOMPARE(bad.scene.editor.render.voxels.resolution, 128);
         QVERIFY(bad.scene.editor.render.voxels.automaticBounds); // bad bounds: the scene's box
