@@ -13,6 +13,58 @@
 
 namespace lucent {
 
+namespace {
+using Request = HeadlessRenderRequest;
+
+/// An option that takes one number in a range and may switch its effect on.
+struct NumberOption
+{
+    const char* name;
+    float lo, hi;
+    bool aboveLo; ///< lo itself is not allowed
+    float Request::*field;
+    bool Request::*enables; ///< the effect the number belongs to, or null
+};
+
+constexpr NumberOption kNumberOptions[] = {
+    {"--bloom-strength", 0.0f, 1e4f, false, &Request::bloomStrength, &Request::bloom},
+    {"--bloom-threshold", 0.0f, 1e4f, false, &Request::bloomThreshold, &Request::bloom},
+    {"--ssao-radius", 0.0f, 1e4f, true, &Request::ssaoRadius, &Request::ssao},
+    {"--ssao-intensity", 0.0f, 4.0f, false, &Request::ssaoIntensity, &Request::ssao},
+    {"--exposure", 0.0f, 1e4f, true, &Request::exposure, nullptr},
+    {"--fog-density", 0.0f, 100.0f, true, &Request::fogDensity, &Request::volumetric},
+    {"--render-scale", RenderSettings::kMinRenderScale, 1.0f, false, &Request::renderScale, nullptr},
+};
+
+/// Reads the number after args[i] (moving i past it) into the option's field; false, having
+/// said what it needs, when it is missing, not a number or out of range.
+bool readNumberOption(const NumberOption& o, const std::vector<std::string>& args, std::size_t& i, Request& req)
+{
+    float v = 0.0f;
+    int used = -1;
+    const bool ok = i + 1 < args.size() && std::sscanf(args[i + 1].c_str(), "%f%n", &v, &used) == 1 &&
+                    used == int(args[i + 1].size()) && (o.aboveLo ? v > o.lo : v >= o.lo) && v <= o.hi;
+    if (!ok) {
+        std::fprintf(stderr, "lucent render: %s needs a number %s %g, at most %g\n", o.name, o.aboveLo ? "above" : "from",
+                     double(o.lo), double(o.hi));
+        return false;
+    }
+    ++i;
+    req.*o.field = v;
+    if (o.enables)
+        req.*o.enables = true;
+    return true;
+}
+
+const NumberOption* numberOption(const std::string& name)
+{
+    for (const NumberOption& o : kNumberOptions)
+        if (name == o.name)
+            return &o;
+    return nullptr;
+}
+} // namespace
+
 int runRenderCommand(const std::vector<std::string>& args)
 {
     HeadlessRenderRequest req;
@@ -163,17 +215,9 @@ int runRenderCommand(const std::vector<std::string>& args)
             req.rayTracedShadows = true;
         } else if (a == "--bloom") {
             req.bloom = true;
-        } else if (a == "--bloom-strength" || a == "--bloom-threshold") {
-            float v = 0.0f;
-            int used = -1;
-            if (i + 1 >= args.size() || std::sscanf(args[i + 1].c_str(), "%f%n", &v, &used) != 1 ||
-                used != int(args[i + 1].size()) || !(v >= 0.0f && v <= 1e4f)) {
-                std::fprintf(stderr, "lucent render: %s needs a number from 0 to 10000\n", a.c_str());
+        } else if (const NumberOption* o = numberOption(a)) {
+            if (!readNumberOption(*o, args, i, req))
                 return 2;
-            }
-            ++i;
-            (a == "--bloom-strength" ? req.bloomStrength : req.bloomThreshold) = v;
-            req.bloom = true;
         } else if (a == "--ssao") {
             req.ssao = true;
         } else if (a == "--taa") {
@@ -184,46 +228,6 @@ int runRenderCommand(const std::vector<std::string>& args)
             req.atmosphere = true;
         } else if (a == "--fog") {
             req.volumetric = true;
-        } else if (a == "--fog-density") {
-            float v = 0.0f;
-            int used = -1;
-            if (i + 1 >= args.size() || std::sscanf(args[i + 1].c_str(), "%f%n", &v, &used) != 1 ||
-                used != int(args[i + 1].size()) || !(v > 0.0f && v <= 100.0f)) {
-                std::fprintf(stderr, "lucent render: --fog-density needs a number above 0, at most 100\n");
-                return 2;
-            }
-            ++i;
-            req.fogDensity = v;
-            req.volumetric = true;
-        } else if (a == "--render-scale") {
-            float v = 0.0f;
-            int used = -1;
-            if (i + 1 >= args.size() || std::sscanf(args[i + 1].c_str(), "%f%n", &v, &used) != 1 ||
-                used != int(args[i + 1].size()) || !(v >= RenderSettings::kMinRenderScale && v <= 1.0f)) {
-                std::fprintf(stderr, "lucent render: --render-scale needs a number from %g to 1\n",
-                             double(RenderSettings::kMinRenderScale));
-                return 2;
-            }
-            ++i;
-            req.renderScale = v;
-        } else if (a == "--ssao-radius" || a == "--ssao-intensity" || a == "--exposure") {
-            // Radius in scene units (above 0), intensity 0-4, exposure above 0.
-            const float hi = a == "--ssao-intensity" ? 4.0f : 1e4f;
-            float v = 0.0f;
-            int used = -1;
-            if (i + 1 >= args.size() || std::sscanf(args[i + 1].c_str(), "%f%n", &v, &used) != 1 ||
-                used != int(args[i + 1].size()) || !(v >= 0.0f && v <= hi) || (a != "--ssao-intensity" && v == 0.0f)) {
-                std::fprintf(stderr, "lucent render: %s needs a number %s %g\n", a.c_str(),
-                             a == "--ssao-intensity" ? "from 0 to" : "above 0, at most", double(hi));
-                return 2;
-            }
-            ++i;
-            if (a == "--exposure") {
-                req.exposure = v;
-            } else {
-                (a == "--ssao-radius" ? req.ssaoRadius : req.ssaoIntensity) = v;
-                req.ssao = true;
-            }
         } else if (a == "--tonemapper") {
             const std::string v = i + 1 < args.size() ? args[++i] : std::string();
             if (v != "aces" && v != "agx") {

@@ -140,7 +140,8 @@ private slots:
         for (const QStringList& bad : {QStringList{"--tonemapper", "filmic"}, QStringList{"--tonemapper"},
                                        QStringList{"--ssao-radius", "0"}, QStringList{"--ssao-radius", "-1"},
                                        QStringList{"--ssao-intensity", "5"}, QStringList{"--exposure", "0"},
-                                       QStringList{"--exposure", "bright"}}) {
+                                       QStringList{"--exposure", "bright"}, QStringList{"--render-scale", "0.4"},
+                                       QStringList{"--fog-density", "0"}, QStringList{"--bloom-strength", "-1"}}) {
             QByteArray err;
             QCOMPARE(lucent(QStringList{"render", "-o", path("bad.png")} + bad, &err), 2);
             QVERIFY2(err.contains(bad.front().toLatin1()), err.constData());
