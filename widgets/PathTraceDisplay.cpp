@@ -49,7 +49,8 @@ QRgb pathTraceHeatColour(float t)
     return qRgb(byte(c[0]), byte(c[1]), byte(c[2]));
 }
 
-QImage pathTraceDisplayImage(const std::vector<float>& data, int width, int height, PathTraceLayer layer, float exposure)
+QImage pathTraceDisplayImage(const std::vector<float>& data, int width, int height, PathTraceLayer layer, float exposure,
+                             Tonemapper tonemapper)
 {
     const int channels = layer == PathTraceLayer::Depth ? 1 : layer == PathTraceLayer::Heat ? 2 : 3;
     if (width <= 0 || height <= 0 || data.size() < std::size_t(width) * std::size_t(height) * std::size_t(channels))
@@ -71,10 +72,13 @@ QImage pathTraceDisplayImage(const std::vector<float>& data, int width, int heig
             }
             float c[3] = {0.0f, 0.0f, 0.0f};
             switch (layer) {
-            case PathTraceLayer::Radiance:
-                for (int k = 0; k < 3; ++k)
-                    c[k] = displayValue(data[i + std::size_t(k)], exposure);
+            case PathTraceLayer::Radiance: {
+                const glm::vec3 d = displayColor({data[i], data[i + 1], data[i + 2]}, exposure, tonemapper);
+                c[0] = d.r;
+                c[1] = d.g;
+                c[2] = d.b;
                 break;
+            }
             case PathTraceLayer::Albedo:
                 for (int k = 0; k < 3; ++k)
                     c[k] = linearToSrgb(std::clamp(data[i + std::size_t(k)], 0.0f, 1.0f));

@@ -1,9 +1,11 @@
 #pragma once
 // Float images of the path tracer as something to look at: radiance through the rasterizer's
-// display transform (exposure, Narkowicz's ACES fit, sRGB; as shaders/tonemap.frag), albedo in
+// display transform (exposure, then ACES and sRGB or AgX; as shaders/tonemap.frag), albedo in
 // sRGB, normals as 0.5 + 0.5 n, depth as grey (near bright, far dark, nothing black), traversal
 // heat (BVH nodes per camera ray) through a colour ramp from dark blue over magenta and orange
 // to pale yellow, whose brightness rises with the count so it reads in grey too.
+
+#include "RenderSettings.h"
 
 #include <QImage>
 
@@ -23,6 +25,6 @@ QRgb pathTraceHeatColour(float t);
 /// `data`: interleaved RGB floats (Depth: one float per pixel; Heat: nodes and triangles, of
 /// which the nodes are shown, 0 to pathTraceHeatScale), rows top-down.
 QImage pathTraceDisplayImage(const std::vector<float>& data, int width, int height, PathTraceLayer layer,
-                             float exposure = 1.0f);
+                             float exposure = 1.0f, Tonemapper tonemapper = Tonemapper::Aces);
 
 } // namespace lucent

@@ -166,6 +166,8 @@ PathTraceDock::PathTraceDock(Viewport* viewport, Document* document, QWidget* pa
             scheduleRestart();
     });
     connect(document, &Document::sceneReset, this, &PathTraceDock::scheduleRestart);
+    // Exposure and the tonemapper change only how the samples are shown: no restart.
+    connect(document, &Document::renderSettingsChanged, this, &PathTraceDock::refreshDisplay);
 }
 
 PathTraceDock::~PathTraceDock()
@@ -462,7 +464,9 @@ void PathTraceDock::refreshDisplay()
                                    : layer == PathTraceLayer::Heat   ? m_frame.heat
                                    : denoised                        ? m_denoised
                                                                      : m_frame.radiance;
-    m_displayed = pathTraceDisplayImage(data, m_frame.width, m_frame.height, layer);
+    // The viewport's display transform, so both docks show one image the same way.
+    const RenderSettings& rs = m_document->scene().editor.render;
+    m_displayed = pathTraceDisplayImage(data, m_frame.width, m_frame.height, layer, rs.exposure, rs.tonemapper);
     m_image->setImage(m_displayed);
     emit imageUpdated();
 }

@@ -9,6 +9,7 @@
 #include "document/DefaultScene.h"
 #include "document/Document.h"
 #include "ImageFile.h"
+#include "pathtrace/DisplayTransform.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -190,6 +191,37 @@ private slots:
         QVERIFY(positive);
         QVERIFY(QFileInfo(png).size() > 0);
         m_dock->setDenoise(false);
+    }
+
+    void displayFollowsTheTonemapperWithoutRestart()
+    {
+        QVERIFY(waitForSamples(2));
+        QTRY_VERIFY_WITH_TIMEOUT(!m_dock->session().running(), 60000);
+        const PathTraceFrame frame = m_dock->session().latestFrame();
+        const QImage aces = m_dock->displayedImage();
+        RenderSettings agx = m_doc.scene().editor.render;
+        agx.tonemapper = Tonemapper::Agx;
+        agx.exposure = 2.0f;
+        m_doc.setRenderSettings(agx);
+        const QImage shown = m_dock->displayedImage();
+        QVERIFY(shown != aces);
+        QCOMPARE(m_dock->session().latestFrame().generation, frame.generation); // only the display changed
+        // Every pixel is the CPU display transform of its radiance, as the viewport's shader gives it.
+        int off = 0;
+        for (int y = 0; y < frame.height; ++y)
+            for (int x = 0; x < frame.width; ++x) {
+                const std::size_t i = (std::size_t(y) * frame.width + x) * 3;
+                const glm::vec3 want = displayColor({frame.radiance[i], frame.radiance[i + 1], frame.radiance[i + 2]}, 2.0f,
+                                                    Tonemapper::Agx) * 255.0f;
+                const QRgb got = shown.pixel(x, y);
+                off += std::abs(qRed(got) - int(std::lround(want.r))) > 1 || std::abs(qGreen(got) - int(std::lround(want.g))) > 1;
+            }
+        QCOMPARE(off, 0);
+        RenderSettings back = agx;
+        back.tonemapper = Tonemapper::Aces;
+        back.exposure = 1.0f;
+        m_doc.setRenderSettings(back);
+        QCOMPARE(m_dock->displayedImage(), aces);
     }
 
     void gpuBackendAccumulatesCloseToTheCpus()
