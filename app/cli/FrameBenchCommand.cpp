@@ -26,7 +26,8 @@ int usageError(const char* message)
 {
     std::fprintf(stderr,
                  "lucent bench: %s\nusage: lucent bench frame [SCENE] [--size WxH] [--frames N] [--warmup N] [--vxgi]\n"
-                 "                          [--bloom] [--ssao] [--ssr] [--taa] [--render-scale S] [--shadows on|off]\n"
+                 "                          [--bloom] [--ssao] [--ssr] [--atmosphere] [--fog] [--taa] [--render-scale S]\n"
+                 "                          [--shadows on|off]\n"
                  "                          [--json FILE]\n",
                  message);
     return 2;
@@ -88,7 +89,7 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
 {
     std::string path, jsonPath;
     int width = 1280, height = 720, frames = 20, warmup = 3;
-    bool vxgi = false, bloom = false, shadows = true, taa = false, ssao = false, ssr = false;
+    bool vxgi = false, bloom = false, shadows = true, taa = false, ssao = false, ssr = false, atmosphere = false, fog = false;
     float renderScale = 1.0f;
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -117,6 +118,10 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
             taa = true;
         } else if (a == "--ssr") {
             ssr = true;
+        } else if (a == "--atmosphere") {
+            atmosphere = true;
+        } else if (a == "--fog") {
+            fog = true;
         } else if (a == "--ssao") {
             ssao = true;
         } else if (a == "--render-scale") {
@@ -144,6 +149,8 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
         renderer.settings().bloom = bloom;
         renderer.settings().taa = taa;
         renderer.settings().ssr = ssr;
+        renderer.settings().atmosphere = atmosphere;
+        renderer.settings().volumetric = fog;
         renderer.settings().ssao = ssao;
         renderer.settings().renderScale = renderScale;
         renderer.settings().shadows = shadows;
@@ -219,10 +226,10 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
         const std::string name = path.empty() ? std::string("(built-in scene)") : std::filesystem::path(path).filename().string();
         const char* method = vxgi ? "VXGI" : "raster";
 
-        std::printf("%s, %dx%d, %d frames after %d warm-up; %s, bloom %s, ssao %s, ssr %s, taa %s, render scale %g, shadows %s\n"
+        std::printf("%s, %dx%d, %d frames after %d warm-up; %s, bloom %s, ssao %s, ssr %s, atmosphere %s, fog %s, taa %s, render scale %g, shadows %s\n"
                     "GL: %s, %s; timer queries: %s\n\n",
                     name.c_str(), width, height, frames, warmup, method, bloom ? "on" : "off", ssao ? "on" : "off",
-                    ssr ? "on" : "off", taa ? "on" : "off", double(renderScale), shadows ? "on" : "off",
+                    ssr ? "on" : "off", atmosphere ? "on" : "off", fog ? "on" : "off", taa ? "on" : "off", double(renderScale), shadows ? "on" : "off",
                     caps.renderer.c_str(), caps.version.c_str(),
                     queries ? "yes" : "none (GPU columns are the CPU clock around each pass's calls)");
         std::printf("%-10s %5s %11s %9s %7s %15s %7s\n", "pass", "runs", "GPU median", "GPU min", "share",
@@ -294,6 +301,8 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
                                   {"ssao", ssao},
                                   {"taa", taa},
                                   {"ssr", ssr},
+                                  {"atmosphere", atmosphere},
+                                  {"fog", fog},
                                   {"renderScale", renderScale},
                                   {"shadows", shadows},
                                   {"glRenderer", QString::fromStdString(caps.renderer)},
