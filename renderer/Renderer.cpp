@@ -319,9 +319,10 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     }
     // TAA resolves the whole lit image, blended surfaces included, before bloom reads it.
     if (m_settings.taa) {
-        const bool still = m_taaLastFrame && m_viewProj == m_prevViewProj && !m_sceneEdited && m_taaSize == glm::ivec2(width, height);
+        // A history of another size is none (TaaPass starts over); its size is the last output's.
+        const bool sameSize = m_taa->output().width() == width && m_taa->output().height() == height;
+        const bool still = m_taaLastFrame && m_viewProj == m_prevViewProj && !m_sceneEdited && sameSize;
         m_stillTaaFrames = still ? m_stillTaaFrames + 1 : 1;
-        m_taaSize = glm::ivec2(width, height);
         m_timer->begin("taa");
         m_taa->resolve(*m_gbuffer, m_viewProj, m_prevViewProj, width, height);
         m_timer->end();

@@ -141,7 +141,6 @@ private:
     std::unique_ptr<VolumetricPass> m_volumetric;
     bool m_taaLastFrame = false; ///< the last frame was resolved by TAA
     int m_stillTaaFrames = 0;    ///< frames TAA has resolved of the current still view
-    glm::ivec2 m_taaSize{0};     ///< the size TAA last resolved at
     /// The render scale's image stretched to the output when TAA does not upscale it.
     std::unique_ptr<gl::Framebuffer> m_upsampled;
     const gl::Texture* m_finalHdr = nullptr; ///< the last frame's linear image at the output's size

@@ -12,6 +12,8 @@
 // black-white edge: test_taa's error against supersampling doubled with it).
 layout(local_size_x = 8, local_size_y = 8) in;
 
+#include "taa_common.glsl"
+
 layout(binding = 1) uniform sampler2D uColor;   // this frame, linear HDR
 layout(binding = 2) uniform sampler2D uHistory; // rgb: the last resolve, a: its frame count
 layout(binding = 3) uniform sampler2D uDepth;
@@ -24,21 +26,6 @@ uniform float uMaxFrames;
 // Last frame's clip position of this frame's (unjittered) NDC point, for what has no velocity
 // of its own: the sky (depth 1, a direction), which only the camera's turn moves.
 uniform mat4 uReproject;
-
-vec3 toYCoCg(vec3 c)
-{
-    return vec3(0.25 * c.r + 0.5 * c.g + 0.25 * c.b, 0.5 * c.r - 0.5 * c.b, -0.25 * c.r + 0.5 * c.g - 0.25 * c.b);
-}
-
-vec3 fromYCoCg(vec3 c)
-{
-    return vec3(c.x + c.y - c.z, c.x + c.z, c.x - c.y - c.z);
-}
-
-vec3 finite(vec3 c)
-{
-    return any(isnan(c)) || any(isinf(c)) ? vec3(0.0) : max(c, vec3(0.0));
-}
 
 void main()
 {

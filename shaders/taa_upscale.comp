@@ -11,6 +11,8 @@
 // not in Debian; it is not FSR2.
 layout(local_size_x = 8, local_size_y = 8) in;
 
+#include "taa_common.glsl"
+
 layout(binding = 1) uniform sampler2D uColor;   // this frame at the rendered size, linear HDR
 layout(binding = 2) uniform sampler2D uHistory; // output size; rgb, a: summed sample weight
 layout(binding = 3) uniform sampler2D uDepth;   // rendered size
@@ -23,21 +25,6 @@ uniform vec2 uJitter;      // this frame's offset, in rendered pixels
 uniform int uHasHistory;
 uniform float uMaxWeight;
 uniform mat4 uReproject;   // see taa_resolve.comp
-
-vec3 toYCoCg(vec3 c)
-{
-    return vec3(0.25 * c.r + 0.5 * c.g + 0.25 * c.b, 0.5 * c.r - 0.5 * c.b, -0.25 * c.r + 0.5 * c.g - 0.25 * c.b);
-}
-
-vec3 fromYCoCg(vec3 c)
-{
-    return vec3(c.x + c.y - c.z, c.x + c.z, c.x - c.y - c.z);
-}
-
-vec3 finite(vec3 c)
-{
-    return any(isnan(c)) || any(isinf(c)) ? vec3(0.0) : max(c, vec3(0.0));
-}
 
 void main()
 {

@@ -11,10 +11,11 @@ GlPathsLabel::GlPathsLabel(Viewport* viewport, QWidget* parent) : QLabel(parent)
     setObjectName(QStringLiteral("glPathsLabel"));
     setContentsMargins(6, 0, 6, 0);
     hide();
-    // Read again on every frame (a few strings): a context lost and made again, the viewport
-    // moved to another window, brings a new renderer, possibly on another GL.
+    // Checked on every frame, rebuilt only for a renderer not shown yet: a context lost and
+    // made again, the viewport moved to another window, brings a new one, possibly on another GL.
     connect(viewport, &Viewport::frameRendered, this, &GlPathsLabel::showRendererPaths);
     connect(viewport, &Viewport::rendererFailed, this, [this] {
+        m_shown = nullptr;
         setText(tr("GL paths: no renderer"));
         setToolTip(m_viewport->rendererError());
         show();
@@ -40,14 +41,12 @@ QString GlPathsLabel::pathsToolTip(const GlCapabilities& caps)
 void GlPathsLabel::showRendererPaths()
 {
     const Renderer* renderer = m_viewport->renderer();
-    if (!renderer)
+    if (!renderer || (renderer == m_shown && renderer->capabilities().renderer == m_shownGl && !isHidden()))
         return;
-    const QString now = pathsText(renderer->capabilities());
-    const QString tip = pathsToolTip(renderer->capabilities());
-    if (now == text() && tip == toolTip() && !isHidden())
-        return;
-    setText(now);
-    setToolTip(tip);
+    m_shown = renderer;
+    m_shownGl = renderer->capabilities().renderer;
+    setText(pathsText(renderer->capabilities()));
+    setToolTip(pathsToolTip(renderer->capabilities()));
     show();
 }
 

@@ -6,9 +6,12 @@
 
 #include <QLabel>
 
+#include <string>
+
 namespace lucent {
 
 struct GlCapabilities;
+class Renderer;
 class Viewport;
 
 class GlPathsLabel : public QLabel
@@ -27,6 +30,8 @@ private:
     void showRendererPaths();
 
     Viewport* m_viewport;
+    const Renderer* m_shown = nullptr; ///< the renderer the label was last filled from
+    std::string m_shownGl;             ///< and its GL_RENDERER
 };
 
 } // namespace lucent

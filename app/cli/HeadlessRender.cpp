@@ -39,22 +39,8 @@ std::string renderSceneToFile(const Scene& scene, const HeadlessRenderRequest& r
         }
         renderer.updateScene(std::move(rs), RenderChangeAll);
         // raster: direct light and the ambient term; vxgi: direct light and cone traced indirect.
+        renderer.settings() = req.render;
         renderer.settings().vxgi = req.method == "vxgi";
-        renderer.settings().rayTracedShadows = req.rayTracedShadows;
-        renderer.settings().bloom = req.bloom;
-        renderer.settings().bloomStrength = req.bloomStrength;
-        renderer.settings().bloomThreshold = req.bloomThreshold;
-        renderer.settings().ssao = req.ssao;
-        renderer.settings().taa = req.taa;
-        renderer.settings().ssr = req.ssr;
-        renderer.settings().atmosphere = req.atmosphere;
-        renderer.settings().volumetric = req.volumetric;
-        renderer.settings().fogDensity = req.fogDensity;
-        renderer.settings().renderScale = req.renderScale;
-        renderer.settings().ssaoRadius = req.ssaoRadius;
-        renderer.settings().ssaoIntensity = req.ssaoIntensity;
-        renderer.settings().tonemapper = req.tonemapper;
-        renderer.settings().exposure = req.exposure;
         if (req.voxelResolution > 0)
             renderer.settings().voxels.resolution = req.voxelResolution;
         if (req.hasGridBounds) {

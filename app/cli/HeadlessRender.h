@@ -36,22 +36,10 @@ struct HeadlessRenderRequest
     float environmentRotation = 0.0f; ///< pt: degrees about +Y (a Blender Mapping node's Z rotation)
     bool heat = false; ///< pt: the traversal heat AOV into the EXR (heat.nodes, heat.triangles)
     bool denoise = false; ///< pt: write the denoised image (OIDN if found, else the built-in filter)
-    bool rayTracedShadows = false; ///< raster/vxgi: shadow rays through the scene BVH, not shadow maps
-    bool bloom = false;            ///< raster/vxgi, PNG: bloom (RenderSettings::bloom) before tonemapping
-    float bloomStrength = RenderSettings{}.bloomStrength;
-    float bloomThreshold = RenderSettings{}.bloomThreshold;
-    bool ssao = false; ///< raster/vxgi: screen-space ambient occlusion (RenderSettings::ssao)
-    bool taa = false;  ///< raster/vxgi: temporal anti-aliasing, the still view's 16 jittered frames resolved
-    bool ssr = false;  ///< raster/vxgi: screen-space reflections
-    bool atmosphere = false; ///< raster/vxgi: the scattering sky behind the scene
-    bool volumetric = false; ///< raster/vxgi: fog lit by the sun through its shadow map
-    float fogDensity = RenderSettings{}.fogDensity;
-    float renderScale = 1.0f; ///< raster/vxgi: pixels drawn per output pixel per axis (with taa: upscaled)
-    float ssaoRadius = RenderSettings{}.ssaoRadius;
-    float ssaoIntensity = RenderSettings{}.ssaoIntensity;
-    /// PNG (every method): the display transform after exposure; EXR stays linear, exposure 1.
-    Tonemapper tonemapper = Tonemapper::Aces;
-    float exposure = RenderSettings{}.exposure;
+    /// raster/vxgi: the render settings (defaults plus the command's options: shadows, bloom,
+    /// SSAO, SSR, TAA, render scale, atmosphere, fog); vxgi and the voxel grid come from the
+    /// fields above. Every method's PNG takes its exposure and tonemapper.
+    RenderSettings render;
 };
 
 /// Returns an empty string on success, else the error.

@@ -61,7 +61,7 @@ void runPasses(Tracer& tracer, const HeadlessRenderRequest& req, double bvhSecon
     if (ext == ".exr" || ext == ".EXR")
         writeFilmExr(req.output, film, true, beauty);
     else
-        writeFilmDisplay(req.output, film, req.exposure, beauty, req.tonemapper);
+        writeFilmDisplay(req.output, film, req.render.exposure, beauty, req.render.tonemapper);
 }
 
 } // namespace

@@ -14,7 +14,6 @@
 namespace lucent {
 
 namespace {
-using Request = HeadlessRenderRequest;
 
 /// An option that takes one number in a range and may switch its effect on.
 struct NumberOption
@@ -22,23 +21,23 @@ struct NumberOption
     const char* name;
     float lo, hi;
     bool aboveLo; ///< lo itself is not allowed
-    float Request::*field;
-    bool Request::*enables; ///< the effect the number belongs to, or null
+    float RenderSettings::*field;
+    bool RenderSettings::*enables; ///< the effect the number belongs to, or null
 };
 
 constexpr NumberOption kNumberOptions[] = {
-    {"--bloom-strength", 0.0f, 1e4f, false, &Request::bloomStrength, &Request::bloom},
-    {"--bloom-threshold", 0.0f, 1e4f, false, &Request::bloomThreshold, &Request::bloom},
-    {"--ssao-radius", 0.0f, 1e4f, true, &Request::ssaoRadius, &Request::ssao},
-    {"--ssao-intensity", 0.0f, 4.0f, false, &Request::ssaoIntensity, &Request::ssao},
-    {"--exposure", 0.0f, 1e4f, true, &Request::exposure, nullptr},
-    {"--fog-density", 0.0f, 100.0f, true, &Request::fogDensity, &Request::volumetric},
-    {"--render-scale", RenderSettings::kMinRenderScale, 1.0f, false, &Request::renderScale, nullptr},
+    {"--bloom-strength", 0.0f, 1e4f, false, &RenderSettings::bloomStrength, &RenderSettings::bloom},
+    {"--bloom-threshold", 0.0f, 1e4f, false, &RenderSettings::bloomThreshold, &RenderSettings::bloom},
+    {"--ssao-radius", 0.0f, 1e4f, true, &RenderSettings::ssaoRadius, &RenderSettings::ssao},
+    {"--ssao-intensity", 0.0f, 4.0f, false, &RenderSettings::ssaoIntensity, &RenderSettings::ssao},
+    {"--exposure", 0.0f, 1e4f, true, &RenderSettings::exposure, nullptr},
+    {"--fog-density", 0.0f, 100.0f, true, &RenderSettings::fogDensity, &RenderSettings::volumetric},
+    {"--render-scale", RenderSettings::kMinRenderScale, 1.0f, false, &RenderSettings::renderScale, nullptr},
 };
 
 /// Reads the number after args[i] (moving i past it) into the option's field; false, having
 /// said what it needs, when it is missing, not a number or out of range.
-bool readNumberOption(const NumberOption& o, const std::vector<std::string>& args, std::size_t& i, Request& req)
+bool readNumberOption(const NumberOption& o, const std::vector<std::string>& args, std::size_t& i, RenderSettings& settings)
 {
     float v = 0.0f;
     int used = -1;
@@ -50,9 +49,9 @@ bool readNumberOption(const NumberOption& o, const std::vector<std::string>& arg
         return false;
     }
     ++i;
-    req.*o.field = v;
+    settings.*o.field = v;
     if (o.enables)
-        req.*o.enables = true;
+        settings.*o.enables = true;
     return true;
 }
 
@@ -212,29 +211,29 @@ int runRenderCommand(const std::vector<std::string>& args)
         } else if (a == "--denoise") {
             req.denoise = true;
         } else if (a == "--ray-traced-shadows") {
-            req.rayTracedShadows = true;
+            req.render.rayTracedShadows = true;
         } else if (a == "--bloom") {
-            req.bloom = true;
+            req.render.bloom = true;
         } else if (const NumberOption* o = numberOption(a)) {
-            if (!readNumberOption(*o, args, i, req))
+            if (!readNumberOption(*o, args, i, req.render))
                 return 2;
         } else if (a == "--ssao") {
-            req.ssao = true;
+            req.render.ssao = true;
         } else if (a == "--taa") {
-            req.taa = true;
+            req.render.taa = true;
         } else if (a == "--ssr") {
-            req.ssr = true;
+            req.render.ssr = true;
         } else if (a == "--atmosphere") {
-            req.atmosphere = true;
+            req.render.atmosphere = true;
         } else if (a == "--fog") {
-            req.volumetric = true;
+            req.render.volumetric = true;
         } else if (a == "--tonemapper") {
             const std::string v = i + 1 < args.size() ? args[++i] : std::string();
             if (v != "aces" && v != "agx") {
                 std::fprintf(stderr, "lucent render: --tonemapper needs aces or agx\n");
                 return 2;
             }
-            req.tonemapper = v == "agx" ? Tonemapper::Agx : Tonemapper::Aces;
+            req.render.tonemapper = v == "agx" ? Tonemapper::Agx : Tonemapper::Aces;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "lucent render: unknown option %s\n", a.c_str());
             return 2;

@@ -1,6 +1,6 @@
 #include "AtmospherePass.h"
 
-#include <glm/gtc/matrix_transform.hpp>
+#include "CameraRelative.h"
 
 namespace lucent {
 
@@ -45,7 +45,7 @@ void AtmospherePass::render(const GbufferPass& gbuffer, const RenderScene& scene
         m_lutIrradiance = irradiance;
     }
     const gl::Framebuffer& fb = gbuffer.target();
-    const glm::dmat4 relative = glm::dmat4(viewProj) * glm::translate(glm::dmat4(1.0), glm::dvec3(cameraPos));
+    const glm::dmat4 relative = relativeTo(viewProj, cameraPos);
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     m_skyProgram.use();
     m_skyProgram.set("uInvViewProjRelative", glm::mat4(glm::inverse(relative)));

@@ -3,7 +3,7 @@
 #include "ShadowCubePass.h"
 #include "pathtrace/GpuSceneBvh.h"
 
-#include <glm/gtc/matrix_transform.hpp>
+#include "CameraRelative.h"
 
 namespace lucent {
 
@@ -33,7 +33,7 @@ void DeferredLightingPass::render(const GbufferPass& gbuffer, const GpuScene& gp
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     p.use();
     // In double: viewProj holds the camera's position in big terms that cancel for nearby points.
-    const glm::dmat4 relative = glm::dmat4(in.viewProj) * glm::translate(glm::dmat4(1.0), glm::dvec3(in.cameraPos));
+    const glm::dmat4 relative = relativeTo(in.viewProj, in.cameraPos);
     p.set("uInvViewProjRelative", glm::mat4(glm::inverse(relative)));
     p.set("uCameraPos", in.cameraPos);
     glUniform2i(p.location("uSize"), fb.width(), fb.height());

@@ -2,7 +2,7 @@
 
 #include "DrawList.h"
 
-#include <glm/gtc/matrix_transform.hpp>
+#include "CameraRelative.h"
 
 namespace lucent {
 
@@ -58,7 +58,7 @@ void ShadowPass::bindLookup(const ShadowPass* shadow, const gl::Program& program
     if (!shadow)
         return;
     // In double: the float product would round the big translations that cancel here.
-    const glm::dmat4 relative = glm::dmat4(shadow->viewProj()) * glm::translate(glm::dmat4(1.0), glm::dvec3(origin));
+    const glm::dmat4 relative = relativeTo(shadow->viewProj(), origin);
     program.set("uShadowViewProjRelative", glm::mat4(relative));
     program.set("uShadowWorldTexel", shadow->worldTexel());
     shadow->depth().bind(5);

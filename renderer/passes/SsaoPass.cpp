@@ -1,6 +1,6 @@
 #include "SsaoPass.h"
 
-#include <glm/gtc/matrix_transform.hpp>
+#include "CameraRelative.h"
 
 #include <algorithm>
 
@@ -21,7 +21,7 @@ void SsaoPass::render(const GbufferPass& gbuffer, const glm::mat4& viewProj, con
         m_rawAo.create2D(GL_R16F, w, h, 1);
     }
     // Relative to the camera, in double, as the lighting pass does: precise far from the origin.
-    const glm::dmat4 relative = glm::dmat4(viewProj) * glm::translate(glm::dmat4(1.0), glm::dvec3(cameraPos));
+    const glm::dmat4 relative = relativeTo(viewProj, cameraPos);
     const glm::mat4 inverse = glm::mat4(glm::inverse(relative));
     // The projection's y scale, recovered from viewProj: a unit length at distance 1 covers
     // |P[1][1]| * h / 2 pixels. The view's rows are orthonormal, so row 1 of viewProj (xyz) is

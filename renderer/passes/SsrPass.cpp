@@ -1,6 +1,6 @@
 #include "SsrPass.h"
 
-#include <glm/gtc/matrix_transform.hpp>
+#include "CameraRelative.h"
 
 #include <algorithm>
 
@@ -26,7 +26,7 @@ void SsrPass::render(const GbufferPass& gbuffer, const glm::mat4& viewProj, cons
     glCopyImageSubData(fb.color(GbufferPass::Color).id(), GL_TEXTURE_2D, 0, 0, 0, 0, m_lit.id(), GL_TEXTURE_2D, 0, 0, 0, 0, w,
                        h, 1);
     // In double: viewProj holds the camera's position in big terms that cancel nearby.
-    const glm::dmat4 relative = glm::dmat4(viewProj) * glm::translate(glm::dmat4(1.0), glm::dvec3(cameraPos));
+    const glm::dmat4 relative = relativeTo(viewProj, cameraPos);
     m_program.use();
     m_program.set("uViewProjRelative", glm::mat4(relative));
     m_program.set("uInvViewProjRelative", glm::mat4(glm::inverse(relative)));

@@ -2,7 +2,7 @@
 
 #include "ShadowPass.h"
 
-#include <glm/gtc/matrix_transform.hpp>
+#include "CameraRelative.h"
 
 #include <algorithm>
 
@@ -26,8 +26,7 @@ void VolumetricPass::render(const GbufferPass& gbuffer, const RenderScene& scene
     }
     const gl::Framebuffer& fb = gbuffer.target();
     // In double: both matrices hold the camera's position in big terms that cancel nearby.
-    const glm::dmat4 toCamera = glm::translate(glm::dmat4(1.0), glm::dvec3(cameraPos));
-    const glm::dmat4 relative = glm::dmat4(viewProj) * toCamera;
+    const glm::dmat4 relative = relativeTo(viewProj, cameraPos);
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     m_program.use();
     m_program.set("uInvViewProjRelative", glm::mat4(glm::inverse(relative)));
@@ -41,7 +40,7 @@ void VolumetricPass::render(const GbufferPass& gbuffer, const RenderScene& scene
     const bool shadowed = shadow && sun == shadowLight && shadow->depth().id() != 0;
     m_program.set("uSunShadowed", shadowed ? 1 : 0);
     if (shadowed) {
-        m_program.set("uShadowViewProjRelative", glm::mat4(glm::dmat4(shadow->viewProj()) * toCamera));
+        m_program.set("uShadowViewProjRelative", glm::mat4(relativeTo(shadow->viewProj(), cameraPos)));
         shadow->depth().bind(5);
     }
     fb.depth().bind(1);
