@@ -10,6 +10,8 @@ add_library(lucent_renderer STATIC
   bvh/BinnedSahBuilder.cpp bvh/BvhBuilder.cpp bvh/BvhBuildTree.cpp bvh/BvhReinsertionOptimizer.cpp bvh/BvhTraversal.cpp bvh/RadixSort.cpp
   bvh/SweepSahBuilder.cpp bvh/TrianglePreSplitter.cpp)
 add_library(lucent::renderer ALIAS lucent_renderer)
+# Order-independent transparency: blended surfaces into per-pixel layers, resolved in compute.
+target_sources(lucent_renderer PRIVATE passes/OitPass.cpp)
 # Sphere collision for the fly camera, over the scene BVH.
 target_sources(lucent_renderer PRIVATE bvh/SceneCollider.cpp)
 # GPU ray queries over the same trees (the path tracer's intersection kernel).
@@ -41,8 +43,9 @@ target_sources(lucent_renderer PRIVATE pathtrace/EnvironmentMap.cpp)
 target_sources(lucent_renderer PRIVATE pathtrace/GpuPathTraceSupport.cpp)
 # Per-subsystem memory figures summed from the renderer's allocations (lucent info --memory).
 target_sources(lucent_renderer PRIVATE MemoryReport.cpp)
-# Frustum culling on the GPU: a draw table culled into indirect commands that drawScene draws through.
-target_sources(lucent_renderer PRIVATE passes/CullPass.cpp)
+# Culling on the GPU: a draw table culled into indirect commands that drawScene draws through, one
+# multi-draw per batch; Hi-Z occlusion culling against a depth pyramid.
+target_sources(lucent_renderer PRIVATE passes/CullPass.cpp passes/HiZPass.cpp gl/BufferTexture.cpp)
 # Image error metrics against a reference (RMSE, relative MSE, SSIM, FLIP) for the quality bench.
 target_sources(lucent_renderer PRIVATE metrics/DisplayImage.cpp metrics/Flip.cpp metrics/ImageMetrics.cpp
                metrics/ImageView.cpp metrics/Plane.cpp metrics/Ssim.cpp)

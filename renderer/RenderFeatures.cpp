@@ -1,5 +1,7 @@
 #include "RenderFeatures.h"
 
+#include "OitLayers.h"
+
 #include <cstdio>
 
 namespace lucent {
@@ -30,9 +32,15 @@ std::vector<RenderFeature> RenderFeatures::effects(const RenderSettings& s, cons
         {"volumetric", onOff(s.volumetric), "24-step fog march lit by the sun through its shadow map and by the sky, compute"},
         {"atmosphere", onOff(s.atmosphere), "single-scattering sky (Rayleigh and Mie) as the raster background, compute"},
         {"tonemap", State::On, std::string(tonemapper) + ", exposure " + number(s.exposure)},
-        {"oit", State::NotBuilt, "order-independent transparency (blended draws are sorted back to front instead)"},
-        {"frustum culling", onOff(s.frustumCulling), "per-instance GPU cull into indirect draws, compute"},
-        {"hiz culling", State::NotBuilt, "Hi-Z occlusion culling"},
+        {"oit", onOff(s.oit),
+         s.oit ? "order-independent transparency: " + std::to_string(OIT_LAYERS) +
+                     " layers a pixel kept nearest first, the rest averaged behind them"
+               : std::string("order-independent transparency (off: blended draws are sorted back to front per object)")},
+        {"frustum culling", onOff(s.frustumCulling),
+         s.multiDrawIndirect ? "per-primitive GPU cull, one multi-draw indirect per material and winding, compute"
+                             : "per-primitive GPU cull, one indirect draw per primitive, compute"},
+        {"hiz culling", onOff(s.frustumCulling && s.occlusionCulling),
+         "two-phase Hi-Z occlusion culling: last frame's visible draws, then the rest against their depth pyramid"},
         {"vxgi", onOff(s.vxgi),
          caps.conservativeRaster ? "voxel cone tracing, conservative voxelization"
                                  : "voxel cone tracing, voxelized at voxel centres (no conservative raster)"},
@@ -58,7 +66,8 @@ std::vector<RenderFeature> RenderFeatures::optionalPaths(const GlCapabilities& c
         notBuilt("GL_NV_mesh_shader", c.meshShader, "meshlet path (the vertex pipeline draws everything)"),
         notBuilt("GL_NV_shading_rate_image", c.shadingRateImage, "variable rate shading (every pixel shaded)"),
         notBuilt("GL_ARB_bindless_texture", c.bindlessTexture, "bindless materials (textures bound per draw)"),
-        notBuilt("GL_ARB_indirect_parameters", c.indirectParameters, "multi-draw indirect count (one indirect draw per primitive)"),
+        notBuilt("GL_ARB_indirect_parameters", c.indirectParameters,
+                 "multi-draw indirect count (each batch's culled commands are skipped by the GL, not compacted)"),
         notBuilt("GL_KHR_shader_subgroup", c.shaderSubgroup, "subgroup operations in compute passes"),
         notBuilt("GL_ARB_texture_filter_anisotropic", c.anisotropicFilter, "anisotropic filtering of material textures"),
     };

@@ -83,6 +83,10 @@ struct RenderSettings
     bool volumetric = false;
     float fogDensity = 0.05f;
     float fogAnisotropy = 0.6f;
+    /// Order-independent transparency (OitPass): the blended surfaces composited per pixel in
+    /// depth order (the nearest OitPass layers exactly, the rest averaged behind them) instead of
+    /// sorted back to front per object, which is wrong where surfaces cross or enclose each other.
+    bool oit = false;
     float ssrMaxDistance = 10.0f;
     float ssrMaxRoughness = 0.5f;
     /// Temporal anti-aliasing (TaaPass): a sub-pixel jitter per frame resolved against the
@@ -95,6 +99,13 @@ struct RenderSettings
     float renderScale = 1.0f;
     /// The camera's draws culled against its frustum on the GPU (CullPass) before they are drawn.
     bool frustumCulling = true;
+    /// With frustum culling: Hi-Z occlusion culling of the camera's draws in two phases (last
+    /// frame's visible draws, then the rest against their depth pyramid), so that nothing
+    /// hidden behind nearer surfaces is drawn and nothing uncovered appears a frame late.
+    bool occlusionCulling = false;
+    /// With frustum culling: the culled draws go to the GPU one glMultiDrawElementsIndirect per
+    /// material and winding instead of one indirect draw each.
+    bool multiDrawIndirect = true;
     bool operator==(const RenderSettings&) const = default;
 };
 

@@ -3,6 +3,7 @@
 #include "bvh/SceneBvh.h"
 #include "passes/ConeTracePass.h"
 #include "passes/CullPass.h"
+#include "passes/HiZPass.h"
 #include "passes/DeferredLightingPass.h"
 #include "passes/ForwardPass.h"
 #include "passes/GbufferPass.h"
@@ -15,6 +16,7 @@
 #include "passes/SsrPass.h"
 #include "passes/AtmospherePass.h"
 #include "passes/VolumetricPass.h"
+#include "passes/OitPass.h"
 #include "passes/TonemapPass.h"
 #include "passes/VoxelGridLayout.h"
 #include "passes/VoxelizePass.h"
@@ -30,9 +32,9 @@ namespace lucent {
 
 Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
-      m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
+      m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_hiz(std::make_unique<HiZPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
       m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
-      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_ssr(std::make_unique<SsrPass>(root)), m_atmosphere(std::make_unique<AtmospherePass>(root)), m_volumetric(std::make_unique<VolumetricPass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
+      m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_ssr(std::make_unique<SsrPass>(root)), m_atmosphere(std::make_unique<AtmospherePass>(root)), m_volumetric(std::make_unique<VolumetricPass>(root)), m_oit(std::make_unique<OitPass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),
       m_coneTrace(std::make_unique<ConeTracePass>(root))
 {
@@ -213,16 +215,37 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     m_gbuffer->resize(renderWidth, renderHeight);
     // One cull of the camera's frustum serves the opaque and the blended draws.
     DrawFilter cameraDraws;
+    cameraDraws.multiDraw = m_settings.multiDrawIndirect;
+    const bool occlusion = m_settings.frustumCulling && m_settings.occlusionCulling;
     if (m_settings.frustumCulling) {
         m_timer->begin("cull");
-        m_cull->cull(*m_gpu, m_viewProj);
+        if (occlusion)
+            m_cull->cullFirstPhase(*m_gpu, m_viewProj);
+        else
+            m_cull->cull(*m_gpu, m_viewProj);
         m_timer->end();
         cameraDraws.cull = m_cull.get();
     }
     m_timer->begin("gbuffer");
-    m_stats.drawCalls += m_gbuffer->render(*m_gpu, drawViewProj, m_prevViewProj, s.skyAmbient, cameraDraws, &m_stats.triangles, jitter,
-                                           lodBias);
+    m_gbuffer->begin(*m_gpu, s.skyAmbient);
+    m_stats.drawCalls += m_gbuffer->draw(*m_gpu, drawViewProj, m_prevViewProj, cameraDraws, &m_stats.triangles, jitter, lodBias);
     m_timer->end();
+    if (occlusion) {
+        // What the first phase drew (last frame's visible surfaces) hides the rest or not; the
+        // second phase draws what it does not hide and the first phase left out.
+        m_timer->begin("occlusion");
+        m_hiz->build(m_gbuffer->target().depth());
+        m_cull->cullSecondPhase(*m_gpu, m_viewProj, *m_hiz);
+        m_timer->end();
+        m_timer->begin("gbuffer (uncovered)");
+        DrawFilter uncovered = cameraDraws;
+        uncovered.secondPhase = true;
+        m_stats.drawCalls += m_gbuffer->draw(*m_gpu, drawViewProj, m_prevViewProj, uncovered, &m_stats.triangles, jitter, lodBias);
+        m_timer->end();
+    } else if (m_hiz->gpuBytes()) {
+        m_hiz->release();
+    }
+    m_gbuffer->finish(*m_gpu);
     // SSAO scales the G-buffer's occlusion, which the ambient term below and VXGI's indirect
     // light read; off, its image is given back.
     if (m_settings.ssao) {
@@ -303,9 +326,21 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     } else if (m_ssr->gpuBytes()) {
         m_ssr->release();
     }
+    // The blended surfaces: sorted per object and blended (ForwardPass), or with OIT drawn in any
+    // order into per-pixel layers, sorted per pixel and composited by the resolve (OitPass).
     m_timer->begin("forward");
-    m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
+    if (m_settings.oit)
+        m_stats.drawCalls += m_oit->gather(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
+    else
+        m_stats.drawCalls += m_forward->renderBlended(*m_gpu, *m_gbuffer, lighting, cameraDraws, &m_stats.triangles);
     m_timer->end();
+    if (m_settings.oit && m_oit->gathered()) {
+        m_timer->begin("oit resolve");
+        m_oit->resolve(*m_gbuffer);
+        m_timer->end();
+    } else if (!m_settings.oit && m_oit->gpuBytes()) {
+        m_oit->release(); // off: the layers are given back
+    }
     // The fog lies over everything drawn, blended surfaces included, before TAA averages its noise.
     if (m_settings.volumetric) {
         m_timer->begin("volumetric");
@@ -384,7 +419,7 @@ MemoryReport Renderer::memoryReport() const
 {
     MemoryReport r;
     m_gpu->reportMemory(r);
-    r.addGpu(MemorySubsystem::Geometry, m_cull->gpuBytes());
+    r.addGpu(MemorySubsystem::Geometry, m_cull->gpuBytes() + m_gbuffer->bufferBytes());
     r.addCpu(MemorySubsystem::Geometry, m_gbuffer->cpuBytes());
     if (m_shadowBvh)
         r.addCpu(MemorySubsystem::Bvh, m_shadowBvh->bytes());
@@ -396,7 +431,7 @@ MemoryReport Renderer::memoryReport() const
     r.addGpu(MemorySubsystem::RenderTargets, m_gbuffer->bytes() + m_coneTrace->gpuBytes() + m_display->bytes() +
                                                      m_bloom->gpuBytes() + m_ssao->gpuBytes() + m_taa->gpuBytes() +
                                                      m_upsampled->bytes() + m_ssr->gpuBytes() +
-                                                     m_atmosphere->gpuBytes());
+                                                     m_atmosphere->gpuBytes() + m_oit->gpuBytes() + m_hiz->gpuBytes());
     r.addGpu(MemorySubsystem::Shadows, m_shadow->gpuBytes() + m_shadowCube->gpuBytes());
     r.addGpu(MemorySubsystem::Other, m_overlay->gpuBytes());
     return r;

@@ -26,6 +26,7 @@ class ShadowCubePass;
 class ForwardPass;
 class GbufferPass;
 class CullPass;
+class HiZPass;
 class DeferredLightingPass;
 class SceneBvh;
 class GpuSceneBvh;
@@ -36,6 +37,7 @@ class TaaPass;
 class SsrPass;
 class AtmospherePass;
 class VolumetricPass;
+class OitPass;
 class VoxelizePass;
 class ConeTracePass;
 struct VoxelGridLayout;
@@ -76,6 +78,9 @@ public:
     std::vector<float> readIndirect() const;
     /// The voxel grid as last voxelized (empty layout before the first VXGI frame).
     const VoxelGridLayout& voxelLayout() const;
+    /// The camera's cull of the last frame: its table, batches and visible counts (reading the
+    /// counts waits for the GPU: for tests and benchmarks).
+    const CullPass& cameraCull() const { return *m_cull; }
     const VoxelizePass& voxels() const { return *m_voxelize; }
     ShadowCubePass& pointShadows() { return *m_shadowCube; }
     /// What the sky looks like to VXGI's cones that leave the grid (default: the scene's sky
@@ -116,6 +121,7 @@ private:
     std::unique_ptr<GpuScene> m_gpu;
     std::unique_ptr<ShadowPass> m_shadow;
     std::unique_ptr<CullPass> m_cull; ///< the camera's frustum, for the G-buffer and blended draws
+    std::unique_ptr<HiZPass> m_hiz;   ///< occlusion culling's depth pyramid
     std::unique_ptr<GbufferPass> m_gbuffer;
     std::unique_ptr<DeferredLightingPass> m_lighting;
     std::unique_ptr<ForwardPass> m_forward;
@@ -139,6 +145,7 @@ private:
     std::unique_ptr<SsrPass> m_ssr;
     std::unique_ptr<AtmospherePass> m_atmosphere;
     std::unique_ptr<VolumetricPass> m_volumetric;
+    std::unique_ptr<OitPass> m_oit; ///< order-independent transparency (RenderSettings::oit)
     bool m_taaLastFrame = false; ///< the last frame was resolved by TAA
     int m_stillTaaFrames = 0;    ///< frames TAA has resolved of the current still view
     /// The render scale's image stretched to the output when TAA does not upscale it.

@@ -15,6 +15,12 @@ layout(location = 5) in vec4 inColor;
 
 uniform mat4 uModel;
 uniform mat4 uViewProj;
+// 1: drawn by glMultiDrawElementsIndirect, a batch of instances at once (drawScene): the model
+// matrix is the draw's instance's. GLSL 4.50 has no gl_BaseInstance, so the instance's index
+// comes in as an instanced attribute that baseInstance offsets (CullPass::drawIds).
+uniform int uDrawTable;
+layout(location = 6) in uint inDrawInstance;
+layout(binding = 15) uniform samplerBuffer uDrawWorlds; // CullPass::worlds, four texels a matrix
 #ifdef CUBE_LAYERED
 // Point-light shadows in one draw per light (ShadowCubePass): instance i renders cube face i
 // into layer uCubeBase + i of the cube-map array.
@@ -25,6 +31,7 @@ uniform int uCubeBase;
 uniform mat4 uPrevViewProj;
 uniform mat4 uPrevModel;
 uniform int uHasPrevModel; // 0: the instance did not move (or is new): its previous matrix is uModel
+layout(binding = 13) uniform samplerBuffer uDrawPreviousWorlds; // with uDrawTable: last frame's, by instance
 uniform vec2 uJitter;      // the NDC offset uViewProj holds (TAA), kept out of the velocity
 out vec4 vClip;
 out vec4 vPrevClip;
@@ -42,17 +49,24 @@ out vec4 vTangent;
 out vec2 vUv1;
 out vec4 vColor;
 
+mat4 matrixAt(samplerBuffer table, uint index)
+{
+    int t = int(index) * 4;
+    return mat4(texelFetch(table, t), texelFetch(table, t + 1), texelFetch(table, t + 2), texelFetch(table, t + 3));
+}
+
 void main()
 {
-    vec4 world = uModel * vec4(inPosition, 1.0);
+    mat4 model = uDrawTable != 0 ? matrixAt(uDrawWorlds, inDrawInstance) : uModel;
+    vec4 world = model * vec4(inPosition, 1.0);
     // Inverse-transpose keeps normals perpendicular under non-uniform scale.
-    mat3 normalMatrix = transpose(inverse(mat3(uModel)));
+    mat3 normalMatrix = transpose(inverse(mat3(model)));
     vWorldPos = world.xyz;
     vNormal = normalMatrix * inNormal;
     vUv = inUv;
     vUv1 = inUv1;
     vColor = inColor;
-    vTangent = vec4(mat3(uModel) * inTangent.xyz, inTangent.w);
+    vTangent = vec4(mat3(model) * inTangent.xyz, inTangent.w);
 #ifdef VOXELIZE
     // A swizzle instead of a geometry shader: drawn once per axis, each triangle is rasterized
     // along every axis, so one seen edge-on along one axis is still covered along another.
@@ -66,6 +80,7 @@ void main()
 #endif
 #ifdef GBUFFER
     vClip = vec4(gl_Position.xy - uJitter * gl_Position.w, gl_Position.zw);
-    vPrevClip = uPrevViewProj * ((uHasPrevModel != 0 ? uPrevModel : uModel) * vec4(inPosition, 1.0));
+    mat4 previous = uHasPrevModel == 0 ? model : uDrawTable != 0 ? matrixAt(uDrawPreviousWorlds, inDrawInstance) : uPrevModel;
+    vPrevClip = uPrevViewProj * (previous * vec4(inPosition, 1.0));
 #endif
 }

@@ -115,6 +115,9 @@ lucent_test(test_atmosphere renderer/AtmosphereTest.cpp)
 target_link_libraries(test_atmosphere PRIVATE lucent_renderer)
 lucent_test(test_volumetric renderer/VolumetricTest.cpp)
 target_link_libraries(test_volumetric PRIVATE lucent_renderer)
+# Order-independent transparency: any draw order, crossing surfaces, more layers than are kept.
+lucent_test(test_oit renderer/OitTest.cpp)
+target_link_libraries(test_oit PRIVATE lucent_renderer)
 lucent_test(test_render_features renderer/RenderFeaturesTest.cpp)
 target_link_libraries(test_render_features PRIVATE lucent_renderer)
 # The stability suite: scenes built to break each method, every stated bound asserted (docs/STABILITY.md).
@@ -142,6 +145,10 @@ add_dependencies(test_traversal_heat lucent)
 # draws against direct ones (llvmpipe in CI).
 lucent_test(test_frustum_cull renderer/FrustumCullTest.cpp)
 target_link_libraries(test_frustum_cull PRIVATE lucent_renderer)
+# Hi-Z occlusion culling in two phases and the multi-draw batches: images unchanged bit for bit,
+# hidden draws dropped, uncovered ones drawn the same frame, the pyramid against a CPU reference.
+lucent_test(test_occlusion_cull renderer/OcclusionCullTest.cpp)
+target_link_libraries(test_occlusion_cull PRIVATE lucent_renderer)
 # The per-subsystem memory report against independently worked sizes, and lucent info --memory.
 lucent_test(test_memory_report renderer/MemoryReportTest.cpp)
 target_link_libraries(test_memory_report PRIVATE lucent_renderer)

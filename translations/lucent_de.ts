@@ -175,6 +175,21 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Switch order-independent transparency</source>
+        <translation>Reihenfolgeunabhängige Transparenz umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch occlusion culling</source>
+        <translation>Verdeckungs-Culling umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch multi-draw indirect</source>
+        <translation>Multi-Draw-Indirect umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Change render settings</source>
         <translation>Rendereinstellungen ändern</translation>
     </message>
@@ -236,6 +251,16 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Occlusion cull</source>
+        <translation>Verdeckungs-Culling</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G-buffer, uncovered</source>
+        <translation>G-Buffer, aufgedeckt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>SSAO</source>
         <translation>SSAO</translation>
     </message>
@@ -258,6 +283,11 @@
         <location line="+1"/>
         <source>Blended</source>
         <translation>Transparent</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Transparency resolve</source>
+        <translation>Transparenz auflösen</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -925,7 +955,7 @@
 <context>
     <name>lucent::GlPathsLabel</name>
     <message>
-        <location filename="../widgets/GlPathsLabel.cpp" line="+18"/>
+        <location filename="../widgets/GlPathsLabel.cpp" line="+19"/>
         <source>GL paths: no renderer</source>
         <translation>GL-Pfade: kein Renderer</translation>
     </message>
@@ -1590,12 +1620,12 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+12"/>
-        <location line="+113"/>
+        <location line="+115"/>
         <source>Pause</source>
         <translation>Anhalten</translation>
     </message>
     <message>
-        <location line="-112"/>
+        <location line="-114"/>
         <source>Pause or resume tracing</source>
         <translation>Verfolgung anhalten oder fortsetzen</translation>
     </message>
@@ -1661,18 +1691,18 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+293"/>
+        <location line="+295"/>
         <source>CPU</source>
         <translation>CPU</translation>
     </message>
     <message>
-        <location line="-293"/>
-        <location line="+293"/>
+        <location line="-295"/>
+        <location line="+295"/>
         <source>GPU</source>
         <translation>GPU</translation>
     </message>
     <message>
-        <location line="-291"/>
+        <location line="-293"/>
         <source>Denoise</source>
         <translation>Entrauschen</translation>
     </message>
@@ -1697,7 +1727,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+79"/>
         <location line="+104"/>
         <source>Checking for a GPU...</source>
         <translation>Die GPU wird geprüft...</translation>
@@ -1791,7 +1821,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation type="vanished">%1 Knoten</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>Nothing traced yet.</source>
         <translation>Noch nichts verfolgt.</translation>
     </message>
@@ -2080,6 +2110,21 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>Transparency</source>
+        <translation>Transparenz</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Order-independent transparency</source>
+        <translation>Reihenfolgeunabhängige Transparenz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blended surfaces composited per pixel in depth order, right where they cross or enclose each other (off: sorted back to front per object). The nearest 4 layers of a pixel are exact, farther ones are averaged; costs 72 bytes a pixel while the scene has blended surfaces</source>
+        <translation>Überblendete Flächen werden pro Pixel in Tiefenreihenfolge zusammengesetzt, auch dort richtig, wo sie sich kreuzen oder umschließen (aus: pro Objekt von hinten nach vorn sortiert). Die nächsten 4 Schichten eines Pixels sind exakt, fernere werden gemittelt; kostet 72 Byte pro Pixel, solange die Szene überblendete Flächen hat</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Sky</source>
         <translation>Himmel</translation>
     </message>
@@ -2100,6 +2145,26 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>Occlusion culling (Hi-Z)</source>
+        <translation>Verdeckungs-Culling (Hi-Z)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>With frustum culling: draws hidden behind nearer surfaces are skipped. Last frame&apos;s visible draws go first, the rest are tested against their depth pyramid and drawn in the same frame if anything of them shows</source>
+        <translation>Mit Frustum-Culling: Zeichenaufrufe, die hinter näheren Flächen verborgen sind, werden übersprungen. Die im letzten Bild sichtbaren werden zuerst gezeichnet, die übrigen gegen deren Tiefenpyramide geprüft und im selben Bild gezeichnet, wenn etwas von ihnen zu sehen ist</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Multi-draw indirect</source>
+        <translation>Multi-Draw-Indirect</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>With frustum culling: one GPU draw call per material instead of one per object</source>
+        <translation>Mit Frustum-Culling: ein GPU-Zeichenaufruf pro Material statt einer pro Objekt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Highlight the selection</source>
         <translation>Auswahl hervorheben</translation>
     </message>

@@ -118,6 +118,15 @@ RenderSettingsPanel::RenderSettingsPanel(Document* document, QWidget* parent)
         ->setToolTip(tr("0 scatters the sunlight evenly, towards 1 forward (bright around the sun)"));
     column->addWidget(fog);
 
+    QGroupBox* transparency = addGroup(tr("Transparency"));
+    auto* transparencyForm = static_cast<QFormLayout*>(transparency->layout());
+    addCheck(transparencyForm, tr("Order-independent transparency"), QStringLiteral("renderOit"), &RenderSettings::oit)
+        ->setToolTip(tr("Blended surfaces composited per pixel in depth order, right where they cross or enclose "
+                        "each other (off: sorted back to front per object). The nearest 4 layers of a pixel are "
+                        "exact, farther ones are averaged; costs 72 bytes a pixel while the scene has blended "
+                        "surfaces"));
+    column->addWidget(transparency);
+
     QGroupBox* sky = addGroup(tr("Sky"));
     auto* skyForm = static_cast<QFormLayout*>(sky->layout());
     // The raster image's background only: the ambient term and the path tracer keep the flat sky.
@@ -129,6 +138,14 @@ RenderSettingsPanel::RenderSettingsPanel(Document* document, QWidget* parent)
     auto* viewportForm = static_cast<QFormLayout*>(viewport->layout());
     addCheck(viewportForm, tr("Frustum culling on the GPU"), QStringLiteral("renderFrustumCulling"),
              &RenderSettings::frustumCulling);
+    addCheck(viewportForm, tr("Occlusion culling (Hi-Z)"), QStringLiteral("renderOcclusionCulling"),
+             &RenderSettings::occlusionCulling)
+        ->setToolTip(tr("With frustum culling: draws hidden behind nearer surfaces are skipped. Last frame's visible "
+                        "draws go first, the rest are tested against their depth pyramid and drawn in the same "
+                        "frame if anything of them shows"));
+    addCheck(viewportForm, tr("Multi-draw indirect"), QStringLiteral("renderMultiDrawIndirect"),
+             &RenderSettings::multiDrawIndirect)
+        ->setToolTip(tr("With frustum culling: one GPU draw call per material instead of one per object"));
     addCheck(viewportForm, tr("Highlight the selection"), QStringLiteral("renderHighlightSelection"),
              &RenderSettings::highlightSelection);
     column->addWidget(viewport);
@@ -201,8 +218,8 @@ QGroupBox* RenderSettingsPanel::addSection(const QString& title, const QString& 
     return group;
 }
 
-void RenderSettingsPanel::addCheck(QFormLayout* form, const QString& text, const QString& name,
-                                   bool RenderSettings::*field)
+QCheckBox* RenderSettingsPanel::addCheck(QFormLayout* form, const QString& text, const QString& name,
+                                         bool RenderSettings::*field)
 {
     auto* box = new QCheckBox(text, form->parentWidget());
     box->setObjectName(name);
@@ -214,6 +231,7 @@ void RenderSettingsPanel::addCheck(QFormLayout* form, const QString& text, const
         const QSignalBlocker block(box);
         box->setChecked(s.*field);
     });
+    return box;
 }
 
 SessionSpinBox* RenderSettingsPanel::addNumber(QFormLayout* form, const QString& label, const QString& name,

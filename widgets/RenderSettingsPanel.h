@@ -12,6 +12,7 @@
 #include <functional>
 #include <vector>
 
+class QCheckBox;
 class QFormLayout;
 class QGroupBox;
 class QSpinBox;
@@ -39,7 +40,7 @@ private:
     /// A section whose title is the effect's switch: its controls are disabled while unchecked.
     QGroupBox* addSection(const QString& title, const QString& name, bool RenderSettings::*on);
     QGroupBox* addGroup(const QString& title);
-    void addCheck(QFormLayout* form, const QString& text, const QString& name, bool RenderSettings::*field);
+    QCheckBox* addCheck(QFormLayout* form, const QString& text, const QString& name, bool RenderSettings::*field);
     SessionSpinBox* addNumber(QFormLayout* form, const QString& label, const QString& name,
                               float RenderSettings::*field, double minimum, double maximum, double step);
     /// RenderSettings::renderScale in percent, and a line saying what fills the missing pixels.

@@ -26,7 +26,8 @@ int usageError(const char* message)
 {
     std::fprintf(stderr,
                  "lucent bench: %s\nusage: lucent bench frame [SCENE] [--size WxH] [--frames N] [--warmup N] [--vxgi]\n"
-                 "                          [--bloom] [--ssao] [--ssr] [--atmosphere] [--fog] [--taa] [--render-scale S]\n"
+                 "                          [--bloom] [--ssao] [--ssr] [--atmosphere] [--fog] [--oit] [--taa]\n"
+                 "                          [--render-scale S]\n"
                  "                          [--shadows on|off]\n"
                  "                          [--json FILE]\n",
                  message);
@@ -89,7 +90,8 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
 {
     std::string path, jsonPath;
     int width = 1280, height = 720, frames = 20, warmup = 3;
-    bool vxgi = false, bloom = false, shadows = true, taa = false, ssao = false, ssr = false, atmosphere = false, fog = false;
+    bool vxgi = false, bloom = false, shadows = true, taa = false, ssao = false, ssr = false, atmosphere = false, fog = false,
+         oit = false;
     float renderScale = 1.0f;
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -122,6 +124,8 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
             atmosphere = true;
         } else if (a == "--fog") {
             fog = true;
+        } else if (a == "--oit") {
+            oit = true;
         } else if (a == "--ssao") {
             ssao = true;
         } else if (a == "--render-scale") {
@@ -151,6 +155,7 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
         renderer.settings().ssr = ssr;
         renderer.settings().atmosphere = atmosphere;
         renderer.settings().volumetric = fog;
+        renderer.settings().oit = oit;
         renderer.settings().ssao = ssao;
         renderer.settings().renderScale = renderScale;
         renderer.settings().shadows = shadows;

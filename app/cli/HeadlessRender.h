@@ -36,9 +36,10 @@ struct HeadlessRenderRequest
     float environmentRotation = 0.0f; ///< pt: degrees about +Y (a Blender Mapping node's Z rotation)
     bool heat = false; ///< pt: the traversal heat AOV into the EXR (heat.nodes, heat.triangles)
     bool denoise = false; ///< pt: write the denoised image (OIDN if found, else the built-in filter)
-    /// raster/vxgi: the render settings (defaults plus the command's options: shadows, bloom,
-    /// SSAO, SSR, TAA, render scale, atmosphere, fog); vxgi and the voxel grid come from the
-    /// fields above. Every method's PNG takes its exposure and tonemapper.
+    /// raster/vxgi: the render settings (`lucent render`: the file's saved ones, or the defaults
+    /// with --default-settings, changed by the command's options); vxgi comes from the method,
+    /// and the voxel grid's resolution and bounds from the fields above where set. Every method's
+    /// PNG takes its exposure and tonemapper.
     RenderSettings render;
 };
 

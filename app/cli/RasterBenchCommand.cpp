@@ -4,6 +4,7 @@
 #include "SceneArgument.h"
 #include "ShaderRoot.h"
 #include "context/EglContext.h"
+#include "passes/CullPass.h"
 #include "document/RenderSceneBuilder.h"
 
 #include <QJsonArray>
@@ -42,6 +43,7 @@ struct Result
     int drawCalls = 0;
     long long triangles = 0;
     int shadowMapRenders = 0;
+    long long drawnRecords = 0; ///< (instance, primitive) draws the culling left, summed over frames
 };
 
 double median(std::vector<double> v)
@@ -104,8 +106,11 @@ int runRasterBenchCommand(const std::vector<std::string>& args)
         {"shadow maps redrawn every frame", [](RenderSettings&) {}, true},
         {"ray-traced shadows", [](RenderSettings& s) { s.rayTracedShadows = true; }},
         {"VXGI (voxels cached, cones every frame)", [](RenderSettings& s) { s.vxgi = true; }},
+        {"one indirect draw per primitive (no multi-draw)", [](RenderSettings& s) { s.multiDrawIndirect = false; }},
+        {"Hi-Z occlusion culling (two phases)", [](RenderSettings& s) { s.occlusionCulling = true; }},
     };
     std::vector<Result> results;
+    int recordCount = 0;
     try {
         EglContext context;
         Renderer renderer(findShaderRoot());
@@ -129,10 +134,14 @@ int runRasterBenchCommand(const std::vector<std::string>& args)
                 r.drawCalls += renderer.stats().drawCalls;
                 r.triangles += renderer.stats().triangles;
                 r.shadowMapRenders += renderer.stats().shadowMapRenders;
+                // Read after the clock stopped: the counter's read-back waits for the GPU.
+                const CullPass& cull = renderer.cameraCull();
+                r.drawnRecords += renderer.settings().frustumCulling ? cull.visibleCount() : cull.recordCount();
             }
             r.medianMs = median(ms);
             r.minMs = *std::min_element(ms.begin(), ms.end());
             results.push_back(r);
+            recordCount = renderer.cameraCull().recordCount();
         }
         const std::string name = path.empty() ? std::string("(built-in scene)") : std::filesystem::path(path).filename().string();
         if (json) {
@@ -142,7 +151,9 @@ int runRasterBenchCommand(const std::vector<std::string>& args)
                                         {"medianMs", results[i].medianMs},
                                         {"minMs", results[i].minMs},
                                         {"ratioToDefault", results[i].medianMs / results[0].medianMs},
-                                        {"shadowMapRendersPerFrame", double(results[i].shadowMapRenders) / frames}});
+                                        {"shadowMapRendersPerFrame", double(results[i].shadowMapRenders) / frames},
+                                        {"drawCallsPerFrame", double(results[i].drawCalls) / frames},
+                                        {"drawnPrimitivesPerFrame", double(results[i].drawnRecords) / frames}});
             QJsonObject out{{"scene", QString::fromStdString(name)}, {"width", width}, {"height", height},
                             {"frames", frames},  {"gl", QString::fromStdString(context.description())},
                             {"variants", rows}};
@@ -150,12 +161,17 @@ int runRasterBenchCommand(const std::vector<std::string>& args)
         } else {
             std::printf("%s, %dx%d, %d frames turning once round the scene's centre\nGL: %s\n\n", name.c_str(), width,
                         height, frames, context.description().c_str());
-            std::printf("%-48s %10s %10s %8s %12s\n", "variant", "median ms", "min ms", "ratio", "maps/frame");
+            std::printf("%-48s %10s %10s %8s %12s %12s %12s\n", "variant", "median ms", "min ms", "ratio", "maps/frame",
+                        "calls/frame", "drawn/frame");
             for (std::size_t i = 0; i < variants.size(); ++i)
-                std::printf("%-48s %10.2f %10.2f %8.2f %12.2f\n", variants[i].name, results[i].medianMs,
+                std::printf("%-48s %10.2f %10.2f %8.2f %12.2f %12.1f %12.1f\n", variants[i].name, results[i].medianMs,
                             results[i].minMs, results[i].medianMs / results[0].medianMs,
-                            double(results[i].shadowMapRenders) / frames);
-            std::printf("\nratio: median frame time over the default's, the same process and camera path.\n");
+                            double(results[i].shadowMapRenders) / frames, double(results[i].drawCalls) / frames,
+                            double(results[i].drawnRecords) / frames);
+            std::printf("\nratio: median frame time over the default's, the same process and camera path.\n"
+                        "calls: GL draw calls (a multi-draw counts once); drawn: the camera's (instance, primitive)\n"
+                        "draws left after culling, of %d.\n",
+                        recordCount);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "lucent bench raster: error: %s\n", e.what());

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +70,11 @@ int runRenderCommand(const std::vector<std::string>& args)
     HeadlessRenderRequest req;
     std::string scenePath;
     bool gridMinSet = false, gridMaxSet = false;
+    // The render settings start as the file saved them (its LUCENT_editor extension), as the
+    // editor would draw it, unless --default-settings; the options then change them, in order.
+    bool savedSettings = true;
+    std::vector<std::function<void(RenderSettings&)>> settingEdits;
+    auto turnOn = [&](bool RenderSettings::*field) { settingEdits.push_back([field](RenderSettings& s) { s.*field = true; }); };
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&](const char* name) -> const std::string* {
@@ -211,29 +217,40 @@ int runRenderCommand(const std::vector<std::string>& args)
         } else if (a == "--denoise") {
             req.denoise = true;
         } else if (a == "--ray-traced-shadows") {
-            req.render.rayTracedShadows = true;
+            turnOn(&RenderSettings::rayTracedShadows);
         } else if (a == "--bloom") {
-            req.render.bloom = true;
+            turnOn(&RenderSettings::bloom);
         } else if (const NumberOption* o = numberOption(a)) {
-            if (!readNumberOption(*o, args, i, req.render))
+            RenderSettings parsed;
+            if (!readNumberOption(*o, args, i, parsed))
                 return 2;
+            settingEdits.push_back([o, v = parsed.*o->field](RenderSettings& s) {
+                s.*o->field = v;
+                if (o->enables)
+                    s.*o->enables = true;
+            });
         } else if (a == "--ssao") {
-            req.render.ssao = true;
+            turnOn(&RenderSettings::ssao);
         } else if (a == "--taa") {
-            req.render.taa = true;
+            turnOn(&RenderSettings::taa);
         } else if (a == "--ssr") {
-            req.render.ssr = true;
+            turnOn(&RenderSettings::ssr);
         } else if (a == "--atmosphere") {
-            req.render.atmosphere = true;
+            turnOn(&RenderSettings::atmosphere);
         } else if (a == "--fog") {
-            req.render.volumetric = true;
+            turnOn(&RenderSettings::volumetric);
+        } else if (a == "--oit") {
+            turnOn(&RenderSettings::oit);
         } else if (a == "--tonemapper") {
             const std::string v = i + 1 < args.size() ? args[++i] : std::string();
             if (v != "aces" && v != "agx") {
                 std::fprintf(stderr, "lucent render: --tonemapper needs aces or agx\n");
                 return 2;
             }
-            req.render.tonemapper = v == "agx" ? Tonemapper::Agx : Tonemapper::Aces;
+            const Tonemapper t = v == "agx" ? Tonemapper::Agx : Tonemapper::Aces;
+            settingEdits.push_back([t](RenderSettings& s) { s.tonemapper = t; });
+        } else if (a == "--default-settings") {
+            savedSettings = false;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "lucent render: unknown option %s\n", a.c_str());
             return 2;
@@ -262,6 +279,9 @@ int runRenderCommand(const std::vector<std::string>& args)
     Scene scene;
     if (!loadSceneArgument(scenePath, &scene))
         return 1;
+    req.render = savedSettings ? scene.editor.render : RenderSettings{};
+    for (const auto& edit : settingEdits)
+        edit(req.render);
     auto t0 = std::chrono::steady_clock::now();
     std::string error = renderSceneToFile(scene, req);
     if (!error.empty()) {

@@ -36,6 +36,9 @@ const char* editName(unsigned fields)
     case RenderVolumetric: return QT_TRANSLATE_NOOP("Commands", "Switch volumetric light");
     case RenderFogDensity: return QT_TRANSLATE_NOOP("Commands", "Change fog density");
     case RenderFogAnisotropy: return QT_TRANSLATE_NOOP("Commands", "Change fog anisotropy");
+    case RenderOit: return QT_TRANSLATE_NOOP("Commands", "Switch order-independent transparency");
+    case RenderOcclusionCulling: return QT_TRANSLATE_NOOP("Commands", "Switch occlusion culling");
+    case RenderMultiDrawIndirect: return QT_TRANSLATE_NOOP("Commands", "Switch multi-draw indirect");
     default: return QT_TRANSLATE_NOOP("Commands", "Change render settings");
     }
 }
@@ -84,6 +87,9 @@ unsigned SetRenderSettingsCommand::changedFields(const RenderSettings& a, const 
     mark(a.volumetric != b.volumetric, RenderVolumetric);
     mark(a.fogDensity != b.fogDensity, RenderFogDensity);
     mark(a.fogAnisotropy != b.fogAnisotropy, RenderFogAnisotropy);
+    mark(a.oit != b.oit, RenderOit);
+    mark(a.occlusionCulling != b.occlusionCulling, RenderOcclusionCulling);
+    mark(a.multiDrawIndirect != b.multiDrawIndirect, RenderMultiDrawIndirect);
     return f;
 }
 

@@ -33,6 +33,9 @@ enum RenderSettingField : unsigned {
     RenderVolumetric = 1u << 22,
     RenderFogDensity = 1u << 23,
     RenderFogAnisotropy = 1u << 24,
+    RenderOit = 1u << 25,
+    RenderOcclusionCulling = 1u << 26,
+    RenderMultiDrawIndirect = 1u << 27,
 };
 
 /// Replaces the document's render settings (all but the voxel grid), so that they are undoable

@@ -74,8 +74,11 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     render["volumetric"] = tinygltf::Value(state.render.volumetric);
     render["fogDensity"] = number(state.render.fogDensity);
     render["fogAnisotropy"] = number(state.render.fogAnisotropy);
+    render["oit"] = tinygltf::Value(state.render.oit);
     render["tonemapper"] = tinygltf::Value(std::string(state.render.tonemapper == Tonemapper::Agx ? "agx" : "aces"));
     render["frustumCulling"] = tinygltf::Value(state.render.frustumCulling);
+    render["occlusionCulling"] = tinygltf::Value(state.render.occlusionCulling);
+    render["multiDrawIndirect"] = tinygltf::Value(state.render.multiDrawIndirect);
     render["taa"] = tinygltf::Value(state.render.taa);
     render["renderScale"] = number(state.render.renderScale);
     Object voxels;
@@ -151,6 +154,7 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         s.volumetric = readBool(r, "volumetric", s.volumetric);
         s.fogDensity = float(readNumber(r, "fogDensity", 1e-6, 100.0, s.fogDensity, warnings));
         s.fogAnisotropy = float(readNumber(r, "fogAnisotropy", -0.95, 0.95, s.fogAnisotropy, warnings));
+        s.oit = readBool(r, "oit", s.oit);
         if (r.Has("tonemapper")) {
             const tinygltf::Value& t = r.Get("tonemapper");
             const std::string name = t.IsString() ? t.Get<std::string>() : std::string();
@@ -160,6 +164,8 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
                 warnings->push_back(std::string(kExtension) + ".tonemapper is not \"aces\" or \"agx\": ignored");
         }
         s.frustumCulling = readBool(r, "frustumCulling", s.frustumCulling);
+        s.occlusionCulling = readBool(r, "occlusionCulling", s.occlusionCulling);
+        s.multiDrawIndirect = readBool(r, "multiDrawIndirect", s.multiDrawIndirect);
         s.taa = readBool(r, "taa", s.taa);
         s.renderScale =
             float(readNumber(r, "renderScale", RenderSettings::kMinRenderScale, 1.0, s.renderScale, warnings));

@@ -7,9 +7,72 @@
 
 namespace lucent {
 
+namespace {
+
+void setFaceCulling(const RenderScene& s, int material, const DrawFilter& filter)
+{
+    const bool doubleSided = material >= 0 && material < int(s.materials.size()) && s.materials[material].doubleSided;
+    if (doubleSided || !filter.cullBackFaces)
+        glDisable(GL_CULL_FACE);
+    else
+        glEnable(GL_CULL_FACE);
+}
+
+GLuint commandBuffer(const DrawFilter& filter)
+{
+    return filter.secondPhase ? filter.cull->secondPhaseCommands() : filter.cull->commands();
+}
+
+/// The cull's batches, one glMultiDrawElementsIndirect each.
+int drawBatches(const GpuScene& gpu, const gl::Program& program, const DrawFilter& filter, long long* triangles)
+{
+    const CullPass& cull = *filter.cull;
+    const GLuint vao = gpu.vertexArray();
+    glBindVertexArray(vao);
+    gpu.materials().bindBase(GL_SHADER_STORAGE_BUFFER, 0);
+    program.set("uDrawTable", 1);
+    // GbufferPass binds last frame's matrices by instance where it has them.
+    program.set("uHasPrevModel", filter.previousWorld ? 1 : 0);
+    cull.worlds().bind(15);
+    glVertexArrayVertexBuffer(vao, GpuScene::kDrawInstanceBinding, cull.drawIds().id(), 0, sizeof(std::uint32_t));
+    // Instanced draws (the cube faces) repeat the draw's instance index `instances` times.
+    glVertexArrayBindingDivisor(vao, GpuScene::kDrawInstanceBinding, GLuint(filter.instances));
+    glEnableVertexArrayAttrib(vao, GpuScene::kDrawInstanceAttribute);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commandBuffer(filter));
+    int calls = 0;
+    for (const CullPass::Batch& b : cull.batches()) {
+        if ((b.blended && !filter.blended) || (!b.blended && !filter.opaque))
+            continue;
+        program.set("uMaterial", std::max(b.material, 0));
+        if (filter.bindTextures)
+            gpu.bindMaterialTextures(b.material);
+        setFaceCulling(gpu.scene(), b.material, filter);
+        glFrontFace(b.mirrored ? GL_CW : GL_CCW);
+        glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+                                    reinterpret_cast<const void*>(std::uintptr_t(b.firstSlot) * CullPass::kCommandBytes),
+                                    GLsizei(b.count), 0);
+        ++calls;
+        if (triangles)
+            *triangles += b.triangles;
+    }
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+    glDisableVertexArrayAttrib(vao, GpuScene::kDrawInstanceAttribute);
+    program.set("uDrawTable", 0);
+    glFrontFace(GL_CCW);
+    return calls;
+}
+
+} // namespace
+
 int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter& filter,
               long long* triangles, const glm::vec3* sortFrom)
 {
+    // Commands culled for another scene or instance count would draw the wrong ranges.
+    assert(!filter.cull || filter.cull->current(gpu, filter.instances));
+    const bool indirect = filter.cull && filter.cull->current(gpu, filter.instances);
+    if (indirect && filter.multiDraw && !sortFrom && !filter.onlyNode)
+        return drawBatches(gpu, program, filter, triangles);
+    program.set("uDrawTable", 0);
     const RenderScene& s = gpu.scene();
     struct Item { const RenderInstance* inst; const RenderPrimitive* prim; float key; std::uint32_t record; };
     std::vector<Item> items;
@@ -32,11 +95,8 @@ int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter&
 
     glBindVertexArray(gpu.vertexArray());
     gpu.materials().bindBase(GL_SHADER_STORAGE_BUFFER, 0);
-    // Commands culled for another scene or instance count would draw the wrong ranges.
-    assert(!filter.cull || filter.cull->current(gpu, filter.instances));
-    const bool indirect = filter.cull && filter.cull->current(gpu, filter.instances);
     if (indirect)
-        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, filter.cull->commands());
+        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commandBuffer(filter));
     const RenderInstance* lastInst = nullptr;
     int lastMaterial = -2;
     for (const Item& it : items) {
@@ -58,18 +118,13 @@ int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter&
             program.set("uMaterial", std::max(it.prim->material, 0));
             if (filter.bindTextures)
                 gpu.bindMaterialTextures(it.prim->material);
-            bool doubleSided = it.prim->material >= 0 && it.prim->material < int(s.materials.size()) &&
-                               s.materials[it.prim->material].doubleSided;
-            if (doubleSided || !filter.cullBackFaces)
-                glDisable(GL_CULL_FACE);
-            else
-                glEnable(GL_CULL_FACE);
+            setFaceCulling(s, it.prim->material, filter);
             lastMaterial = it.prim->material;
         }
         const void* first = reinterpret_cast<const void*>(std::uintptr_t(it.prim->firstIndex) * 4);
         if (indirect)
             glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
-                                   reinterpret_cast<const void*>(std::uintptr_t(it.record) * CullPass::kCommandBytes));
+                                   reinterpret_cast<const void*>(std::uintptr_t(filter.cull->slot(it.record)) * CullPass::kCommandBytes));
         else if (filter.instances > 1)
             glDrawElementsInstancedBaseVertex(GL_TRIANGLES, GLsizei(it.prim->indexCount), GL_UNSIGNED_INT, first,
                                               filter.instances, it.prim->baseVertex);

@@ -8,17 +8,9 @@ ForwardPass::ForwardPass(const std::filesystem::path& root)
 {
 }
 
-int ForwardPass::renderBlended(const GpuScene& gpu, const GbufferPass& target, const LightingInputs& in,
-                               const DrawFilter& filter, long long* triangles)
+void ForwardPass::useShading(const gl::Program& p, const GpuScene& gpu, const LightingInputs& in)
 {
     const RenderScene& s = gpu.scene();
-    const gl::Program& p = in.shadowBvh ? m_rayTraced : m_mapped;
-    target.target().bind();
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_FALSE);
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     p.use();
     p.set("uViewProj", in.viewProj);
     p.set("uTextureLodBias", in.textureLodBias);
@@ -28,6 +20,19 @@ int ForwardPass::renderBlended(const GpuScene& gpu, const GbufferPass& target, c
     p.set("uLightCount", int(s.lights.size()));
     gpu.lights().bindBase(GL_SHADER_STORAGE_BUFFER, 1);
     DeferredLightingPass::bindShadows(p, in);
+}
+
+int ForwardPass::renderBlended(const GpuScene& gpu, const GbufferPass& target, const LightingInputs& in,
+                               const DrawFilter& filter, long long* triangles)
+{
+    const gl::Program& p = in.shadowBvh ? m_rayTraced : m_mapped;
+    target.target().bind();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    useShading(p, gpu, in);
     DrawFilter blended = filter;
     blended.opaque = false;
     blended.blended = true;

@@ -17,6 +17,9 @@ public:
     /// Returns draw calls; adds drawn triangles to *triangles.
     int renderBlended(const GpuScene& gpu, const GbufferPass& target, const LightingInputs& in, const DrawFilter& filter,
                       long long* triangles);
+    /// Uses `program` (mesh.vert + forward.frag) and gives it the lighting it shades with; shared
+    /// with OitPass, which shades the same surfaces into its layers.
+    static void useShading(const gl::Program& program, const GpuScene& gpu, const LightingInputs& in);
 
 private:
     gl::Program m_mapped, m_rayTraced;

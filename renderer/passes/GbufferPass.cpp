@@ -25,7 +25,14 @@ int GbufferPass::render(const GpuScene& gpu, const glm::mat4& viewProj, const gl
                         const glm::vec3& sky, const DrawFilter& filter, long long* triangles, glm::vec2 jitter,
                         float textureLodBias)
 {
-    m_fb.bind();
+    begin(gpu, sky);
+    const int calls = draw(gpu, viewProj, prevViewProj, filter, triangles, jitter, textureLodBias);
+    finish(gpu);
+    return calls;
+}
+
+void GbufferPass::begin(const GpuScene& gpu, const glm::vec3& sky)
+{
     const float clear[4] = {sky.r, sky.g, sky.b, 1.0f}; // the sky behind everything
     glClearNamedFramebufferfv(m_fb.id(), GL_COLOR, Color, clear);
     const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
@@ -33,6 +40,19 @@ int GbufferPass::render(const GpuScene& gpu, const glm::mat4& viewProj, const gl
         glClearNamedFramebufferfv(m_fb.id(), GL_COLOR, i, zero);
     const float one = 1.0f;
     glClearNamedFramebufferfv(m_fb.id(), GL_DEPTH, 0, &one);
+    // Velocity from the instances' own motion: last frame's matrices while the instance list
+    // keeps its shape (an animation moves instances, it does not reorder them).
+    m_previousKnown = m_previousWorld.size() == gpu.scene().instances.size();
+    if (m_previousKnown && !m_previousWorld.empty()) {
+        m_previousWorldBuffer.upload(m_previousWorld);
+        m_previousWorldTexture.attach(m_previousWorldBuffer);
+    }
+}
+
+int GbufferPass::draw(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj,
+                      const DrawFilter& filter, long long* triangles, glm::vec2 jitter, float textureLodBias)
+{
+    m_fb.bind();
     // The colour target is the lighting pass's to write: the G-buffer pass leaves it out.
     GLenum buffers[AttachmentCount] = {GL_NONE};
     for (int i = NormalRoughness; i < AttachmentCount; ++i)
@@ -49,21 +69,24 @@ int GbufferPass::render(const GpuScene& gpu, const glm::mat4& viewProj, const gl
     m_program.set("uJitter", jitter);
     m_program.set("uTextureLodBias", textureLodBias);
     m_program.set("uHasPrevModel", 0);
-    // Velocity from the instances' own motion: last frame's matrices while the instance list
-    // keeps its shape (an animation moves instances, it does not reorder them).
-    const std::vector<glm::mat4>* previous =
-        m_previousWorld.size() == gpu.scene().instances.size() ? &m_previousWorld : nullptr;
+    const bool previous = m_previousKnown && !m_previousWorld.empty();
+    if (previous)
+        m_previousWorldTexture.bind(13); // mesh.vert's uDrawPreviousWorlds
     DrawFilter opaque = filter;
     opaque.blended = false;
     opaque.opaque = true;
-    opaque.previousWorld = previous;
-    int calls = drawScene(gpu, m_program, opaque, triangles);
-    m_previousWorld.clear();
-    for (const RenderInstance& inst : gpu.scene().instances)
-        m_previousWorld.push_back(inst.world);
+    opaque.previousWorld = previous ? &m_previousWorld : nullptr;
+    const int calls = drawScene(gpu, m_program, opaque, triangles);
     const GLenum colourOnly[1] = {GL_COLOR_ATTACHMENT0};
     glNamedFramebufferDrawBuffers(m_fb.id(), 1, colourOnly);
     return calls;
+}
+
+void GbufferPass::finish(const GpuScene& gpu)
+{
+    m_previousWorld.clear();
+    for (const RenderInstance& inst : gpu.scene().instances)
+        m_previousWorld.push_back(inst.world);
 }
 
 } // namespace lucent

@@ -6,6 +6,8 @@
 
 #include "DrawList.h"
 #include "GpuScene.h"
+#include "gl/Buffer.h"
+#include "gl/BufferTexture.h"
 #include "gl/Framebuffer.h"
 #include "gl/Program.h"
 
@@ -38,17 +40,29 @@ public:
     int render(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj, const glm::vec3& sky,
                const DrawFilter& filter, long long* triangles, glm::vec2 jitter = glm::vec2(0.0f),
                float textureLodBias = 0.0f);
+    /// render() in three steps, for occlusion culling's two phases: begin() clears to `sky`,
+    /// draw() adds surfaces (any number of times: each phase's), finish() keeps the instances'
+    /// matrices for the next frame's velocity.
+    void begin(const GpuScene& gpu, const glm::vec3& sky);
+    int draw(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj, const DrawFilter& filter,
+             long long* triangles, glm::vec2 jitter = glm::vec2(0.0f), float textureLodBias = 0.0f);
+    void finish(const GpuScene& gpu);
 
     const gl::Framebuffer& target() const { return m_fb; }
     /// Bytes of the attachments as allocated (the G-buffer's memory figure).
     std::size_t bytes() const;
     /// CPU bytes: the instances' matrices kept for the velocity.
     std::size_t cpuBytes() const { return m_previousWorld.capacity() * sizeof(glm::mat4); }
+    /// GPU bytes besides the attachments: last frame's matrices for the multi-draw batches.
+    std::size_t bufferBytes() const { return m_previousWorldBuffer.capacity(); }
 
 private:
     gl::Program m_program;
     gl::Framebuffer m_fb;
     std::vector<glm::mat4> m_previousWorld; ///< the instances' matrices at the last render()
+    bool m_previousKnown = false;           ///< m_previousWorld fits this frame's instance list
+    gl::Buffer m_previousWorldBuffer;       ///< the same for multi-draw batches (mesh.vert)
+    gl::BufferTexture m_previousWorldTexture;
 };
 
 } // namespace lucent

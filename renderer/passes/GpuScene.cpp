@@ -22,6 +22,10 @@ GpuScene::GpuScene()
         glVertexArrayAttribFormat(vao, a.loc, a.size, GL_FLOAT, GL_FALSE, a.offset);
         glVertexArrayAttribBinding(vao, a.loc, 0);
     }
+    // Location 6: the draw's instance for multi-draw batches (mesh.vert's inDrawInstance), read
+    // from buffer binding 1 with the divisor drawScene sets; enabled only while it draws them.
+    glVertexArrayAttribIFormat(vao, kDrawInstanceAttribute, 1, GL_UNSIGNED_INT, 0);
+    glVertexArrayAttribBinding(vao, kDrawInstanceAttribute, kDrawInstanceBinding);
     const unsigned char white[4] = {255, 255, 255, 255};
     const unsigned char flat[4] = {128, 128, 255, 255};
     m_white.create2D(GL_RGBA8, 1, 1, 1);

@@ -16,6 +16,9 @@ class GpuScene
 {
 public:
     GpuScene();
+    /// The vertex array's instanced attribute (and its buffer binding) that multi-draw batches
+    /// pass each draw's instance index through (shaders/mesh.vert, inDrawInstance).
+    static constexpr GLuint kDrawInstanceAttribute = 6, kDrawInstanceBinding = 1;
     void update(RenderScene scene, unsigned changes);
     /// Lets the caller change the CPU copy in place, then uploads what `changes` names.
     template <class Edit>

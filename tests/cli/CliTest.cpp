@@ -158,7 +158,7 @@ private slots:
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o["frames"].toInt(), 3);
         const QJsonArray variants = o["variants"].toArray();
-        QCOMPARE(variants.size(), 5);
+        QCOMPARE(variants.size(), 7);
         for (const QJsonValue& v : variants) {
             const QJsonObject x = v.toObject();
             QVERIFY2(x["medianMs"].toDouble() > 0.0 && x["minMs"].toDouble() <= x["medianMs"].toDouble(), r.out.constData());
@@ -166,6 +166,16 @@ private slots:
         QCOMPARE(variants[0].toObject()["ratioToDefault"].toDouble(), 1.0);
         QCOMPARE(variants[0].toObject()["shadowMapRendersPerFrame"].toDouble(), 0.0);
         QCOMPARE(variants[2].toObject()["shadowMapRendersPerFrame"].toDouble(), 3.0);
+        // One draw per primitive makes no fewer calls than one per material (the built-in
+        // scene has a material per primitive: as many); occlusion culling
+        // leaves no more draws than the frustum alone.
+        const QJsonObject batched = variants[0].toObject(), single = variants[5].toObject(), hiz = variants[6].toObject();
+        QVERIFY(single["variant"].toString().contains("no multi-draw"));
+        QVERIFY(hiz["variant"].toString().contains("occlusion"));
+        QVERIFY(single["drawCallsPerFrame"].toDouble() >= batched["drawCallsPerFrame"].toDouble());
+        QCOMPARE(single["drawnPrimitivesPerFrame"].toDouble(), batched["drawnPrimitivesPerFrame"].toDouble());
+        QVERIFY(hiz["drawnPrimitivesPerFrame"].toDouble() <= batched["drawnPrimitivesPerFrame"].toDouble());
+        QVERIFY(batched["drawnPrimitivesPerFrame"].toDouble() > 0.0);
         QCOMPARE(lucent({"bench", "raster", "--frames", "0"}).code, 2);
         QCOMPARE(lucent({"bench", "raster", "--width", "9000"}).code, 2);
     }

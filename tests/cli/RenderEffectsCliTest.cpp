@@ -1,7 +1,8 @@
 // `lucent render`'s display options as a user runs them: --ssao darkens the built-in scene's
 // contact regions and brightens nothing, --taa changes the edges and keeps the mean, --tonemapper agx changes the PNG (raster and path
 // traced) but not the EXR's linear radiance, --exposure brightens, bad values exit 2 and write
-// nothing. `lucent info --gpu` lists every effect and optional GL path.
+// nothing. A file saved with render settings renders with them (--default-settings: without),
+// the options still changing them. `lucent info --gpu` lists every effect and optional GL path.
 #include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
@@ -110,6 +111,32 @@ private slots:
         QFile a(path("aces.exr")), b(path("agx.exr"));
         QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
         QVERIFY(a.readAll() == b.readAll());
+    }
+
+    void savedSettingsAreRendered()
+    {
+        // One triangle facing the camera, saved with exposure 4 in Lucent's editor extension.
+        QFile f(path("saved.gltf"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"asset": {"version": "2.0"}, "extensionsUsed": ["LUCENT_editor"],
+            "extensions": {"LUCENT_editor": {"render": {"exposure": 4.0}}},
+            "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0, "translation": [0, 0, -3]}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                           "min": [-1, -1, 0], "max": [1, 1, 0]}],
+            "bufferViews": [{"buffer": 0, "byteLength": 36}],
+            "buffers": [{"byteLength": 36,
+                         "uri": "data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAAAAAAAAgD8AAAAA"}]})");
+        f.close();
+        QCOMPARE(render("saved.png", {path("saved.gltf")}), 0);
+        QCOMPARE(render("defaults.png", {path("saved.gltf"), "--default-settings"}), 0);
+        QCOMPARE(render("overridden.png", {path("saved.gltf"), "--exposure", "1"}), 0);
+        const Comparison saved = compare(path("defaults.png"), path("saved.png"));
+        qInfo("saved exposure 4 against the defaults: %d of 14400 pixels brighter, mean green %.2f -> %.2f", saved.brighter,
+              saved.meanA, saved.meanB);
+        QVERIFY2(saved.brighter > 1000 && saved.darker == 0, "the file's exposure is used");
+        // An option changes the saved value: exposure 1 again is the defaults' image.
+        QCOMPARE(QImage(path("overridden.png")), QImage(path("defaults.png")));
     }
 
     void infoGpuListsEffectsAndPaths()

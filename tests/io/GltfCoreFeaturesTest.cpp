@@ -267,6 +267,7 @@ private slots:
         s.editor.render.volumetric = true;
         s.editor.render.fogDensity = 0.125f;
         s.editor.render.fogAnisotropy = -0.25f;
+        s.editor.render.oit = true;
         s.editor.render.voxels.resolution = 256;
         s.editor.render.voxels.automaticBounds = false;
         s.editor.render.voxels.min = glm::vec3(-2.5f, 0.0f, -1.25f);

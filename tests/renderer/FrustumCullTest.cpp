@@ -202,10 +202,14 @@ Reference reference(const RenderScene& s, const glm::mat4& viewProj)
     return r;
 }
 
+/// The commands in record order (the buffer holds them in batch order: CullPass::slot).
 std::vector<shared::GpuDrawCommand> readCommands(const CullPass& cull)
 {
-    std::vector<shared::GpuDrawCommand> c(std::size_t(cull.recordCount()));
-    glGetNamedBufferSubData(cull.commands(), 0, GLsizeiptr(c.size() * sizeof(shared::GpuDrawCommand)), c.data());
+    std::vector<shared::GpuDrawCommand> bySlot(std::size_t(cull.recordCount()));
+    glGetNamedBufferSubData(cull.commands(), 0, GLsizeiptr(bySlot.size() * sizeof(shared::GpuDrawCommand)), bySlot.data());
+    std::vector<shared::GpuDrawCommand> c(bySlot.size());
+    for (std::size_t r = 0; r < c.size(); ++r)
+        c[r] = bySlot[cull.slot(std::uint32_t(r))];
     return c;
 }
 

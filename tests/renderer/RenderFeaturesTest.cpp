@@ -38,7 +38,8 @@ private slots:
         const GlCapabilities caps;
         QCOMPARE(find(RenderFeatures::effects(s, caps), "bloom")->state, State::Off);
         QCOMPARE(find(RenderFeatures::effects(s, caps), "ssao")->state, State::Off);
-        s.bloom = s.ssao = s.vxgi = s.taa = true;
+        QCOMPARE(find(RenderFeatures::effects(s, caps), "oit")->state, State::Off);
+        s.bloom = s.ssao = s.vxgi = s.taa = s.oit = true;
         s.frustumCulling = false;
         s.tonemapper = Tonemapper::Agx;
         s.exposure = 2.5f;
@@ -46,8 +47,15 @@ private slots:
         QCOMPARE(find(on, "bloom")->state, State::On);
         QCOMPARE(find(on, "ssao")->state, State::On);
         QCOMPARE(find(on, "taa")->state, State::On);
+        QCOMPARE(find(on, "oit")->state, State::On);
         QCOMPARE(find(on, "vxgi")->state, State::On);
         QCOMPARE(find(on, "frustum culling")->state, State::Off);
+        // Occlusion culling works through the frustum cull's table: off without it.
+        s.occlusionCulling = true;
+        QCOMPARE(find(RenderFeatures::effects(s, caps), "hiz culling")->state, State::Off);
+        s.frustumCulling = true;
+        QCOMPARE(find(RenderFeatures::effects(s, caps), "hiz culling")->state, State::On);
+        QCOMPARE(find(RenderFeatures::effects(RenderSettings{}, caps), "hiz culling")->state, State::Off);
         QVERIFY(find(on, "tonemap")->detail.find("AgX") != std::string::npos);
         QVERIFY(find(on, "tonemap")->detail.find("exposure 2.5") != std::string::npos);
     }

@@ -158,6 +158,12 @@ private slots:
              [](const RenderSettings& s) { return std::abs(s.fogAnisotropy - 0.3f) < 1e-6f; }},
             {"atmosphere", [this] { control<QCheckBox>("renderAtmosphere")->setChecked(true); },
              [](const RenderSettings& s) { return s.atmosphere; }},
+            {"oit", [this] { control<QCheckBox>("renderOit")->setChecked(true); },
+             [](const RenderSettings& s) { return s.oit; }},
+            {"occlusion culling", [this] { control<QCheckBox>("renderOcclusionCulling")->setChecked(true); },
+             [](const RenderSettings& s) { return s.occlusionCulling; }},
+            {"multi-draw", [this] { control<QCheckBox>("renderMultiDrawIndirect")->setChecked(false); },
+             [](const RenderSettings& s) { return !s.multiDrawIndirect; }},
             {"culling", [this] { control<QCheckBox>("renderFrustumCulling")->setChecked(false); },
              [](const RenderSettings& s) { return !s.frustumCulling; }},
             {"highlight", [this] { control<QCheckBox>("renderHighlightSelection")->setChecked(false); },
@@ -193,6 +199,8 @@ private slots:
         QCOMPARE(control<QGroupBox>("renderShadows")->isChecked(), true);
         QCOMPARE(control<QGroupBox>("renderBloom")->isChecked(), false);
         QCOMPARE(control<QCheckBox>("renderFrustumCulling")->isChecked(), true);
+        QCOMPARE(control<QCheckBox>("renderOit")->isChecked(), false);
+        QVERIFY(control<QCheckBox>("renderOit")->toolTip().contains(QStringLiteral("depth order")));
         QCOMPARE(control<SessionSpinBox>("renderRenderScale")->value(), 100.0);
         QVERIFY(!doc()->isModified());
     }
@@ -357,6 +365,8 @@ private slots:
         control<QGroupBox>("renderSsao")->setChecked(true);
         edit(control<SessionSpinBox>("renderSsaoRadius"), 0.8);
         action("bloom")->trigger();
+        control<QCheckBox>("renderOit")->setChecked(true);
+        control<QCheckBox>("renderOcclusionCulling")->setChecked(true);
         const RenderSettings saved = settings();
         const QString path = m_dir.filePath(QStringLiteral("settings.gltf"));
         QVERIFY2(m_window->saveFile(path), qPrintable(m_window->lastError()));
@@ -373,6 +383,8 @@ private slots:
         QVERIFY(drawn() == saved);
         QVERIFY(action("bloom")->isChecked());
         QVERIFY(control<QGroupBox>("renderSsao")->isChecked());
+        QVERIFY(control<QCheckBox>("renderOit")->isChecked());
+        QVERIFY(control<QCheckBox>("renderOcclusionCulling")->isChecked());
         QCOMPARE(control<QComboBox>("renderTonemapper")->currentIndex(), 1);
         QCOMPARE(control<SessionSpinBox>("renderExposure")->value(), 1.75);
         QCOMPARE(control<SessionSpinBox>("renderSsaoRadius")->value(), 0.8);
