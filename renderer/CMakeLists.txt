@@ -6,7 +6,7 @@ add_library(lucent_renderer STATIC
   passes/DrawList.cpp passes/ForwardPass.cpp passes/GbufferPass.cpp passes/DeferredLightingPass.cpp passes/GpuScene.cpp passes/OverlayPass.cpp
   passes/ShadowPass.cpp passes/TonemapPass.cpp passes/BloomPass.cpp passes/SsaoPass.cpp passes/TaaPass.cpp passes/SsrPass.cpp passes/AtmospherePass.cpp passes/VolumetricPass.cpp
   passes/VoxelGridLayout.cpp passes/VoxelizePass.cpp passes/ConeTracePass.cpp passes/ShadowCubePass.cpp
-  scene/RenderScene.cpp scene/RenderSceneShapes.cpp
+  scene/RenderScene.cpp scene/RenderSceneShapes.cpp scene/AtmosphereSky.cpp
   bvh/BinnedSahBuilder.cpp bvh/BvhBuilder.cpp bvh/BvhBuildTree.cpp bvh/BvhReinsertionOptimizer.cpp bvh/BvhTraversal.cpp bvh/RadixSort.cpp
   bvh/SweepSahBuilder.cpp bvh/TrianglePreSplitter.cpp)
 add_library(lucent::renderer ALIAS lucent_renderer)

@@ -28,9 +28,11 @@ std::vector<RenderFeature> RenderFeatures::effects(const RenderSettings& s, cons
          "Lucent's own temporal upscaler (not AMD FSR2) from render scale " + number(s.renderScale) + ", compute"},
         {"bloom", onOff(s.bloom), "half-size mip chain down (13-tap, thresholded) and up (tent), compute"},
         {"ssao", onOff(s.ssao), "16 depth-buffer samples within a world radius, 4x4 depth-aware blur, compute"},
-        {"ssr", onOff(s.ssr), "32-step linear depth march, 6 halvings; sky or VXGI specular where it misses, compute"},
+        {"ssr", onOff(s.ssr),
+         s.ssrHierarchical ? "hierarchical march through a nearest-depth pyramid; sky or VXGI specular where it misses, compute"
+                           : "32-step linear depth march, 6 halvings; sky or VXGI specular where it misses, compute"},
         {"volumetric", onOff(s.volumetric), "24-step fog march lit by the sun through its shadow map and by the sky, compute"},
-        {"atmosphere", onOff(s.atmosphere), "single-scattering sky (Rayleigh and Mie) as the raster background, compute"},
+        {"atmosphere", onOff(s.atmosphere), "single-scattering sky (Rayleigh and Mie): the background, the ambient's sky, the path tracer's environment"},
         {"tonemap", State::On, std::string(tonemapper) + ", exposure " + number(s.exposure)},
         {"oit", onOff(s.oit),
          s.oit ? "order-independent transparency: " + std::to_string(OIT_LAYERS) +

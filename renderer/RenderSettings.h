@@ -89,6 +89,9 @@ struct RenderSettings
     bool oit = false;
     float ssrMaxDistance = 10.0f;
     float ssrMaxRoughness = 0.5f;
+    /// SSR's march: through a nearest-depth pyramid (every pixel the ray crosses is seen), or
+    /// false: 32 linear steps, which can step over thin or distant surfaces.
+    bool ssrHierarchical = true;
     /// Temporal anti-aliasing (TaaPass): a sub-pixel jitter per frame resolved against the
     /// reprojected history; a still view converges over TaaPass::kSequenceLength frames.
     bool taa = false;

@@ -263,6 +263,12 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     lighting.shadowLight = rayTraced ? -1 : shadowLight;
     lighting.pointShadows = rayTraced ? nullptr : cubes;
     lighting.ambient = !m_settings.vxgi;
+    // With the atmosphere, its sky lights the ambient term, VXGI's escaping cones and the
+    // reflections' fallback, as it is the path tracer's environment.
+    if (m_settings.atmosphere)
+        lighting.skyAmbient = m_atmosphere->ambientSky(s);
+    const glm::vec3 skyAmbient = lighting.skyAmbient.value_or(s.skyAmbient);
+    const glm::vec3 coneSky = m_hasConeSky ? m_coneSky : skyAmbient;
     if (!rayTraced && m_gpuShadowBvh) {
         // Shadow maps again: the BVH is built afresh if ray-traced shadows come back.
         m_shadowBvh.reset();
@@ -291,8 +297,10 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         glm::vec3 lo, hi;
         s.worldBounds(lo, hi);
         const VoxelGridLayout layout = VoxelGridLayout::compute(m_settings.voxels, lo, hi, camera.position());
-        if (m_voxelsDirty || layout != m_voxelize->layout() || shadowLight != m_voxelShadowLight) {
-            m_voxelize->setSky(m_hasConeSky ? m_coneSky : s.skyAmbient);
+        // The sky lights the voxels too: the atmosphere switched or its sun moved re-voxelizes.
+        if (m_voxelsDirty || layout != m_voxelize->layout() || shadowLight != m_voxelShadowLight || coneSky != m_voxelSky) {
+            m_voxelize->setSky(coneSky);
+            m_voxelSky = coneSky;
             m_timer->begin("voxelize");
             m_stats.drawCalls += m_voxelize->voxelize(*m_gpu, layout, shadow, shadowLight);
             m_timer->end();
@@ -308,7 +316,7 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         const bool still = m_vxgiLastFrame && m_viewProj == m_prevViewProj && m_stats.voxelizations == 0 && !m_sceneEdited;
         m_stillConeFrames = still ? m_stillConeFrames + 1 : 1;
         m_timer->begin("conetrace");
-        m_coneTrace->render(*m_gbuffer, *m_voxelize, drawViewProj, camera.position(), m_hasConeSky ? m_coneSky : s.skyAmbient,
+        m_coneTrace->render(*m_gbuffer, *m_voxelize, drawViewProj, camera.position(), coneSky,
                             m_settings.coneTraceScale);
         m_timer->end();
     } else if (m_voxelize->gpuBytes() || m_coneTrace->gpuBytes()) {
@@ -321,7 +329,8 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     if (m_settings.ssr) {
         m_timer->begin("ssr");
         m_ssr->render(*m_gbuffer, drawViewProj, camera.position(), m_settings.ssrMaxDistance, m_settings.ssrMaxRoughness,
-                      m_settings.vxgi ? &m_coneTrace->specularLight() : nullptr, s.skyAmbient, s.groundAmbient);
+                      m_settings.vxgi ? &m_coneTrace->specularLight() : nullptr, skyAmbient, s.groundAmbient,
+                      m_settings.ssrHierarchical);
         m_timer->end();
     } else if (m_ssr->gpuBytes()) {
         m_ssr->release();
@@ -449,10 +458,26 @@ std::vector<float> Renderer::readIndirect() const
 {
     std::vector<float> px(std::size_t(m_width) * m_height * 4, 0.0f);
     const gl::Texture& t = m_coneTrace->indirect();
-    if (m_settings.vxgi && t.id() != 0 && t.width() == m_width && t.height() == m_height) {
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    if (!m_settings.vxgi || t.id() == 0)
+        return px;
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    if (t.width() == m_width && t.height() == m_height) {
         glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
+        return px;
     }
+    // Below render scale 1 the cones ran at the rendered size: stretched bilinearly to the
+    // output's, as the image without TAA is.
+    GLuint source = 0;
+    glCreateFramebuffers(1, &source);
+    const gl::GlHandle<gl::deleteFramebuffer> sourceHandle(source);
+    glNamedFramebufferTexture(source, GL_COLOR_ATTACHMENT0, t.id(), 0);
+    glNamedFramebufferReadBuffer(source, GL_COLOR_ATTACHMENT0);
+    gl::Framebuffer stretched;
+    stretched.create(m_width, m_height, {GL_RGBA32F}, 0);
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    glBlitNamedFramebuffer(source, stretched.id(), 0, 0, t.width(), t.height(), 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT,
+                           GL_LINEAR);
+    glGetTextureImage(stretched.color(0).id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * 4), px.data());
     return px;
 }
 

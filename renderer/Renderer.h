@@ -73,8 +73,8 @@ public:
     /// Tonemapped sRGB RGBA8 of the last frame, rows bottom-up.
     std::vector<std::uint8_t> readDisplay();
 
-    /// VXGI's indirect term of the last frame alone, RGBA float, rows bottom-up (zeros when
-    /// VXGI is off).
+    /// VXGI's indirect term of the last frame alone, RGBA float, rows bottom-up, at the output's
+    /// size (stretched from the rendered size below render scale 1; zeros when VXGI is off).
     std::vector<float> readIndirect() const;
     /// The voxel grid as last voxelized (empty layout before the first VXGI frame).
     const VoxelGridLayout& voxelLayout() const;
@@ -154,6 +154,7 @@ private:
     std::unique_ptr<OverlayPass> m_overlay;
     bool m_voxelsDirty = true;   ///< geometry, materials, lights or instances changed since
     int m_voxelShadowLight = -2; ///< the shadow light the grid was lit with
+    glm::vec3 m_voxelSky{-1.0f}; ///< the sky colour the voxel grid was lit with
     glm::vec3 m_coneSky{0.0f};
     bool m_hasConeSky = false;
     std::unique_ptr<gl::Framebuffer> m_display; ///< RGBA8 target for readDisplay()

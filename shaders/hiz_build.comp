@@ -1,7 +1,7 @@
 #version 450
 // One level of the depth pyramid (renderer/passes/HiZPass): level 0 copies the depth buffer;
-// each texel of a coarser level is the farthest of the 2x2 texels of the level below, plus the
-// row or column that level's odd size leaves over, taken by the last texel.
+// each texel of a coarser level is the farthest (NEAREST: the nearest) of the 2x2 texels of the
+// level below, plus the row or column that level's odd size leaves over, taken by the last texel.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 0) uniform sampler2D uDepth;               // level 0's source
@@ -26,9 +26,19 @@ void main()
     ivec2 first = min(2 * p, finer - 1);
     ivec2 last = min(ivec2(p.x == size.x - 1 ? finer.x - 1 : 2 * p.x + 1, p.y == size.y - 1 ? finer.y - 1 : 2 * p.y + 1),
                      finer - 1);
-    float farthest = 0.0;
+#ifdef NEAREST
+    float reduced = 1.0;
+#else
+    float reduced = 0.0;
+#endif
     for (int y = first.y; y <= last.y; ++y)
-        for (int x = first.x; x <= last.x; ++x)
-            farthest = max(farthest, imageLoad(uFiner, ivec2(x, y)).r);
-    imageStore(uLevelOut, p, vec4(farthest));
+        for (int x = first.x; x <= last.x; ++x) {
+            float d = imageLoad(uFiner, ivec2(x, y)).r;
+#ifdef NEAREST
+            reduced = min(reduced, d);
+#else
+            reduced = max(reduced, d);
+#endif
+        }
+    imageStore(uLevelOut, p, vec4(reduced));
 }

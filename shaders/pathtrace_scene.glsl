@@ -7,6 +7,7 @@
 #include "shared/BvhNode.h"
 #include "shared/GpuSceneTypes.h"
 #include "shared/GpuTypes.h"
+#include "shared/DefaultMaterial.h"
 #include "shared/Bsdf.h"
 #include "shared/Medium.h"
 
@@ -131,33 +132,6 @@ vec2 slotUv(GpuMaterial m, int slot, vec2 uv0, vec2 uv1)
     return vec2(dot(m.uvTransform[slot * 2].xyz, uv), dot(m.uvTransform[slot * 2 + 1].xyz, uv));
 }
 
-GpuMaterial defaultMaterial()
-{
-    // glTF's default material: white, fully rough.
-    GpuMaterial m;
-    m.baseColorFactor = vec4(1.0);
-    m.emissive = vec4(0.0);
-    m.metallic = 1.0;
-    m.roughness = 1.0;
-    m.normalScale = 0.0;
-    m.occlusionStrength = 0.0;
-    m.baseColorTexture = m.metallicRoughnessTexture = m.normalTexture = m.occlusionTexture = m.emissiveTexture = -1;
-    m.alphaMode = ALPHA_OPAQUE;
-    m.alphaCutoff = 0.0;
-    m.doubleSided = 0;
-    m.uvSets = 0;
-    m.unlit = 0;
-    m.specularWeight = 1.0;
-    m.transmission = 0.0;
-    for (int i = 0; i < TEXTURE_SLOT_COUNT; ++i) {
-        m.uvTransform[i * 2] = vec4(1, 0, 0, 0);
-        m.uvTransform[i * 2 + 1] = vec4(0, 1, 0, 0);
-    }
-    m.specularIor = vec4(1.0, 1.0, 1.0, 1.5);
-    m.volume = vec4(0.0);
-    return m;
-}
-
 // PathTraceScene::interpolate: triangle `tri` (concatenated order) of entry `entry` at (u, v).
 void interpolate(uint entry, uint tri, float u, float v, inout Surface s, vec3 ng)
 {
@@ -177,7 +151,7 @@ void interpolate(uint entry, uint tri, float u, float v, inout Surface s, vec3 n
         n = -n;
 
     int mi = t.w;
-    GpuMaterial m = mi >= 0 && mi < materialCount ? materials[mi] : defaultMaterial();
+    GpuMaterial m = mi >= 0 && mi < materialCount ? materials[mi] : gltfDefaultMaterial();
     vec4 base = m.baseColorFactor * color;
     if (m.baseColorTexture >= 0)
         base *= sampleTexture(m.baseColorTexture, slotUv(m, TEXTURE_SLOT_BASE_COLOR, uv0, uv1));

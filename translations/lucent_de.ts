@@ -190,6 +190,11 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Switch hierarchical reflection march</source>
+        <translation>Hierarchischen Reflexionsmarsch umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Change render settings</source>
         <translation>Rendereinstellungen ändern</translation>
     </message>
@@ -1614,18 +1619,18 @@ Möchten Sie die Änderungen speichern?</translation>
 <context>
     <name>lucent::PathTraceDock</name>
     <message>
-        <location filename="../widgets/PathTraceDock.cpp" line="+55"/>
+        <location filename="../widgets/PathTraceDock.cpp" line="+56"/>
         <source>Path Tracing</source>
         <translation>Pfadverfolgung</translation>
     </message>
     <message>
         <location line="+12"/>
-        <location line="+115"/>
+        <location line="+120"/>
         <source>Pause</source>
         <translation>Anhalten</translation>
     </message>
     <message>
-        <location line="-114"/>
+        <location line="-119"/>
         <source>Pause or resume tracing</source>
         <translation>Verfolgung anhalten oder fortsetzen</translation>
     </message>
@@ -1691,18 +1696,18 @@ Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+295"/>
+        <location line="+304"/>
         <source>CPU</source>
         <translation>CPU</translation>
     </message>
     <message>
-        <location line="-295"/>
-        <location line="+295"/>
+        <location line="-304"/>
+        <location line="+304"/>
         <source>GPU</source>
         <translation>GPU</translation>
     </message>
     <message>
-        <location line="-293"/>
+        <location line="-302"/>
         <source>Denoise</source>
         <translation>Entrauschen</translation>
     </message>
@@ -1727,7 +1732,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location line="+84"/>
         <location line="+104"/>
         <source>Checking for a GPU...</source>
         <translation>Die GPU wird geprüft...</translation>
@@ -1758,7 +1763,7 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Die Pfadverfolgung ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+111"/>
+        <location line="+115"/>
         <source>%1: %2 spp, %3 spp/s, %4 s</source>
         <translation>%1: %2 spp, %3 spp/s, %4 s</translation>
     </message>
@@ -1768,12 +1773,12 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>, %1 MStrahlen/s</translation>
     </message>
     <message>
-        <location line="-211"/>
+        <location line="-215"/>
         <source>Resume</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="+175"/>
+        <location line="+179"/>
         <source>Preparing the scene...</source>
         <translation>Die Szene wird vorbereitet...</translation>
     </message>
@@ -2084,7 +2089,17 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Rauere Oberflächen behalten die Spiegelung des Himmels oder von VXGI</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
+        <source>Hierarchical march</source>
+        <translation>Hierarchischer Marsch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rays pass over whole regions of a depth pyramid and see every pixel they cross (off: 32 linear steps, which can step over thin or distant surfaces)</source>
+        <translation>Strahlen überspringen ganze Bereiche einer Tiefenpyramide und sehen jedes Pixel, das sie kreuzen (aus: 32 lineare Schritte, die dünne oder ferne Flächen überspringen können)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Volumetric light (fog)</source>
         <translation>Volumetrisches Licht (Nebel)</translation>
     </message>
@@ -2129,9 +2144,14 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Himmel</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Atmospheric scattering behind the scene</source>
         <translation>Atmosphärische Streuung hinter der Szene</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A sky of air and haze lit by the sun: behind the scene, in the ambient light and as the path tracer&apos;s environment</source>
+        <translation>Ein von der Sonne beleuchteter Himmel aus Luft und Dunst: hinter der Szene, im Umgebungslicht und als Umgebung des Pathtracers</translation>
     </message>
     <message>
         <location line="+4"/>

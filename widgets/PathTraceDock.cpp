@@ -6,6 +6,7 @@
 #include "denoise/Denoiser.h"
 #include "document/Document.h"
 #include "document/RenderSceneBuilder.h"
+#include "scene/AtmosphereSky.h"
 
 #include "ImageFile.h"
 
@@ -166,8 +167,13 @@ PathTraceDock::PathTraceDock(Viewport* viewport, Document* document, QWidget* pa
             scheduleRestart();
     });
     connect(document, &Document::sceneReset, this, &PathTraceDock::scheduleRestart);
-    // Exposure and the tonemapper change only how the samples are shown: no restart.
-    connect(document, &Document::renderSettingsChanged, this, &PathTraceDock::refreshDisplay);
+    // Exposure and the tonemapper change only how the samples are shown: no restart. The
+    // atmosphere changes the environment: a restart.
+    connect(document, &Document::renderSettingsChanged, this, [this] {
+        if (m_tracedCamera && m_document->scene().editor.render.atmosphere != m_tracedAtmosphere)
+            scheduleRestart();
+        refreshDisplay();
+    });
 }
 
 PathTraceDock::~PathTraceDock()
@@ -345,6 +351,10 @@ void PathTraceDock::startNow()
     PathTraceSettings settings;
     settings.traversalHeat = currentLayer() == PathTraceLayer::Heat;
     m_tracedHeat = settings.traversalHeat;
+    // With the atmosphere on, its sky (the one the viewport draws) is the environment.
+    m_tracedAtmosphere = m_document && m_document->scene().editor.render.atmosphere;
+    if (m_tracedAtmosphere)
+        settings.environmentMap = AtmosphereSky::environment(scene);
     m_tracedBackend = m_wantGpu && m_gpuState == GpuState::Available ? PathTraceBackend::Gpu : PathTraceBackend::Cpu;
     m_tracedCamera = m_polledCamera = camera;
     m_tracedSize = m_polledSize = size;

@@ -133,6 +133,7 @@ private:
     bool m_startAfterProbe = false;  ///< a start waits for the probe (the GPU is wanted)
     PathTraceBackend m_tracedBackend = PathTraceBackend::Cpu;
     bool m_tracedHeat = false;       ///< the running trace counts the heat
+    bool m_tracedAtmosphere = false; ///< the running trace's environment is the atmosphere's sky
 };
 
 } // namespace lucent

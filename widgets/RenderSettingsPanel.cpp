@@ -107,6 +107,9 @@ RenderSettingsPanel::RenderSettingsPanel(Document* document, QWidget* parent)
     addNumber(ssrForm, tr("Roughness limit"), QStringLiteral("renderSsrMaxRoughness"), &RenderSettings::ssrMaxRoughness,
               0.01, 1.0, 0.05)
         ->setToolTip(tr("Surfaces rougher than this keep the sky's or VXGI's reflection"));
+    addCheck(ssrForm, tr("Hierarchical march"), QStringLiteral("renderSsrHierarchical"), &RenderSettings::ssrHierarchical)
+        ->setToolTip(tr("Rays pass over whole regions of a depth pyramid and see every pixel they cross (off: 32 "
+                        "linear steps, which can step over thin or distant surfaces)"));
     column->addWidget(ssr);
 
     QGroupBox* fog = addSection(tr("Volumetric light (fog)"), QStringLiteral("renderVolumetric"), &RenderSettings::volumetric);
@@ -129,9 +132,10 @@ RenderSettingsPanel::RenderSettingsPanel(Document* document, QWidget* parent)
 
     QGroupBox* sky = addGroup(tr("Sky"));
     auto* skyForm = static_cast<QFormLayout*>(sky->layout());
-    // The raster image's background only: the ambient term and the path tracer keep the flat sky.
     addCheck(skyForm, tr("Atmospheric scattering behind the scene"), QStringLiteral("renderAtmosphere"),
-             &RenderSettings::atmosphere);
+             &RenderSettings::atmosphere)
+        ->setToolTip(tr("A sky of air and haze lit by the sun: behind the scene, in the ambient light and as the path "
+                        "tracer's environment"));
     column->addWidget(sky);
 
     QGroupBox* viewport = addGroup(tr("Viewport"));

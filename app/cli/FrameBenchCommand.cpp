@@ -26,7 +26,7 @@ int usageError(const char* message)
 {
     std::fprintf(stderr,
                  "lucent bench: %s\nusage: lucent bench frame [SCENE] [--size WxH] [--frames N] [--warmup N] [--vxgi]\n"
-                 "                          [--bloom] [--ssao] [--ssr] [--atmosphere] [--fog] [--oit] [--taa]\n"
+                 "                          [--bloom] [--ssao] [--ssr [--ssr-linear]] [--atmosphere] [--fog] [--oit] [--taa]\n"
                  "                          [--render-scale S]\n"
                  "                          [--shadows on|off]\n"
                  "                          [--json FILE]\n",
@@ -90,6 +90,7 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
 {
     std::string path, jsonPath;
     int width = 1280, height = 720, frames = 20, warmup = 3;
+    bool ssrLinear = false;
     bool vxgi = false, bloom = false, shadows = true, taa = false, ssao = false, ssr = false, atmosphere = false, fog = false,
          oit = false;
     float renderScale = 1.0f;
@@ -120,6 +121,9 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
             taa = true;
         } else if (a == "--ssr") {
             ssr = true;
+        } else if (a == "--ssr-linear") {
+            ssr = true;
+            ssrLinear = true;
         } else if (a == "--atmosphere") {
             atmosphere = true;
         } else if (a == "--fog") {
@@ -153,6 +157,7 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
         renderer.settings().bloom = bloom;
         renderer.settings().taa = taa;
         renderer.settings().ssr = ssr;
+        renderer.settings().ssrHierarchical = !ssrLinear;
         renderer.settings().atmosphere = atmosphere;
         renderer.settings().volumetric = fog;
         renderer.settings().oit = oit;
@@ -234,7 +239,7 @@ int runFrameBenchCommand(const std::vector<std::string>& args)
         std::printf("%s, %dx%d, %d frames after %d warm-up; %s, bloom %s, ssao %s, ssr %s, atmosphere %s, fog %s, taa %s, render scale %g, shadows %s\n"
                     "GL: %s, %s; timer queries: %s\n\n",
                     name.c_str(), width, height, frames, warmup, method, bloom ? "on" : "off", ssao ? "on" : "off",
-                    ssr ? "on" : "off", atmosphere ? "on" : "off", fog ? "on" : "off", taa ? "on" : "off", double(renderScale), shadows ? "on" : "off",
+                    ssr ? (ssrLinear ? "linear" : "on") : "off", atmosphere ? "on" : "off", fog ? "on" : "off", taa ? "on" : "off", double(renderScale), shadows ? "on" : "off",
                     caps.renderer.c_str(), caps.version.c_str(),
                     queries ? "yes" : "none (GPU columns are the CPU clock around each pass's calls)");
         std::printf("%-10s %5s %11s %9s %7s %15s %7s\n", "pass", "runs", "GPU median", "GPU min", "share",

@@ -8,6 +8,7 @@
 #include "denoise/Denoiser.h"
 #include "pathtrace/CpuPathTracer.h"
 #include "pathtrace/EnvironmentMap.h"
+#include "scene/AtmosphereSky.h"
 #include "pathtrace/FilmFile.h"
 #include "pathtrace/GpuPathTracer.h"
 
@@ -87,6 +88,9 @@ std::string renderPathTracedToFile(const Scene& scene, const HeadlessRenderReque
             map->setStrength(req.environmentStrength);
             map->setRotation(glm::radians(req.environmentRotation));
             environmentMap = std::make_shared<const EnvironmentMap>(std::move(*map));
+        } else if (req.render.atmosphere && !req.hasEnvironment) {
+            // The atmosphere's sky, the one the raster draws behind the scene, is the environment.
+            environmentMap = AtmosphereSky::environment(rs);
         }
         auto t0 = std::chrono::steady_clock::now();
         SceneBvh bvh;

@@ -39,6 +39,7 @@ const char* editName(unsigned fields)
     case RenderOit: return QT_TRANSLATE_NOOP("Commands", "Switch order-independent transparency");
     case RenderOcclusionCulling: return QT_TRANSLATE_NOOP("Commands", "Switch occlusion culling");
     case RenderMultiDrawIndirect: return QT_TRANSLATE_NOOP("Commands", "Switch multi-draw indirect");
+    case RenderSsrHierarchical: return QT_TRANSLATE_NOOP("Commands", "Switch hierarchical reflection march");
     default: return QT_TRANSLATE_NOOP("Commands", "Change render settings");
     }
 }
@@ -90,6 +91,7 @@ unsigned SetRenderSettingsCommand::changedFields(const RenderSettings& a, const 
     mark(a.oit != b.oit, RenderOit);
     mark(a.occlusionCulling != b.occlusionCulling, RenderOcclusionCulling);
     mark(a.multiDrawIndirect != b.multiDrawIndirect, RenderMultiDrawIndirect);
+    mark(a.ssrHierarchical != b.ssrHierarchical, RenderSsrHierarchical);
     return f;
 }
 

@@ -36,6 +36,7 @@ enum RenderSettingField : unsigned {
     RenderOit = 1u << 25,
     RenderOcclusionCulling = 1u << 26,
     RenderMultiDrawIndirect = 1u << 27,
+    RenderSsrHierarchical = 1u << 28,
 };
 
 /// Replaces the document's render settings (all but the voxel grid), so that they are undoable

@@ -9,6 +9,7 @@
 #include "document/RenderSceneBuilder.h"
 #include "pathtrace/CpuPathTracer.h"
 #include "pathtrace/FilmFile.h"
+#include "scene/AtmosphereSky.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -44,9 +45,12 @@ SceneFrameRenderer::SceneFrameRenderer(const Scene& scene, const FrameRenderSett
         m_framing = RenderSceneBuilder::renderCamera(scene, settings.cameraName, Pose());
     if (settings.method != "pt") {
         m_raster = std::make_unique<Raster>();
+        // The frames look as the viewport draws the scene: its saved render settings (bloom,
+        // TAA, the atmosphere, exposure, ...), the method and the export's options over them.
         RenderSettings& rs = m_raster->renderer.settings();
+        rs = scene.editor.render;
         rs.vxgi = settings.method == "vxgi";
-        rs.rayTracedShadows = settings.rayTracedShadows;
+        rs.rayTracedShadows = rs.rayTracedShadows || settings.rayTracedShadows;
         if (settings.voxelResolution > 0)
             rs.voxels.resolution = settings.voxelResolution;
     }
@@ -90,6 +94,8 @@ void SceneFrameRenderer::draw(int index, double seconds)
     SceneBvh bvh;
     bvh.build(rs);
     PathTraceSettings pt;
+    if (m_scene.editor.render.atmosphere)
+        pt.environmentMap = AtmosphereSky::environment(rs); // the sky the raster draws
     pt.maxBounces = m_settings.maxBounces;
     pt.seed = unsigned(index); // per frame, independent of the order frames are rendered in
     PathTraceScene pts(rs, bvh, pt);
@@ -113,7 +119,10 @@ std::vector<std::uint8_t> SceneFrameRenderer::render(int index, double seconds)
     draw(index, seconds);
     if (m_raster)
         return m_raster->renderer.readDisplay();
-    return flipRows(tonemapFilm(m_traced->film, 1.0f, m_traced->beauty()), m_settings.width, m_settings.height);
+    // The document's display transform, as the viewport and the path-trace dock show it.
+    const RenderSettings& display = m_scene.editor.render;
+    return flipRows(tonemapFilm(m_traced->film, display.exposure, m_traced->beauty(), display.tonemapper), m_settings.width,
+                    m_settings.height);
 }
 
 std::vector<float> SceneFrameRenderer::renderLinear(int index, double seconds)

@@ -5,7 +5,10 @@
 // this object, so frames after the first cost only their own work. Every frame is rendered
 // from scratch (VXGI's accumulation and the path tracer's seed restart per frame), so a frame
 // comes out the same whichever frames were rendered before it: shards of a range assemble
-// into the same video as one run.
+// into the same video as one run. The frames take the scene's saved render settings (its
+// effects, exposure and tonemapper; with the atmosphere, its sky as the path tracer's
+// environment), the method and these settings' options over them, so an export looks as the
+// viewport does.
 
 #include "document/Scene.h"
 

@@ -78,6 +78,7 @@ tinygltf::Value EditorStateJson::write(const EditorState& state)
     render["tonemapper"] = tinygltf::Value(std::string(state.render.tonemapper == Tonemapper::Agx ? "agx" : "aces"));
     render["frustumCulling"] = tinygltf::Value(state.render.frustumCulling);
     render["occlusionCulling"] = tinygltf::Value(state.render.occlusionCulling);
+    render["ssrHierarchical"] = tinygltf::Value(state.render.ssrHierarchical);
     render["multiDrawIndirect"] = tinygltf::Value(state.render.multiDrawIndirect);
     render["taa"] = tinygltf::Value(state.render.taa);
     render["renderScale"] = number(state.render.renderScale);
@@ -165,6 +166,7 @@ EditorState EditorStateJson::read(const tinygltf::Value& value, std::vector<std:
         }
         s.frustumCulling = readBool(r, "frustumCulling", s.frustumCulling);
         s.occlusionCulling = readBool(r, "occlusionCulling", s.occlusionCulling);
+        s.ssrHierarchical = readBool(r, "ssrHierarchical", s.ssrHierarchical);
         s.multiDrawIndirect = readBool(r, "multiDrawIndirect", s.multiDrawIndirect);
         s.taa = readBool(r, "taa", s.taa);
         s.renderScale =

@@ -4,7 +4,7 @@
 //             "orthographic", "ymag"},
 //    "render": {"exposure", "tonemapper" ("aces" or "agx"), "taa", "shadows", "shadowMapSize",
 //               "rayTracedShadows", "highlightSelection", "frustumCulling",
-//               "occlusionCulling", "multiDrawIndirect", "vxgi",
+//               "occlusionCulling", "multiDrawIndirect", "ssrHierarchical", "vxgi",
 //               "coneTraceScale", "coneTemporalFrames", "bloom", "bloomThreshold",
 //               "bloomStrength", "ssao", "ssaoRadius", "ssaoIntensity",
 //               "voxelGrid": {"resolution", "automaticBounds", "min", "max", "anisotropic",

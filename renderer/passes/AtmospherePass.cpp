@@ -1,6 +1,7 @@
 #include "AtmospherePass.h"
 
 #include "CameraRelative.h"
+#include "scene/AtmosphereSky.h"
 
 namespace lucent {
 
@@ -10,23 +11,23 @@ AtmospherePass::AtmospherePass(const std::filesystem::path& root)
 {
 }
 
-void AtmospherePass::sun(const RenderScene& scene, glm::vec3* direction, glm::vec3* irradiance)
+glm::vec3 AtmospherePass::ambientSky(const RenderScene& scene)
 {
-    for (const shared::GpuLight& l : scene.lights)
-        if (int(l.positionType.w) == LIGHT_DIRECTIONAL) {
-            *direction = -glm::normalize(glm::vec3(l.directionRange));
-            *irradiance = glm::vec3(l.colorIntensity);
-            return;
-        }
-    *direction = glm::normalize(glm::vec3(0.0f, 0.5f, 0.866f)); // 30 degrees up
-    *irradiance = glm::vec3(3.0f);
+    glm::vec3 sunDir, irradiance;
+    AtmosphereSky::sun(scene, &sunDir, &irradiance);
+    if (sunDir != m_ambientSun || irradiance != m_ambientIrradiance) {
+        m_ambient = AtmosphereSky::ambientSky(scene);
+        m_ambientSun = sunDir;
+        m_ambientIrradiance = irradiance;
+    }
+    return m_ambient;
 }
 
 void AtmospherePass::render(const GbufferPass& gbuffer, const RenderScene& scene, const glm::mat4& viewProj,
                             const glm::vec3& cameraPos)
 {
     glm::vec3 sunDir, irradiance;
-    sun(scene, &sunDir, &irradiance);
+    AtmosphereSky::sun(scene, &sunDir, &irradiance);
     if (m_lut.id() == 0 || sunDir != m_lutSun || irradiance != m_lutIrradiance) {
         if (m_lut.id() == 0) {
             m_lut.create2D(GL_RGBA16F, kLutWidth, kLutHeight, 1);
@@ -35,9 +36,7 @@ void AtmospherePass::render(const GbufferPass& gbuffer, const RenderScene& scene
         }
         m_lutProgram.use();
         m_lutProgram.set("uSunDir", sunDir);
-        // Scaled so that the sky is about as bright as the flat sky colours the scenes are lit
-        // for: the built-in scene's sun of 4 gives a zenith of about (0.07, 0.12, 0.16).
-        m_lutProgram.set("uSunRadiance", irradiance * 1.5f);
+        m_lutProgram.set("uSunRadiance", irradiance * AtmosphereSky::kRadianceScale);
         glBindImageTexture(0, m_lut.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         glDispatchCompute(GLuint((kLutWidth + 7) / 8), GLuint((kLutHeight + 7) / 8), 1);
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

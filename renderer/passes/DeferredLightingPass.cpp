@@ -37,7 +37,7 @@ void DeferredLightingPass::render(const GbufferPass& gbuffer, const GpuScene& gp
     p.set("uInvViewProjRelative", glm::mat4(glm::inverse(relative)));
     p.set("uCameraPos", in.cameraPos);
     glUniform2i(p.location("uSize"), fb.width(), fb.height());
-    p.set("uSkyAmbient", s.skyAmbient);
+    p.set("uSkyAmbient", in.skyAmbient.value_or(s.skyAmbient));
     p.set("uGroundAmbient", s.groundAmbient);
     p.set("uAmbient", in.ambient ? 1 : 0);
     p.set("uLightCount", int(s.lights.size()));

@@ -9,6 +9,7 @@
 #include "gl/Program.h"
 
 #include <filesystem>
+#include <optional>
 
 namespace lucent {
 
@@ -27,6 +28,9 @@ struct LightingInputs
     float sceneRadius = 1.0f; ///< how far a shadow ray towards a directional light goes (x4)
     bool ambient = true;      ///< false: VXGI adds indirect light afterwards
     float textureLodBias = 0.0f; ///< material textures' mip bias (the upscaler's log2 scale)
+    /// The ambient term's sky colour (the atmosphere's, AtmospherePass::ambientSky); unset:
+    /// the scene's RenderScene::skyAmbient.
+    std::optional<glm::vec3> skyAmbient;
 };
 
 class DeferredLightingPass

@@ -43,7 +43,7 @@ int drawBatches(const GpuScene& gpu, const gl::Program& program, const DrawFilte
     for (const CullPass::Batch& b : cull.batches()) {
         if ((b.blended && !filter.blended) || (!b.blended && !filter.opaque))
             continue;
-        program.set("uMaterial", std::max(b.material, 0));
+        program.set("uMaterial", gpu.materialSlot(b.material));
         if (filter.bindTextures)
             gpu.bindMaterialTextures(b.material);
         setFaceCulling(gpu.scene(), b.material, filter);
@@ -115,7 +115,7 @@ int drawScene(const GpuScene& gpu, const gl::Program& program, const DrawFilter&
             lastInst = it.inst;
         }
         if (it.prim->material != lastMaterial) {
-            program.set("uMaterial", std::max(it.prim->material, 0));
+            program.set("uMaterial", gpu.materialSlot(it.prim->material));
             if (filter.bindTextures)
                 gpu.bindMaterialTextures(it.prim->material);
             setFaceCulling(s, it.prim->material, filter);

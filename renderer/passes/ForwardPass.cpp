@@ -15,7 +15,7 @@ void ForwardPass::useShading(const gl::Program& p, const GpuScene& gpu, const Li
     p.set("uViewProj", in.viewProj);
     p.set("uTextureLodBias", in.textureLodBias);
     p.set("uCameraPos", in.cameraPos);
-    p.set("uSkyAmbient", s.skyAmbient);
+    p.set("uSkyAmbient", in.skyAmbient.value_or(s.skyAmbient));
     p.set("uGroundAmbient", s.groundAmbient);
     p.set("uLightCount", int(s.lights.size()));
     gpu.lights().bindBase(GL_SHADER_STORAGE_BUFFER, 1);

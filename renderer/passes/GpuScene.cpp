@@ -1,5 +1,6 @@
 #include "GpuScene.h"
 
+#include "DefaultMaterial.h"
 #include "RenderSettings.h"
 
 #include <algorithm>
@@ -63,11 +64,11 @@ void GpuScene::upload(unsigned changes)
     if (changes & RenderChangeInstances)
         m_scene.instances.shrink_to_fit();
     if (changes & RenderChangeMaterials) {
-        // An empty table still needs a buffer bound: upload one default material.
-        if (scene.materials.empty())
-            m_materials.upload(std::vector<shared::GpuMaterial>(1));
-        else
-            m_materials.upload(scene.materials);
+        // The table ends with glTF's default material, which primitives without one draw with
+        // (materialSlot): the first material, or a zeroed one, would draw them black or wrong.
+        std::vector<shared::GpuMaterial> table = scene.materials;
+        table.push_back(shared::gltfDefaultMaterial());
+        m_materials.upload(table);
     }
     if (changes & RenderChangeLights)
         m_lights.upload(scene.lights.empty() ? std::vector<shared::GpuLight>(1) : scene.lights);

@@ -31,6 +31,13 @@ public:
     const RenderScene& scene() const { return m_scene; }
     GLuint vertexArray() const { return m_vao.id(); }
     const gl::Buffer& materials() const { return m_materials; }
+    /// The row of materials() a primitive of material `material` draws with: its own, or past
+    /// the scene's the glTF default material (none, or one out of range).
+    int materialSlot(int material) const
+    {
+        const int count = int(m_scene.materials.size());
+        return material >= 0 && material < count ? material : count;
+    }
     const gl::Buffer& lights() const { return m_lights; }
     /// Binds a primitive's material textures to units 0-4 (neutral textures where unset).
     void bindMaterialTextures(int material) const;

@@ -8,8 +8,8 @@ namespace {
 constexpr int kGroupSize = 8; // local_size_x and _y in hiz_build.comp
 }
 
-HiZPass::HiZPass(const std::filesystem::path& shaderRoot)
-    : m_program(gl::Program::compute(shaderRoot, "hiz_build.comp"))
+HiZPass::HiZPass(const std::filesystem::path& shaderRoot, Reduction reduction)
+    : m_program(gl::Program::compute(shaderRoot, "hiz_build.comp", reduction == Reduction::Nearest ? "#define NEAREST 1" : ""))
 {
 }
 

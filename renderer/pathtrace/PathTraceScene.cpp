@@ -1,5 +1,7 @@
 #include "PathTraceScene.h"
 
+#include "DefaultMaterial.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -201,22 +203,8 @@ void PathTraceScene::interpolate(std::uint32_t instance, std::uint32_t mesh, std
         n = -n;
 
     std::int32_t mi = blas.materials.empty() ? -1 : scene_.primitives[blas.primitiveOf[meshTriangle]].material;
-    shared::GpuMaterial m{};
-    if (mi >= 0 && mi < int(scene_.materials.size())) {
-        m = scene_.materials[mi];
-    } else {
-        // glTF's default material: white, fully rough dielectric.
-        m.baseColorFactor = glm::vec4(1.0f);
-        m.roughness = 1.0f;
-        m.metallic = 1.0f;
-        m.baseColorTexture = m.metallicRoughnessTexture = m.normalTexture = m.occlusionTexture = m.emissiveTexture = -1;
-        m.specularIor = glm::vec4(1.0f, 1.0f, 1.0f, 1.5f);
-        m.specularWeight = 1.0f;
-        for (int i = 0; i < TEXTURE_SLOT_COUNT; ++i) {
-            m.uvTransform[i * 2] = glm::vec4(1, 0, 0, 0);
-            m.uvTransform[i * 2 + 1] = glm::vec4(0, 1, 0, 0);
-        }
-    }
+    const shared::GpuMaterial m =
+        mi >= 0 && mi < int(scene_.materials.size()) ? scene_.materials[mi] : shared::gltfDefaultMaterial();
     glm::vec4 base = m.baseColorFactor * color;
     if (m.baseColorTexture >= 0)
         base *= sampleTexture(m.baseColorTexture, slotUv(m, TEXTURE_SLOT_BASE_COLOR, uv0, uv1));

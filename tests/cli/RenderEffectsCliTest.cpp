@@ -59,6 +59,23 @@ class RenderEffectsCliTest : public QObject
     Q_OBJECT
     QTemporaryDir m_dir;
     QString path(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
+    /// One triangle 3 m in front of the default framing, `extra` JSON members before the scene.
+    bool writeTriangle(const char* name, const QByteArray& extra = QByteArray())
+    {
+        QFile f(path(name));
+        if (!f.open(QIODevice::WriteOnly))
+            return false;
+        f.write(R"({"asset": {"version": "2.0"}, )" + extra + R"(
+            "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0, "translation": [0, 0, -3]}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                           "min": [-1, -1, 0], "max": [1, 1, 0]}],
+            "bufferViews": [{"buffer": 0, "byteLength": 36}],
+            "buffers": [{"byteLength": 36,
+                         "uri": "data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAAAAAAAAgD8AAAAA"}]})");
+        return true;
+    }
+
     int render(const char* name, QStringList extra)
     {
         QByteArray err;
@@ -116,18 +133,8 @@ private slots:
     void savedSettingsAreRendered()
     {
         // One triangle facing the camera, saved with exposure 4 in Lucent's editor extension.
-        QFile f(path("saved.gltf"));
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(R"({"asset": {"version": "2.0"}, "extensionsUsed": ["LUCENT_editor"],
-            "extensions": {"LUCENT_editor": {"render": {"exposure": 4.0}}},
-            "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0, "translation": [0, 0, -3]}],
-            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
-            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
-                           "min": [-1, -1, 0], "max": [1, 1, 0]}],
-            "bufferViews": [{"buffer": 0, "byteLength": 36}],
-            "buffers": [{"byteLength": 36,
-                         "uri": "data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAAAAAAAAgD8AAAAA"}]})");
-        f.close();
+        QVERIFY(writeTriangle("saved.gltf", R"("extensionsUsed": ["LUCENT_editor"],
+            "extensions": {"LUCENT_editor": {"render": {"exposure": 4.0}}},)"));
         QCOMPARE(render("saved.png", {path("saved.gltf")}), 0);
         QCOMPARE(render("defaults.png", {path("saved.gltf"), "--default-settings"}), 0);
         QCOMPARE(render("overridden.png", {path("saved.gltf"), "--exposure", "1"}), 0);
@@ -137,6 +144,31 @@ private slots:
         QVERIFY2(saved.brighter > 1000 && saved.darker == 0, "the file's exposure is used");
         // An option changes the saved value: exposure 1 again is the defaults' image.
         QCOMPARE(QImage(path("overridden.png")), QImage(path("defaults.png")));
+    }
+
+    void atmosphereIsThePathTracersSky()
+    {
+        // The path tracer's background with --atmosphere is the raster's atmosphere sky: its
+        // pixels above the triangle agree within 8 levels (seen: within 3 away from the horizon,
+        // 8 on it, where the map's 1.4-degree rows are coarser than the raster's table), where
+        // the flat sky colour differs from it.
+        QVERIFY(writeTriangle("triangle.gltf"));
+        QCOMPARE(render("atmo-raster.png", {path("triangle.gltf"), "--atmosphere"}), 0);
+        QCOMPARE(render("atmo-pt.png", {path("triangle.gltf"), "--atmosphere", "--method", "pt", "--spp", "4"}), 0);
+        QCOMPARE(render("flat-pt.png", {path("triangle.gltf"), "--method", "pt", "--spp", "4"}), 0);
+        const QImage raster(path("atmo-raster.png")), traced(path("atmo-pt.png")), flat(path("flat-pt.png"));
+        int far = 0, agree = 0, flatDiffers = 0;
+        for (int y = 0; y < 15; ++y) // the top rows: sky only
+            for (int x = 0; x < raster.width(); ++x) {
+                ++far;
+                const QRgb a = raster.pixel(x, y), b = traced.pixel(x, y), c = flat.pixel(x, y);
+                agree += std::abs(qRed(a) - qRed(b)) <= 8 && std::abs(qGreen(a) - qGreen(b)) <= 8 && std::abs(qBlue(a) - qBlue(b)) <= 8;
+                flatDiffers += std::abs(qBlue(a) - qBlue(c)) > 4 || std::abs(qRed(a) - qRed(c)) > 4;
+            }
+        qInfo("--atmosphere, path traced against raster: %d of %d sky pixels within 8 levels; the flat sky differs on %d", agree,
+              far, flatDiffers);
+        QVERIFY(agree >= far * 98 / 100);
+        QVERIFY(flatDiffers > far / 2);
     }
 
     void infoGpuListsEffectsAndPaths()

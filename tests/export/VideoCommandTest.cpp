@@ -80,6 +80,41 @@ std::vector<std::vector<std::uint8_t>> decodeAll(const QString& path)
     return frames;
 }
 
+/// One triangle facing the default framing, with `extension` (the LUCENT_editor extension's
+/// JSON, or empty for none).
+QString writeTriangle(const QString& path, const QByteArray& extension)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return QString();
+    f.write(R"({"asset": {"version": "2.0"},)");
+    if (!extension.isEmpty())
+        f.write(R"("extensionsUsed": ["LUCENT_editor"], "extensions": {"LUCENT_editor": )" + extension + "},");
+    f.write(R"("scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]}],
+        "bufferViews": [{"buffer": 0, "byteLength": 36}],
+        "buffers": [{"byteLength": 36,
+                     "uri": "data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAAAAAAAAgD8AAAAA"}]})");
+    return path;
+}
+
+/// Mean green of a PNG, 0-255.
+double meanGreen(const QString& path)
+{
+    int w = 0, h = 0;
+    std::vector<float> rgba;
+    try {
+        rgba = lucent::readImageRgba(path.toStdString(), &w, &h);
+    } catch (const std::exception&) {
+        return -1.0;
+    }
+    double sum = 0.0;
+    for (std::size_t i = 1; i < rgba.size(); i += 4)
+        sum += 255.0 * rgba[i];
+    return w * h > 0 ? sum / double(w * h) : -1.0;
+}
+
 } // namespace
 
 class VideoCommandTest : public QObject
@@ -179,6 +214,33 @@ private slots:
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 130);
         QVERIFY(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot).isEmpty());
+    }
+
+    void framesTakeTheSavedRenderSettings_data()
+    {
+        QTest::addColumn<QStringList>("method");
+        QTest::newRow("raster") << QStringList{"--method", "raster"};
+        QTest::newRow("pt") << QStringList{"--method", "pt", "--spp", "2"};
+    }
+
+    void framesTakeTheSavedRenderSettings()
+    {
+        // The same triangle saved with exposure 4 and without render settings: the export's
+        // frames take the file's exposure, as the viewport and `lucent render` do.
+        QFETCH(QStringList, method);
+        const QString tag = QString::fromLatin1(QTest::currentDataTag());
+        const QString bright = writeTriangle(m_dir.filePath("bright-" + tag + ".gltf"), R"({"render": {"exposure": 4.0}})");
+        const QString plain = writeTriangle(m_dir.filePath("plain-" + tag + ".gltf"), QByteArray());
+        QVERIFY(!bright.isEmpty() && !plain.isEmpty());
+        for (const QString& scene : {bright, plain}) {
+            Run r = runLucent(QStringList{"video", scene, "--frames", "0:1", "--width", "48", "--height", "32", "-o",
+                                          scene + "-frames/"} + method);
+            QVERIFY2(r.code == 0, r.err.constData());
+        }
+        const double b = meanGreen(bright + "-frames/frame_00000.png"), p = meanGreen(plain + "-frames/frame_00000.png");
+        qInfo("%s: mean green of the frame saved with exposure 4: %.1f, without settings: %.1f", qPrintable(tag), b, p);
+        QVERIFY(p > 0.0);
+        QVERIFY2(b > p + 20.0, "the saved exposure brightens the frame");
     }
 
     void exrSequenceIsLinearHdr_data()

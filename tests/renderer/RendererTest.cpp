@@ -166,6 +166,29 @@ private slots:
         QVERIFY(std::abs(img[c] - 0.2f) < 1e-3f && std::abs(img[c + 1] - 0.4f) < 1e-3f && std::abs(img[c + 2] - 0.6f) < 1e-3f);
     }
 
+    void primitiveWithoutMaterialDrawsTheGltfDefault()
+    {
+        // The floor with no material, beside an unlit red one in the table (what the first row
+        // of the table used to lend it): it must look as glTF's default material does, here given
+        // explicitly (white, metallic 1, roughness 1), under a point light and the sky.
+        Scene none = floorScene();
+        none.materials[0].unlit = true;
+        none.materials[0].baseColorFactor = glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
+        none.meshes[0].primitives[0].material = -1;
+        Scene explicitDefault = floorScene();
+        explicitDefault.materials[0] = Material{};
+        for (Scene* s : {&none, &explicitDefault}) {
+            s->lights.push_back(Light{"bulb", Light::Type::Point, glm::vec3(1.0f), 5.0f});
+            s->nodes[addNode(*s, "bulb", {0, 1, 0})].light = 0;
+        }
+        const std::vector<float> a = renderTop(none), b = renderTop(explicitDefault);
+        const std::size_t c = (std::size_t(kSize / 2) * kSize + kSize / 2) * 4;
+        qInfo("floor centre without a material: %.4f %.4f %.4f; with glTF's default given: %.4f %.4f %.4f", a[c], a[c + 1],
+              a[c + 2], b[c], b[c + 1], b[c + 2]);
+        QVERIFY(b[c + 1] > 0.01f);
+        QVERIFY(a == b);
+    }
+
     void pointLightCastsCubeShadow_data()
     {
         QTest::addColumn<bool>("layered");

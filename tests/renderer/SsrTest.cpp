@@ -2,10 +2,13 @@
 // stands on a mirror-like metal floor under a blue sky: with SSR the floor where the box's
 // mirror image falls turns red, the floor beside it that mirrors the sky keeps the sky's
 // reflection, a rough floor does not change at all, no pixel turns NaN, and the copy of the lit
-// image it reads is given back when SSR is off.
+// image it reads is given back when SSR is off. A thin glowing rod far along the floor: the
+// hierarchical march finds its reflection on every pixel of the floor that mirrors it, where the
+// linear march steps over it on some.
 #include "Renderer.h"
 #include "ShaderRoot.h"
 #include "context/EglContext.h"
+#include "gl/Texture.h"
 #include "scene/RenderSceneShapes.h"
 
 #include <QTest>
@@ -109,13 +112,56 @@ private slots:
         QVERIFY(on == off);
     }
 
+    void thinRodIsFoundByTheHierarchicalMarch()
+    {
+        // A glowing rod 8 cm thick, 0.5 m above the mirror floor, 7 m from the camera: about a
+        // pixel and a half tall on screen. The floor pixels that mirror it (under its mirror
+        // image, y -> -y) should all show its red.
+        RenderScene s = scene(0.05f);
+        s.instances.clear();
+        s.meshes.clear();
+        s.primitives.clear();
+        s.vertices.clear();
+        s.indices.clear();
+        shapes::addSquare(s, glm::vec3(0.0f, 0.0f, -2.0f), {0, 1, 0}, 6.0f, 0);
+        shapes::addBox(s, {-1.0f, 0.46f, -4.04f}, {1.0f, 0.54f, -3.96f}, 1, false);
+        m_renderer->updateScene(s, RenderChangeAll);
+        auto mirrored = [&](bool hierarchical) {
+            m_renderer->settings().ssrHierarchical = hierarchical;
+            const std::vector<float> img = render(true);
+            // The floor pixels under the rod's mirror image, its middle 1.2 m.
+            int red = 0, n = 0;
+            const glm::mat4 vp = m_renderer->viewProj();
+            std::vector<int> seen(std::size_t(kWidth) * kHeight, 0);
+            for (int i = 0; i < 64; ++i) {
+                const glm::vec4 c = vp * glm::vec4(-0.6f + 1.2f * (i + 0.5f) / 64.0f, -0.5f, -4.0f, 1.0f);
+                const int x = int((c.x / c.w * 0.5f + 0.5f) * kWidth), y = int((c.y / c.w * 0.5f + 0.5f) * kHeight);
+                if (x < 0 || y < 0 || x >= kWidth || y >= kHeight || seen[std::size_t(y) * kWidth + x]++)
+                    continue;
+                ++n;
+                red += img[(std::size_t(y) * kWidth + x) * 4] > 1.0f;
+            }
+            return std::pair<int, int>(red, n);
+        };
+        const auto [hierarchicalRed, n] = mirrored(true);
+        const auto [linearRed, n2] = mirrored(false);
+        m_renderer->settings().ssrHierarchical = true;
+        qInfo("floor pixels mirroring the thin rod that show it: hierarchical %d of %d, linear %d of %d", hierarchicalRed, n,
+              linearRed, n2);
+        QVERIFY(n >= 20);
+        QVERIFY2(hierarchicalRed >= n * 9 / 10, "the hierarchical march sees every pixel the ray crosses");
+        QVERIFY2(linearRed < hierarchicalRed, "the linear march steps over the rod on some pixels");
+    }
+
     void copyIsGivenBackWhenOff()
     {
         auto targets = [&] { return m_renderer->memoryReport().rows[std::size_t(MemorySubsystem::RenderTargets)].gpuBytes; };
         render(false);
         const std::size_t without = targets();
         render(true);
-        QCOMPARE(targets() - without, std::size_t(kWidth) * kHeight * 8); // one RGBA16F image
+        // One RGBA16F image and the nearest-depth pyramid (R32F, every level).
+        QCOMPARE(targets() - without, std::size_t(kWidth) * kHeight * 8 +
+                                          gl::Texture::storageBytes(GL_TEXTURE_2D, GL_R32F, kWidth, kHeight, 1, 0));
         render(false);
         QCOMPARE(targets(), without);
     }

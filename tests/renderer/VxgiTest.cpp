@@ -397,6 +397,21 @@ private slots:
         QVERIFY2(mean > 0.93 * expected && mean < 1.05 * expected, qPrintable(QString::number(mean)));
         // Uniform over the floor's middle (no pixel-to-pixel artefacts).
         QVERIFY(lo > 0.85 * mean && hi < 1.15 * mean);
+        // At half render scale the cones run on a quarter of the pixels: the indirect term comes
+        // back at the output's size, stretched, with the same mean.
+        s.renderScale = 0.5f;
+        do
+            m_renderer->render(lookAt({0, 0.4f, 0}, {0, -0.5f, 0}, {0, 0, -1}, 0.6f), size, size);
+        while (m_renderer->needsMoreFrames());
+        indirect = m_renderer->readIndirect();
+        s.renderScale = 1.0f;
+        QCOMPARE(indirect.size(), std::size_t(size) * size * 4);
+        double halfSum = 0.0;
+        for (int y = 4; y < size - 4; ++y)
+            for (int x = 4; x < size - 4; ++x)
+                halfSum += indirect[(std::size_t(y) * size + x) * 4 + 1];
+        qInfo("at render scale 0.5: indirect mean %.4f", halfSum / n);
+        QVERIFY2(std::abs(halfSum / n - mean) < 0.05 * mean, qPrintable(QString::number(halfSum / n)));
     }
 
     void cornellBoxAgainstPathTracer()

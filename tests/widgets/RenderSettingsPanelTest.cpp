@@ -150,6 +150,8 @@ private slots:
              [](const RenderSettings& s) { return s.ssrMaxDistance == 4.0f; }},
             {"ssr roughness", [this] { edit(control<SessionSpinBox>("renderSsrMaxRoughness"), 0.3); },
              [](const RenderSettings& s) { return std::abs(s.ssrMaxRoughness - 0.3f) < 1e-6f; }},
+            {"ssr march", [this] { control<QCheckBox>("renderSsrHierarchical")->setChecked(false); },
+             [](const RenderSettings& s) { return !s.ssrHierarchical; }},
             {"fog", [this] { control<QGroupBox>("renderVolumetric")->setChecked(true); },
              [](const RenderSettings& s) { return s.volumetric; }},
             {"fog density", [this] { edit(control<SessionSpinBox>("renderFogDensity"), 0.2); },
