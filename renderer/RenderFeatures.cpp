@@ -31,7 +31,7 @@ std::vector<RenderFeature> RenderFeatures::effects(const RenderSettings& s, cons
         {"ssr", onOff(s.ssr),
          s.ssrHierarchical ? "hierarchical march through a nearest-depth pyramid; sky or VXGI specular where it misses, compute"
                            : "32-step linear depth march, 6 halvings; sky or VXGI specular where it misses, compute"},
-        {"volumetric", onOff(s.volumetric), "24-step fog march lit by the sun through its shadow map and by the sky, compute"},
+        {"volumetric", onOff(s.volumetric), "24-step fog march lit by the sun, point and spot lights through their shadow maps and by the sky, compute"},
         {"atmosphere", onOff(s.atmosphere), "single-scattering sky (Rayleigh and Mie): the background, the ambient's sky, the path tracer's environment"},
         {"tonemap", State::On, std::string(tonemapper) + ", exposure " + number(s.exposure)},
         {"oit", onOff(s.oit),

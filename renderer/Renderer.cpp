@@ -357,8 +357,8 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         float radius = 0.0f;
         s.boundingSphere(centre, radius);
         const float reach = std::max(radius + glm::length(centre - camera.position()), 1.0f);
-        m_volumetric->render(*m_gbuffer, s, drawViewProj, camera.position(), shadow, shadowLight, m_settings.fogDensity,
-                             m_settings.fogAnisotropy, reach);
+        m_volumetric->render(*m_gbuffer, *m_gpu, drawViewProj, camera.position(), shadow, shadowLight,
+                             cubes, m_settings.fogDensity, m_settings.fogAnisotropy, reach);
         m_timer->end();
     }
     // TAA resolves the whole lit image, blended surfaces included, before bloom reads it.

@@ -119,7 +119,9 @@ double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(
 struct RowPlan
 {
     std::vector<int> grids, gpuSpps, denoiseSpps, cpuSpps;
-    int rows() const { return int(1 + grids.size() + gpuSpps.size() + cpuSpps.size() + denoiseSpps.size()); }
+    /// The raster rows: direct alone, with TAA, and upscaled from half scale by TAA.
+    static constexpr int kRasterRows = 3;
+    int rows() const { return int(kRasterRows + grids.size() + gpuSpps.size() + cpuSpps.size() + denoiseSpps.size()); }
 };
 
 RowPlan planRows(const Options& opt)
@@ -386,10 +388,13 @@ SceneBench benchScene(const BenchScene& s, const Options& opt, Progress& progres
     // before), timed from the first frame to the last of VXGI's accumulation, GPU finished.
     {
         Renderer renderer(findShaderRoot());
-        auto draw = [&](bool vxgi, int grid, int* frames) {
+        auto draw = [&](bool vxgi, int grid, int* frames, bool taa = false, float renderScale = 1.0f) {
             renderer.updateScene(RenderScene(rs), RenderChangeAll);
             renderer.settings() = RenderSettings{};
             renderer.settings().vxgi = vxgi;
+            // TAA accumulates its jitter cycle as VXGI does its frames: both until needsMoreFrames().
+            renderer.settings().taa = taa;
+            renderer.settings().renderScale = renderScale;
             if (grid > 0)
                 renderer.settings().voxels.resolution = grid;
             renderer.restartAccumulation();
@@ -413,6 +418,15 @@ SceneBench benchScene(const BenchScene& s, const Options& opt, Progress& progres
         raster.image = fromRgba(renderer.readLinear(), w, h, true);
         rows.push_back(std::move(raster));
         progress.row("raster", "direct", "gpu");
+        // Anti-aliased over TAA's 16-offset cycle, and drawn at half scale (a quarter of the
+        // pixels) and rebuilt by the temporal upscaler over its 64.
+        for (const auto& [setting, scale] : {std::pair<const char*, float>{"taa", 1.0f}, {"taa, 1/2 scale", 0.5f}}) {
+            Row r{"raster", setting, "gpu", 0, 0.0, {}};
+            r.seconds = draw(false, 0, &frames, true, scale);
+            r.image = fromRgba(renderer.readLinear(), w, h, true);
+            progress.row(r.method, r.setting, r.backend);
+            rows.push_back(std::move(r));
+        }
         for (int grid : plan.grids) {
             Row r{"vxgi", "grid " + std::to_string(grid), "gpu", 0, 0.0, {}};
             r.seconds = draw(true, grid, &frames);

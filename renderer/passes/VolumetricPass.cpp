@@ -1,5 +1,7 @@
 #include "VolumetricPass.h"
 
+#include "GpuScene.h"
+#include "ShadowCubePass.h"
 #include "ShadowPass.h"
 
 #include "CameraRelative.h"
@@ -10,10 +12,11 @@ namespace lucent {
 
 VolumetricPass::VolumetricPass(const std::filesystem::path& root) : m_program(gl::Program::compute(root, "volumetric.comp")) {}
 
-void VolumetricPass::render(const GbufferPass& gbuffer, const RenderScene& scene, const glm::mat4& viewProj,
-                            const glm::vec3& cameraPos, const ShadowPass* shadow, int shadowLight, float density,
-                            float anisotropy, float maxDistance)
+void VolumetricPass::render(const GbufferPass& gbuffer, const GpuScene& gpu, const glm::mat4& viewProj,
+                            const glm::vec3& cameraPos, const ShadowPass* shadow, int shadowLight,
+                            const ShadowCubePass* pointShadows, float density, float anisotropy, float maxDistance)
 {
+    const RenderScene& scene = gpu.scene();
     // The sun: the shadow map's light, else the first directional light, else none.
     int sun = shadow ? shadowLight : -1;
     for (std::size_t i = 0; sun < 0 && i < scene.lights.size(); ++i)
@@ -37,6 +40,10 @@ void VolumetricPass::render(const GbufferPass& gbuffer, const RenderScene& scene
     m_program.set("uSunDir", sunDir);
     m_program.set("uSunIrradiance", irradiance);
     m_program.set("uSkyAmbient", scene.skyAmbient);
+    m_program.set("uCameraPos", cameraPos);
+    m_program.set("uLightCount", int(scene.lights.size()));
+    gpu.lights().bindBase(GL_SHADER_STORAGE_BUFFER, 1);
+    ShadowCubePass::bindLookup(pointShadows, m_program);
     const bool shadowed = shadow && sun == shadowLight && shadow->depth().id() != 0;
     m_program.set("uSunShadowed", shadowed ? 1 : 0);
     if (shadowed) {

@@ -102,6 +102,19 @@ private slots:
             for (int spp : {1, 4})
                 QVERIFY2(find(m_records, "pt", backend, spp), backend);
         QVERIFY(find(m_records, "pt-denoised", "gpu", 4));
+        // The raster rows: direct, TAA, and TAA's upscaler from half scale, each its own image.
+        std::set<std::string> rasterSettings;
+        const lucent::QualityRecord* direct = nullptr;
+        for (const lucent::QualityRecord& r : m_records)
+            if (r.method == "raster") {
+                rasterSettings.insert(r.setting);
+                if (r.setting == "direct")
+                    direct = &r;
+            }
+        QCOMPARE(rasterSettings, (std::set<std::string>{"direct", "taa", "taa, 1/2 scale"}));
+        for (const lucent::QualityRecord& r : m_records)
+            if (r.method == "raster" && r.setting != "direct")
+                QVERIFY2(direct && r.rmse != direct->rmse, r.setting.c_str());
         // The table names every row too.
         QVERIFY(m_first.out.contains("grid 64"));
         QVERIFY(m_first.out.contains("pt-denoised"));

@@ -2,7 +2,8 @@
 // light in it only attenuates: a glowing wall 5 m away keeps e^(-density * 5) of its light, as
 // Beer-Lambert says. Under a sun from straight above and a roof over the left half of the
 // scene, the fog on the right (in the sun) brightens far more than the fog in the roof's
-// shadow: the light has shafts. No pixel turns NaN.
+// shadow: the light has shafts. A point light glows in the fog around it, in proportion to its
+// intensity, and not at all from inside a closed box (its shadow cube). No pixel turns NaN.
 #include "Renderer.h"
 #include "ShaderRoot.h"
 #include "context/EglContext.h"
@@ -98,6 +99,44 @@ private slots:
         qInfo("fog gain in the roof's shadow %.4f, in the sun %.4f", shadowGain, sunGain);
         QVERIFY2(sunGain > 0.05, "the sunlit fog glows");
         QVERIFY2(sunGain > 4.0 * std::max(shadowGain, 0.0), "the shadowed fog far less: the light has shafts");
+        int nonFinite = 0;
+        for (float f : on)
+            nonFinite += !std::isfinite(f);
+        QCOMPARE(nonFinite, 0);
+    }
+
+    void pointLightGlowsInTheFog()
+    {
+        // A dark room of black walls and a point light to the right of the view, 3 m ahead: the
+        // fog glows around it; twice the intensity, twice the glow; boxed in, no glow at all.
+        auto room = [](float intensity, bool boxed) {
+            RenderScene s;
+            s.skyAmbient = s.groundAmbient = glm::vec3(0.0f);
+            s.materials.push_back(shapes::lambert(glm::vec3(0.0f)));
+            shapes::addBox(s, {-6.0f, -2.0f, -8.0f}, {6.0f, 5.0f, 3.0f}, 0, true);
+            const glm::vec3 at(1.5f, 1.0f, -3.0f);
+            if (boxed)
+                shapes::addBox(s, at - 0.3f, at + 0.3f, 0, true); // faces inwards: the light's cube sees them
+            s.lights.push_back(shapes::pointLight(at, glm::vec3(intensity)));
+            return s;
+        };
+        m_renderer->updateScene(room(2.0f, false), RenderChangeAll);
+        const std::vector<float> off = render(false, 0.1f), on = render(true, 0.1f);
+        m_renderer->updateScene(room(4.0f, false), RenderChangeAll);
+        const std::vector<float> brighter = render(true, 0.1f);
+        m_renderer->updateScene(room(2.0f, true), RenderChangeAll);
+        const std::vector<float> boxed = render(true, 0.1f);
+        const double nearLight = columns(on, 3 * kSize / 4, kSize) - columns(off, 3 * kSize / 4, kSize);
+        const double farFromIt = columns(on, 0, kSize / 4) - columns(off, 0, kSize / 4);
+        const double doubled = columns(brighter, 3 * kSize / 4, kSize) - columns(off, 3 * kSize / 4, kSize);
+        // Outside the small box (the middle columns of the view, away from where it stands).
+        const double boxedGain = columns(boxed, 0, kSize / 2) - columns(off, 0, kSize / 2);
+        qInfo("point light in fog: gain %.4f beside it, %.4f across the view; doubled intensity %.4f; boxed in %.6f",
+              nearLight, farFromIt, doubled, boxedGain);
+        QVERIFY2(nearLight > 0.01, "the fog around the light glows");
+        QVERIFY2(nearLight > 2.0 * farFromIt, "more near the light than across the view");
+        QVERIFY2(std::abs(doubled - 2.0 * nearLight) < 0.02 * doubled, "in proportion to the intensity");
+        QVERIFY2(boxedGain < 0.02 * columns(on, 0, kSize / 2), "its shadow cube keeps a boxed light out of the fog");
         int nonFinite = 0;
         for (float f : on)
             nonFinite += !std::isfinite(f);
