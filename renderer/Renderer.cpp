@@ -104,6 +104,8 @@ void Renderer::noteChanges(unsigned changes)
 {
     if (changes & RenderChangeInstances)
         m_sceneEdited = true; // instances move: their pixels' history is reprojected, not still
+    if (changes)
+        m_sceneChanged = true; // any change: TAA's history is not exact (a new colour, a moved light)
     if (changes & kVoxelChanges)
         m_voxelsDirty = true;
     if (changes & kShadowChanges)
@@ -366,9 +368,13 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
         // A history of another size is none (TaaPass starts over); its size is the last output's.
         const bool sameSize = m_taa->output().width() == width && m_taa->output().height() == height;
         const bool still = m_taaLastFrame && m_viewProj == m_prevViewProj && !m_sceneEdited && sameSize;
+        // Exact history (averaged as it is, unclipped): nothing at all changed since the last
+        // frame, neither the scene nor the settings that shape the lit image.
+        const bool exact = still && !m_sceneChanged && m_settings == m_lastTaaSettings;
+        m_lastTaaSettings = m_settings;
         m_stillTaaFrames = still ? m_stillTaaFrames + 1 : 1;
         m_timer->begin("taa");
-        m_taa->resolve(*m_gbuffer, m_viewProj, m_prevViewProj, width, height);
+        m_taa->resolve(*m_gbuffer, m_viewProj, m_prevViewProj, width, height, exact);
         m_timer->end();
     } else if (m_taa->gpuBytes()) {
         m_taa->release(); // off: the history is given back
@@ -397,6 +403,7 @@ void Renderer::render(const RenderCamera& camera, int width, int height)
     m_prevViewProj = m_viewProj;
     m_hasPrevViewProj = true;
     m_sceneEdited = false;
+    m_sceneChanged = false;
     m_vxgiLastFrame = m_settings.vxgi;
     m_taaLastFrame = m_settings.taa;
     m_stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

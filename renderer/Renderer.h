@@ -136,6 +136,8 @@ private:
     glm::mat4 m_prevViewProj{1.0f};
     bool m_hasPrevViewProj = false;
     bool m_sceneEdited = false; ///< instances changed since the last frame
+    bool m_sceneChanged = false; ///< anything in the scene changed since the last frame
+    RenderSettings m_lastTaaSettings; ///< the settings of the last TAA frame
     int m_stillConeFrames = 0;
     bool m_vxgiLastFrame = false;  ///< frames the current view has been drawn unchanged with VXGI
     std::unique_ptr<TonemapPass> m_tonemap;

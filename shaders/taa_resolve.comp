@@ -26,6 +26,11 @@ uniform float uMaxFrames;
 // Last frame's clip position of this frame's (unjittered) NDC point, for what has no velocity
 // of its own: the sky (depth 1, a direction), which only the camera's turn moves.
 uniform mat4 uReproject;
+// 1: nothing moved since the last frame, so the history is exact: kept as it is (no clip) and
+// averaged without luma weights, which would bias a small bright light's average towards the
+// dark frames (measured: a 50-radiance emitter of a pixel or two kept 18% of its energy
+// clipped and weighted, 100% this way).
+uniform int uStill;
 
 void main()
 {
@@ -70,13 +75,17 @@ void main()
     vec3 extent = sigma + 1e-5;
     vec3 units = abs(offset / extent);
     float outside = max(units.x, max(units.y, units.z));
-    if (outside > 1.0)
+    if (outside > 1.0 && uStill == 0)
         h = mean + offset / outside;
     vec3 clipped = fromYCoCg(h);
     float frames = clamp(history.a, 1.0, uMaxFrames);
     float alpha = 1.0 / (frames + 1.0);
     // Above luma 1 only: an edge between displayable colours averages without bias.
-    float wc = alpha / (1.0 + max(toYCoCg(current).x - 1.0, 0.0)), wh = (1.0 - alpha) / (1.0 + max(h.x - 1.0, 0.0));
+    float wc = alpha, wh = 1.0 - alpha;
+    if (uStill == 0) {
+        wc /= 1.0 + max(toYCoCg(current).x - 1.0, 0.0);
+        wh /= 1.0 + max(h.x - 1.0, 0.0);
+    }
     vec3 resolved = (current * wc + clipped * wh) / (wc + wh);
     imageStore(uResolved, px, vec4(resolved, min(frames + 1.0, uMaxFrames)));
 }

@@ -24,6 +24,7 @@ uniform ivec2 uInputSize;  // rendered
 uniform vec2 uJitter;      // this frame's offset, in rendered pixels
 uniform int uHasHistory;
 uniform float uMaxWeight;
+uniform int uStill; // as taa_resolve.comp: a still view's history is kept as it is, unweighted
 uniform mat4 uReproject;   // see taa_resolve.comp
 
 void main()
@@ -78,12 +79,15 @@ void main()
     // 0.023 at two, 0.0215 unclipped, against 4x4 supersampling at 320x180).
     vec3 units = abs((h - mean) / (2.0 * sigma + 1e-5));
     float outside = max(units.x, max(units.y, units.z));
-    if (outside > 1.0)
+    if (outside > 1.0 && uStill == 0)
         h = mean + (h - mean) / outside;
     float held = clamp(history.a, 0.0, uMaxWeight);
     // As TAA's resolve: luma above 1 weighs less, so a bright sample does not flicker.
-    float wc = weight / (1.0 + max(toYCoCg(current).x - 1.0, 0.0));
-    float wh = held / (1.0 + max(h.x - 1.0, 0.0));
+    float wc = weight, wh = held;
+    if (uStill == 0) {
+        wc /= 1.0 + max(toYCoCg(current).x - 1.0, 0.0);
+        wh /= 1.0 + max(h.x - 1.0, 0.0);
+    }
     vec3 resolved = (current * wc + fromYCoCg(h) * wh) / max(wc + wh, 1e-6);
     imageStore(uResolved, px, vec4(resolved, min(held + weight, uMaxWeight)));
 }

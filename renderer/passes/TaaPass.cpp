@@ -65,7 +65,7 @@ void TaaPass::release()
 }
 
 void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, const glm::mat4& prevViewProj, int outWidth,
-                      int outHeight)
+                      int outHeight, bool still)
 {
     const gl::Framebuffer& fb = gbuffer.target();
     const int w = outWidth, h = outHeight;
@@ -102,6 +102,7 @@ void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, con
         // cap holds most of a cycle's samples.
         m_upscale.set("uMaxWeight", 0.4f * float(m_length));
         m_upscale.set("uReproject", reproject);
+        m_upscale.set("uStill", still ? 1 : 0);
         dispatch();
         m_current = next;
         m_hasHistory = true;
@@ -113,6 +114,7 @@ void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, con
     m_resolve.set("uHasHistory", m_hasHistory ? 1 : 0);
     m_resolve.set("uMaxFrames", float(kSequenceLength));
     m_resolve.set("uReproject", reproject);
+    m_resolve.set("uStill", still ? 1 : 0);
     dispatch();
 
     m_store.use();

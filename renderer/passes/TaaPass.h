@@ -40,10 +40,13 @@ public:
     glm::vec2 jitterNdc(int width, int height) const;
     /// Resolves the G-buffer's colour target: in place when the output (outWidth x outHeight)
     /// has its size, else upscaled into output(). `viewProj` and `prevViewProj` are the
-    /// unjittered matrices of this and the last frame (the sky's reprojection). Moves on to the
-    /// next offset.
+    /// unjittered matrices of this and the last frame (the sky's reprojection). `still`: nothing
+    /// moved since the last frame (camera, scene, size), so the history is exact where it lies:
+    /// it is averaged with the new frame as it is, neither clipped nor weighted by luma, and a
+    /// still view converges to the box-filtered supersampled image (small bright lights keep
+    /// their energy). Moves on to the next offset.
     void resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, const glm::mat4& prevViewProj, int outWidth,
-                 int outHeight);
+                 int outHeight, bool still = false);
     /// The last resolve at the output's size (after an upscaling resolve: the image).
     const gl::Texture& output() const { return m_history[m_current]; }
     /// The next frame has no history (a cut, a resize, a video frame that must not depend on the

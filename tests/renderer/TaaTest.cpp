@@ -4,7 +4,9 @@
 // only the edges change; at render scale 1/2 the upscaler, over its 64-offset cycle, beats both
 // the stretched half-size image and the native one; a first frame after a restart is the plain
 // image; a bright square moving over black leaves no ghost behind, native or upscaled; no NaN;
-// the history is given back when off.
+// the history is given back when off. A still view's history is averaged exactly: a light a pixel
+// and a half wide keeps its energy (the clipped, luma-weighted average kept a fifth of it), while
+// an edit of the scene with the camera still shows at once.
 #include "Renderer.h"
 #include "ShaderRoot.h"
 #include "context/EglContext.h"
@@ -83,6 +85,14 @@ private slots:
         m_renderer->updateScene(square(1.0f, 0.0f, 30.0f, 0.4f), RenderChangeAll);
     }
 
+    /// Every test starts from the black square on white, TAA off, at render scale 1.
+    void init()
+    {
+        m_renderer->settings().taa = false;
+        m_renderer->settings().renderScale = 1.0f;
+        m_renderer->updateScene(square(1.0f, 0.0f, 30.0f, 0.4f), RenderChangeAll);
+    }
+
     void cleanupTestCase()
     {
         m_renderer.reset();
@@ -101,6 +111,37 @@ private slots:
             for (int x = 0; x < kSize * 4; ++x)
                 reference[std::size_t(y / 4) * kSize + x / 4] += fine[std::size_t(y) * kSize * 4 + x] / 16.0f;
         return reference;
+    }
+
+    void smallBrightLightKeepsItsEnergy()
+    {
+        // A square of radiance 50, a pixel and a half wide, on black: over the still view's
+        // cycle TAA's image holds the light the supersampled one does.
+        m_renderer->updateScene(square(0.0f, 50.0f, 10.0f, 0.02f, {0.11f, -0.07f}), RenderChangeAll);
+        const std::vector<float> reference = supersampled(), taa = converged(true);
+        double energyRef = 0.0, energyTaa = 0.0, peakTaa = 0.0;
+        for (std::size_t i = 0; i < reference.size(); ++i) {
+            energyRef += reference[i];
+            energyTaa += taa[i];
+            peakTaa = std::max(peakTaa, double(taa[i]));
+        }
+        qInfo("small light: energy of TAA's image %.3f against 4x4 supersampling's %.3f (%.1f%%), its brightest pixel %.2f",
+              energyTaa, energyRef, 100.0 * energyTaa / energyRef, peakTaa);
+        QVERIFY(energyRef > 10.0);
+        QVERIFY2(std::abs(energyTaa - energyRef) < 0.05 * energyRef, "the light keeps its energy");
+    }
+
+    void anEditOnAStillViewShowsAtOnce()
+    {
+        // The camera stays, the square turns from black to white: the history is not exact
+        // any more, so it is clipped to the new frame and the square is white at once.
+        converged(true);
+        m_renderer->editScene([](RenderScene& s) { s.materials[0] = shapes::emitter(glm::vec3(1.0f)); }, RenderChangeMaterials);
+        m_renderer->render(m_camera, kSize, kSize);
+        const std::vector<float> after = green(m_renderer->readLinear());
+        const float centre = after[std::size_t(kSize / 2) * kSize + kSize / 2];
+        qInfo("the square's centre the frame after it turned white: %.4f", centre);
+        QVERIFY2(centre > 0.95f, "no ghost of the old colour");
     }
 
     void stillViewConvergesToSupersampling()
