@@ -48,6 +48,7 @@ vec3 relativePosition(vec2 uv, float depth)
     return p.xyz / p.w;
 }
 
+#ifdef LINEAR_MARCH
 // How far behind the depth buffer's surface the ray point Q is, along the view ray (negative:
 // in front of it); `uv` is where Q projects. Returns a large negative number off screen.
 float behind(vec3 Q, out vec2 uv)
@@ -66,7 +67,6 @@ float behind(vec3 Q, out vec2 uv)
     return length(Q) - length(relativePosition(uv, d));
 }
 
-#ifdef LINEAR_MARCH
 // The linear march (kept to compare against): 32 quadratic steps, then halvings.
 bool traceLinear(vec3 origin, vec3 R, ivec2 px, out vec2 hitUv)
 {

@@ -21,16 +21,6 @@ std::size_t GbufferPass::bytes() const
     return m_fb.bytes();
 }
 
-int GbufferPass::render(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj,
-                        const glm::vec3& sky, const DrawFilter& filter, long long* triangles, glm::vec2 jitter,
-                        float textureLodBias)
-{
-    begin(gpu, sky);
-    const int calls = draw(gpu, viewProj, prevViewProj, filter, triangles, jitter, textureLodBias);
-    finish(gpu);
-    return calls;
-}
-
 void GbufferPass::begin(const GpuScene& gpu, const glm::vec3& sky)
 {
     const float clear[4] = {sky.r, sky.g, sky.b, 1.0f}; // the sky behind everything

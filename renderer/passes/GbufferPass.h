@@ -33,16 +33,12 @@ public:
 
     explicit GbufferPass(const std::filesystem::path& shaderRoot);
     void resize(int width, int height);
-    /// Clears colour to `sky` and draws the opaque and masked surfaces. prevViewProj and the
-    /// instances' world matrices at the last render() give the velocity. `jitter` is the NDC
-    /// offset viewProj holds (TAA's), taken out of the velocity so that it is the surfaces'
-    /// motion alone; `textureLodBias` biases the material textures' mips. Returns draw calls; adds drawn triangles to *triangles.
-    int render(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj, const glm::vec3& sky,
-               const DrawFilter& filter, long long* triangles, glm::vec2 jitter = glm::vec2(0.0f),
-               float textureLodBias = 0.0f);
-    /// render() in three steps, for occlusion culling's two phases: begin() clears to `sky`,
-    /// draw() adds surfaces (any number of times: each phase's), finish() keeps the instances'
-    /// matrices for the next frame's velocity.
+    /// The pass in three steps, for occlusion culling's two phases: begin() clears colour to
+    /// `sky` and the rest to zero; draw() adds the opaque and masked surfaces (any number of
+    /// times: each phase's); finish() keeps the instances' matrices for the next frame's
+    /// velocity. prevViewProj and those matrices give the velocity; `jitter` is the NDC offset
+    /// viewProj holds (TAA's), taken out of the velocity; `textureLodBias` biases the material
+    /// textures' mips. draw() returns draw calls and adds drawn triangles to *triangles.
     void begin(const GpuScene& gpu, const glm::vec3& sky);
     int draw(const GpuScene& gpu, const glm::mat4& viewProj, const glm::mat4& prevViewProj, const DrawFilter& filter,
              long long* triangles, glm::vec2 jitter = glm::vec2(0.0f), float textureLodBias = 0.0f);
@@ -59,7 +55,7 @@ public:
 private:
     gl::Program m_program;
     gl::Framebuffer m_fb;
-    std::vector<glm::mat4> m_previousWorld; ///< the instances' matrices at the last render()
+    std::vector<glm::mat4> m_previousWorld; ///< the instances' matrices at the last finish()
     bool m_previousKnown = false;           ///< m_previousWorld fits this frame's instance list
     gl::Buffer m_previousWorldBuffer;       ///< the same for multi-draw batches (mesh.vert)
     gl::BufferTexture m_previousWorldTexture;

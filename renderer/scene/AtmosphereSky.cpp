@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 namespace lucent {
 
@@ -67,10 +68,25 @@ std::vector<float> AtmosphereSky::equirectangular(const RenderScene& scene, int 
 
 std::shared_ptr<const EnvironmentMap> AtmosphereSky::environment(const RenderScene& scene)
 {
+    glm::vec3 sunDirection, irradiance;
+    sun(scene, &sunDirection, &irradiance);
+    struct Last
+    {
+        glm::vec3 sunDirection{0.0f}, irradiance{-1.0f}, ground{-1.0f};
+        std::shared_ptr<const EnvironmentMap> map;
+    };
+    static std::mutex mutex;
+    static Last last;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (last.map && last.sunDirection == sunDirection && last.irradiance == irradiance && last.ground == scene.groundAmbient)
+        return last.map;
     std::string error;
     std::optional<EnvironmentMap> map =
         EnvironmentMap::fromTexels(kMapWidth, kMapHeight, equirectangular(scene, kMapWidth, kMapHeight), error);
-    return map ? std::make_shared<const EnvironmentMap>(std::move(*map)) : nullptr; // the size is within every limit
+    if (!map)
+        return nullptr; // the size is within every limit: not reached
+    last = {sunDirection, irradiance, scene.groundAmbient, std::make_shared<const EnvironmentMap>(std::move(*map))};
+    return last.map;
 }
 
 glm::vec3 AtmosphereSky::ambientSky(const RenderScene& scene, int width, int height)

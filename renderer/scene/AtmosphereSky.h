@@ -36,7 +36,10 @@ public:
     /// equirectangular convention (shaders/shared/EnvironmentSampling.h), texel centres sampled.
     static std::vector<float> equirectangular(const RenderScene& scene, int width, int height);
     /// The same as the path tracer's importance-sampled environment, kMapWidth x kMapHeight
-    /// (1.4 degrees a texel: the ground's fade below the horizon spans four rows).
+    /// (1.4 degrees a texel: the ground's fade below the horizon spans four rows). The last map
+    /// is kept and handed out again while the sun and the ground colour are the same: the dock
+    /// restarts its trace at every camera move (on the UI thread) and video export asks once
+    /// a frame, where a new map takes tens of milliseconds.
     static constexpr int kMapWidth = 256, kMapHeight = 128;
     static std::shared_ptr<const EnvironmentMap> environment(const RenderScene& scene);
     /// The flat sky colour that gives an upward-facing surface the same irradiance as the sky

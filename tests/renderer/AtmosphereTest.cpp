@@ -150,6 +150,9 @@ private slots:
         PathTraceSettings settings;
         settings.environmentMap = AtmosphereSky::environment(s);
         QVERIFY(settings.environmentMap);
+        // The same sky again is the same map, not a new one; another sun, a new one.
+        QCOMPARE(AtmosphereSky::environment(s).get(), settings.environmentMap.get());
+        QVERIFY(AtmosphereSky::environment(scene(10.0f)).get() != settings.environmentMap.get());
         const std::vector<float> traced = pttest::render(s, camera, 16, 16, settings, 64).radianceImage();
         glm::dvec3 r(0.0), t(0.0);
         for (std::size_t i = 0; i < raster.size(); i += 4)
