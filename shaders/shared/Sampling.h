@@ -108,17 +108,22 @@ FN uint sobolSecondDimension(uint index)
     return result;
 }
 
-/// reverseBits(sobolSecondDimension(index)), without the reversal.
+/// reverseBits(sobolSecondDimension(index)), without the reversal and without the loop. Row i
+/// of the reversed generator matrix is the polynomial (1 + z)^i over GF(2), so the result is
+/// the index's bits as a polynomial B evaluated at 1 + z: a Taylor shift by one. Since
+/// (1 + z)^k = 1 + z^k for k a power of two, it splits into halves, B(1 + z) = L(1 + z) +
+/// (1 + z^k) H(1 + z): each level adds every block's upper half into its lower half, five
+/// levels for 32 bits. The loop this replaces ran once per bit of the scrambled (full 32-bit)
+/// index, and was the largest part of the CPU path tracer's own time on the Cornell box.
 FN uint sobolSecondDimensionReversed(uint index)
 {
-    uint result = 0u;
-    uint v = 1u;
-    for (uint i = index; i != 0u; i >>= 1u) {
-        if ((i & 1u) != 0u)
-            result ^= v;
-        v ^= v << 1u;
-    }
-    return result;
+    uint x = index;
+    x ^= (x >> 1u) & 0x55555555u;
+    x ^= (x >> 2u) & 0x33333333u;
+    x ^= (x >> 4u) & 0x0f0f0f0fu;
+    x ^= (x >> 8u) & 0x00ff00ffu;
+    x ^= x >> 16u;
+    return x;
 }
 
 /// The key of one pair of dimensions of one pixel's samples: bounce 0xffff is the camera ray,

@@ -575,8 +575,12 @@ private slots:
     /// numbers fail this almost surely.
     void stratifiedSamplesAreNets()
     {
+        // The closed form against the generator matrix's loop, on small indices and on the
+        // full 32-bit scrambled ones stratified2D passes it.
         for (std::uint32_t i = 0; i < 4096; i += 37)
             QCOMPARE(shared::sobolSecondDimensionReversed(i), shared::reverseBits(shared::sobolSecondDimension(i)));
+        for (std::uint32_t i = 0, x = 1u; i < 100000; ++i, x = shared::pcgHash(x))
+            QCOMPARE(shared::sobolSecondDimensionReversed(x), shared::reverseBits(shared::sobolSecondDimension(x)));
         int nets = 0;
         for (std::uint32_t key : {1u, 0x9e3779b9u, shared::sampleKey(5u, 2u, PT_PAIR_BSDF, 7u)})
             for (int k : {4, 6, 8})
