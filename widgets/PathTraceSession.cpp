@@ -207,7 +207,9 @@ void PathTraceSession::run()
                 const bool gpu = job->backend == PathTraceBackend::Gpu;
                 if (gpu && !gl.ensure().empty())
                     throw std::runtime_error(gl.missing);
-                bvh = std::make_unique<SceneBvh>(SceneBvhOptions{BvhQuality::High});
+                SceneBvhOptions bvhOptions{BvhQuality::High};
+                bvhOptions.mergeForCpu = !gpu; // the CPU tracer walks merged world-space trees
+                bvh = std::make_unique<SceneBvh>(bvhOptions);
                 bvh->build(job->scene);
                 prepared = std::make_unique<PathTraceScene>(job->scene, *bvh, job->settings);
                 if (gpu)

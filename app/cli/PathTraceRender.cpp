@@ -93,7 +93,9 @@ std::string renderPathTracedToFile(const Scene& scene, const HeadlessRenderReque
             environmentMap = AtmosphereSky::environment(rs);
         }
         auto t0 = std::chrono::steady_clock::now();
-        SceneBvh bvh;
+        SceneBvhOptions bvhOptions;
+        bvhOptions.mergeForCpu = req.backend != "gpu";
+        SceneBvh bvh(bvhOptions);
         bvh.build(rs);
         PathTraceSettings settings;
         settings.maxBounces = req.maxBounces;

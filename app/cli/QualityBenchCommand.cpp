@@ -351,7 +351,9 @@ SceneBench benchScene(const BenchScene& s, const Options& opt, Progress& progres
     out.referenceBackend = opt.referenceBackend;
     if (out.referenceBackend == "auto")
         out.referenceBackend = GlCapabilities::probe().softwareRasterizer ? "cpu" : "gpu";
-    SceneBvh bvh;
+    SceneBvhOptions bvhOptions;
+    bvhOptions.mergeForCpu = out.referenceBackend == "cpu";
+    SceneBvh bvh(bvhOptions);
     bvh.build(rs);
     PathTraceSettings settings;
     settings.maxBounces = kMaxBounces;

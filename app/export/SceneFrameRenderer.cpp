@@ -91,7 +91,9 @@ void SceneFrameRenderer::draw(int index, double seconds)
             renderer.render(camera, w, h);
         return;
     }
-    SceneBvh bvh;
+    SceneBvhOptions bvhOptions;
+    bvhOptions.mergeForCpu = true; // for the CPU tracer below
+    SceneBvh bvh(bvhOptions);
     bvh.build(rs);
     PathTraceSettings pt;
     if (m_scene.editor.render.atmosphere)

@@ -40,6 +40,25 @@ bool sameTriangles(const std::vector<BvhTriangle>& a, const std::vector<BvhTrian
     return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(BvhTriangle)) == 0);
 }
 
+bool sameMatrices(const std::vector<glm::mat4>& a, const std::vector<glm::mat4>& b)
+{
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::mat4)) == 0);
+}
+
+/// The top-level build: the sweep builder over instance boxes, one per leaf. A leaf's cost is a
+/// ray transform and a BLAS traversal, far more than a box test, so every instance gets a box.
+Bvh buildTopLevel(const std::vector<BvhReference>& refs, int threadOption)
+{
+    BvhBuildOptions o;
+    o.quality = BvhQuality::Medium;
+    o.allowSplits = false;
+    o.maxLeafTriangles = 1;
+    const int threads = threadOption > 0 ? threadOption : std::max(1, int(std::thread::hardware_concurrency()));
+    BvhBuildTree tree(refs.size());
+    std::vector<std::uint32_t> entryAt = SweepSahBuilder(refs, o, threads, tree).build();
+    return tree.compact(entryAt);
+}
+
 } // namespace
 
 SceneBvh::SceneBvh(SceneBvhOptions options) : options_(options)
@@ -59,11 +78,44 @@ SceneBvhReport SceneBvh::update(const RenderScene& scene, unsigned changes)
 {
     SceneBvhReport report;
     const bool geometry = changes & RenderChangeGeometry;
-    if (!geometry && !(changes & RenderChangeInstances))
+    if (!geometry && !(changes & RenderChangeInstances)) {
+        // Materials alone touch no tree, unless one turned see-through or opaque: its mesh
+        // then belongs in the other merged tree.
+        if ((changes & RenderChangeMaterials) && options_.mergeForCpu) {
+            std::fill(meshChanged_.begin(), meshChanged_.end(), 0);
+            if (updateSeeThrough(scene))
+                buildCpuTrees(report);
+        }
         return report;
+    }
     syncBlases(scene, geometry, report);
+    updateSeeThrough(scene);
     buildTlas(scene, report);
+    buildCpuTrees(report);
     return report;
+}
+
+bool SceneBvh::updateSeeThrough(const RenderScene& scene)
+{
+    MeshMask seeThrough(blases_.size(), 0);
+    for (std::size_t m = 0; m < blases_.size(); ++m)
+        for (std::int32_t material : blases_[m].materials)
+            if (material >= 0 && std::size_t(material) < scene.materials.size() &&
+                scene.materials[std::size_t(material)].alphaMode != ALPHA_OPAQUE)
+                seeThrough[m] = 1;
+    if (seeThrough == seeThrough_)
+        return false;
+    seeThrough_ = std::move(seeThrough);
+    meshChanged_.assign(blases_.size(), 1);
+    return true;
+}
+
+std::size_t SceneBvh::mergedInstanceCount() const
+{
+    std::size_t n = 0;
+    for (const MergedTree& g : groups_)
+        n += g.members.size();
+    return n;
 }
 
 std::size_t SceneBvh::builtBlasCount() const
@@ -75,7 +127,13 @@ static std::size_t treeBytes(const Bvh& bvh) { return vectorBytes(bvh.nodes) + v
 
 std::size_t SceneBvh::bytes() const
 {
-    std::size_t n = vectorBytes(blases_) + treeBytes(tlas_) + vectorBytes(entries_) + vectorBytes(entryInstance_);
+    std::size_t n = vectorBytes(blases_) + treeBytes(tlas_) + vectorBytes(entries_) + vectorBytes(entryInstance_) +
+                    vectorBytes(seeThrough_) + vectorBytes(meshChanged_) + vectorBytes(groups_) + treeBytes(cpuTlas_) +
+                    vectorBytes(cpuItems_);
+    for (const MergedTree& g : groups_)
+        n += vectorBytes(g.wide.nodes4) + vectorBytes(g.wide.nodes8) + vectorBytes(g.wide.groups4) +
+             vectorBytes(g.wide.groups8) + vectorBytes(g.wide.triangle) + vectorBytes(g.memberOf) +
+             vectorBytes(g.meshTriangleOf) + vectorBytes(g.members) + vectorBytes(g.meshes) + vectorBytes(g.worlds);
     for (const SceneBlas& b : blases_)
         n += treeBytes(b.bvh) + vectorBytes(b.wide.nodes4) + vectorBytes(b.wide.nodes8) + vectorBytes(b.wide.groups4) +
              vectorBytes(b.wide.groups8) + vectorBytes(b.wide.triangle) + vectorBytes(b.triangles) +
@@ -147,6 +205,7 @@ void SceneBvh::syncBlases(const RenderScene& scene, bool geometryChanged, SceneB
     for (const auto& [node, mesh] : scene.nodeMeshes)
         nodeOfCopy[mesh] = node;
 
+    meshChanged_.assign(meshCount, 0);
     std::vector<SceneBlas> old;
     if (geometryChanged) {
         old = std::move(blases_);
@@ -156,6 +215,7 @@ void SceneBvh::syncBlases(const RenderScene& scene, bool geometryChanged, SceneB
     for (std::uint32_t m = 0; m < meshCount; ++m) {
         if (!used[m] || (!geometryChanged && blases_[m].built))
             continue; // unused meshes are built when an instance first needs them
+        const std::size_t kept = report.blasKept;
         SceneBlas fresh = extract(scene, m);
         if (auto it = nodeOfCopy.find(m); it != nodeOfCopy.end()) {
             fresh.refittable = true;
@@ -184,6 +244,7 @@ void SceneBvh::syncBlases(const RenderScene& scene, bool geometryChanged, SceneB
         }
         if (!fresh.built)
             buildBlas(fresh, report);
+        meshChanged_[m] = report.blasKept == kept ? 1 : 0;
         blases_[m] = std::move(fresh);
     }
 }
@@ -222,7 +283,7 @@ void SceneBvh::buildTlas(const RenderScene& scene, SceneBvhReport& report)
         if (!finite(flo) || !finite(fhi))
             continue;
         const glm::mat4 toObject(inverse);
-        entries_.push_back({toObject, glm::transpose(glm::mat3(toObject)), i, inst.mesh, inst.world});
+        entries_.push_back({toObject, glm::transpose(glm::mat3(toObject)), i, inst.mesh, inst.world, flo, fhi});
         entryInstance_.push_back(i);
         refs.push_back({flo, std::uint32_t(refs.size()), fhi});
     }
@@ -233,35 +294,153 @@ void SceneBvh::buildTlas(const RenderScene& scene, SceneBvhReport& report)
         tlas_.nodes[0].min = glm::vec3(FLT_MAX);
         tlas_.nodes[0].max = glm::vec3(-FLT_MAX);
     } else {
-        // The sweep builder over instance boxes, one instance per leaf: a leaf's cost is a ray
-        // transform and a BLAS traversal, far more than a box test, so every instance gets a box.
-        BvhBuildOptions o;
-        o.quality = BvhQuality::Medium;
-        o.allowSplits = false;
-        o.maxLeafTriangles = 1;
-        const int threads = options_.threads > 0 ? options_.threads
-                                                  : std::max(1, int(std::thread::hardware_concurrency()));
-        BvhBuildTree tree(refs.size());
-        std::vector<std::uint32_t> entryAt = SweepSahBuilder(refs, o, threads, tree).build();
-        tlas_ = tree.compact(entryAt);
+        tlas_ = buildTopLevel(refs, options_.threads);
     }
     report.tlasBuilt = true;
     report.tlasInstances = entries_.size();
     report.tlasMilliseconds = millisecondsSince(start);
 }
 
+void SceneBvh::buildCpuTrees(SceneBvhReport& report)
+{
+    std::vector<MergedTree> old = std::move(groups_);
+    groups_.clear();
+    cpuItems_.clear();
+    cpuTlas_ = Bvh{};
+    std::vector<char> merged(entries_.size(), 0);
+    if (options_.mergeForCpu) {
+        const auto start = Clock::now();
+        std::vector<std::uint32_t> uses(blases_.size(), 0);
+        for (const Entry& e : entries_)
+            ++uses[e.mesh];
+        // Opaque and see-through meshes apart: the path tracer's shadow rays ask the opaque
+        // ones by any-hit and walk the see-through ones hit by hit.
+        std::vector<std::uint32_t> candidates[2];
+        for (std::uint32_t i = 0; i < entries_.size(); ++i) {
+            const Entry& e = entries_[i];
+            if (uses[e.mesh] == 1 && !blases_[e.mesh].refittable)
+                candidates[seeThrough_[e.mesh] ? 1 : 0].push_back(i);
+        }
+        for (const std::vector<std::uint32_t>& members : candidates) {
+            if (members.size() < 2)
+                continue; // one instance alone gains nothing from world space
+            MergedTree g;
+            g.members = members;
+            bool changed = false;
+            for (std::uint32_t i : members) {
+                g.meshes.push_back(entries_[i].mesh);
+                g.worlds.push_back(entries_[i].world);
+                changed |= meshChanged_[entries_[i].mesh] != 0;
+                merged[i] = 1;
+            }
+            // The same meshes with the same triangles under the same matrices: the same tree.
+            for (MergedTree& before : old)
+                if (!changed && before.meshes == g.meshes && sameMatrices(before.worlds, g.worlds)) {
+                    g.wide = std::move(before.wide);
+                    g.memberOf = std::move(before.memberOf);
+                    g.meshTriangleOf = std::move(before.meshTriangleOf);
+                    break;
+                }
+            if (g.wide.nodeCount() == 0) {
+                std::vector<BvhTriangle> world;
+                for (std::uint32_t k = 0; k < members.size(); ++k) {
+                    const Entry& e = entries_[members[k]];
+                    const SceneBlas& blas = blases_[e.mesh];
+                    for (std::uint32_t t = 0; t < blas.triangles.size(); ++t) {
+                        // The corners exactly as fillHit computes them, so that the hit
+                        // position lies on the triangle this tree tested.
+                        const BvhTriangle& tri = blas.triangles[t];
+                        world.push_back({glm::vec3(e.world * glm::vec4(tri.v0, 1.0f)), glm::vec3(e.world * glm::vec4(tri.v1, 1.0f)),
+                                         glm::vec3(e.world * glm::vec4(tri.v2, 1.0f))});
+                        g.memberOf.push_back(k);
+                        g.meshTriangleOf.push_back(t);
+                    }
+                }
+                // At most Medium: on FlightHelmet (95k triangles in five meshes, 192x192, 128 spp)
+                // High took 0.34 s against Medium's 0.11 s for the same tracing time (1.85 s).
+                BvhBuildOptions o;
+                o.quality = std::min(options_.quality, BvhQuality::Medium);
+                o.threads = options_.threads;
+                g.wide = buildWideBvh(buildBvh(world, o), world);
+                ++report.mergedBuilt;
+            }
+            groups_.push_back(std::move(g));
+        }
+        report.mergedMilliseconds = millisecondsSince(start);
+    }
+    // Only the entries left on their own walk their mesh's wide tree; a merged mesh's is
+    // dropped, and collapsed again (milliseconds) should its instance leave the merge.
+    for (std::uint32_t i = 0; i < entries_.size(); ++i) {
+        SceneBlas& blas = blases_[entries_[i].mesh];
+        if (merged[i])
+            blas.wide = WideBvh{};
+        else if (blas.wide.nodeCount() == 0 && !bvhIsEmpty(blas.bvh))
+            blas.wide = buildWideBvh(blas.bvh, blas.triangles);
+    }
+    if (groups_.empty())
+        return;
+    std::vector<BvhReference> refs;
+    for (std::uint32_t i = 0; i < entries_.size(); ++i)
+        if (!merged[i]) {
+            refs.push_back({entries_[i].boxMin, std::uint32_t(refs.size()), entries_[i].boxMax});
+            cpuItems_.push_back(i);
+        }
+    for (std::uint32_t gi = 0; gi < groups_.size(); ++gi) {
+        glm::vec3 lo(FLT_MAX), hi(-FLT_MAX);
+        for (std::uint32_t i : groups_[gi].members) {
+            lo = glm::min(lo, entries_[i].boxMin);
+            hi = glm::max(hi, entries_[i].boxMax);
+        }
+        refs.push_back({lo, std::uint32_t(refs.size()), hi});
+        cpuItems_.push_back(kMergedItem | gi);
+    }
+    cpuTlas_ = buildTopLevel(refs, options_.threads);
+}
+
+void SceneBvh::fillHit(std::uint32_t entry, std::uint32_t meshTriangle, const BvhHit& best, SceneBvhHit& hit) const
+{
+    const Entry& e = entries_[entry];
+    const SceneBlas& blas = blases_[e.mesh];
+    const std::uint32_t local = blas.primitiveOf[meshTriangle] - blas.firstPrimitive;
+    hit.t = best.t;
+    hit.u = best.u;
+    hit.v = best.v;
+    hit.instance = e.instance;
+    hit.mesh = e.mesh;
+    hit.primitive = blas.primitiveOf[meshTriangle];
+    hit.triangle = meshTriangle - blas.firstTriangle[local];
+    hit.meshTriangle = meshTriangle;
+    hit.material = blas.materials[local];
+    const BvhTriangle& tri = blas.triangles[meshTriangle];
+    const glm::vec3 w0(e.world * glm::vec4(tri.v0, 1.0f)), w1(e.world * glm::vec4(tri.v1, 1.0f)),
+        w2(e.world * glm::vec4(tri.v2, 1.0f));
+    hit.position = w0 + best.u * (w1 - w0) + best.v * (w2 - w0);
+    const glm::vec3 m = glm::max(glm::max(glm::abs(w0), glm::abs(w1)), glm::abs(w2));
+    hit.positionScale = std::max({m.x, m.y, m.z});
+    // In double: the cross product of large edges would overflow a float.
+    const glm::dvec3 objectNormal =
+        glm::cross(glm::dvec3(tri.v1) - glm::dvec3(tri.v0), glm::dvec3(tri.v2) - glm::dvec3(tri.v0));
+    const glm::dvec3 worldNormal = glm::dmat3(e.toNormal) * objectNormal;
+    const double length = glm::length(worldNormal);
+    hit.normal = length > 0.0 ? glm::vec3(worldNormal / length) : glm::vec3(0.0f);
+}
+
 template <bool AnyHit, bool Counting>
 bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* stats, const MeshMask* mask, bool in) const
 {
-    if (bvhIsEmpty(tlas_) || !finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
+    // The counting walk stays on the per-mesh layout the GPU traverses (its figures are the heat AOV's).
+    const bool cpu = !Counting && !groups_.empty();
+    const Bvh& top = cpu ? cpuTlas_ : tlas_;
+    if (bvhIsEmpty(top) || !finite(ray.origin) || !finite(ray.direction) || std::isnan(ray.tMin))
         return false;
     const BvhBoxRay r = makeBoxRay(ray.origin, ray.direction, ray.tMin);
-    const shared::GpuBvhNode* nodes = tlas_.nodes.data();
+    const shared::GpuBvhNode* nodes = top.nodes.data();
     // The running nearest hit, shared by every BLAS query (t is world-space in all of them).
     BvhHit best;
     best.t = AnyHit ? ray.tMax : std::fmin(ray.tMax, hit.t);
     if (enterBox(nodes[0], r, best.t) == INFINITY)
         return false;
+    const auto excluded = [&](std::uint32_t mesh) { return mask && (mesh < mask->size() && (*mask)[mesh] != 0) != in; };
 
     struct Pending
     {
@@ -269,30 +448,67 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* 
         float t;
     };
     Pending stack[Bvh::maxDepth];
-    int top = 0;
-    std::uint32_t index = 0, bestEntry = ~0u;
+    int sp = 0;
+    std::uint32_t index = 0, bestEntry = ~0u, bestGroup = ~0u;
+    // One instance through its inverse matrix. Not renormalised: a unit of t is the same length
+    // in world space there. `wide`: the SIMD tree, else the binary one.
+    const auto visitEntry = [&](std::uint32_t id, bool wide) {
+        const Entry& e = entries_[id];
+        const SceneBlas& blas = blases_[e.mesh];
+        BvhRay local{glm::vec3(e.toObject * glm::vec4(ray.origin, 1.0f)), glm::mat3(e.toObject) * ray.direction, ray.tMin,
+                     ray.tMax};
+        if constexpr (AnyHit) {
+            return wide ? lucent::intersectAny(blas.wide, local) : lucent::intersectAny(blas.bvh, blas.triangles, local);
+        } else if constexpr (Counting) {
+            if (lucent::intersectClosest(blas.bvh, blas.triangles, local, best, *stats)) {
+                bestEntry = id;
+                bestGroup = ~0u;
+            }
+        } else if (wide ? lucent::intersectClosest(blas.wide, local, best)
+                        : lucent::intersectClosest(blas.bvh, blas.triangles, local, best)) {
+            bestEntry = id;
+            bestGroup = ~0u;
+        }
+        return false;
+    };
     for (;;) {
         const shared::GpuBvhNode& n = nodes[index];
         if constexpr (Counting)
             ++stats->nodes;
         if (n.triangleCount > 0) {
             for (std::uint32_t k = 0; k < n.triangleCount; ++k) {
-                const std::uint32_t id = tlas_.triangleRefs[n.firstChildOrTriangle + k];
-                const Entry& e = entries_[id];
-                if (mask && (e.mesh < mask->size() && (*mask)[e.mesh] != 0) != in)
-                    continue;
-                const SceneBlas& blas = blases_[e.mesh];
-                // Not renormalised: a unit of t is the same length in world space here.
-                BvhRay local{glm::vec3(e.toObject * glm::vec4(ray.origin, 1.0f)),
-                             glm::mat3(e.toObject) * ray.direction, ray.tMin, ray.tMax};
-                if constexpr (AnyHit) {
-                    if (lucent::intersectAny(blas.wide, local))
+                const std::uint32_t ref = top.triangleRefs[n.firstChildOrTriangle + k];
+                const std::uint32_t item = cpu ? cpuItems_[ref] : ref;
+                if (!(item & kMergedItem)) {
+                    if (excluded(entries_[item].mesh))
+                        continue;
+                    if (visitEntry(item, !Counting))
                         return true;
-                } else if constexpr (Counting) {
-                    if (lucent::intersectClosest(blas.bvh, blas.triangles, local, best, *stats))
-                        bestEntry = id;
-                } else if (lucent::intersectClosest(blas.wide, local, best)) {
-                    bestEntry = id;
+                    continue;
+                }
+                const std::uint32_t gi = item & ~kMergedItem;
+                const MergedTree& g = groups_[gi];
+                if (mask) {
+                    std::size_t out = 0;
+                    for (std::uint32_t mesh : g.meshes)
+                        out += excluded(mesh) ? 1 : 0;
+                    if (out == g.meshes.size())
+                        continue;
+                    if (out > 0) {
+                        // A mask that splits the tree (not the see-through split it was built
+                        // by): its members one by one, through their binary trees.
+                        for (std::uint32_t m = 0; m < g.members.size(); ++m)
+                            if (!excluded(g.meshes[m]) && visitEntry(g.members[m], false))
+                                return true;
+                        continue;
+                    }
+                }
+                if constexpr (AnyHit) {
+                    if (lucent::intersectAny(g.wide, ray))
+                        return true;
+                } else if (lucent::intersectClosest(g.wide, BvhRay{ray.origin, ray.direction, ray.tMin, ray.tMax}, best)) {
+                    bestGroup = gi;
+                    bestEntry = ~0u;
                 }
             }
         } else {
@@ -305,14 +521,14 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* 
             }
             if (d0 != INFINITY) {
                 if (d1 != INFINITY)
-                    stack[top++] = {far, d1};
+                    stack[sp++] = {far, d1};
                 index = near;
                 continue;
             }
         }
         bool more = false;
-        while (top > 0) {
-            const Pending& p = stack[--top];
+        while (sp > 0) {
+            const Pending& p = stack[--sp];
             if (AnyHit || p.t <= best.t * kBvhFarScale) {
                 index = p.node;
                 more = true;
@@ -323,32 +539,14 @@ bool SceneBvh::traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* 
             break;
     }
     if constexpr (!AnyHit) {
+        if (bestGroup != ~0u) {
+            const MergedTree& g = groups_[bestGroup];
+            fillHit(g.members[g.memberOf[best.triangle]], g.meshTriangleOf[best.triangle], best, hit);
+            return true;
+        }
         if (bestEntry == ~0u)
             return false;
-        const Entry& e = entries_[bestEntry];
-        const SceneBlas& blas = blases_[e.mesh];
-        const std::uint32_t local = blas.primitiveOf[best.triangle] - blas.firstPrimitive;
-        hit.t = best.t;
-        hit.u = best.u;
-        hit.v = best.v;
-        hit.instance = e.instance;
-        hit.mesh = e.mesh;
-        hit.primitive = blas.primitiveOf[best.triangle];
-        hit.triangle = best.triangle - blas.firstTriangle[local];
-        hit.meshTriangle = best.triangle;
-        hit.material = blas.materials[local];
-        // In double: the cross product of large edges would overflow a float.
-        const BvhTriangle& tri = blas.triangles[best.triangle];
-        const glm::vec3 w0(e.world * glm::vec4(tri.v0, 1.0f)), w1(e.world * glm::vec4(tri.v1, 1.0f)),
-            w2(e.world * glm::vec4(tri.v2, 1.0f));
-        hit.position = w0 + best.u * (w1 - w0) + best.v * (w2 - w0);
-        const glm::vec3 m = glm::max(glm::max(glm::abs(w0), glm::abs(w1)), glm::abs(w2));
-        hit.positionScale = std::max({m.x, m.y, m.z});
-        const glm::dvec3 objectNormal =
-            glm::cross(glm::dvec3(tri.v1) - glm::dvec3(tri.v0), glm::dvec3(tri.v2) - glm::dvec3(tri.v0));
-        const glm::dvec3 worldNormal = glm::dmat3(e.toNormal) * objectNormal;
-        const double length = glm::length(worldNormal);
-        hit.normal = length > 0.0 ? glm::vec3(worldNormal / length) : glm::vec3(0.0f);
+        fillHit(bestEntry, best.triangle, best, hit);
         return true;
     }
     return false;

@@ -69,6 +69,13 @@ struct SceneBvhOptions
 {
     BvhQuality quality = BvhQuality::High; ///< for the BLASes (refittable ones skip pre-splitting)
     int threads = 0;                       ///< 0: all hardware threads
+    /// For the CPU's queries, merge the meshes that one instance each uses (and that are not
+    /// refitted) into world-space trees, one for the opaque meshes and one for the see-through
+    /// ones (seeThroughMeshes()): a ray then walks one tree where it walked the TLAS and every
+    /// overlapping BLAS in turn. The BLASes and the TLAS stay as they are (the GPU's layout, the
+    /// statistics, the traversal heat). Costs a second build over the merged triangles, so only
+    /// the CPU path tracer asks for it.
+    bool mergeForCpu = false;
 };
 
 /// What a build or update did, with times in milliseconds.
@@ -78,6 +85,8 @@ struct SceneBvhReport
     bool tlasBuilt = false;
     std::size_t tlasInstances = 0; ///< instances in the TLAS (those with geometry and an invertible matrix)
     double blasMilliseconds = 0, refitMilliseconds = 0, tlasMilliseconds = 0;
+    std::size_t mergedBuilt = 0;   ///< world-space trees built for the CPU (mergeForCpu)
+    double mergedMilliseconds = 0; ///< their builds and the CPU's top level
 };
 
 class SceneBvh
@@ -110,6 +119,13 @@ public:
     /// intersectClosest over the instances whose mesh is (in == true) or is not in `mask`.
     bool intersectClosest(const BvhRay& ray, SceneBvhHit& hit, const MeshMask& mask, bool in) const;
 
+    /// Per mesh, 1 where a primitive's material is not opaque (alpha mask or blend): what the
+    /// path tracer's shadow rays walk hit by hit.
+    const MeshMask& seeThroughMeshes() const { return seeThrough_; }
+    /// With mergeForCpu: how many world-space trees the CPU queries walk, and the instances in them.
+    std::size_t mergedTreeCount() const { return groups_.size(); }
+    std::size_t mergedInstanceCount() const;
+
     const Bvh& tlas() const { return tlas_; }
     /// By mesh index; entries of meshes no instance uses are not built.
     const std::vector<SceneBlas>& blases() const { return blases_; }
@@ -127,13 +143,32 @@ private:
         glm::mat3 toNormal;  ///< transpose of toObject's linear part
         std::uint32_t instance, mesh;
         glm::mat4 world;     ///< the instance's world matrix (hit positions from the corners)
+        glm::vec3 boxMin, boxMax; ///< its TLAS box: the world box of the BLAS's root, padded
     };
+
+    /// Instances merged in world space (SceneBvhOptions::mergeForCpu).
+    struct MergedTree
+    {
+        WideBvh wide;                              ///< over the members' triangles in world space
+        std::vector<std::uint32_t> memberOf;       ///< per merged triangle: index into members
+        std::vector<std::uint32_t> meshTriangleOf; ///< per merged triangle: its index in the mesh's SceneBlas
+        std::vector<std::uint32_t> members;        ///< entries_ indices
+        std::vector<std::uint32_t> meshes;         ///< per member: its mesh (what a mask looks at)
+        std::vector<glm::mat4> worlds;             ///< per member: the matrix the tree was built with
+    };
+    static constexpr std::uint32_t kMergedItem = 0x80000000u;
 
     /// The object-space triangles of one mesh, as a BLAS without its tree.
     SceneBlas extract(const RenderScene& scene, std::uint32_t mesh) const;
+    /// seeThrough_ from the scene's materials; true (and every mesh marked changed) when it changed.
+    bool updateSeeThrough(const RenderScene& scene);
+    /// After buildTlas: the merged trees, and the CPU's top level over them and the other entries.
+    void buildCpuTrees(SceneBvhReport& report);
     void buildBlas(SceneBlas& blas, SceneBvhReport& report) const;
     void syncBlases(const RenderScene& scene, bool geometryChanged, SceneBvhReport& report);
     void buildTlas(const RenderScene& scene, SceneBvhReport& report);
+    /// The hit's fields from entries_[entry]'s mesh triangle and the traversal's nearest hit.
+    void fillHit(std::uint32_t entry, std::uint32_t meshTriangle, const BvhHit& best, SceneBvhHit& hit) const;
     template <bool AnyHit, bool Counting = false>
     bool traverse(const BvhRay& ray, SceneBvhHit& hit, BvhTraversalStats* stats = nullptr, const MeshMask* mask = nullptr,
                   bool in = false) const;
@@ -143,6 +178,13 @@ private:
     Bvh tlas_;
     std::vector<Entry> entries_;
     std::vector<std::uint32_t> entryInstance_;
+    MeshMask seeThrough_;
+    std::vector<char> meshChanged_; ///< per mesh: built or refitted by the last syncBlases
+    std::vector<MergedTree> groups_;
+    /// What the CPU queries walk when groups_ is not empty (else tlas_): its leaves name
+    /// cpuItems_, each an entries_ index or kMergedItem | a groups_ index.
+    Bvh cpuTlas_;
+    std::vector<std::uint32_t> cpuItems_;
 };
 
 } // namespace lucent

@@ -47,11 +47,9 @@ PathTraceScene::PathTraceScene(const RenderScene& scene, const SceneBvh& bvh, co
     }
     for (const shared::GpuMaterial& m : scene.materials)
         hasAlpha_ |= m.alphaMode != ALPHA_OPAQUE;
-    alphaMeshes_.assign(bvh.blases().size(), 0);
-    for (std::size_t mesh = 0; mesh < bvh.blases().size(); ++mesh)
-        for (std::int32_t material : bvh.blases()[mesh].materials)
-            if (material >= 0 && material < int(scene.materials.size()) && scene.materials[material].alphaMode != ALPHA_OPAQUE)
-                alphaMeshes_[mesh] = 1;
+    // The split the merged trees were built by (SceneBvh::update computes it from the same
+    // materials), so the shadow rays' masked queries walk them whole.
+    alphaMeshes_ = bvh.seeThroughMeshes();
 
     frames_.reserve(scene.instances.size());
     for (const RenderInstance& inst : scene.instances) {

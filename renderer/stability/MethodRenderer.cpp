@@ -186,7 +186,9 @@ MethodImage MethodRenderer::renderPathTraced(const RenderScene& scene, const Ren
     settings.maxBounces = method.maxBounces;
     settings.seed = method.seed;
     settings.clampIndirect = method.clampIndirect;
-    SceneBvh bvh;
+    SceneBvhOptions bvhOptions;
+    bvhOptions.mergeForCpu = !method.gpu;
+    SceneBvh bvh(bvhOptions);
     bvh.build(scene);
     const PathTraceScene pts(scene, bvh, settings);
     MethodImage out{width, height, {}, 0.0};

@@ -421,6 +421,109 @@ private slots:
         QVERIFY(inHits > 0 && outHits > 0 && inHits < hits && outHits < hits);
     }
 
+    /// mergeForCpu: the meshes one instance each uses are walked as world-space trees, the
+    /// opaque and the see-through ones apart. The answers are the per-mesh trees' (the same
+    /// surfaces at the same distances, up to the rounding of world against instance space),
+    /// a brute force's over the world-space triangles, and masks still split the scene: the
+    /// see-through split whole, any other member by member.
+    void mergedTreesAnswerAsPerMeshTrees()
+    {
+        RenderScene scene;
+        std::mt19937 rng(31);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        scene.materials.resize(2);
+        scene.materials[0].alphaMode = ALPHA_OPAQUE;
+        scene.materials[1].alphaMode = ALPHA_BLEND;
+        std::uint64_t node = 1;
+        const auto place = [&](std::uint32_t mesh, std::int32_t material, glm::vec3 at, bool mirror) {
+            for (std::uint32_t p = 0; p < scene.meshes[mesh].primitiveCount; ++p)
+                scene.primitives[scene.meshes[mesh].firstPrimitive + p].material = material;
+            const glm::vec3 axis = glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)) - 0.5f + glm::vec3(1e-3f));
+            glm::mat4 m = glm::rotate(glm::translate(glm::mat4(1.0f), at), 6.2831853f * unit(rng), axis);
+            m = glm::scale(m, glm::vec3(0.7f + unit(rng), 0.8f, mirror ? -1.0f : 1.0f));
+            scene.instances.push_back({m, mesh, node++});
+        };
+        // 16 single-use meshes, every fourth see-through, overlapping their neighbours.
+        for (int i = 0; i < 16; ++i) {
+            const std::uint32_t mesh = i % 2 ? addMesh(scene, closedSphere(2, glm::vec3(0.0f), 1.0f), 2)
+                                             : addMesh(scene, triangleSoup(200, glm::vec3(-1.0f), 2.0f, 40 + i), 1);
+            place(mesh, i % 4 == 3 ? 1 : 0, glm::vec3((i % 4) * 1.8f - 3.0f, (i / 4) * 1.8f - 3.0f, 0.3f * float(i % 3)), i % 5 == 0);
+        }
+        // A mesh two instances share (stays on the TLAS) and a single-use plane.
+        const std::uint32_t shared = addMesh(scene, closedSphere(2, glm::vec3(0.0f), 1.0f), 1);
+        place(shared, 0, glm::vec3(-2.0f, 0.0f, 3.0f), false);
+        place(shared, 0, glm::vec3(2.0f, 0.0f, 3.0f), false);
+        place(addMesh(scene, planeGrid(6, glm::vec3(-8.0f, -8.0f, -2.0f), 16.0f), 1), 0, glm::vec3(0.0f), false);
+
+        SceneBvh perMesh;
+        perMesh.build(scene);
+        SceneBvhOptions options;
+        options.mergeForCpu = true;
+        SceneBvh merged(options);
+        const SceneBvhReport report = merged.build(scene);
+        QCOMPARE(perMesh.mergedTreeCount(), std::size_t(0));
+        QCOMPARE(merged.mergedTreeCount(), std::size_t(2));
+        QCOMPARE(merged.mergedInstanceCount(), std::size_t(17));
+        QCOMPARE(report.mergedBuilt, std::size_t(2));
+        QCOMPARE(merged.tlas().nodes.size(), perMesh.tlas().nodes.size()); // the GPU's layout as it was
+        for (std::uint32_t m = 0; m < 16; ++m)
+            QCOMPARE(merged.seeThroughMeshes()[m], std::uint8_t(m % 4 == 3 ? 1 : 0));
+
+        const float size = sceneSize(scene);
+        const auto compare = [&](const char* label, const SceneBvh::MeshMask* mask, bool in) {
+            std::size_t hits = 0, sameTriangle = 0, grazing = 0;
+            QString first;
+            for (const BvhRay& ray : sceneRays(scene, 4000, 77)) {
+                SceneBvhHit a, b;
+                const bool ha = mask ? perMesh.intersectClosest(ray, a, *mask, in) : perMesh.intersectClosest(ray, a);
+                const bool hb = mask ? merged.intersectClosest(ray, b, *mask, in) : merged.intersectClosest(ray, b);
+                const bool anyB = mask ? merged.intersectAny(ray, *mask, in) : merged.intersectAny(ray);
+                if (ha != hb || anyB != hb || (ha && std::abs(a.t - b.t) > tTolerance(ray, size))) {
+                    if (grazing++ == 0)
+                        first = QStringLiteral("per-mesh %1 t=%2, merged %3 t=%4 any %5").arg(ha).arg(double(a.t), 0, 'g', 9).arg(hb).arg(double(b.t), 0, 'g', 9).arg(anyB);
+                    continue;
+                }
+                if (!hb)
+                    continue;
+                ++hits;
+                sameTriangle += a.instance == b.instance && a.meshTriangle == b.meshTriangle;
+                const QString why = checkHitFields(merged, scene, ray, b);
+                QVERIFY2(why.isEmpty(), qPrintable(QStringLiteral("%1: %2").arg(label, why)));
+                if (mask)
+                    QVERIFY(((*mask)[b.mesh] != 0) == in);
+            }
+            qInfo("%s: %zu of 4000 rays hit, %zu on the per-mesh trees' triangle, %zu grazing differences", label, hits,
+                  sameTriangle, grazing);
+            QVERIFY2(grazing * 500 <= 4000, qPrintable(first));
+            QVERIFY(hits > 500 && sameTriangle * 100 >= hits * 99);
+        };
+        compare("merged", nullptr, false);
+        compare("merged, opaque part", &merged.seeThroughMeshes(), false);
+        compare("merged, see-through part", &merged.seeThroughMeshes(), true);
+        SceneBvh::MeshMask alternate(merged.blases().size(), 0);
+        for (std::size_t m = 0; m < alternate.size(); m += 2)
+            alternate[m] = 1;
+        compare("merged, a mask across the trees", &alternate, true);
+        std::size_t disagreements = 0;
+        QString first;
+        compareWithWorld(merged, scene, sceneRays(scene, 3000, 78), disagreements, first);
+        QVERIFY2(disagreements * 500 <= 3000, qPrintable(first));
+
+        // Moving a shared mesh's instance rebuilds no merged tree; moving a merged one rebuilds
+        // its own tree only; a material turned see-through regroups the meshes.
+        scene.instances[16].world = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 1.0f)) * scene.instances[16].world;
+        QCOMPARE(merged.update(scene, RenderChangeInstances).mergedBuilt, std::size_t(0));
+        scene.instances[0].world = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)) * scene.instances[0].world;
+        QCOMPARE(merged.update(scene, RenderChangeInstances).mergedBuilt, std::size_t(1));
+        perMesh.update(scene, RenderChangeInstances);
+        compare("merged, moved", nullptr, false);
+        scene.materials[0].alphaMode = ALPHA_MASK;
+        perMesh.update(scene, RenderChangeMaterials);
+        QCOMPARE(merged.update(scene, RenderChangeMaterials).mergedBuilt, std::size_t(1));
+        QCOMPARE(merged.mergedTreeCount(), std::size_t(1));
+        compare("merged, all see-through", nullptr, false);
+    }
+
     void buildsAreDeterministic()
     {
         const RenderScene scene = syntheticScene(3);
