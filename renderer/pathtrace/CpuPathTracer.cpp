@@ -208,7 +208,8 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
     };
 
     for (int depth = 0;;) {
-        const auto vertexSample = [&](std::uint32_t pair) { return stratified2D(pass, sampleKey(pixel, std::uint32_t(depth), pair, seed)); };
+        const std::uint32_t vertexKey = vertexSampleKey(pixel, std::uint32_t(depth), seed);
+        const auto vertexSample = [&](std::uint32_t pair) { return stratified2D(pass, pairSampleKey(vertexKey, pair)); };
         SceneBvhHit hit;
         ++rays;
         if (depth == 0 && settings_.traversalHeat)
@@ -353,7 +354,8 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             // throughput, the Cornell box's rare paths through the slit under the ceiling came
             // back 3x amplified: 128 spp relMSE 0.0315 -> 0.0233 (4 seeds) for 5% more time.
             float p = std::min(std::sqrt(maxComponent(throughput)), 0.95f);
-            if (vertexSample(PT_PAIR_ROULETTE).x >= p)
+            // The next vertex's key (depth has moved on), as the GPU backend draws it.
+            if (stratified2D(pass, sampleKey(pixel, std::uint32_t(depth), PT_PAIR_ROULETTE, seed)).x >= p)
                 break;
             throughput /= p;
         }

@@ -133,6 +133,18 @@ FN uint sampleKey(uint pixel, uint bounce, uint pair, uint seed)
     return pcgHash(pcgHash(pcgHash(pcgHash(seed) ^ pixel) ^ bounce) ^ pair);
 }
 
+/// sampleKey in two steps, for a path vertex that draws several pairs: vertexSampleKey once,
+/// then pairSampleKey per pair (the same keys, one hash a pair instead of four).
+FN uint vertexSampleKey(uint pixel, uint bounce, uint seed)
+{
+    return pcgHash(pcgHash(pcgHash(seed) ^ pixel) ^ bounce);
+}
+
+FN uint pairSampleKey(uint vertexKey, uint pair)
+{
+    return pcgHash(vertexKey ^ pair);
+}
+
 // The 2D samples of a path: the camera ray's under bounce PT_CAMERA_BOUNCE, then per vertex.
 #define PT_CAMERA_BOUNCE 0xffffu
 #define PT_PAIR_FILTER 0u

@@ -581,6 +581,12 @@ private slots:
             QCOMPARE(shared::sobolSecondDimensionReversed(i), shared::reverseBits(shared::sobolSecondDimension(i)));
         for (std::uint32_t i = 0, x = 1u; i < 100000; ++i, x = shared::pcgHash(x))
             QCOMPARE(shared::sobolSecondDimensionReversed(x), shared::reverseBits(shared::sobolSecondDimension(x)));
+        // The two-step key is the one-step key.
+        for (std::uint32_t pixel : {0u, 77u, 123456u})
+            for (std::uint32_t bounce : {0u, 3u, PT_CAMERA_BOUNCE})
+                for (std::uint32_t pair = 0; pair < 12; ++pair)
+                    QCOMPARE(shared::pairSampleKey(shared::vertexSampleKey(pixel, bounce, 9u), pair),
+                             shared::sampleKey(pixel, bounce, pair, 9u));
         int nets = 0;
         for (std::uint32_t key : {1u, 0x9e3779b9u, shared::sampleKey(5u, 2u, PT_PAIR_BSDF, 7u)})
             for (int k : {4, 6, 8})
