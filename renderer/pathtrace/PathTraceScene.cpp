@@ -17,11 +17,18 @@ int wrapTexel(int i, int n, int mode)
 {
     if (mode == kGlClampToEdge)
         return std::clamp(i, 0, n - 1);
+    // sampleTexture reduces coordinates to [0, 2) first, so texels come within two periods of
+    // the image: those without a division (two a coordinate were a tenth of the path tracer's
+    // texture time), the rest by the modulo.
     if (mode == kGlMirroredRepeat) {
-        int period = 2 * n;
-        int m = ((i % period) + period) % period;
+        const int period = 2 * n;
+        const int m = i >= 0 && i < period ? i : ((i % period) + period) % period;
         return m < n ? m : period - 1 - m;
     }
+    if (i >= 0 && i < n)
+        return i;
+    if (i >= n && i - n < n)
+        return i - n;
     return ((i % n) + n) % n;
 }
 
@@ -150,9 +157,8 @@ glm::vec4 PathTraceScene::sampleTexture(int index, glm::vec2 uv) const
         return glm::vec4(1.0f);
     if (!std::isfinite(uv.x) || !std::isfinite(uv.y))
         uv = glm::vec2(0.0f);
+    // x and y wrapped already: the bilinear footprint wraps its two columns and two rows once.
     auto texel = [&](int x, int y) {
-        x = wrapTexel(x, t.width, t.wrapS);
-        y = wrapTexel(y, t.height, t.wrapT);
         const std::uint8_t* p = t.data + (std::size_t(y) * t.width + x) * 4;
         if (t.srgb)
             return glm::vec4(srgbToLinear_[p[0]], srgbToLinear_[p[1]], srgbToLinear_[p[2]], p[3] / 255.0f);
@@ -166,11 +172,13 @@ glm::vec4 PathTraceScene::sampleTexture(int index, glm::vec2 uv) const
     uv = glm::clamp(uv, glm::vec2(-4.0f), glm::vec2(4.0f));
     float x = uv.x * float(t.width) - 0.5f, y = uv.y * float(t.height) - 0.5f;
     if (t.magFilter == kGlNearest)
-        return texel(int(std::floor(x + 0.5f)), int(std::floor(y + 0.5f)));
+        return texel(wrapTexel(int(std::floor(x + 0.5f)), t.width, t.wrapS), wrapTexel(int(std::floor(y + 0.5f)), t.height, t.wrapT));
     float fx = std::floor(x), fy = std::floor(y);
     int x0 = int(fx), y0 = int(fy);
     float ax = x - fx, ay = y - fy;
-    return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), ax), glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), ax), ay);
+    const int xa = wrapTexel(x0, t.width, t.wrapS), xb = wrapTexel(x0 + 1, t.width, t.wrapS);
+    const int ya = wrapTexel(y0, t.height, t.wrapT), yb = wrapTexel(y0 + 1, t.height, t.wrapT);
+    return glm::mix(glm::mix(texel(xa, ya), texel(xb, ya), ax), glm::mix(texel(xa, yb), texel(xb, yb), ax), ay);
 }
 
 glm::vec2 PathTraceScene::slotUv(const shared::GpuMaterial& m, int slot, glm::vec2 uv0, glm::vec2 uv1) const
