@@ -54,9 +54,6 @@ PathTraceScene::PathTraceScene(const RenderScene& scene, const SceneBvh& bvh, co
     }
     for (const shared::GpuMaterial& m : scene.materials)
         hasAlpha_ |= m.alphaMode != ALPHA_OPAQUE;
-    // The split the merged trees were built by (SceneBvh::update computes it from the same
-    // materials), so the shadow rays' masked queries walk them whole.
-    alphaMeshes_ = bvh.seeThroughMeshes();
 
     frames_.reserve(scene.instances.size());
     for (const RenderInstance& inst : scene.instances) {

@@ -65,8 +65,9 @@ public:
     glm::vec3 environmentRadiance(const glm::vec3& dir) const;
     bool hasAlphaMaterials() const { return hasAlpha_; }
     /// The meshes with a material that is not opaque (alpha blend or mask): shadow rays test the
-    /// others by any-hit and step hit by hit only through these.
-    const SceneBvh::MeshMask& alphaMeshes() const { return alphaMeshes_; }
+    /// others by any-hit and step hit by hit only through these. The SceneBvh's own split, the
+    /// one its merged trees are built by, so those masked queries walk them whole.
+    const SceneBvh::MeshMask& alphaMeshes() const { return bvh_.seeThroughMeshes(); }
     std::size_t emissiveTriangleCount() const { return emissive_.size(); }
     std::size_t punctualLightCount() const { return lights_.size(); }
 
@@ -87,7 +88,7 @@ public:
     /// lights, emissive triangles and their distribution).
     std::size_t bytes() const
     {
-        return alphaMeshes_.capacity() + frames_.capacity() * sizeof(InstanceFrame) +
+        return frames_.capacity() * sizeof(InstanceFrame) +
                lights_.capacity() * sizeof(shared::GpuLight) + emissive_.capacity() * sizeof(EmissiveTriangle) +
                (emissiveCdf_.capacity() + emissionWeight_.capacity()) * sizeof(float);
     }
@@ -141,7 +142,6 @@ private:
     glm::vec3 environment_{0.0f};
     std::shared_ptr<const EnvironmentMap> environmentMap_;
     bool hasAlpha_ = false;
-    SceneBvh::MeshMask alphaMeshes_;
     std::vector<InstanceFrame> frames_;
     std::vector<shared::GpuLight> lights_;
     std::vector<EmissiveTriangle> emissive_;
