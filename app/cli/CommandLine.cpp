@@ -55,6 +55,8 @@ void printUsage()
               "               [--backend cpu|gpu] [--spp N | --time-limit S]\n"
               "               [--max-bounces B] [--seed N] [--environment R,G,B|FILE] [--heat]\n"
               "               [--environment-strength S] [--environment-rotation DEG] [--denoise]\n"
+              "               [--sort-rays]          gpu: live paths sorted between bounces by\n"
+              "                                    their next ray's origin cell and octant\n"
               "                                    pt: path traced (EXR adds albedo, normal and\n"
               "                                    depth channels; B = 0: direct light only;\n"
               "                                    --heat: BVH nodes and triangles per camera ray\n"

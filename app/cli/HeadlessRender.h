@@ -35,6 +35,7 @@ struct HeadlessRenderRequest
     float environmentStrength = 1.0f; ///< pt: multiplies the environment (colour, image or sky)
     float environmentRotation = 0.0f; ///< pt: degrees about +Y (a Blender Mapping node's Z rotation)
     bool heat = false; ///< pt: the traversal heat AOV into the EXR (heat.nodes, heat.triangles)
+    bool sortRays = false; ///< pt on the GPU: the live paths sorted by their next ray between bounces
     bool denoise = false; ///< pt: write the denoised image (OIDN if found, else the built-in filter)
     /// raster/vxgi: the render settings (`lucent render`: the file's saved ones, or the defaults
     /// with --default-settings, changed by the command's options); vxgi comes from the method,

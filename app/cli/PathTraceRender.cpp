@@ -101,6 +101,7 @@ std::string renderPathTracedToFile(const Scene& scene, const HeadlessRenderReque
         settings.maxBounces = req.maxBounces;
         settings.seed = req.seed;
         settings.traversalHeat = req.heat;
+        settings.sortRays = req.sortRays;
         if (req.hasEnvironment)
             settings.environment = glm::vec3(req.environment[0], req.environment[1], req.environment[2]) * req.environmentStrength;
         else if (req.environmentStrength != 1.0f)

@@ -214,6 +214,8 @@ int runRenderCommand(const std::vector<std::string>& args)
             (a == "--grid-min" ? req.gridMin : req.gridMax) = glm::vec3(c[0], c[1], c[2]);
         } else if (a == "--heat") {
             req.heat = true;
+        } else if (a == "--sort-rays") {
+            req.sortRays = true;
         } else if (a == "--denoise") {
             req.denoise = true;
         } else if (a == "--ray-traced-shadows") {

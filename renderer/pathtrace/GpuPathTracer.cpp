@@ -17,6 +17,26 @@ constexpr int kFilterInverse = 1024;
 constexpr GLuint kQueueHeaderWords = 8; // QUEUE_HEADER_WORDS in pathtrace_state.glsl
 constexpr int kPathStateBytes = 10 * 16; // PathState in pathtrace_state.glsl
 constexpr std::size_t kFilmVec4s = 4;    // FILM_VEC4S in pathtrace_state.glsl
+constexpr std::size_t kSortKeys = 512;   // SORT_KEY_COUNT in pathtrace_sort.glsl
+constexpr GLbitfield kBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT;
+
+/// Word offsets in the queue buffer (pathtrace_state.glsl, pathtrace_sort.glsl): the headers,
+/// queues A and B, then with sorting the sorted queue, its keys, the unsorted keys and the bins.
+struct QueueLayout
+{
+    std::size_t pixels;
+    std::size_t queue(int i) const { return kQueueHeaderWords + std::size_t(i) * pixels; }
+    std::size_t sortedQueue() const { return kQueueHeaderWords + 2 * pixels; }
+    std::size_t sortedKeys() const { return kQueueHeaderWords + 3 * pixels; }
+    std::size_t bins() const { return kQueueHeaderWords + 5 * pixels; }
+    std::size_t sortedCount() const { return bins() + kSortKeys; }
+    std::size_t words(bool sorting) const { return sorting ? sortedCount() + 1 : kQueueHeaderWords + 2 * pixels; }
+};
+
+gl::Program sortProgram(bool sorting, const std::filesystem::path& root, const char* file)
+{
+    return sorting ? gl::Program::compute(root, file) : gl::Program();
+}
 
 /// The Blackman-Harris window's inverse CDF at evenly spaced values, built as CpuPathTracer
 /// builds its table, so camera rays land where the CPU backend puts them.
@@ -71,12 +91,23 @@ GpuPathTracer::GpuPathTracer(const PathTraceScene& scene, const RenderCamera& ca
       m_bounce(gl::Program::compute(shaderRoot, "pathtrace_bounce.comp",
                                     settings.traversalHeat ? "#define SCENE_TRAVERSAL_COUNT 1\n" : "")),
       m_prepare(gl::Program::compute(shaderRoot, "pathtrace_prepare.comp")),
-      m_accumulate(gl::Program::compute(shaderRoot, "pathtrace_accumulate.comp"))
+      m_accumulate(gl::Program::compute(shaderRoot, "pathtrace_accumulate.comp")),
+      m_sortKeys(sortProgram(settings.sortRays, shaderRoot, "pathtrace_sort_keys.comp")),
+      m_sortScan(sortProgram(settings.sortRays, shaderRoot, "pathtrace_sort_scan.comp")),
+      m_sortScatter(sortProgram(settings.sortRays, shaderRoot, "pathtrace_sort_scatter.comp"))
 {
     uploadScene(scene);
     const std::size_t pixels = std::size_t(m_width) * m_height;
     m_paths.upload(std::vector<std::uint8_t>(pixels * kPathStateBytes));
-    m_queues.upload(std::vector<std::uint32_t>(kQueueHeaderWords + 2 * pixels));
+    m_queues.upload(std::vector<std::uint32_t>(QueueLayout{pixels}.words(m_settings.sortRays)));
+    glm::vec3 lo, hi;
+    scene.scene().worldBounds(lo, hi);
+    if (lo.x <= hi.x) {
+        m_sceneMin = lo;
+        const glm::vec3 extent = hi - lo;
+        for (int a = 0; a < 3; ++a)
+            m_cellsPerUnit[a] = extent[a] > 0.0f && std::isfinite(extent[a]) ? 4.0f / extent[a] : 0.0f;
+    }
     m_filter.upload(blackmanHarrisInverse(m_settings.filterWidth));
     restart();
 }
@@ -208,7 +239,7 @@ void GpuPathTracer::renderPass()
     const int pixels = m_width * m_height;
     const GLuint groups = GLuint((pixels + kGroupSize - 1) / kGroupSize);
     bindAll();
-    constexpr GLbitfield kBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT;
+    const QueueLayout layout{std::size_t(pixels)};
 
     // Queue A holds every pixel's camera ray; queue B collects the first bounce's survivors.
     const std::uint32_t headers[8] = {groups, 1, 1, std::uint32_t(pixels), 0, 1, 1, 0};
@@ -257,10 +288,13 @@ void GpuPathTracer::renderPass()
     const int iterations = std::max(m_settings.maxBounces, 0) + 2;
     for (int k = 0; k < iterations; ++k) {
         const int in = k % 2, out = 1 - in;
+        // After the camera rays' bounce, a sorted queue is the input: its count is the one in
+        // the header of the queue it was sorted from.
+        const bool sortedInput = m_settings.sortRays && k > 0;
         b.set("inHeader", 4 * in);
         b.set("outHeader", 4 * out);
-        b.set("inQueue", int(kQueueHeaderWords) + in * pixels);
-        b.set("outQueue", int(kQueueHeaderWords) + out * pixels);
+        b.set("inQueue", int(sortedInput ? layout.sortedQueue() : layout.queue(in)));
+        b.set("outQueue", int(layout.queue(out)));
         b.use();
         glDispatchComputeIndirect(GLintptr(in * 16));
         glMemoryBarrier(kBarrier);
@@ -269,6 +303,10 @@ void GpuPathTracer::renderPass()
         m_prepare.use();
         glDispatchCompute(1, 1, 1);
         glMemoryBarrier(kBarrier);
+        if (m_settings.sortRays && k + 1 < iterations) {
+            sortQueue(4 * out, int(layout.queue(out)));
+            glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_queues.id());
+        }
     }
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
 
@@ -277,6 +315,49 @@ void GpuPathTracer::renderPass()
     glDispatchCompute(groups, 1, 1);
     glMemoryBarrier(kBarrier);
     ++m_samples;
+}
+
+void GpuPathTracer::sortQueue(int header, int queue) const
+{
+    const QueueLayout layout{std::size_t(m_width) * m_height};
+    const GLuint zero = 0;
+    glClearNamedBufferSubData(m_queues.id(), GL_R32UI, GLintptr(layout.bins() * 4), GLsizeiptr(kSortKeys * 4), GL_RED_INTEGER,
+                              GL_UNSIGNED_INT, &zero);
+    glMemoryBarrier(kBarrier);
+    const int pixels = m_width * m_height;
+    // The header's dispatch size (set by pathtrace_prepare) covers the queue, 64 a group.
+    const GLintptr dispatch = GLintptr(header) * 4;
+    m_sortKeys.set("header", header);
+    m_sortKeys.set("queue", queue);
+    m_sortKeys.set("pixelCount", pixels);
+    m_sortKeys.set("sceneMin", m_sceneMin);
+    m_sortKeys.set("cellsPerUnit", m_cellsPerUnit);
+    m_sortKeys.use();
+    glDispatchComputeIndirect(dispatch);
+    glMemoryBarrier(kBarrier);
+    m_sortScan.set("pixelCount", pixels);
+    m_sortScan.use();
+    glDispatchCompute(1, 1, 1);
+    glMemoryBarrier(kBarrier);
+    m_sortScatter.set("header", header);
+    m_sortScatter.set("queue", queue);
+    m_sortScatter.set("pixelCount", pixels);
+    m_sortScatter.use();
+    glDispatchComputeIndirect(dispatch);
+    glMemoryBarrier(kBarrier);
+}
+
+std::vector<std::uint32_t> GpuPathTracer::lastSortedKeys() const
+{
+    if (!m_settings.sortRays)
+        return {};
+    const QueueLayout layout{std::size_t(m_width) * m_height};
+    std::uint32_t count = 0;
+    glGetNamedBufferSubData(m_queues.id(), GLintptr(layout.sortedCount() * 4), 4, &count);
+    std::vector<std::uint32_t> keys(std::min<std::size_t>(count, layout.pixels));
+    if (!keys.empty())
+        glGetNamedBufferSubData(m_queues.id(), GLintptr(layout.sortedKeys() * 4), GLsizeiptr(keys.size() * 4), keys.data());
+    return keys;
 }
 
 Film GpuPathTracer::film() const

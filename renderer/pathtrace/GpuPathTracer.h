@@ -9,7 +9,8 @@
 // two backends' images differ by noise only. Needs a current GL 4.5 context for its lifetime.
 // With settings.traversalHeat the bounce kernel is compiled with the traversal's counters and
 // the first bounce sums the camera rays' heat into the film (the same counts as SceneBvh's
-// counting query: both walk the binary BLASes).
+// counting query: both walk the binary BLASes). With settings.sortRays a counting sort between
+// bounces orders the live paths by a key of their next ray (pathtrace_sort_*.comp).
 
 #include "Film.h"
 #include "GpuSceneBvh.h"
@@ -39,6 +40,9 @@ public:
     /// Downloads the sums into a Film (means over samples()).
     Film film() const;
     const PathTraceSettings& settings() const { return m_settings; }
+    /// With settings.sortRays: the keys of the last queue sorted (the last bounce's input), in
+    /// the order its paths ran. Empty without sorting. Reads back (waits for the GPU).
+    std::vector<std::uint32_t> lastSortedKeys() const;
     /// Adds its GPU buffers: the scene's geometry, textures and BVH copies to those subsystems,
     /// the path state, queues and film sums to path tracing, the rest to other.
     void reportMemory(MemoryReport& report) const;
@@ -46,6 +50,8 @@ public:
 private:
     void uploadScene(const PathTraceScene& scene);
     void bindAll() const;
+    /// The queue at word `queue` (its header at word `header`) into the sorted queue.
+    void sortQueue(int header, int queue) const;
 
     PathTraceSettings m_settings;
     RenderCamera m_camera;
@@ -53,6 +59,8 @@ private:
     int m_samples = 0;
     GpuSceneBvh m_bvh;
     gl::Program m_cameraRays, m_bounce, m_prepare, m_accumulate;
+    gl::Program m_sortKeys, m_sortScan, m_sortScatter; ///< compiled only with settings.sortRays
+    glm::vec3 m_sceneMin{0.0f}, m_cellsPerUnit{0.0f};  ///< the sort key's cells: 4 per axis of the scene box
     gl::Buffer m_vertices, m_triangles, m_materials, m_textures, m_texels, m_lights, m_emissive, m_tables;
     gl::Buffer m_paths, m_queues, m_film, m_filter;
     int m_materialCount = 0, m_textureCount = 0, m_lightCount = 0, m_emissiveCount = 0;

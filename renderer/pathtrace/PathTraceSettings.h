@@ -45,6 +45,12 @@ struct PathTraceSettings
     /// into the film's heat AOV. The image is the same either way; on the CPU it costs a second,
     /// counting traversal per camera ray, on the GPU a counting variant of the first bounce.
     bool traversalHeat = false;
+    /// GPU backend: between bounces, order the live paths by a key of their next ray (its
+    /// origin's cell in a 4 x 4 x 4 grid over the scene box, under its direction's octant: 512
+    /// keys) with a counting sort, so that a wave's rays start near one another and head the
+    /// same way (IDKEngine's coherence measure). The image is the same: only the order of the
+    /// work changes. The CPU backend traces a path at a time and ignores it.
+    bool sortRays = false;
 };
 
 } // namespace lucent

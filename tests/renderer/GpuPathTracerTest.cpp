@@ -434,6 +434,53 @@ private slots:
             QVERIFY2(std::abs(mean[c] - expected[c]) < 0.002 * expected[c], qPrintable(QString::number(mean[c])));
     }
 
+    /// Ray sorting reorders the work, not the image: the Cornell box with and without it is the
+    /// same image bit for bit, and each bounce's input queue is in key order (the keys of the
+    /// last one read back), its keys spread over several cells and octants.
+    void sortedRaysGiveTheSameImage()
+    {
+        ImportResult r = GltfImporter::load(LUCENT_SCENES_DIR "/cornell-box/CornellBox.glb");
+        if (!r.ok)
+            QSKIP("shared Cornell box not found");
+        const RenderScene scene = RenderSceneBuilder::build(r.scene);
+        const RenderCamera camera = lookAt({-278.0f, 273.0f, 800.0f}, {-278.0f, 273.0f, -279.6f}, {0, 1, 0}, 0.6858f);
+        PathTraceSettings s = testSettings(4);
+        // Two sorts a pass; the last one's queue (the paths that hit a surface twice) is most
+        // of the pixels, before Russian roulette thins it.
+        s.maxBounces = 1;
+        SceneBvh bvh;
+        bvh.build(scene);
+        const PathTraceScene pts(scene, bvh, s);
+        double plainSeconds = 0.0, sortedSeconds = 0.0;
+        const std::vector<float> plain = renderGpu(pts, camera, 48, 48, s, 4, &plainSeconds).radianceImage();
+        s.sortRays = true;
+        GpuPathTracer tracer(pts, camera, 48, 48, s, findShaderRoot());
+        tracer.renderPass(); // compiled at the first dispatch, as renderGpu does
+        tracer.film();
+        tracer.restart();
+        QElapsedTimer timer;
+        timer.start();
+        for (int i = 0; i < 4; ++i)
+            tracer.renderPass();
+        const std::vector<float> sorted = tracer.film().radianceImage();
+        sortedSeconds = timer.nsecsElapsed() * 1e-9;
+        QVERIFY(plain == sorted);
+        QVERIFY(imageMean(sorted) > 0.0);
+        const std::vector<std::uint32_t> keys = tracer.lastSortedKeys();
+        std::size_t runs = 0;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            QVERIFY(keys[i] < 512u);
+            if (i > 0)
+                QVERIFY2(keys[i - 1] <= keys[i], qPrintable(QStringLiteral("keys %1 %2 at %3").arg(keys[i - 1]).arg(keys[i]).arg(i)));
+            runs += i == 0 || keys[i] != keys[i - 1];
+        }
+        qInfo("ray sorting: the last bounce's %zu live paths in %zu key runs; 4 passes %.3f s sorted, %.3f s not (llvmpipe)",
+              keys.size(), runs, sortedSeconds, plainSeconds);
+        QVERIFY(keys.size() > 1000 && runs >= 8 && runs <= 512);
+        s.sortRays = false;
+        QVERIFY(GpuPathTracer(pts, camera, 8, 8, s, findShaderRoot()).lastSortedKeys().empty());
+    }
+
     void deterministicForASeed()
     {
         RenderScene scene = emptyScene();
