@@ -19,10 +19,11 @@ uniform int maxBounces;
 uniform int russianRouletteDepth;
 uniform float clampIndirect;
 
-// The stratified 2D sample `pair` of this pass at path vertex `depth` (as CpuPathTracer).
-vec2 vertexSample(uint pixel, int depth, uint pair)
+// The stratified 2D sample `pair` of this pass at path vertex `vertex` (transparentVertex: the
+// depth and the surfaces passed through at it, as CpuPathTracer).
+vec2 vertexSample(uint pixel, uint vertex, uint pair)
 {
-    return stratified2D(uint(pass), sampleKey(pixel, uint(depth), pair, uint(seed)));
+    return stratified2D(uint(pass), sampleKey(pixel, vertex, pair, uint(seed)));
 }
 
 bool finite3(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
@@ -83,18 +84,24 @@ void main()
         throughput *= mediumTransmittance(medium.current, hit.t);
         int material;
         Surface s = surfaceAt(hit, origin, direction, material);
-        if (s.opacity < 1.0 && vertexSample(pixel, depth, PT_PAIR_OPACITY + uint(transparentHits)).x >= s.opacity) {
+        uint vertex = transparentVertex(depth, transparentHits);
+        // Partial coverage (alpha blend), as CpuPathTracer: the surface's emission and light
+        // samples count by its opacity; the path goes on through it or off it by opacity.
+        bool passThrough = s.opacity < 1.0 && vertexSample(pixel, vertex, PT_PAIR_OPACITY + uint(transparentHits)).x >= s.opacity;
+        float coverage = clamp(s.opacity, 0.0, 1.0);
+        vec3 throughOrigin = offsetRay(s.position, dot(direction, s.geometricNormal) > 0.0 ? s.geometricNormal : -s.geometricNormal, s.offsetScale);
+        if (passThrough && coverage <= 0.0) {
             // Stochastic transparency: pass straight through; not a bounce.
             if (++transparentHits > MAX_TRANSPARENT_HITS)
                 break;
-            origin = offsetRay(s.position, dot(direction, s.geometricNormal) > 0.0 ? s.geometricNormal : -s.geometricNormal, s.offsetScale);
+            origin = throughOrigin;
             continue;
         }
         vec3 wo = -direction;
         bool front = dot(wo, s.geometricNormal) > 0.0;
         vec3 ng = front ? s.geometricNormal : -s.geometricNormal;
         vec3 ns = front ? s.shadingNormal : -s.shadingNormal;
-        if (depth == 0) {
+        if (depth == 0 && !passThrough) {
             st.albedo = vec4(s.baseColor, hit.t);
             st.normal = vec4(ns, 0.0);
         }
@@ -102,18 +109,22 @@ void main()
             float w = 1.0;
             if (!prevDelta)
                 w = powerHeuristic(prevPdf, emissivePdf(material, hit.t, dot(wo, ng)));
-            contribute(L, throughput * s.emission * w, depth >= 2);
+            contribute(L, throughput * s.emission * (w * coverage), depth >= 2);
             if (depth == 0 && finite3(throughput * s.emission))
-                st.emission.rgb += throughput * s.emission;
+                st.emission.rgb += throughput * s.emission * coverage;
         }
-        if (s.unlit) {
-            contribute(L, throughput * s.baseColor, depth >= 2);
-            if (depth == 0)
-                st.emission.rgb += throughput * s.baseColor;
+        if (s.unlit || depth > maxBounces) {
+            if (s.unlit) {
+                contribute(L, throughput * s.baseColor * coverage, depth >= 2);
+                if (depth == 0)
+                    st.emission.rgb += throughput * s.baseColor * coverage;
+            }
+            if (passThrough && ++transparentHits <= MAX_TRANSPARENT_HITS) {
+                origin = throughOrigin;
+                continue;
+            }
             break;
         }
-        if (depth > maxBounces)
-            break;
 
         float won = dot(wo, ns);
         if (won < 0.01)
@@ -132,9 +143,9 @@ void main()
         vec3 woL = vec3(dot(wo, tx), dot(wo, ty), dot(wo, ns));
 
         // Next-event estimation: every punctual light (or one of many), then one area light.
-        vec2 select = vertexSample(pixel, depth, PT_PAIR_SELECT);
-        vec2 lightPoint = vertexSample(pixel, depth, PT_PAIR_LIGHT);
-        float punctualU = lightCount > ALL_PUNCTUAL_LIGHTS ? vertexSample(pixel, depth, PT_PAIR_PUNCTUAL).x : 0.0;
+        vec2 select = vertexSample(pixel, vertex, PT_PAIR_SELECT);
+        vec2 lightPoint = vertexSample(pixel, vertex, PT_PAIR_LIGHT);
+        float punctualU = lightCount > ALL_PUNCTUAL_LIGHTS ? vertexSample(pixel, vertex, PT_PAIR_PUNCTUAL).x : 0.0;
         LightSample ls;
         for (int k = 0, n = punctualSampleCount(); k <= n; ++k) {
             // k < n: punctual light k; k == n: the area light.
@@ -150,7 +161,7 @@ void main()
             vec3 f = bsdfEval(m, woL, wiL, bsdfPdf);
             if (!(maxComponent(f) > 0.0))
                 continue;
-            vec3 c = throughput * f * abs(wiL.z) * ls.radiance;
+            vec3 c = throughput * f * (abs(wiL.z) * coverage) * ls.radiance;
             if (!ls.delta)
                 c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
             vec3 so = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng, s.offsetScale);
@@ -171,10 +182,17 @@ void main()
                 contribute(L, c * visible * mediumTransmittance(across.current, tMax), depth >= 1);
         }
 
+        if (passThrough) {
+            if (++transparentHits > MAX_TRANSPARENT_HITS)
+                break;
+            origin = throughOrigin;
+            continue;
+        }
+
         // Continue by sampling the BSDF.
         vec3 wiL;
         float pdf = 0.0;
-        vec2 bsdfU = vertexSample(pixel, depth, PT_PAIR_BSDF);
+        vec2 bsdfU = vertexSample(pixel, vertex, PT_PAIR_BSDF);
         vec3 weight = bsdfSample(m, woL, vec3(select.y, bsdfU), wiL, pdf);
         if (!(pdf > 0.0) || !(maxComponent(weight) > 0.0) || !finite3(weight))
             break;
@@ -193,7 +211,7 @@ void main()
         if (russianRouletteDepth >= 0 && depth > russianRouletteDepth) {
             // sqrt, as the CPU backend (CpuPathTracer.cpp says why).
             float p = min(sqrt(maxComponent(throughput)), 0.95);
-            if (vertexSample(pixel, depth, PT_PAIR_ROULETTE).x >= p)
+            if (vertexSample(pixel, uint(depth), PT_PAIR_ROULETTE).x >= p)
                 break;
             throughput /= p;
         }

@@ -20,6 +20,7 @@ constexpr int kMaxTransparentHits = 64;
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+
 } // namespace
 
 CpuPathTracer::CpuPathTracer(const PathTraceScene& scene, const RenderCamera& camera, int width, int height,
@@ -208,7 +209,8 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
     };
 
     for (int depth = 0;;) {
-        const std::uint32_t vertexKey = vertexSampleKey(pixel, std::uint32_t(depth), seed);
+        // Surfaces passed through (blended ones light the path too) get vertices of their own.
+        const std::uint32_t vertexKey = vertexSampleKey(pixel, transparentVertex(depth, transparentHits), seed);
         const auto vertexSample = [&](std::uint32_t pair) { return stratified2D(pass, pairSampleKey(vertexKey, pair)); };
         SceneBvhHit hit;
         ++rays;
@@ -228,18 +230,29 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         throughput *= mediumTransmittance(medium.current, hit.t);
         PathTraceSurface s;
         scene_.surface(hit, s);
-        if (s.opacity < 1.0f && vertexSample(PT_PAIR_OPACITY + std::uint32_t(transparentHits)).x >= s.opacity) {
-            // Stochastic transparency: pass straight through; not a bounce.
-            if (++transparentHits > kMaxTransparentHits)
-                break;
+        // Partial coverage (alpha blend): the surface's own light, its emission and what light
+        // sampling finds there, counts by its opacity on every path that meets it; the path then
+        // goes on through it or off it, chosen by opacity. The expectation is the same as
+        // choosing first, but a glint on a faint surface no longer comes at 1/opacity of its worth
+        // on few paths: FlightHelmet's lenses (opacity 0.14, a sun glint of 181 on one sample)
+        // held most of its error at high sample counts.
+        const bool passThrough = s.opacity < 1.0f && vertexSample(PT_PAIR_OPACITY + std::uint32_t(transparentHits)).x >= s.opacity;
+        const float coverage = std::clamp(s.opacity, 0.0f, 1.0f);
+        const auto goThrough = [&] {
+            // Stochastic transparency: straight on; not a bounce.
             ray.origin = offsetRay(hit.position, glm::dot(ray.direction, hit.normal) > 0.0f ? hit.normal : -hit.normal, hit.positionScale);
+            return ++transparentHits <= kMaxTransparentHits;
+        };
+        if (passThrough && coverage <= 0.0f) {
+            if (!goThrough())
+                break;
             continue;
         }
         glm::vec3 wo = -ray.direction;
         bool front = glm::dot(wo, hit.normal) > 0.0f;
         glm::vec3 ng = front ? hit.normal : -hit.normal;
         glm::vec3 ns = front ? s.shadingNormal : -s.shadingNormal;
-        if (depth == 0) {
+        if (depth == 0 && !passThrough) {
             out.albedo = s.baseColor;
             out.normal = ns;
             out.depth = hit.t;
@@ -248,19 +261,24 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             float w = 1.0f;
             if (!prevDelta)
                 w = powerHeuristic(prevPdf, scene_.emissivePdf(hit.material, hit.t, glm::dot(wo, ng)));
-            contribute(throughput * s.emission * w, depth >= 2);
+            contribute(throughput * s.emission * (w * coverage), depth >= 2);
             if (depth == 0 && finite(throughput * s.emission))
-                out.emission += throughput * s.emission;
+                out.emission += throughput * s.emission * coverage;
         }
         if (s.unlit) {
             // KHR_materials_unlit: the base colour is what the surface shows, whatever lights it.
-            contribute(throughput * s.baseColor, depth >= 2);
+            contribute(throughput * s.baseColor * coverage, depth >= 2);
             if (depth == 0)
-                out.emission += throughput * s.baseColor;
+                out.emission += throughput * s.baseColor * coverage;
+            if (passThrough && goThrough())
+                continue;
             break;
         }
-        if (depth > settings_.maxBounces)
+        if (depth > settings_.maxBounces) {
+            if (passThrough && goThrough())
+                continue;
             break;
+        }
 
         // Shading frame on wo's side. A normal map or interpolated normal may tilt the shading
         // normal away from wo: bend it back just enough that wo is above it.
@@ -295,7 +313,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             glm::vec3 f = bsdfEval(m, woL, wiL, bsdfPdf);
             if (!(maxComponent(f) > 0.0f))
                 return;
-            glm::vec3 c = throughput * f * std::abs(wiL.z) * ls.radiance;
+            glm::vec3 c = throughput * f * (std::abs(wiL.z) * coverage) * ls.radiance;
             if (!ls.delta)
                 c *= powerHeuristic(ls.pdf, bsdfPdf) / ls.pdf;
             BvhRay shadow;
@@ -329,6 +347,12 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
                 shadeLight(ls);
         if (scene_.sampleAreaLight(hit.position, ns, glm::vec3(select.x, lightPoint.x, lightPoint.y), ls))
             shadeLight(ls);
+
+        if (passThrough) {
+            if (!goThrough())
+                break;
+            continue;
+        }
 
         // Continue by sampling the BSDF.
         glm::vec3 wiL;

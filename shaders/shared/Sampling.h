@@ -145,6 +145,14 @@ FN uint pairSampleKey(uint vertexKey, uint pair)
     return pcgHash(vertexKey ^ pair);
 }
 
+/// The bounce number a path vertex's samples are keyed by: its depth, and above bit 16 the
+/// surfaces passed through before it at that depth (blended surfaces sample light as they are
+/// passed, so each such vertex needs numbers of its own). Paths without them keep depth.
+FN uint transparentVertex(int depth, int transparentHits)
+{
+    return uint(depth) | (uint(transparentHits) << 16u);
+}
+
 // The 2D samples of a path: the camera ray's under bounce PT_CAMERA_BOUNCE, then per vertex.
 #define PT_CAMERA_BOUNCE 0xffffu
 #define PT_PAIR_FILTER 0u

@@ -434,6 +434,31 @@ private slots:
             QVERIFY2(std::abs(mean[c] - expected[c]) < 0.002 * expected[c], qPrintable(QString::number(mean[c])));
     }
 
+    /// As on the CPU (PathTracerTest::blendedSurfacesCountTheirLightByOpacity): one sample per
+    /// pixel shows a blended panel's own share exactly, and the same image as the CPU's.
+    void blendedSurfacesCountTheirLightByOpacity()
+    {
+        for (bool lit : {false, true}) {
+            const RenderScene scene = blendedPanelScene(lit);
+            PathTraceSettings s = testSettings(3);
+            s.maxBounces = 0;
+            SceneBvh bvh;
+            bvh.build(scene);
+            const PathTraceScene pts(scene, bvh, s);
+            const RenderCamera camera = lookAt({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 0.5f);
+            const std::vector<float> gpu = renderGpu(pts, camera, 16, 16, s, 1).radianceImage();
+            const std::vector<float> cpu = renderCpu(pts, camera, 16, 16, s, 1).radianceImage();
+            const float own = lit ? float(0.3 * 0.5 / M_PI * 2.0) : 0.3f;
+            for (std::size_t i = 0; i < gpu.size(); i += 3)
+                QVERIFY2(std::abs(gpu[i] - own) < 1e-5f, qPrintable(QStringLiteral("%1 against %2").arg(gpu[i]).arg(own)));
+            double worst = 0.0;
+            for (std::size_t i = 0; i < gpu.size(); ++i)
+                worst = std::max(worst, double(std::abs(gpu[i] - cpu[i])));
+            qInfo("blended panel (%s): GPU against CPU at one sample, largest difference %.2e", lit ? "lit" : "unlit", worst);
+            QVERIFY(worst < 1e-4);
+        }
+    }
+
     /// Ray sorting reorders the work, not the image: the Cornell box with and without it is the
     /// same image bit for bit, and each bounce's input queue is in key order (the keys of the
     /// last one read back), its keys spread over several cells and octants.

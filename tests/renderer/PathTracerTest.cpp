@@ -501,6 +501,45 @@ private slots:
         QVERIFY(b > 0.3 * a);
     }
 
+    /// A surface of partial coverage (alpha blend) adds its own light by its opacity on every
+    /// path that meets it, and the path goes on through it or off it by opacity: one sample per
+    /// pixel already shows the panel's share exactly (0.3 of its red, or of its sunlit Lambert
+    /// radiance), and only what lies behind is sampled. Choosing first (the panel whole or not
+    /// at all) gave 0 or the whole panel per sample, and a glint on FlightHelmet's lenses
+    /// (opacity 0.14) 1/0.14 of its worth on few paths.
+    void blendedSurfacesCountTheirLightByOpacity()
+    {
+        for (bool lit : {false, true}) {
+            const RenderScene scene = blendedPanelScene(lit);
+            PathTraceSettings s = testSettings();
+            s.maxBounces = 0;
+            const RenderCamera camera = lookAt({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 0.5f);
+            const Film one = render(scene, camera, 16, 16, s, 1);
+            const Film many = render(scene, camera, 16, 16, s, 256);
+            const std::vector<float> a = one.radianceImage(), b = many.radianceImage();
+            const float own = lit ? float(0.3 * 0.5 / M_PI * 2.0) : 0.3f;
+            double behind = 0.0;
+            for (std::size_t i = 0; i < a.size(); i += 3) {
+                // The panel's share is in red (lit: every channel) of every one-sample pixel.
+                QVERIFY2(std::abs(a[i] - own) < 1e-5f, qPrintable(QStringLiteral("%1 against %2").arg(a[i]).arg(own)));
+                if (lit) {
+                    QVERIFY(std::abs(a[i + 1] - own) < 1e-5f && std::abs(a[i + 2] - own) < 1e-5f);
+                } else {
+                    // Blue: the wall seen through (1) or not (0) on the one sample...
+                    QVERIFY2(a[i + 2] == 0.0f || std::abs(a[i + 2] - 1.0f) < 1e-6f, qPrintable(QString::number(a[i + 2])));
+                    QVERIFY(std::abs(b[i] - own) < 1e-5f);
+                    behind += b[i + 2];
+                }
+            }
+            // ...and 0.7 of it over many.
+            if (!lit) {
+                behind /= double(a.size() / 3);
+                qInfo("blended panel: red %.6f on one sample per pixel (0.3), blue %.4f over 256 (0.7)", a[0], behind);
+                QVERIFY(std::abs(behind - 0.7) < 0.01);
+            }
+        }
+    }
+
     /// A 0.5-albedo Lambert plane 1 m under a 1 cd point light: L = albedo / pi * I cos / d^2
     /// at every pixel (0.159155 straight below); and under a 2 lux sun at 60 degrees.
     void lambertPlaneUnderPunctualLights()

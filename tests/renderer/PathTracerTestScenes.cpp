@@ -29,6 +29,31 @@ void addQuad(RenderScene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec
 
 RenderScene emptyScene() { return shapes::emptyScene(); }
 
+RenderScene blendedPanelScene(bool lit)
+{
+    RenderScene scene = emptyScene();
+    shared::GpuMaterial panel = lit ? lambert(glm::vec3(0.5f)) : plainMaterial(glm::vec3(1.0f, 0.0f, 0.0f), 0.0f, 1.0f);
+    panel.baseColorFactor.a = 0.3f;
+    panel.alphaMode = ALPHA_BLEND;
+    panel.unlit = lit ? 0 : 1;
+    scene.materials.push_back(panel);
+    addQuad(scene, {-2, -2, -1}, {2, -2, -1}, {2, 2, -1}, {-2, 2, -1}, 0);
+    if (lit) {
+        shared::GpuLight sun{};
+        sun.positionType = glm::vec4(0, 0, 0, float(LIGHT_DIRECTIONAL));
+        sun.directionRange = glm::vec4(0, 0, -1, 0);
+        sun.colorIntensity = glm::vec4(2.0f, 2.0f, 2.0f, 0.0f);
+        sun.cone = glm::vec4(-1.0f, 1.0f, 1.0f, 0.0f);
+        scene.lights.push_back(sun);
+    } else {
+        shared::GpuMaterial wall = plainMaterial(glm::vec3(0.0f, 0.0f, 1.0f), 0.0f, 1.0f);
+        wall.unlit = 1;
+        scene.materials.push_back(wall);
+        addQuad(scene, {-4, -4, -2}, {4, -4, -2}, {4, 4, -2}, {-4, 4, -2}, 1);
+    }
+    return scene;
+}
+
 Film render(const RenderScene& scene, const RenderCamera& camera, int width, int height, PathTraceSettings settings, int spp)
 {
     SceneBvhOptions options;

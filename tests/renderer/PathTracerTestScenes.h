@@ -21,6 +21,12 @@ void addQuad(RenderScene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec
 /// An empty scene: no lights, no environment.
 RenderScene emptyScene();
 
+/// A panel of opacity 0.3 (alpha blend) at z = -1 filling the view of a camera at the origin
+/// looking down -z with yfov 0.5: unlit red in front of an unlit blue wall at z = -2, or
+/// (lit) a Lambert panel of albedo 0.5 under a 2 lux sun shining along -z, with nothing behind.
+/// The panel's own share is 0.3 x red, or 0.3 x 0.5 / pi x 2 in every channel.
+RenderScene blendedPanelScene(bool lit);
+
 /// Renders `spp` passes of the CPU path tracer.
 Film render(const RenderScene& scene, const RenderCamera& camera, int width, int height, PathTraceSettings settings,
             int spp);
