@@ -222,13 +222,23 @@ private slots:
         qInfo("GL: %s", m_context->description().c_str());
     }
 
-    void cornellBoxAgreesWithCpu()
+    /// The shared Cornell box and its classic camera; false when the scene is not there.
+    static bool cornellBox(RenderScene& scene, RenderCamera& camera)
     {
         ImportResult r = GltfImporter::load(LUCENT_SCENES_DIR "/cornell-box/CornellBox.glb");
         if (!r.ok)
+            return false;
+        scene = RenderSceneBuilder::build(r.scene);
+        camera = lookAt({-278.0f, 273.0f, 800.0f}, {-278.0f, 273.0f, -279.6f}, {0, 1, 0}, 0.6858f);
+        return true;
+    }
+
+    void cornellBoxAgreesWithCpu()
+    {
+        RenderScene scene;
+        RenderCamera camera;
+        if (!cornellBox(scene, camera))
             QSKIP("shared Cornell box not found");
-        const RenderScene scene = RenderSceneBuilder::build(r.scene);
-        const RenderCamera camera = lookAt({-278.0f, 273.0f, 800.0f}, {-278.0f, 273.0f, -279.6f}, {0, 1, 0}, 0.6858f);
         PathTraceSettings s = testSettings(1);
         // Rare long paths to the small light make the per-region means heavy-tailed at 16 spp;
         // the firefly clamp (the same on both backends) keeps the comparison about the bulk.
@@ -464,11 +474,10 @@ private slots:
     /// last one read back), its keys spread over several cells and octants.
     void sortedRaysGiveTheSameImage()
     {
-        ImportResult r = GltfImporter::load(LUCENT_SCENES_DIR "/cornell-box/CornellBox.glb");
-        if (!r.ok)
+        RenderScene scene;
+        RenderCamera camera;
+        if (!cornellBox(scene, camera))
             QSKIP("shared Cornell box not found");
-        const RenderScene scene = RenderSceneBuilder::build(r.scene);
-        const RenderCamera camera = lookAt({-278.0f, 273.0f, 800.0f}, {-278.0f, 273.0f, -279.6f}, {0, 1, 0}, 0.6858f);
         PathTraceSettings s = testSettings(4);
         // Two sorts a pass; the last one's queue (the paths that hit a surface twice) is most
         // of the pixels, before Russian roulette thins it.
