@@ -15,5 +15,8 @@ void main()
     film[FILM_VEC4S * pixel] += vec4(max(s.radiance.rgb, vec3(0.0)), 0.0);
     film[FILM_VEC4S * pixel + 1u] += s.albedo;
     film[FILM_VEC4S * pixel + 2u] += vec4(s.normal.xyz, 0.0);
-    film[FILM_VEC4S * pixel + 3u] += vec4(max(s.emission.rgb, vec3(0.0)), 0.0);
+    // w: the sample's luminance squared (Film::luminanceVarianceImage).
+    vec3 radiance = max(s.radiance.rgb, vec3(0.0));
+    float l = dot(radiance, vec3(0.2126, 0.7152, 0.0722));
+    film[FILM_VEC4S * pixel + 3u] += vec4(max(s.emission.rgb, vec3(0.0)), l * l);
 }

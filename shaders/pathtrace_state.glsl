@@ -20,7 +20,7 @@ layout(std430, binding = 12) buffer Paths { PathState paths[]; };
 // Two headers (dispatch x, y, z, count) for the two ray queues, then the queues (pixel indices).
 layout(std430, binding = 13) buffer Queues { uint queues[]; };
 // Per pixel (FILM_VEC4S entries): the sums of radiance (w: heat nodes), albedo (w: depth),
-// normal (w: heat triangles) and directly seen emission over the passes; the heat is added by
+// normal (w: heat triangles) and directly seen emission (w: luminance squared) over the passes; the heat is added by
 // the first bounce's counting variant.
 #define FILM_VEC4S 4u
 layout(std430, binding = 14) buffer FilmSums { vec4 film[]; };

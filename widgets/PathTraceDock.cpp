@@ -438,7 +438,8 @@ void PathTraceDock::requestDenoise()
         DenoiseResult result = m_denoiser->denoise(toDenoiseImage(frame.radiance, frame.width, frame.height),
                                                 toDenoiseImage(frame.albedo, frame.width, frame.height),
                                                 toDenoiseImage(frame.normal, frame.width, frame.height),
-                                                toDenoiseImage(frame.emission, frame.width, frame.height));
+                                                toDenoiseImage(frame.emission, frame.width, frame.height),
+                                                frame.luminanceVariance);
         QMetaObject::invokeMethod(
             this,
             [this, frame, image = std::move(result.image.rgb), method = QString::fromStdString(result.method)] {

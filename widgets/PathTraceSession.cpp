@@ -255,6 +255,7 @@ void PathTraceSession::run()
             frame.normal = film.normalImage();
             frame.depth = film.depthImage();
             frame.emission = film.emissionImage();
+            frame.luminanceVariance = film.luminanceVarianceImage();
             frame.heat = film.heatImage();
             frame.backend = job->backend;
             frame.generation = job->generation;

@@ -44,6 +44,7 @@ struct PathTraceFrame
     double megaRaysPerSecond = 0.0; ///< 0 where the backend does not count rays (the GPU)
     std::vector<float> radiance, albedo, normal, depth;
     std::vector<float> emission; ///< the directly seen emission within radiance (the denoiser leaves it out)
+    std::vector<float> luminanceVariance; ///< Film::luminanceVarianceImage: how noisy each pixel still is
     std::vector<float> heat; ///< nodes and triangles per pixel; empty unless settings.traversalHeat
     PathTraceBackend backend = PathTraceBackend::Cpu;
     std::uint64_t generation = 0; ///< which start() it belongs to

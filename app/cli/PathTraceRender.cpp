@@ -51,7 +51,7 @@ void runPasses(Tracer& tracer, const HeadlessRenderRequest& req, double bvhSecon
         auto t2 = std::chrono::steady_clock::now();
         Denoiser denoiser;
         DenoiseResult r = denoiser.denoise(image(film.radianceImage()), image(film.albedoImage()), image(film.normalImage()),
-                                           image(film.emissionImage()));
+                                           image(film.emissionImage()), film.luminanceVarianceImage());
         denoised = std::move(r.image.rgb);
         std::printf("denoised (%s) in %.2f s%s%s\n", r.method.c_str(),
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count(), r.message.empty() ? "" : ": ",

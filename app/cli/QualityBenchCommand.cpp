@@ -469,7 +469,8 @@ SceneBench benchScene(const BenchScene& s, const Options& opt, Progress& progres
         auto image = [&](std::vector<float> rgb) { return DenoiseImage(w, h, std::move(rgb)); };
         const auto t = Clock::now();
         DenoiseResult r = denoiser.denoise(image(c.film.radianceImage()), image(c.film.albedoImage()),
-                                           image(c.film.normalImage()), image(c.film.emissionImage()));
+                                           image(c.film.normalImage()), image(c.film.emissionImage()),
+                                           c.film.luminanceVarianceImage());
         const double seconds = c.seconds + secondsSince(t);
         rows.push_back({"pt-denoised", std::to_string(c.spp) + " spp", "gpu", c.spp, seconds, {w, h, std::move(r.image.rgb)}});
         progress.row("pt-denoised", std::to_string(c.spp) + " spp", "gpu");

@@ -110,7 +110,8 @@ void SceneFrameRenderer::draw(int index, double seconds)
         auto image = [&](std::vector<float> rgb) { return DenoiseImage(w, h, std::move(rgb)); };
         Denoiser denoiser;
         DenoiseResult d = denoiser.denoise(image(film.radianceImage()), image(film.albedoImage()),
-                                           image(film.normalImage()), image(film.emissionImage()));
+                                           image(film.normalImage()), image(film.emissionImage()),
+                                           film.luminanceVarianceImage());
         traced->denoised = std::move(d.image.rgb);
     }
     m_traced = std::move(traced);

@@ -27,24 +27,26 @@ std::string Denoiser::description() const
 }
 
 DenoiseResult Denoiser::denoise(const DenoiseImage& colour, const DenoiseImage& albedo, const DenoiseImage& normal,
-                                const DenoiseImage& emission)
+                                const DenoiseImage& emission, const std::vector<float>& luminanceVariance)
 {
     if (emission.empty() || !emission.consistent() || !emission.sameSize(colour) || !colour.consistent())
-        return denoise(colour, albedo, normal);
+        return denoise(colour, albedo, normal, luminanceVariance);
     // Only finite, non-negative emission is moved: whatever else the colour holds is the
     // filter's to sanitise as usual.
     auto usable = [](float e) { return std::isfinite(e) && e > 0.0f ? e : 0.0f; };
     DenoiseImage rest = colour;
     for (std::size_t i = 0; i < rest.rgb.size(); ++i)
         rest.rgb[i] = std::max(rest.rgb[i] - usable(emission.rgb[i]), 0.0f);
-    DenoiseResult result = denoise(rest, albedo, normal);
+    // Emission has no sampling noise: the variance is the rest's.
+    DenoiseResult result = denoise(rest, albedo, normal, luminanceVariance);
     if (result.image.sameSize(colour) && result.image.rgb.size() == emission.rgb.size())
         for (std::size_t i = 0; i < result.image.rgb.size(); ++i)
             result.image.rgb[i] += usable(emission.rgb[i]);
     return result;
 }
 
-DenoiseResult Denoiser::denoise(const DenoiseImage& colourIn, const DenoiseImage& albedoIn, const DenoiseImage& normalIn)
+DenoiseResult Denoiser::denoise(const DenoiseImage& colourIn, const DenoiseImage& albedoIn, const DenoiseImage& normalIn,
+                                const std::vector<float>& luminanceVariance)
 {
     DenoiseResult result;
     const auto note = [&result](const std::string& m) { result.message += (result.message.empty() ? "" : "; ") + m; };
@@ -77,7 +79,8 @@ DenoiseResult Denoiser::denoise(const DenoiseImage& colourIn, const DenoiseImage
         note(m_oidn->description() + "; used the " + kEdgeAvoiding);
     }
     try {
-        result.image = m_edgeAvoiding.denoise(colourIn, albedo, normal);
+        const bool varianceFits = luminanceVariance.size() == colourIn.pixelCount();
+        result.image = m_edgeAvoiding.denoise(colourIn, albedo, normal, varianceFits ? &luminanceVariance : nullptr);
         result.method = kEdgeAvoiding;
     } catch (const std::exception& e) {
         note(std::string("denoising failed: ") + e.what() + "; image left as it was");

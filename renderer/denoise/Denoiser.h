@@ -44,13 +44,17 @@ public:
 
     /// Never throws for bad input: guides of the wrong size are dropped (with a message), NaN/inf
     /// colour is sanitised, and an OIDN failure falls back to the edge-avoiding filter.
-    DenoiseResult denoise(const DenoiseImage& colour, const DenoiseImage& albedo, const DenoiseImage& normal);
+    /// `luminanceVariance` (Film::luminanceVarianceImage, one float a pixel; empty or mis-sized:
+    /// unused) tells the built-in filter how noisy each pixel still is, so that it filters less
+    /// as samples add up; OIDN does not take it.
+    DenoiseResult denoise(const DenoiseImage& colour, const DenoiseImage& albedo, const DenoiseImage& normal,
+                          const std::vector<float>& luminanceVariance = {});
     /// The same, with the directly seen emission within `colour` (Film::emissionImage) taken out
     /// before filtering and added back after: it has no sampling noise, and filtered with the rest
     /// a light would bleed into the surface beside it (the Cornell box's ceiling light, same
     /// albedo and normal as the ceiling, did). An empty or mis-sized `emission` is ignored.
     DenoiseResult denoise(const DenoiseImage& colour, const DenoiseImage& albedo, const DenoiseImage& normal,
-                          const DenoiseImage& emission);
+                          const DenoiseImage& emission, const std::vector<float>& luminanceVariance = {});
 
 private:
     DenoiserSettings m_settings;

@@ -85,11 +85,12 @@ EdgeAvoidingDenoiser::EdgeAvoidingDenoiser(EdgeAvoidingSettings settings) : m_se
     m_settings.sigmaNormal = std::max(m_settings.sigmaNormal, 1e-4f);
     m_settings.sigmaAlbedo = std::max(m_settings.sigmaAlbedo, 1e-4f);
     m_settings.sigmaLuminance = std::max(m_settings.sigmaLuminance, 1e-4f);
+    m_settings.sigmaLuminanceMeasured = std::max(m_settings.sigmaLuminanceMeasured, 1e-4f);
     m_settings.albedoFloor = std::clamp(m_settings.albedoFloor, 1e-4f, 1.0f);
 }
 
 DenoiseImage EdgeAvoidingDenoiser::denoise(const DenoiseImage& colourIn, const DenoiseImage& albedoIn,
-                                           const DenoiseImage& normalIn) const
+                                           const DenoiseImage& normalIn, const std::vector<float>* luminanceVariance) const
 {
     if (!colourIn.consistent() || (!albedoIn.empty() && (!albedoIn.sameSize(colourIn) || !albedoIn.consistent())) ||
         (!normalIn.empty() && (!normalIn.sameSize(colourIn) || !normalIn.consistent())))
@@ -137,7 +138,15 @@ DenoiseImage EdgeAvoidingDenoiser::denoise(const DenoiseImage& colourIn, const D
     // 7x7 window, weighted by geometric similarity so that a neighbouring surface's different
     // brightness does not read as noise.
     p.variance.assign(n, 0.0f);
-    if (s.varianceGuided) {
+    if (s.varianceGuided && luminanceVariance && luminanceVariance->size() == n) {
+        // The pixels' own sample variance, brought to the demodulated irradiance the filter
+        // works on (its luminance is the colour's over the factor's, near enough).
+        for (std::size_t i = 0; i < n; ++i) {
+            const float v = (*luminanceVariance)[i];
+            const float f = std::max(luminance(p.factor[i]), 1e-4f);
+            p.variance[i] = std::isfinite(v) && v > 0.0f ? std::min(v / (f * f), 1e30f) : 0.0f;
+        }
+    } else if (s.varianceGuided) {
         forRows(p.height, threads, [&](int y0, int y1) {
             for (int y = y0; y < y1; ++y)
                 for (int x = 0; x < p.width; ++x) {
@@ -163,6 +172,8 @@ DenoiseImage EdgeAvoidingDenoiser::denoise(const DenoiseImage& colourIn, const D
         });
     }
 
+    const bool measured = s.varianceGuided && luminanceVariance && luminanceVariance->size() == n;
+    const float sigmaLuminance = measured ? s.sigmaLuminanceMeasured : s.sigmaLuminance;
     std::vector<Sample> nextSample(n);
     std::vector<float> nextVariance(n), blurredVariance(n);
     for (int pass = 0; pass < s.iterations; ++pass) {
@@ -198,7 +209,7 @@ DenoiseImage EdgeAvoidingDenoiser::denoise(const DenoiseImage& colourIn, const D
                     const float centreLuminance = p.sample[c].luminance;
                     // A zero variance (a noise-free region) makes any luminance step a hard edge.
                     const float invLuminance =
-                        s.varianceGuided ? 1.0f / (s.sigmaLuminance * std::sqrt(blurredVariance[c]) + 1e-10f) : 0.0f;
+                        s.varianceGuided ? 1.0f / (sigmaLuminance * std::sqrt(blurredVariance[c]) + 1e-10f) : 0.0f;
                     glm::vec3 sum(0.0f);
                     float sw = 0.0f, sv = 0.0f;
                     for (int j = -2; j <= 2; ++j) {

@@ -9,6 +9,8 @@
 // texture detail, which lives in the albedo, is never averaged; only shading noise is.
 #include "DenoiseImage.h"
 
+#include <vector>
+
 namespace lucent {
 
 struct EdgeAvoidingSettings
@@ -24,6 +26,11 @@ struct EdgeAvoidingSettings
     /// Luminance edge stop of SVGF: weight exp(-|l_p - l_q| / (sigma * stddev(l_p))).
     bool varianceGuided = true;
     float sigmaLuminance = 4.0f;
+    /// The same with the pixels' measured variance (denoise's luminanceVariance), which holds
+    /// noise only where the spatial estimate holds the signal's own variation too. Cornell box
+    /// 64x64 against 1024 spp, relMSE / RMSE at 64 spp: 0.0097 / 0.133 with 2, 0.0113 / 0.141
+    /// with 4 (the spatial estimate: 0.0257 / 0.136).
+    float sigmaLuminanceMeasured = 2.0f;
     /// Divide the colour by the albedo before filtering and multiply after.
     bool demodulateAlbedo = true;
     /// Albedo channels below this divide by it instead: a black albedo would otherwise divide by 0,
@@ -49,7 +56,12 @@ public:
     /// guide, and without albedo there is no demodulation). Inputs are sanitised first (NaN and
     /// infinite colour read as 0), so the result is finite and non-negative. Throws
     /// std::invalid_argument when a non-empty guide's size differs from the colour's.
-    DenoiseImage denoise(const DenoiseImage& colour, const DenoiseImage& albedo, const DenoiseImage& normal) const;
+    /// `luminanceVariance`: per pixel, the variance of its mean luminance from its own samples
+    /// (Film::luminanceVarianceImage). Given, it replaces the spatial estimate, which cannot tell
+    /// noise from detail and so filters as hard at 1000 samples as at 4; it falls as 1/spp, and
+    /// the filter with it. Ignored unless it has one value a pixel.
+    DenoiseImage denoise(const DenoiseImage& colour, const DenoiseImage& albedo, const DenoiseImage& normal,
+                         const std::vector<float>* luminanceVariance = nullptr) const;
 
 private:
     EdgeAvoidingSettings m_settings;

@@ -1,5 +1,6 @@
 #include "Film.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace lucent {
@@ -22,6 +23,7 @@ void Film::clear()
     normal_.assign(n, glm::vec3(0.0f));
     emission_.assign(n, glm::vec3(0.0f));
     depth_.assign(n, 0.0f);
+    luminanceSquares_.assign(n, 0.0f);
     if (!heat_.empty())
         heat_.assign(n, glm::vec2(0.0f));
 }
@@ -29,7 +31,7 @@ void Film::clear()
 std::size_t Film::bytes() const
 {
     return (radiance_.capacity() + albedo_.capacity() + normal_.capacity() + emission_.capacity()) * sizeof(glm::vec3) +
-           depth_.capacity() * sizeof(float) + heat_.capacity() * sizeof(glm::vec2);
+           (depth_.capacity() + luminanceSquares_.capacity()) * sizeof(float) + heat_.capacity() * sizeof(glm::vec2);
 }
 
 glm::vec3 Film::radiance(int x, int y) const
@@ -68,6 +70,21 @@ std::vector<float> Film::depthImage() const
     if (samples_)
         for (std::size_t i = 0; i < depth_.size(); ++i)
             out[i] = depth_[i] / float(samples_);
+    return out;
+}
+
+std::vector<float> Film::luminanceVarianceImage() const
+{
+    if (samples_ < kMinVarianceSamples)
+        return {};
+    std::vector<float> out(luminanceSquares_.size());
+    const double n = double(samples_);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const glm::dvec3 sum(radiance_[i]);
+        const double mean = (0.2126 * sum.x + 0.7152 * sum.y + 0.0722 * sum.z) / n;
+        const double sampleVariance = std::max(double(luminanceSquares_[i]) / n - mean * mean, 0.0) * n / (n - 1.0);
+        out[i] = float(sampleVariance / n);
+    }
     return out;
 }
 

@@ -30,6 +30,8 @@ public:
     {
         std::size_t i = std::size_t(y) * width_ + x;
         radiance_[i] += radiance;
+        const float l = 0.2126f * radiance.x + 0.7152f * radiance.y + 0.0722f * radiance.z;
+        luminanceSquares_[i] += l * l;
         albedo_[i] += albedo;
         normal_[i] += normal;
         depth_[i] += depth;
@@ -42,6 +44,9 @@ public:
         if (!heat_.empty())
             heat_[std::size_t(y) * width_ + x] += glm::vec2(nodes, triangles);
     }
+    /// Sets pixel (x, y)'s sum of squared sample luminances, for a caller that adds sums, not
+    /// samples (the GPU backend's film): add() would square the sum.
+    void setLuminanceSquareSum(int x, int y, float sum) { luminanceSquares_[std::size_t(y) * width_ + x] = sum; }
     void finishPass() { ++samples_; }
     bool hasHeat() const { return !heat_.empty(); }
     /// Bytes of its sums as allocated.
@@ -54,6 +59,12 @@ public:
     std::vector<float> normalImage() const; ///< world space, unit where a surface was hit, else 0
     std::vector<float> depthImage() const;  ///< distance along the camera ray; 0 where nothing was hit
     std::vector<float> emissionImage() const; ///< the directly seen emission within radianceImage()
+    /// Per pixel, the variance of its mean luminance estimated from its samples (the sample
+    /// variance over the sample count): how noisy the pixel still is, which falls as 1/spp.
+    /// Empty before kMinVarianceSamples samples, when the estimate is itself mostly noise (at 4
+    /// samples it filtered the Cornell box 1.6% darker; the spatial estimate serves there).
+    std::vector<float> luminanceVarianceImage() const;
+    static constexpr int kMinVarianceSamples = 16;
     /// Means over the samples: nodes entered, triangles tested (two floats per pixel); empty
     /// without heat.
     std::vector<float> heatImage() const;
@@ -65,6 +76,7 @@ private:
     int samples_ = 0;
     std::vector<glm::vec3> radiance_, albedo_, normal_, emission_;
     std::vector<float> depth_;
+    std::vector<float> luminanceSquares_; ///< per pixel, the sum of its samples' luminance squared
     std::vector<glm::vec2> heat_; ///< empty when the film keeps no heat
 };
 

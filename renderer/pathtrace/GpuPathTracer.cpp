@@ -372,6 +372,7 @@ Film GpuPathTracer::film() const
             f.add(x, y, glm::vec3(sums[i]), glm::vec3(sums[i + 1]), glm::vec3(sums[i + 2]), sums[i + 1].w);
             f.addHeat(x, y, sums[i].w, sums[i + 2].w);
             f.addEmission(x, y, glm::vec3(sums[i + 3]));
+            f.setLuminanceSquareSum(x, y, sums[i + 3].w);
         }
     // Film keeps sums and divides by its pass count: the sums above hold m_samples passes.
     for (int s = 0; s < m_samples; ++s)

@@ -215,7 +215,7 @@ MethodImage MethodRenderer::renderPathTraced(const RenderScene& scene, const Ren
         auto image = [&](std::vector<float> rgb) { return DenoiseImage(width, height, std::move(rgb)); };
         const auto t = Clock::now();
         DenoiseResult r = m_denoiser.denoise(image(out.rgb), image(film.albedoImage()), image(film.normalImage()),
-                                             image(film.emissionImage()));
+                                             image(film.emissionImage()), film.luminanceVarianceImage());
         out.seconds += secondsSince(t);
         out.rgb = std::move(r.image.rgb);
     }

@@ -79,35 +79,50 @@ private slots:
         s.seed = 12;
         CpuPathTracer tracer(pts, camera, n, n, s);
         std::printf("Cornell box %dx%d against 1024 spp (%s):\n", n, n, denoiser.description().c_str());
-        std::printf("  spp   RMSE noisy  RMSE denoised  relMSE noisy  relMSE denoised  mean/ref denoised  RMSE light filtered\n");
-        std::vector<ImageError> noisy, denoised, withEmission;
-        for (int target : {4, 16, 64}) {
+        std::printf("  spp   RMSE noisy  RMSE denoised  relMSE noisy  relMSE denoised  mean/ref denoised  RMSE light filtered"
+                    "  RMSE / relMSE spatial variance\n");
+        std::vector<ImageError> noisy, denoised, withEmission, spatial;
+        for (int target : {4, 16, 64, 256}) {
             while (tracer.film().samples() < target)
                 tracer.renderPass();
             const Film& film = tracer.film();
             const DenoiseImage colour(n, n, film.radianceImage()), albedo(n, n, film.albedoImage()),
                 normal(n, n, film.normalImage());
-            DenoiseResult r = denoiser.denoise(colour, albedo, normal, DenoiseImage(n, n, film.emissionImage()));
+            const DenoiseImage emission(n, n, film.emissionImage());
+            // Measured from 16 samples on (Film::kMinVarianceSamples); before, estimated spatially.
+            const std::vector<float> variance = film.luminanceVarianceImage();
+            QCOMPARE(variance.size(), target < Film::kMinVarianceSamples ? std::size_t(0) : std::size_t(n * n));
+            DenoiseResult r = denoiser.denoise(colour, albedo, normal, emission, variance);
             QVERIFY2(r.message.empty(), r.message.c_str());
             // Without the emission taken out, the light is filtered with the ceiling beside it.
-            const DenoiseResult smeared = denoiser.denoise(colour, albedo, normal);
+            const DenoiseResult smeared = denoiser.denoise(colour, albedo, normal, DenoiseImage(), variance);
+            // Without the pixels' own variance, the filter estimates it over its neighbours.
+            const DenoiseResult guessed = denoiser.denoise(colour, albedo, normal, emission);
             noisy.push_back(imageError(film.radianceImage(), ref));
             denoised.push_back(imageError(r.image.rgb, ref));
             withEmission.push_back(imageError(smeared.image.rgb, ref));
-            std::printf("  %3d   %10.4f  %13.4f  %12.4f  %15.4f  %17.4f  %21.4f\n", target, noisy.back().rmse,
+            spatial.push_back(imageError(guessed.image.rgb, ref));
+            std::printf("  %3d   %10.4f  %13.4f  %12.4f  %15.4f  %17.4f  %21.4f  %12.4f / %.4f\n", target, noisy.back().rmse,
                         denoised.back().rmse, noisy.back().relMse, denoised.back().relMse, denoised.back().meanRatio,
-                        withEmission.back().rmse);
+                        withEmission.back().rmse, spatial.back().rmse, spatial.back().relMse);
         }
-        // Measured: relMSE 4 spp 0.160 -> 0.051 (3.1x), 16 spp 0.066 -> 0.033 (2.0x), 64 spp
-        // 0.035 -> 0.026; RMSE, which the light's anti-aliased edge dominates, 0.87 -> 0.82,
-        // 0.28 -> 0.25, but at 64 spp 0.129 -> 0.136: since Russian roulette went to
-        // sqrt(throughput) the 64-spp image is less noisy than the filter's bias (its strength
-        // does not follow the sample count), so RMSE there may grow by at most 10%. Filtering
-        // the light with the rest instead gave RMSE 0.74, 0.42, 0.38 and a 2.7% darker image.
+        // Measured (the pixels' own variance from 16 spp on, relMSE noisy -> denoised): 4 spp
+        // 0.160 -> 0.051, 16 spp 0.066 -> 0.017, 64 spp 0.035 -> 0.0097, 256 spp 0.027 -> 0.011
+        // (the 1024-spp reference's own noise is about 0.007 of it). The spatial estimate, which
+        // reads the signal's variation as noise and so filters as hard at 256 spp as at 4, gave
+        // 0.033, 0.026 and 0.027 at 16, 64 and 256 spp. RMSE, which the light's anti-aliased
+        // edge and the ceiling beside it dominate, still grows at 64 spp (0.129 -> 0.133) and
+        // at 256 (0.055 -> 0.074; spatial: 0.083): there the filter's bias on the bright ceiling
+        // exceeds the noise left. Filtering the light with the rest instead gave RMSE 0.36 at
+        // 16 spp and a darker image.
         QVERIFY2(denoised[0].relMse < noisy[0].relMse / 2.5, "4 spp: relative error cut by 2.5x");
-        QVERIFY2(denoised[1].relMse < noisy[1].relMse / 1.6, "16 spp: relative error cut by 1.6x");
+        QVERIFY2(denoised[1].relMse < noisy[1].relMse / 3.0, "16 spp: relative error cut by 3x");
+        QVERIFY2(denoised[2].relMse < noisy[2].relMse / 3.0, "64 spp: relative error cut by 3x");
+        for (std::size_t i = 1; i < noisy.size(); ++i)
+            QVERIFY2(denoised[i].relMse < 0.7 * spatial[i].relMse, "the measured variance beats the spatial estimate");
         for (std::size_t i = 0; i < noisy.size(); ++i) {
-            QVERIFY2(denoised[i].rmse < (i < 2 ? 1.0 : 1.1) * noisy[i].rmse, "denoising must not add error");
+            // Known: RMSE grows where little noise is left (see above), bounded here.
+            QVERIFY2(denoised[i].rmse < (i < 2 ? 1.0 : i == 2 ? 1.1 : 1.4) * noisy[i].rmse, "denoising must not add error");
             QVERIFY2(denoised[i].relMse < noisy[i].relMse, "nor relative error");
             QVERIFY2(std::abs(denoised[i].meanRatio - 1.0) < 0.015, "denoising keeps the image's mean within 1.5%");
             if (i > 0)

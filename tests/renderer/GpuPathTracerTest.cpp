@@ -466,6 +466,19 @@ private slots:
                 worst = std::max(worst, double(std::abs(gpu[i] - cpu[i])));
             qInfo("blended panel (%s): GPU against CPU at one sample, largest difference %.2e", lit ? "lit" : "unlit", worst);
             QVERIFY(worst < 1e-4);
+            // The film's per-pixel variance (the denoiser's guide) from the GPU's sums as from
+            // the CPU's samples: the unlit panel's blue is 0 or 1 on each sample.
+            const std::vector<float> gv = renderGpu(pts, camera, 16, 16, s, 16).luminanceVarianceImage();
+            const std::vector<float> cv = renderCpu(pts, camera, 16, 16, s, 16).luminanceVarianceImage();
+            QCOMPARE(gv.size(), cv.size());
+            QCOMPARE(gv.size(), std::size_t(256));
+            double worstVariance = 0.0, meanVariance = 0.0;
+            for (std::size_t i = 0; i < gv.size(); ++i) {
+                worstVariance = std::max(worstVariance, double(std::abs(gv[i] - cv[i])));
+                meanVariance += cv[i] / double(cv.size());
+            }
+            QVERIFY2(worstVariance < 1e-5, qPrintable(QString::number(worstVariance)));
+            QVERIFY2(lit ? meanVariance < 1e-9 : meanVariance > 2e-5, qPrintable(QString::number(meanVariance)));
         }
     }
 

@@ -501,6 +501,26 @@ private slots:
         QVERIFY(b > 0.3 * a);
     }
 
+    /// The film's per-pixel variance of the mean luminance (what the built-in denoiser filters
+    /// by): a pixel alternating between luminance 1 and 3 over 16 samples has sample variance
+    /// 16/15 and so 1/15 for its mean; a constant pixel 0; fewer than 16 samples give none.
+    void filmMeasuresEachPixelsVariance()
+    {
+        Film film(2, 1);
+        for (int i = 0; i < 16; ++i) {
+            QCOMPARE(film.luminanceVarianceImage().empty(), true);
+            film.add(0, 0, glm::vec3(i % 2 ? 3.0f : 1.0f), glm::vec3(0.5f), glm::vec3(0, 0, 1), 1.0f);
+            film.add(1, 0, glm::vec3(0.25f), glm::vec3(0.5f), glm::vec3(0, 0, 1), 1.0f);
+            film.finishPass();
+        }
+        const std::vector<float> v = film.luminanceVarianceImage();
+        QCOMPARE(v.size(), std::size_t(2));
+        QVERIFY2(std::abs(v[0] - 1.0f / 15.0f) < 1e-6f, qPrintable(QString::number(v[0])));
+        QVERIFY(std::abs(v[1]) < 1e-7f);
+        film.clear();
+        QVERIFY(film.luminanceVarianceImage().empty());
+    }
+
     /// A surface of partial coverage (alpha blend) adds its own light by its opacity on every
     /// path that meets it, and the path goes on through it or off it by opacity: one sample per
     /// pixel already shows the panel's share exactly (0.3 of its red, or of its sunlit Lambert
