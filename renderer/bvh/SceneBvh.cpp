@@ -309,7 +309,6 @@ void SceneBvh::buildCpuTrees(SceneBvhReport& report)
     cpuTlas_ = Bvh{};
     std::vector<char> merged(entries_.size(), 0);
     if (options_.mergeForCpu) {
-        const auto start = Clock::now();
         std::vector<std::uint32_t> uses(blases_.size(), 0);
         for (const Entry& e : entries_)
             ++uses[e.mesh];
@@ -366,7 +365,6 @@ void SceneBvh::buildCpuTrees(SceneBvhReport& report)
             }
             groups_.push_back(std::move(g));
         }
-        report.mergedMilliseconds = millisecondsSince(start);
     }
     // Only the entries left on their own walk their mesh's wide tree; a merged mesh's is
     // dropped, and collapsed again (milliseconds) should its instance leave the merge.

@@ -86,7 +86,6 @@ struct SceneBvhReport
     std::size_t tlasInstances = 0; ///< instances in the TLAS (those with geometry and an invertible matrix)
     double blasMilliseconds = 0, refitMilliseconds = 0, tlasMilliseconds = 0;
     std::size_t mergedBuilt = 0;   ///< world-space trees built for the CPU (mergeForCpu)
-    double mergedMilliseconds = 0; ///< their builds and the CPU's top level
 };
 
 class SceneBvh

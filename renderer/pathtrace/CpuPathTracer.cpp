@@ -150,11 +150,9 @@ void CpuPathTracer::renderTile(int tile, std::uint32_t pass, std::uint64_t& rays
     int ts = settings_.tileSize;
     int x0 = (tile % tilesX_) * ts, y0 = (tile / tilesX_) * ts;
     int x1 = std::min(x0 + ts, film_.width()), y1 = std::min(y0 + ts, film_.height());
-    std::uint64_t counted = 0; // on this thread's stack: nothing shared is written per ray
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x)
-            pass_[std::size_t(y) * film_.width() + x] = tracePixel(x, y, pass, counted);
-    rays += counted;
+            pass_[std::size_t(y) * film_.width() + x] = tracePixel(x, y, pass, rays);
 }
 
 CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t pass, std::uint64_t& rays) const

@@ -80,8 +80,7 @@ std::vector<float> Film::luminanceVarianceImage() const
     std::vector<float> out(luminanceSquares_.size());
     const double n = double(samples_);
     for (std::size_t i = 0; i < out.size(); ++i) {
-        const glm::dvec3 sum(radiance_[i]);
-        const double mean = (0.2126 * sum.x + 0.7152 * sum.y + 0.0722 * sum.z) / n;
+        const double mean = double(shared::luminance(radiance_[i])) / n;
         const double sampleVariance = std::max(double(luminanceSquares_[i]) / n - mean * mean, 0.0) * n / (n - 1.0);
         out[i] = float(sampleVariance / n);
     }

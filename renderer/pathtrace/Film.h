@@ -8,6 +8,8 @@
 // Optionally the traversal heat: per pixel, the BVH nodes the camera ray's closest-hit queries
 // entered and the triangles they tested (SceneBvh's counting traversal, or the GPU's).
 
+#include "Sampling.h"
+
 #include <glm/glm.hpp>
 
 #include <vector>
@@ -30,7 +32,7 @@ public:
     {
         std::size_t i = std::size_t(y) * width_ + x;
         radiance_[i] += radiance;
-        const float l = 0.2126f * radiance.x + 0.7152f * radiance.y + 0.0722f * radiance.z;
+        const float l = shared::luminance(radiance);
         luminanceSquares_[i] += l * l;
         albedo_[i] += albedo;
         normal_[i] += normal;

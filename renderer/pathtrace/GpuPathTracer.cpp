@@ -303,10 +303,8 @@ void GpuPathTracer::renderPass()
         m_prepare.use();
         glDispatchCompute(1, 1, 1);
         glMemoryBarrier(kBarrier);
-        if (m_settings.sortRays && k + 1 < iterations) {
+        if (m_settings.sortRays && k + 1 < iterations)
             sortQueue(4 * out, int(layout.queue(out)));
-            glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_queues.id());
-        }
     }
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
 
@@ -327,9 +325,13 @@ void GpuPathTracer::sortQueue(int header, int queue) const
     const int pixels = m_width * m_height;
     // The header's dispatch size (set by pathtrace_prepare) covers the queue, 64 a group.
     const GLintptr dispatch = GLintptr(header) * 4;
-    m_sortKeys.set("header", header);
-    m_sortKeys.set("queue", queue);
-    m_sortKeys.set("pixelCount", pixels);
+    // The three kernels read the sort's regions by the queue size; two of them read the queue.
+    const auto queueUniforms = [&](const gl::Program& p) {
+        p.set("header", header);
+        p.set("queue", queue);
+        p.set("pixelCount", pixels);
+    };
+    queueUniforms(m_sortKeys);
     m_sortKeys.set("sceneMin", m_sceneMin);
     m_sortKeys.set("cellsPerUnit", m_cellsPerUnit);
     m_sortKeys.use();
@@ -339,9 +341,7 @@ void GpuPathTracer::sortQueue(int header, int queue) const
     m_sortScan.use();
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(kBarrier);
-    m_sortScatter.set("header", header);
-    m_sortScatter.set("queue", queue);
-    m_sortScatter.set("pixelCount", pixels);
+    queueUniforms(m_sortScatter);
     m_sortScatter.use();
     glDispatchComputeIndirect(dispatch);
     glMemoryBarrier(kBarrier);
