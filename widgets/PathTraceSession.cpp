@@ -167,13 +167,30 @@ void PathTraceSession::run()
         prepared.reset();
         bvh.reset();
     };
+    // The current job's end, once: not busy, and finished() for its owner.
+    auto announceFinished = [&] {
+        announced = true;
+        m_busy.store(false);
+        // Delivered later on the owner's thread: by then a start() may have begun another
+        // trace, whose end this is not.
+        QMetaObject::invokeMethod(
+            this, [this, generation = job->generation] {
+                if (generation == m_generation)
+                    emit finished();
+            },
+            Qt::QueuedConnection);
+    };
     while (!m_quit.load()) {
         {
             std::unique_lock lock(m_mutex);
             // Sleep while there is nothing new and the current job is paused, finished or absent.
+            // A target lowered to the samples already traced (while paused, or between two
+            // passes) ends the job without another pass: that wakes the worker too, to say so.
             m_wake.wait(lock, [&] {
-                const bool canTrace = (tracer || gpuTracer) && !reached(samples, traced) && !m_paused.load();
-                return m_quit.load() || m_pending || m_cancel.load() || m_probe.load() || canTrace;
+                const bool hasTracer = tracer || gpuTracer;
+                const bool canTrace = hasTracer && !reached(samples, traced) && !m_paused.load();
+                const bool endsNow = hasTracer && !announced && reached(samples, traced);
+                return m_quit.load() || m_pending || m_cancel.load() || m_probe.load() || canTrace || endsNow;
             });
             if (m_quit.load())
                 break;
@@ -199,9 +216,15 @@ void PathTraceSession::run()
         }
         if (!job)
             continue;
-        if ((tracer || gpuTracer) && (reached(samples, traced) || m_paused.load()))
-            continue; // woken by the probe or a setting that asks for no more
+        if ((tracer || gpuTracer) && reached(samples, traced)) {
+            if (!announced)
+                announceFinished(); // the target came down to what the film has
+            continue;
+        }
+        if ((tracer || gpuTracer) && m_paused.load())
+            continue; // woken by the probe while paused
         m_busy.store(true);
+        announced = false; // a raised target goes on: its end is announced again
         try {
             if (!tracer && !gpuTracer) {
                 const bool gpu = job->backend == PathTraceBackend::Gpu;
@@ -266,20 +289,8 @@ void PathTraceSession::run()
                 m_frame = std::move(frame);
             }
             QMetaObject::invokeMethod(this, &PathTraceSession::frameReady, Qt::QueuedConnection);
-            if (done && !announced) {
-                announced = true;
-                m_busy.store(false);
-                // Delivered later on the owner's thread: by then a start() may have begun another
-                // trace, whose end this is not.
-                QMetaObject::invokeMethod(
-                    this, [this, generation = job->generation] {
-                        if (generation == m_generation)
-                            emit finished();
-                    },
-                    Qt::QueuedConnection);
-            } else if (!done) {
-                announced = false;
-            }
+            if (done)
+                announceFinished();
         } catch (const std::exception& e) {
             {
                 std::lock_guard lock(m_mutex);

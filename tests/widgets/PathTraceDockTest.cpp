@@ -167,6 +167,31 @@ private slots:
         m_dock->setTargetSamples(m_dock->shownSamples() + 1);
     }
 
+    /// A target lowered to what the film already has ends the trace at once, even while
+    /// paused: finished() comes and the session is idle (it once slept on as busy).
+    void aLoweredTargetEndsTheTrace()
+    {
+        m_dock->setTargetSamples(0);
+        m_dock->setRunning(true);
+        QVERIFY(waitForSamples(2));
+        m_dock->setRunning(false);
+        QTest::qWait(400); // the pass in flight lands; the worker then sleeps, paused
+        const int paused = m_dock->session().latestFrame().samples;
+        QSignalSpy finished(&m_dock->session(), &PathTraceSession::finished);
+        m_dock->setTargetSamples(1);
+        m_dock->setRunning(true);
+        QVERIFY(finished.wait(30000));
+        QTRY_VERIFY_WITH_TIMEOUT(!m_dock->session().running(), 30000);
+        QCOMPARE(m_dock->session().latestFrame().samples, paused); // no pass past the target
+        QTRY_VERIFY(m_dock->statusText().contains(QString("%1 spp").arg(paused)));
+        // Raised again, it goes on and ends again.
+        QSignalSpy again(&m_dock->session(), &PathTraceSession::finished);
+        m_dock->setTargetSamples(paused + 1);
+        QVERIFY(again.wait(60000));
+        QTRY_VERIFY_WITH_TIMEOUT(!m_dock->session().running(), 30000);
+        QCOMPARE(m_dock->session().latestFrame().samples, paused + 1);
+    }
+
     void aovViewsDenoiseAndSave()
     {
         QVERIFY(waitForSamples(2));
