@@ -1712,6 +1712,14 @@ Möchten Sie die Änderungen speichern?</translation>
         <translation>Entrauschen</translation>
     </message>
     <message>
+        <source>Sort rays</source>
+        <translation>Strahlen sortieren</translation>
+    </message>
+    <message>
+        <source>GPU: order the live paths by where their next ray starts and goes between bounces, so that neighbouring threads walk the same BVH nodes. The image is the same; whether it is faster depends on the GPU</source>
+        <translation>GPU: die lebenden Pfade zwischen den Abprallern danach ordnen, wo ihr nächster Strahl beginnt und wohin er geht, damit benachbarte Threads dieselben BVH-Knoten durchlaufen. Das Bild bleibt gleich; ob es schneller ist, hängt von der GPU ab</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>Save...</source>
         <translation>Speichern...</translation>

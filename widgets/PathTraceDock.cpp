@@ -42,6 +42,7 @@ bool sameCamera(const RenderCamera& a, const RenderCamera& b)
 }
 
 constexpr const char* kBackendKey = "pathTrace/backend";
+constexpr const char* kSortRaysKey = "pathTrace/sortRays";
 constexpr int kGpuIndex = 1; // in the backend selector
 
 DenoiseImage toDenoiseImage(const std::vector<float>& rgb, int w, int h)
@@ -93,12 +94,18 @@ PathTraceDock::PathTraceDock(Viewport* viewport, Document* document, QWidget* pa
     m_backendBox->setObjectName(QStringLiteral("pathTraceBackend"));
     m_backendBox->addItems({tr("CPU"), tr("GPU")});
     m_wantGpu = QSettings().value(QLatin1String(kBackendKey)).toString() == QLatin1String("gpu");
+    m_sortRays = new QCheckBox(tr("Sort rays"), body);
+    m_sortRays->setObjectName(QStringLiteral("pathTraceSortRays"));
+    m_sortRays->setToolTip(tr("GPU: order the live paths by where their next ray starts and goes between "
+                              "bounces, so that neighbouring threads walk the same BVH nodes. The image "
+                              "is the same; whether it is faster depends on the GPU"));
+    m_sortRays->setChecked(QSettings().value(QLatin1String(kSortRaysKey), false).toBool());
     m_denoise = new QCheckBox(tr("Denoise"), body);
     m_denoise->setObjectName(QStringLiteral("pathTraceDenoise"));
     m_save = new QPushButton(tr("Save..."), body);
     m_save->setObjectName(QStringLiteral("pathTraceSave"));
-    for (QWidget* w : std::initializer_list<QWidget*>{m_run, m_restart, m_target, m_timeLimit, m_backendBox, m_viewBox,
-                                                      m_denoise, m_save})
+    for (QWidget* w : std::initializer_list<QWidget*>{m_run, m_restart, m_target, m_timeLimit, m_backendBox, m_sortRays,
+                                                      m_viewBox, m_denoise, m_save})
         controls->addWidget(w);
     controls->addStretch(1);
     layout->addLayout(controls);
@@ -143,6 +150,11 @@ PathTraceDock::PathTraceDock(Viewport* viewport, Document* document, QWidget* pa
         setBackend(index == kGpuIndex ? PathTraceBackend::Gpu : PathTraceBackend::Cpu);
     });
     connect(&m_session, &PathTraceSession::gpuProbed, this, &PathTraceDock::onGpuProbed);
+    connect(m_sortRays, &QCheckBox::toggled, this, [this](bool on) {
+        QSettings().setValue(QLatin1String(kSortRaysKey), on);
+        if (m_tracedCamera && m_tracedBackend == PathTraceBackend::Gpu && on != m_tracedSortRays)
+            startNow();
+    });
     connect(m_denoise, &QCheckBox::toggled, this, [this] {
         requestDenoise();
         refreshDisplay();
@@ -203,6 +215,12 @@ void PathTraceDock::setView(PathTraceLayer layer) { m_viewBox->setCurrentIndex(i
 
 void PathTraceDock::setDenoise(bool on) { m_denoise->setChecked(on); }
 
+void PathTraceDock::setSortRays(bool on) { m_sortRays->setChecked(on); }
+
+bool PathTraceDock::sortRays() const { return m_sortRays->isChecked(); }
+
+bool PathTraceDock::sortRaysOffered() const { return !m_sortRays->isHidden(); }
+
 void PathTraceDock::setBackend(PathTraceBackend backend)
 {
     const bool gpu = backend == PathTraceBackend::Gpu;
@@ -253,6 +271,7 @@ void PathTraceDock::updateBackendChoice()
     m_backendBox->setToolTip(m_gpuState == GpuState::Missing ? tip : tr("Where the path tracer runs"));
     const QSignalBlocker block(m_backendBox);
     m_backendBox->setCurrentIndex(m_wantGpu && m_gpuState == GpuState::Available ? kGpuIndex : 0);
+    m_sortRays->setVisible(m_backendBox->currentIndex() == kGpuIndex); // the CPU tracer does not sort
 }
 
 void PathTraceDock::onGpuProbed(bool available, const QString& detail)
@@ -356,6 +375,8 @@ void PathTraceDock::startNow()
     if (m_tracedAtmosphere)
         settings.environmentMap = AtmosphereSky::environment(scene);
     m_tracedBackend = m_wantGpu && m_gpuState == GpuState::Available ? PathTraceBackend::Gpu : PathTraceBackend::Cpu;
+    settings.sortRays = m_tracedBackend == PathTraceBackend::Gpu && m_sortRays->isChecked();
+    m_tracedSortRays = settings.sortRays;
     m_tracedCamera = m_polledCamera = camera;
     m_tracedSize = m_polledSize = size;
     m_finished = false;

@@ -11,6 +11,8 @@
 // and the choice is disabled with the reason as its tooltip. The choice is kept in QSettings
 // (pathTrace/backend). The heat is counted only while its view is chosen: choosing it restarts
 // a trace that did not count it (on the CPU the count costs a second traversal per camera ray).
+// "Sort rays" (GPU only, kept as pathTrace/sortRays) orders the live paths by their next ray
+// between bounces (GpuPathTracer): the image is the same, only the GPU's coherence changes.
 
 #include "PathTraceDisplay.h"
 #include "PathTraceSession.h"
@@ -58,6 +60,13 @@ public:
     void setBackend(PathTraceBackend backend);
     /// The backend of the trace running or last run.
     PathTraceBackend tracedBackend() const { return m_tracedBackend; }
+    /// GPU ray sorting wanted (kept in QSettings); a GPU trace restarts with it.
+    void setSortRays(bool on);
+    bool sortRays() const;
+    /// Whether the trace running or last run sorts its rays (a GPU trace with sorting wanted).
+    bool tracedSortRays() const { return m_tracedSortRays; }
+    /// The checkbox is shown while the GPU is the backend chosen.
+    bool sortRaysOffered() const;
     enum class GpuState { Unknown, Probing, Available, Missing };
     GpuState gpuState() const { return m_gpuState; }
     /// The GPU's context ("4.5 (Core Profile) Mesa ...") or why it cannot be used.
@@ -112,6 +121,7 @@ private:
     QComboBox* m_backendBox = nullptr;
     HeatLegend* m_legend = nullptr; ///< the heat view's colour ramp with its ends
     QCheckBox* m_denoise = nullptr;
+    QCheckBox* m_sortRays = nullptr;
     QLabel* m_status = nullptr;
     QTimer m_restartTimer, m_cameraTimer;
     std::optional<RenderCamera> m_tracedCamera, m_polledCamera;
@@ -133,6 +143,7 @@ private:
     bool m_startAfterProbe = false;  ///< a start waits for the probe (the GPU is wanted)
     PathTraceBackend m_tracedBackend = PathTraceBackend::Cpu;
     bool m_tracedHeat = false;       ///< the running trace counts the heat
+    bool m_tracedSortRays = false;   ///< the running trace sorts its rays (GPU)
     bool m_tracedAtmosphere = false; ///< the running trace's environment is the atmosphere's sky
 };
 

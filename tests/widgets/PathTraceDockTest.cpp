@@ -1,7 +1,8 @@
 // The path-trace dock: traces the viewport's view to a target sample count and stops, starts
 // over when the scene or the camera changes, pauses, shows the AOVs, denoises, saves EXR and PNG;
 // the GPU backend (headless EGL; llvmpipe in CI) accumulates an image close to the CPU's, a
-// backend switch starts over and is remembered, and the traversal heat view shows the BVH cost.
+// backend switch starts over and is remembered, GPU ray sorting restarts to the same image, and
+// the traversal heat view shows the BVH cost.
 #include "PathTraceDock.h"
 #include "PathTraceImageView.h"
 #include "Viewport.h"
@@ -70,6 +71,12 @@ private slots:
         m_dock->setBackend(backend);
         if (same)
             m_dock->restart(); // no switch, so no restart by itself
+        return finishedAfter(before);
+    }
+
+    /// The last frame of the first trace after generation `before` once it reached its target.
+    PathTraceFrame finishedAfter(std::uint64_t before)
+    {
         QElapsedTimer t;
         t.start();
         while (t.elapsed() < 90000) {
@@ -87,6 +94,7 @@ private slots:
         QStandardPaths::setTestModeEnabled(true);
         QCoreApplication::setOrganizationName(QStringLiteral("LucentTests"));
         QSettings().remove(QStringLiteral("pathTrace/backend"));
+        QSettings().remove(QStringLiteral("pathTrace/sortRays"));
         m_doc.reset(makeDefaultScene(), QString());
         m_viewport = std::make_unique<Viewport>(&m_doc); // never shown: it builds its scene on the CPU
         m_viewport->resize(320, 240);
@@ -292,6 +300,22 @@ private slots:
         QVERIFY(waitForSamples(12));
         QCOMPARE(m_dock->session().latestFrame().generation, gpu.generation);
 
+        // Sorting the GPU's rays starts over and gives the same image, bit for bit (the sort
+        // changes which thread takes a path, not its random numbers); it is remembered.
+        QVERIFY(m_dock->sortRaysOffered());
+        QVERIFY(!m_dock->tracedSortRays());
+        m_dock->setTargetSamples(8);
+        const std::uint64_t unsortedGeneration = m_dock->session().latestFrame().generation;
+        m_dock->setSortRays(true);
+        const PathTraceFrame sorted = finishedAfter(unsortedGeneration);
+        QCOMPARE(sorted.samples, 8);
+        QVERIFY(m_dock->tracedSortRays());
+        QVERIFY(sorted.radiance == gpu.radiance);
+        QCOMPARE(QSettings().value("pathTrace/sortRays").toBool(), true);
+        m_dock->setSortRays(false);
+        QVERIFY(finishedAfter(sorted.generation).samples == 8 && !m_dock->tracedSortRays());
+        QCOMPARE(QSettings().value("pathTrace/sortRays").toBool(), false);
+
         // Another dock (a new editor session) starts on the remembered GPU backend.
         {
             PathTraceDock second(m_viewport.get(), &m_doc);
@@ -308,6 +332,8 @@ private slots:
         QVERIFY(back.generation > gpu.generation);
         QCOMPARE(back.backend, PathTraceBackend::Cpu);
         QCOMPARE(QSettings().value("pathTrace/backend").toString(), QStringLiteral("cpu"));
+        QVERIFY(!m_dock->sortRaysOffered()); // the CPU does not sort
+        QVERIFY(!m_dock->tracedSortRays());
     }
 
     void heatViewShowsTheTraversalCost()

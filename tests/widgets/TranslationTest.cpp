@@ -1,5 +1,6 @@
 // The German translation is embedded in the application and complete for the command texts the
-// undo history shows, the crash recovery question and the Animation menu.
+// undo history shows, the crash recovery question, the Animation menu and the path-trace dock's
+// GPU option.
 #include <QCoreApplication>
 #include <QTest>
 #include <QTranslator>
@@ -23,6 +24,8 @@ private slots:
         // The Animation menu.
         QCOMPARE(QCoreApplication::translate("lucent::AnimationControls", "No animation"),
                  QStringLiteral("Keine Animation"));
+        // The path-trace dock's GPU option.
+        QCOMPARE(QCoreApplication::translate("lucent::PathTraceDock", "Sort rays"), QStringLiteral("Strahlen sortieren"));
         QCoreApplication::removeTranslator(&translator);
         QCOMPARE(QCoreApplication::translate("Commands", "%1 (copy)"), QStringLiteral("%1 (copy)"));
     }
