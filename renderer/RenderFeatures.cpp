@@ -68,8 +68,9 @@ std::vector<RenderFeature> RenderFeatures::optionalPaths(const GlCapabilities& c
         notBuilt("GL_NV_mesh_shader", c.meshShader, "meshlet path (the vertex pipeline draws everything)"),
         notBuilt("GL_NV_shading_rate_image", c.shadingRateImage, "variable rate shading (every pixel shaded)"),
         notBuilt("GL_ARB_bindless_texture", c.bindlessTexture, "bindless materials (textures bound per draw)"),
-        notBuilt("GL_ARB_indirect_parameters", c.indirectParameters,
-                 "multi-draw indirect count (each batch's culled commands are skipped by the GL, not compacted)"),
+        used("GL_ARB_indirect_parameters", c.indirectParameters,
+             "multi-draw indirect count: a batch the cull left empty is no work for the GPU",
+             "each batch's commands drawn whole, the culled ones as instanceCount 0"),
         notBuilt("GL_KHR_shader_subgroup", c.shaderSubgroup, "subgroup operations in compute passes"),
         notBuilt("GL_ARB_texture_filter_anisotropic", c.anisotropicFilter, "anisotropic filtering of material textures"),
     };

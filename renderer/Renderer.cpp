@@ -32,7 +32,7 @@ namespace lucent {
 
 Renderer::Renderer(const std::filesystem::path& root)
     : m_caps(GlCapabilities::probe()), m_gpu(std::make_unique<GpuScene>()),
-      m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root)), m_hiz(std::make_unique<HiZPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
+      m_shadow(std::make_unique<ShadowPass>(root)), m_cull(std::make_unique<CullPass>(root, m_caps.indirectParameters)), m_hiz(std::make_unique<HiZPass>(root)), m_gbuffer(std::make_unique<GbufferPass>(root)),
       m_lighting(std::make_unique<DeferredLightingPass>(root)), m_forward(std::make_unique<ForwardPass>(root)),
       m_tonemap(std::make_unique<TonemapPass>(root)), m_bloom(std::make_unique<BloomPass>(root)), m_ssao(std::make_unique<SsaoPass>(root)), m_taa(std::make_unique<TaaPass>(root)), m_ssr(std::make_unique<SsrPass>(root)), m_atmosphere(std::make_unique<AtmospherePass>(root)), m_volumetric(std::make_unique<VolumetricPass>(root)), m_oit(std::make_unique<OitPass>(root)), m_upsampled(std::make_unique<gl::Framebuffer>()), m_overlay(std::make_unique<OverlayPass>(root)),
       m_display(std::make_unique<gl::Framebuffer>()), m_shadowCube(std::make_unique<ShadowCubePass>(root, m_caps.viewportLayerArray)), m_voxelize(std::make_unique<VoxelizePass>(root, m_caps)),

@@ -81,6 +81,7 @@ public:
     /// The camera's cull of the last frame: its table, batches and visible counts (reading the
     /// counts waits for the GPU: for tests and benchmarks).
     const CullPass& cameraCull() const { return *m_cull; }
+    CullPass& cameraCull() { return *m_cull; }
     const VoxelizePass& voxels() const { return *m_voxelize; }
     ShadowCubePass& pointShadows() { return *m_shadowCube; }
     /// What the sky looks like to VXGI's cones that leave the grid (default: the scene's sky

@@ -10,6 +10,10 @@
 // end of the last frame. SECOND_PHASE: every record in the frustum is tested against the depth
 // pyramid of what the first phase drew (HiZPass: each texel the farthest depth under it); the
 // ones it does not hide and the first phase did not draw go into the second phase's commands.
+//
+// Every visible record also sets its batch's draw count (the batch's size; the counts are cleared
+// before each dispatch), which glMultiDrawElementsIndirectCount reads where the GL has
+// ARB_indirect_parameters: a batch with no visible record is then no work at all.
 #include "shared/CullRecord.h"
 
 layout(local_size_x = 64) in;
@@ -22,6 +26,9 @@ layout(std430, binding = 3) buffer Visible { uint visibleCount; uint secondPhase
 layout(std430, binding = 4) buffer LastVisible { uint lastVisible[]; };
 layout(std430, binding = 5) writeonly buffer SecondCommands { GpuDrawCommand secondCommands[]; };
 #endif
+// [batch]: the count for commands[], [uBatchCount + batch]: for secondCommands[].
+layout(std430, binding = 6) readonly buffer BatchSizes { uint batchSizes[]; };
+layout(std430, binding = 7) buffer DrawCounts { uint drawCounts[]; };
 #ifdef SECOND_PHASE
 layout(binding = 0) uniform sampler2D uHiZ; // r32f, GL's own (floor-sized) mip chain
 #endif
@@ -29,6 +36,7 @@ layout(binding = 0) uniform sampler2D uHiZ; // r32f, GL's own (floor-sized) mip 
 uniform mat4 uViewProj;
 uniform int uRecordCount;
 uniform int uInstances; // instanceCount of a visible draw
+uniform int uBatchCount;
 
 // Bit i set: the point is outside plane i (x > w, x < -w, y > w, y < -w, z > w, z < -w).
 uint outsidePlanes(vec4 c)
@@ -112,11 +120,15 @@ void main()
     lastVisible[r] = visibleNow ? 1u : 0u;
     bool drawNow = visibleNow && !drawnFirst;
     secondCommands[r] = drawNow ? visibleCommand : culledCommand;
-    if (drawNow)
+    if (drawNow) {
         atomicAdd(secondPhaseCount, 1u);
+        drawCounts[uint(uBatchCount) + rec.batch] = batchSizes[rec.batch]; // all writers write the same
+    }
     visible = drawnFirst || visibleNow;
 #endif
     commands[r] = visible ? visibleCommand : culledCommand;
-    if (visible)
+    if (visible) {
         atomicAdd(visibleCount, 1u);
+        drawCounts[rec.batch] = batchSizes[rec.batch];
+    }
 }

@@ -35,6 +35,7 @@ struct Variant
     const char* name;
     std::function<void(RenderSettings&)> configure;
     bool redrawShadowMaps = false; ///< the lights touched every frame, as an animated light does
+    bool drawCounts = true;        ///< batches drawn through their draw counts where the GL can
 };
 
 struct Result
@@ -108,6 +109,8 @@ int runRasterBenchCommand(const std::vector<std::string>& args)
         {"VXGI (voxels cached, cones every frame)", [](RenderSettings& s) { s.vxgi = true; }},
         {"one indirect draw per primitive (no multi-draw)", [](RenderSettings& s) { s.multiDrawIndirect = false; }},
         {"Hi-Z occlusion culling (two phases)", [](RenderSettings& s) { s.occlusionCulling = true; }},
+        {"Hi-Z culling, whole batches (no draw counts)", [](RenderSettings& s) { s.occlusionCulling = true; }, false,
+         false},
     };
     std::vector<Result> results;
     int recordCount = 0;
@@ -118,6 +121,7 @@ int runRasterBenchCommand(const std::vector<std::string>& args)
         for (const Variant& v : variants) {
             renderer.settings() = RenderSettings{};
             v.configure(renderer.settings());
+            renderer.cameraCull().setDrawCounts(v.drawCounts && renderer.capabilities().indirectParameters);
             // Two frames first: programs warm, the BVH or voxels built, the shadow maps drawn.
             for (int f = 0; f < 2; ++f)
                 renderer.render(insideCamera(renderer.scene(), 0.0f), width, height);

@@ -27,13 +27,15 @@ bool usableBox(const RenderPrimitive& p)
 }
 } // namespace
 
-CullPass::CullPass(const std::filesystem::path& shaderRoot)
+CullPass::CullPass(const std::filesystem::path& shaderRoot, bool drawCountsSupported)
     : m_frustum(gl::Program::compute(shaderRoot, "frustum_cull.comp")),
       m_firstPhase(gl::Program::compute(shaderRoot, "frustum_cull.comp", "#define FIRST_PHASE 1")),
       m_secondPhase(gl::Program::compute(shaderRoot, "frustum_cull.comp", "#define SECOND_PHASE 1"))
 {
     const GLuint zero[2] = {0, 0};
     m_visible.upload(zero, sizeof(zero));
+    m_drawCountsSupported = drawCountsSupported;
+    m_drawCounts = drawCountsSupported;
 }
 
 void CullPass::rebuild(const RenderScene& scene)
@@ -71,7 +73,15 @@ void CullPass::rebuild(const RenderScene& scene)
             m_batches.push_back({slot, 0, e.material, e.blended, e.mirrored, 0});
         ++m_batches.back().count;
         m_batches.back().triangles += e.record.indexCount / 3;
+        records.back().batch = std::uint32_t(m_batches.size() - 1);
     }
+    std::vector<std::uint32_t> batchSizes;
+    for (const Batch& b : m_batches)
+        batchSizes.push_back(b.count);
+    if (batchSizes.empty())
+        batchSizes.push_back(0); // no zero-sized buffers
+    m_batchSizes.upload(batchSizes);
+    m_drawCountBuffer.upload(std::vector<std::uint32_t>(2 * batchSizes.size(), 0u));
     // The last frame's visibility carries over while the slots mean the same records: an
     // animation moves instances every frame without reordering anything.
     m_lastVisibleKnown = m_lastVisibleKnown && slotOfRecord == m_slotOfRecord;
@@ -111,6 +121,8 @@ void CullPass::dispatch(const gl::Program& program, const glm::mat4& viewProj, i
     glClearNamedBufferData(m_visible.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     if (m_recordCount == 0)
         return;
+    // Set by the records found visible; none found leaves a batch at 0.
+    glClearNamedBufferData(m_drawCountBuffer.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     GLint previous = 0;
     glGetIntegerv(GL_CURRENT_PROGRAM, &previous);
     m_records.bindBase(GL_SHADER_STORAGE_BUFFER, 0);
@@ -124,13 +136,17 @@ void CullPass::dispatch(const gl::Program& program, const glm::mat4& viewProj, i
     program.set("uViewProj", viewProj);
     program.set("uRecordCount", m_recordCount);
     program.set("uInstances", instances);
+    program.set("uBatchCount", int(m_batches.size()));
+    m_batchSizes.bindBase(GL_SHADER_STORAGE_BUFFER, 6);
+    m_drawCountBuffer.bindBase(GL_SHADER_STORAGE_BUFFER, 7);
     program.use();
     // The cleared counter (and the first phase's commands) must be in place before the shader.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     glDispatchCompute(GLuint((m_recordCount + kGroupSize - 1) / kGroupSize), 1, 1);
     // Indirect draws read the commands; visibleCount() reads the counter back.
     glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-    glUseProgram(GLuint(previous));
+    // A program deleted while current (a renderer gone before this one) has no name to go back to.
+    glUseProgram(previous != 0 && glIsProgram(GLuint(previous)) ? GLuint(previous) : 0u);
 }
 
 void CullPass::cull(const GpuScene& gpu, const glm::mat4& viewProj, int instances)
@@ -166,6 +182,14 @@ int CullPass::visibleCount() const
     GLuint count = 0;
     glGetNamedBufferSubData(m_visible.id(), 0, sizeof(count), &count);
     return int(count);
+}
+
+std::vector<std::uint32_t> CullPass::readDrawCounts() const
+{
+    std::vector<std::uint32_t> counts(2 * m_batches.size());
+    if (!counts.empty())
+        glGetNamedBufferSubData(m_drawCountBuffer.id(), 0, GLsizeiptr(counts.size() * sizeof(std::uint32_t)), counts.data());
+    return counts;
 }
 
 int CullPass::secondPhaseCount() const

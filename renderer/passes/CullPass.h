@@ -18,6 +18,13 @@
 //   remembers which are visible for the next frame, and writes secondPhaseCommands(): the
 //   visible ones the first phase did not draw (what the camera's move uncovered). commands()
 //   then holds everything visible, for the later passes (the blended surfaces).
+//
+// Draw counts (GL_ARB_indirect_parameters, core in GL 4.6): every cull also writes each batch's
+// draw count, its size where any of its records is visible and 0 where none is, and drawScene
+// draws a batch with glMultiDrawElementsIndirectCount. A batch with nothing to draw is then no
+// work for the GPU, which otherwise reads each of its instanceCount-0 commands: occlusion
+// culling's second phase draws every batch each frame, and a still camera uncovers nothing.
+// The commands stay in place (not compacted), so the draw order, and the image, are the same.
 #include "GpuScene.h"
 #include "gl/Buffer.h"
 #include "gl/BufferTexture.h"
@@ -36,7 +43,23 @@ class HiZPass;
 class CullPass
 {
 public:
-    explicit CullPass(const std::filesystem::path& shaderRoot);
+    /// `drawCountsSupported`: the GL has ARB_indirect_parameters (draw counts start on then).
+    explicit CullPass(const std::filesystem::path& shaderRoot, bool drawCountsSupported = false);
+
+    /// Whether drawScene draws through the batches' draw counts (see the header comment); off,
+    /// or where unsupported, each batch's commands are drawn as they are (the fallback).
+    void setDrawCounts(bool on) { m_drawCounts = on && m_drawCountsSupported; }
+    bool drawCounts() const { return m_drawCounts; }
+    /// The counts, GL_PARAMETER_BUFFER_ARB's source: batches().size() uints for commands(), then
+    /// as many for secondPhaseCommands().
+    GLuint drawCountBuffer() const { return m_drawCountBuffer.id(); }
+    /// Byte offset of batch `batch`'s count in drawCountBuffer().
+    GLintptr drawCountOffset(std::size_t batch, bool secondPhase) const
+    {
+        return GLintptr(((secondPhase ? m_batches.size() : 0) + batch) * sizeof(std::uint32_t));
+    }
+    /// The counts read back (a sync: tests), in drawCountBuffer()'s order.
+    std::vector<std::uint32_t> readDrawCounts() const;
 
     /// The (instance, primitive) pairs in the order drawScene lists them: the instances in
     /// order, each one's mesh's primitives in order, leaving out empty index ranges and meshes
@@ -112,7 +135,8 @@ public:
     std::size_t gpuBytes() const
     {
         return m_records.capacity() + m_worlds.capacity() + m_commands.capacity() + m_visible.capacity() +
-               m_drawIds.capacity() + m_secondCommands.capacity() + m_lastVisible.capacity();
+               m_drawIds.capacity() + m_secondCommands.capacity() + m_lastVisible.capacity() + m_batchSizes.capacity() +
+               m_drawCountBuffer.capacity();
     }
 
 private:
@@ -124,6 +148,7 @@ private:
     gl::Buffer m_records, m_worlds, m_commands, m_visible, m_drawIds;
     gl::BufferTexture m_worldsTexture;
     gl::Buffer m_secondCommands, m_lastVisible; // allocated by the first occlusion cull
+    gl::Buffer m_batchSizes, m_drawCountBuffer; // a uint per batch; two per batch
     std::vector<std::uint32_t> m_slotOfRecord;
     std::vector<Batch> m_batches;
     std::uint64_t m_generation = 0;
@@ -131,6 +156,8 @@ private:
     int m_instances = 0;
     int m_rebuilds = 0;
     bool m_lastVisibleKnown = false; // m_lastVisible holds a frame's answer for this table's shape
+    bool m_drawCountsSupported = false;
+    bool m_drawCounts = false;
 };
 
 } // namespace lucent

@@ -39,8 +39,14 @@ int drawBatches(const GpuScene& gpu, const gl::Program& program, const DrawFilte
     glVertexArrayBindingDivisor(vao, GpuScene::kDrawInstanceBinding, GLuint(filter.instances));
     glEnableVertexArrayAttrib(vao, GpuScene::kDrawInstanceAttribute);
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commandBuffer(filter));
+    // With draw counts, a batch none of whose records is visible draws nothing on the GPU.
+    const bool counted = cull.drawCounts();
+    if (counted)
+        glBindBuffer(GL_PARAMETER_BUFFER_ARB, cull.drawCountBuffer());
     int calls = 0;
-    for (const CullPass::Batch& b : cull.batches()) {
+    const std::vector<CullPass::Batch>& batches = cull.batches();
+    for (std::size_t bi = 0; bi < batches.size(); ++bi) {
+        const CullPass::Batch& b = batches[bi];
         if ((b.blended && !filter.blended) || (!b.blended && !filter.opaque))
             continue;
         program.set("uMaterial", gpu.materialSlot(b.material));
@@ -48,14 +54,19 @@ int drawBatches(const GpuScene& gpu, const gl::Program& program, const DrawFilte
             gpu.bindMaterialTextures(b.material);
         setFaceCulling(gpu.scene(), b.material, filter);
         glFrontFace(b.mirrored ? GL_CW : GL_CCW);
-        glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
-                                    reinterpret_cast<const void*>(std::uintptr_t(b.firstSlot) * CullPass::kCommandBytes),
-                                    GLsizei(b.count), 0);
+        const void* first = reinterpret_cast<const void*>(std::uintptr_t(b.firstSlot) * CullPass::kCommandBytes);
+        if (counted)
+            glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, GL_UNSIGNED_INT, first,
+                                                cull.drawCountOffset(bi, filter.secondPhase), GLsizei(b.count), 0);
+        else
+            glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, first, GLsizei(b.count), 0);
         ++calls;
         if (triangles)
             *triangles += b.triangles;
     }
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+    if (counted)
+        glBindBuffer(GL_PARAMETER_BUFFER_ARB, 0);
     glDisableVertexArrayAttrib(vao, GpuScene::kDrawInstanceAttribute);
     program.set("uDrawTable", 0);
     glFrontFace(GL_CCW);

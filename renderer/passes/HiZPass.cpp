@@ -40,7 +40,8 @@ void HiZPass::build(const gl::Texture& depth)
         // The next level reads this one.
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     }
-    glUseProgram(GLuint(previous));
+    // A program deleted while current (a renderer gone before this one) has no name to go back to.
+    glUseProgram(previous != 0 && glIsProgram(GLuint(previous)) ? GLuint(previous) : 0u);
 }
 
 } // namespace lucent

@@ -18,7 +18,7 @@ struct GpuCullRecord
     uint indexCount;
     uint firstIndex;
     int baseVertex;
-    uint padding;
+    uint batch; ///< the CullPass batch the record belongs to (its draw count's index)
 };
 
 /// DrawElementsIndirectCommand; instanceCount 0 makes the draw a no-op.

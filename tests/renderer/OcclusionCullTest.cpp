@@ -5,7 +5,9 @@
 // moves to uncover boxes (drawn by the second phase that same frame, none a frame late) and
 // after a box is moved into view. The pyramid itself is checked texel by texel against a CPU
 // reference on an odd-sized depth buffer. The batches draw the same image as one draw per
-// record in a handful of calls.
+// record in a handful of calls. With ARB_indirect_parameters (llvmpipe has it) each batch's draw
+// count is its size where any record is drawn and 0 where none is (a still view's second phase:
+// all 0), and the image is the same as the whole batches' (the fallback) bit for bit.
 #include "Renderer.h"
 #include "ShaderRoot.h"
 #include "context/EglContext.h"
@@ -23,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <random>
 
 using namespace lucent;
@@ -71,6 +74,22 @@ std::vector<bool> drawnBoxes(const Renderer& r)
             drawn[std::size_t(&inst - r.scene().instances.data()) / kFaces] = true;
     });
     return drawn;
+}
+
+/// Per batch, the draw count the cull should have left: the batch's size where any of its
+/// commands in `commands` draws, else 0.
+std::vector<std::uint32_t> expectedDrawCounts(const CullPass& cull, GLuint commands)
+{
+    std::vector<shared::GpuDrawCommand> c(std::size_t(cull.recordCount()));
+    glGetNamedBufferSubData(commands, 0, GLsizeiptr(c.size() * sizeof(shared::GpuDrawCommand)), c.data());
+    std::vector<std::uint32_t> counts;
+    for (const CullPass::Batch& b : cull.batches()) {
+        bool any = false;
+        for (std::uint32_t k = b.firstSlot; k < b.firstSlot + b.count; ++k)
+            any = any || c[k].instanceCount != 0;
+        counts.push_back(any ? b.count : 0u);
+    }
+    return counts;
 }
 
 int drawnGridBoxes(const Renderer& r)
@@ -194,6 +213,46 @@ private slots:
         QVERIFY(culled->cameraCull().secondPhaseCount() >= 1);
         QCOMPARE(drawnGridBoxes(*culled), 1);
         QVERIFY(drawnBoxes(*culled)[kFirstGridBox]);
+        QCOMPARE(glGetError(), GLenum(GL_NO_ERROR)); // the renderers of the tests before are gone
+    }
+
+    void drawCountsSkipTheBatchesNothingIsDrawnFrom()
+    {
+        const RenderScene scene = wallScene();
+        auto reference = renderer(false, scene);
+        auto counted = renderer(true, scene);
+        auto whole = renderer(true, scene); // the fallback: every batch's commands drawn whole
+        whole->cameraCull().setDrawCounts(false);
+        QVERIFY(!whole->cameraCull().drawCounts());
+        QCOMPARE(counted->cameraCull().drawCounts(), counted->capabilities().indirectParameters);
+        const RenderCamera path[] = {kAhead, kAhead, kAhead, kAhead, kStepped, kAhead, kAhead, kAhead};
+        for (std::size_t f = 0; f < std::size(path); ++f) {
+            const std::vector<float> expected = frame(*reference, path[f]);
+            QCOMPARE(differing(frame(*whole, path[f]), expected), 0);
+            QCOMPARE(differing(frame(*counted, path[f]), expected), 0);
+            const CullPass& cull = counted->cameraCull();
+            if (!cull.drawCounts())
+                continue;
+            // The counts as the commands imply them, for the final commands and the second phase's.
+            const std::vector<std::uint32_t> counts = cull.readDrawCounts();
+            const std::size_t batches = cull.batches().size();
+            std::vector<std::uint32_t> final(counts.begin(), counts.begin() + std::ptrdiff_t(batches));
+            std::vector<std::uint32_t> second(counts.begin() + std::ptrdiff_t(batches), counts.end());
+            QCOMPARE(final, expectedDrawCounts(cull, cull.commands()));
+            QCOMPARE(second, expectedDrawCounts(cull, cull.secondPhaseCommands()));
+            const long long secondTotal = std::accumulate(second.begin(), second.end(), 0LL);
+            if (f == 3 || f == 7) {
+                // A still view: the second phase uncovers nothing, so it has nothing to draw, and
+                // the two grid materials' batches (all hidden) are empty in the final commands too.
+                QCOMPARE(secondTotal, 0LL);
+                QCOMPARE(int(std::count(final.begin(), final.end(), 0u)), 2);
+            }
+            if (f == 4) // stepping aside uncovers grid boxes in both grid materials
+                QVERIFY(std::count_if(second.begin(), second.end(), [](std::uint32_t c) { return c > 0; }) >= 2);
+        }
+        if (!counted->cameraCull().drawCounts())
+            QSKIP("no GL_ARB_indirect_parameters: only the fallback was drawn");
+        QCOMPARE(glGetError(), GLenum(GL_NO_ERROR));
     }
 
     void batchesDrawTheSameImageInFewerCalls()

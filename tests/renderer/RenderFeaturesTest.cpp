@@ -72,7 +72,9 @@ private slots:
         const std::vector<RenderFeature> paths = RenderFeatures::optionalPaths(all);
         QCOMPARE(find(paths, "GL_NV_conservative_raster")->state, State::Active);
         QCOMPARE(find(paths, "GL_NV_mesh_shader")->state, State::Unused); // no meshlet path yet
-        QCOMPARE(RenderFeatures::activeSummary(all), std::string("GL_NV_conservative_raster, GL_ARB_shader_viewport_layer_array"));
+        QCOMPARE(find(paths, "GL_ARB_indirect_parameters")->state, State::Active);
+        QCOMPARE(RenderFeatures::activeSummary(all),
+                 std::string("GL_NV_conservative_raster, GL_ARB_shader_viewport_layer_array, GL_ARB_indirect_parameters"));
         // VXGI says which voxelization it gets.
         QVERIFY(find(RenderFeatures::effects(RenderSettings{}, all), "vxgi")->detail.find("conservative voxelization") !=
                 std::string::npos);
