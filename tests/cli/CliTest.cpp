@@ -158,7 +158,7 @@ private slots:
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o["frames"].toInt(), 3);
         const QJsonArray variants = o["variants"].toArray();
-        QCOMPARE(variants.size(), 7);
+        QCOMPARE(variants.size(), 8);
         for (const QJsonValue& v : variants) {
             const QJsonObject x = v.toObject();
             QVERIFY2(x["medianMs"].toDouble() > 0.0 && x["minMs"].toDouble() <= x["medianMs"].toDouble(), r.out.constData());
@@ -175,6 +175,11 @@ private slots:
         QVERIFY(single["drawCallsPerFrame"].toDouble() >= batched["drawCallsPerFrame"].toDouble());
         QCOMPARE(single["drawnPrimitivesPerFrame"].toDouble(), batched["drawnPrimitivesPerFrame"].toDouble());
         QVERIFY(hiz["drawnPrimitivesPerFrame"].toDouble() <= batched["drawnPrimitivesPerFrame"].toDouble());
+        // Whole batches instead of draw counts: the same draws and calls (only the GPU's work differs).
+        const QJsonObject whole = variants[7].toObject();
+        QVERIFY(whole["variant"].toString().contains("no draw counts"));
+        QCOMPARE(whole["drawnPrimitivesPerFrame"].toDouble(), hiz["drawnPrimitivesPerFrame"].toDouble());
+        QCOMPARE(whole["drawCallsPerFrame"].toDouble(), hiz["drawCallsPerFrame"].toDouble());
         QVERIFY(batched["drawnPrimitivesPerFrame"].toDouble() > 0.0);
         QCOMPARE(lucent({"bench", "raster", "--frames", "0"}).code, 2);
         QCOMPARE(lucent({"bench", "raster", "--width", "9000"}).code, 2);
