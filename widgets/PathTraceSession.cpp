@@ -184,14 +184,17 @@ void PathTraceSession::run()
         {
             std::unique_lock lock(m_mutex);
             // Sleep while there is nothing new and the current job is paused, finished or absent.
-            // A target lowered to the samples already traced (while paused, or between two
-            // passes) ends the job without another pass: that wakes the worker too, to say so.
+            // A limit set to what the film already has (while paused, or between two passes)
+            // ends the job without another pass, and says so again even if it had finished:
+            // that wakes the worker too.
             m_wake.wait(lock, [&] {
                 const bool hasTracer = tracer || gpuTracer;
                 const bool canTrace = hasTracer && !reached(samples, traced) && !m_paused.load();
-                const bool endsNow = hasTracer && !announced && reached(samples, traced);
+                const bool endsNow = hasTracer && (!announced || m_limitsChanged.load()) && reached(samples, traced);
                 return m_quit.load() || m_pending || m_cancel.load() || m_probe.load() || canTrace || endsNow;
             });
+            if (m_limitsChanged.exchange(false))
+                announced = false;
             if (m_quit.load())
                 break;
             // A new job, or stop() (cancel without one): the current job goes either way; the
@@ -283,6 +286,7 @@ void PathTraceSession::run()
             frame.backend = job->backend;
             frame.generation = job->generation;
             samples = film.samples();
+            m_limitsChanged.store(false); // `done` reads the limits as they are from here on
             const bool done = reached(samples, traced);
             {
                 std::lock_guard lock(m_mutex);

@@ -65,8 +65,19 @@ public:
     void setPaused(bool paused);
     bool paused() const { return m_paused.load(); }
     /// 0: no limit. Reaching either stops tracing (the film stays).
-    void setTargetSamples(int samples) { m_targetSamples.store(samples); wake(); }
-    void setTimeLimit(double seconds) { m_timeLimit.store(seconds); wake(); }
+    /// A limit set to what the film already has ends the trace at once, with finished() again.
+    void setTargetSamples(int samples)
+    {
+        m_targetSamples.store(samples);
+        m_limitsChanged.store(true);
+        wake();
+    }
+    void setTimeLimit(double seconds)
+    {
+        m_timeLimit.store(seconds);
+        m_limitsChanged.store(true);
+        wake();
+    }
     /// Stops the worker (the last frame stays available).
     void stop();
     bool running() const { return m_busy.load(); }
@@ -98,6 +109,7 @@ private:
     CpuPathTracer* m_active = nullptr; ///< the worker's CPU tracer, to cancel its pass (guarded by m_mutex)
     PathTraceFrame m_frame;         ///< guarded by m_mutex
     std::atomic<bool> m_quit{false}, m_paused{false}, m_busy{false}, m_cancel{false}, m_probe{false};
+    std::atomic<bool> m_limitsChanged{false}; ///< a target or time limit was set since the worker looked
     std::atomic<int> m_targetSamples{0};
     std::atomic<double> m_timeLimit{0.0};
     std::uint64_t m_generation = 0; ///< owner thread only

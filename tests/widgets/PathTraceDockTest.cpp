@@ -181,7 +181,7 @@ private slots:
     {
         m_dock->setTargetSamples(0);
         m_dock->setRunning(true);
-        QVERIFY(waitForSamples(2));
+        QVERIFY(waitForSamples(m_dock->shownSamples() + 1)); // a pass under no limit
         m_dock->setRunning(false);
         QTest::qWait(400); // the pass in flight lands; the worker then sleeps, paused
         const int paused = m_dock->session().latestFrame().samples;
@@ -198,6 +198,12 @@ private slots:
         QVERIFY(again.wait(60000));
         QTRY_VERIFY_WITH_TIMEOUT(!m_dock->session().running(), 30000);
         QCOMPARE(m_dock->session().latestFrame().samples, paused + 1);
+        // Finished, then a lower target: finished again, no pass (the dock says done).
+        QSignalSpy third(&m_dock->session(), &PathTraceSession::finished);
+        m_dock->setTargetSamples(1);
+        QVERIFY(third.wait(30000));
+        QCOMPARE(m_dock->session().latestFrame().samples, paused + 1);
+        QTRY_VERIFY(m_dock->statusText().contains("done"));
     }
 
     void aovViewsDenoiseAndSave()
