@@ -267,13 +267,12 @@ vec3 environmentRadiance(vec3 dir)
     return environmentBase >= 0 ? envRadiance(environmentParams(), dir) : environment;
 }
 
+// As PathTraceScene::environmentPdf: a constant environment is never light sampled.
 float environmentPdf(vec3 n, vec3 dir)
 {
-    if (!(maxComponent(environment) > 0.0))
+    if (!(maxComponent(environment) > 0.0) || environmentBase < 0)
         return 0.0;
-    if (environmentBase >= 0)
-        return (1.0 - emissiveSelect) * envPdf(environmentParams(), dir);
-    return (1.0 - emissiveSelect) * max(dot(n, dir), 0.0) * PT_INV_PI;
+    return (1.0 - emissiveSelect) * envPdf(environmentParams(), dir);
 }
 
 struct LightSample
@@ -396,14 +395,7 @@ bool sampleAreaLight(vec3 p, vec3 n, vec3 u, out LightSample ls)
         ls.pdf = (1.0 - emissiveSelect) * envSample(environmentParams(), vec2(u.y, u.z), ls.direction, ls.radiance);
         return ls.pdf > 0.0;
     }
-    vec3 local = sampleCosineHemisphere(vec2(u.y, u.z));
-    vec3 tx, ty;
-    orthonormalBasis(n, tx, ty);
-    ls.direction = normalize(tx * local.x + ty * local.y + n * local.z);
-    ls.distance = inf;
-    ls.radiance = environment;
-    ls.pdf = environmentPdf(n, ls.direction);
-    return ls.pdf > 0.0;
+    return false; // a constant environment: BSDF sampling only
 }
 
 

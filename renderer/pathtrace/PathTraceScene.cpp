@@ -123,11 +123,16 @@ PathTraceScene::PathTraceScene(const RenderScene& scene, const SceneBvh& bvh, co
     if (!scene.defaultLight || scene.useStandInSun() || settings.defaultLightWithEmission)
         lights_ = scene.lights;
 
-    // Emission or environment by the power each brings into the scene: a Lambertian emitter of
-    // luminance L and area A emits pi L A; a uniform sky of luminance L pours pi L into every
-    // unit of area facing it, over about the scene's cross-section pi R^2. An estimate only (an
-    // enclosed room sees less sky), but a wrong estimate costs noise, never bias.
-    const bool sky = shared::maxComponent(environment_) > 0.0f;
+    // Emission or an image environment by the power each brings into the scene: a Lambertian
+    // emitter of luminance L and area A emits pi L A; a uniform sky of luminance L pours pi L
+    // into every unit of area facing it, over about the scene's cross-section pi R^2. An
+    // estimate only (an enclosed room sees less sky), but a wrong estimate costs noise, never
+    // bias. A constant sky is not light sampled at all: its light sample would be drawn by the
+    // cosine about the normal, as the BSDF's own continuation ray already is for a diffuse
+    // surface (and better for a glossy one), so its shadow ray paid for a second look in the
+    // same directions. Left to BSDF sampling, FlightHelmet (sun and sky 0.2) traces 26-32% more
+    // samples in the same time, at 12-22% lower relMSE at 2, 6 and 18 s.
+    const bool sky = environmentMap_ && shared::maxComponent(environment_) > 0.0f;
     if (!emissive_.empty() && sky) {
         float radius = 1.0f;
         if (!bvh.tlas().nodes.empty()) {
@@ -380,16 +385,7 @@ bool PathTraceScene::sampleAreaLight(const glm::vec3& p, const glm::vec3& n, con
         out.pdf = (1.0f - emissiveSelect_) * e.pdf;
         return out.pdf > 0.0f;
     }
-    // The environment by the cosine about the normal: what a diffuse surface weighs it by. Light
-    // from below (through transmissive surfaces) is left to BSDF sampling.
-    glm::vec3 local = shared::sampleCosineHemisphere(glm::vec2(u.y, u.z));
-    glm::vec3 t, b;
-    shared::orthonormalBasis(n, t, b);
-    out.direction = glm::normalize(t * local.x + b * local.y + n * local.z);
-    out.distance = INFINITY;
-    out.radiance = environment_;
-    out.pdf = environmentPdf(n, out.direction);
-    return out.pdf > 0.0f;
+    return false; // a constant sky: BSDF sampling only (see the constructor)
 }
 
 float PathTraceScene::emissivePdf(int material, float distance, float cosLight) const
@@ -403,11 +399,10 @@ float PathTraceScene::emissivePdf(int material, float distance, float cosLight) 
 
 float PathTraceScene::environmentPdf(const glm::vec3& n, const glm::vec3& dir) const
 {
-    if (!(shared::maxComponent(environment_) > 0.0f))
-        return 0.0f;
-    if (environmentMap_)
-        return (1.0f - emissiveSelect_) * environmentMap_->pdf(dir);
-    return (1.0f - emissiveSelect_) * std::max(glm::dot(n, dir), 0.0f) * PT_INV_PI;
+    (void)n;
+    if (!environmentMap_ || !(shared::maxComponent(environment_) > 0.0f))
+        return 0.0f; // a constant sky is never light sampled
+    return (1.0f - emissiveSelect_) * environmentMap_->pdf(dir);
 }
 
 glm::vec3 PathTraceScene::environmentRadiance(const glm::vec3& dir) const

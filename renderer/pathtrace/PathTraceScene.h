@@ -112,16 +112,17 @@ public:
     /// than kAllPunctualLights.
     bool samplePunctualLight(int k, float u, const glm::vec3& p, PathTraceLightSample& out) const;
     /// One area-light sample from the point p with unit normal n (on the side the path
-    /// continues): u.x chooses emission or environment and the triangle, (u.y, u.z) the point.
+    /// continues): u.x chooses emission or an image environment and the triangle, (u.y, u.z)
+    /// the point. A constant environment is left to BSDF sampling: false where u.x would pick it.
     bool sampleAreaLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& u, PathTraceLightSample& out) const;
     /// The probability that sampleAreaLight picks the emissive triangles (else the environment).
     float emissiveSelectProbability() const { return emissiveSelect_; }
     /// The solid-angle pdf with which sampleAreaLight would have chosen the emissive hit point
     /// seen from a distance `distance` at cosine `cosLight` on a triangle of `material`.
     float emissivePdf(int material, float distance, float cosLight) const;
-    /// The pdf with which sampleAreaLight at a point with normal n would have chosen the
-    /// environment direction dir: a constant environment cosine-weighted about n (none below
-    /// it), an image one by its own distribution (EnvironmentMap::pdf, n unused).
+    /// The pdf with which sampleAreaLight would have chosen the environment direction dir: an
+    /// image environment's by its own distribution (EnvironmentMap::pdf); 0 for a constant one,
+    /// which it never samples (so BSDF rays that reach it count in full). n is unused.
     float environmentPdf(const glm::vec3& n, const glm::vec3& dir) const;
 
 private:
