@@ -3,6 +3,7 @@
 layout(local_size_x = 64) in;
 
 #include "pathtrace_state.glsl"
+#include "shared/Sampling.h"
 
 uniform int pixelCount;
 
@@ -17,6 +18,6 @@ void main()
     film[FILM_VEC4S * pixel + 2u] += vec4(s.normal.xyz, 0.0);
     // w: the sample's luminance squared (Film::luminanceVarianceImage).
     vec3 radiance = max(s.radiance.rgb, vec3(0.0));
-    float l = dot(radiance, vec3(0.2126, 0.7152, 0.0722));
+    float l = luminance(radiance);
     film[FILM_VEC4S * pixel + 3u] += vec4(max(s.emission.rgb, vec3(0.0)), l * l);
 }

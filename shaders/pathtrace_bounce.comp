@@ -28,6 +28,14 @@ vec2 vertexSample(uint pixel, uint vertex, uint pair)
 
 bool finite3(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
 
+// Stochastic transparency, straight on past a surface (not a bounce); false once a path has
+// passed more than MAX_TRANSPARENT_HITS of them.
+bool goThrough(inout int transparentHits, inout vec3 origin, vec3 throughOrigin)
+{
+    origin = throughOrigin;
+    return ++transparentHits <= MAX_TRANSPARENT_HITS;
+}
+
 void contribute(inout vec3 L, vec3 c, bool indirect)
 {
     if (!finite3(c))
@@ -52,9 +60,8 @@ void main()
     vec3 throughput = st.throughput.xyz, L = st.radiance.xyz;
     float prevPdf = st.origin.w;
     bool prevDelta = st.direction.w != 0.0;
-    vec3 prevNormal = st.prevNormal.xyz;
     int depth = int(st.throughput.w);
-    int transparentHits = int(st.prevNormal.w);
+    int transparentHits = int(st.passed.x);
     Medium medium;
     medium.current = st.medium.rgb;
     medium.outer = st.outerMedium.rgb;
@@ -76,7 +83,7 @@ void main()
         if (hit.entry == BVH_NO_HIT) {
             throughput *= mediumTransmittance(medium.current, inf);
             if (maxComponent(environment) > 0.0) {
-                float w = prevDelta ? 1.0 : powerHeuristic(prevPdf, environmentPdf(prevNormal, direction));
+                float w = prevDelta ? 1.0 : powerHeuristic(prevPdf, environmentPdf(direction));
                 contribute(L, throughput * environmentRadiance(direction) * w, depth >= 2);
             }
             break;
@@ -91,10 +98,8 @@ void main()
         float coverage = clamp(s.opacity, 0.0, 1.0);
         vec3 throughOrigin = offsetRay(s.position, dot(direction, s.geometricNormal) > 0.0 ? s.geometricNormal : -s.geometricNormal, s.offsetScale);
         if (passThrough && coverage <= 0.0) {
-            // Stochastic transparency: pass straight through; not a bounce.
-            if (++transparentHits > MAX_TRANSPARENT_HITS)
+            if (!goThrough(transparentHits, origin, throughOrigin))
                 break;
-            origin = throughOrigin;
             continue;
         }
         vec3 wo = -direction;
@@ -119,10 +124,8 @@ void main()
                 if (depth == 0)
                     st.emission.rgb += throughput * s.baseColor * coverage;
             }
-            if (passThrough && ++transparentHits <= MAX_TRANSPARENT_HITS) {
-                origin = throughOrigin;
+            if (passThrough && goThrough(transparentHits, origin, throughOrigin))
                 continue;
-            }
             break;
         }
 
@@ -150,7 +153,7 @@ void main()
         for (int k = 0, n = punctualSampleCount(); k <= n; ++k) {
             // k < n: punctual light k; k == n: the area light.
             bool found = k < n ? samplePunctualLight(k, punctualU, s.position, ls)
-                               : sampleAreaLight(s.position, ns, vec3(select.x, lightPoint), ls);
+                               : sampleAreaLight(s.position, vec3(select.x, lightPoint), ls);
             if (!found)
                 continue;
             vec3 wiL = vec3(dot(ls.direction, tx), dot(ls.direction, ty), dot(ls.direction, ns));
@@ -183,9 +186,8 @@ void main()
         }
 
         if (passThrough) {
-            if (++transparentHits > MAX_TRANSPARENT_HITS)
+            if (!goThrough(transparentHits, origin, throughOrigin))
                 break;
-            origin = throughOrigin;
             continue;
         }
 
@@ -203,7 +205,6 @@ void main()
         throughput *= weight;
         prevPdf = pdf;
         prevDelta = false;
-        prevNormal = ns;
         medium = mediumAfter(medium, cosGeo < 0.0, front, s.thinWalled, s.attenuation);
         origin = offsetRay(s.position, cosGeo > 0.0 ? ng : -ng, s.offsetScale);
         direction = wi;
@@ -222,7 +223,7 @@ void main()
     st.origin = vec4(origin, prevPdf);
     st.direction = vec4(direction, prevDelta ? 1.0 : 0.0);
     st.throughput = vec4(throughput, float(depth));
-    st.prevNormal = vec4(prevNormal, float(transparentHits));
+    st.passed = vec4(float(transparentHits), 0.0, 0.0, 0.0);
     st.radiance = vec4(L, alive ? 0.0 : 1.0);
     st.medium = vec4(medium.current, 0.0);
     st.outerMedium = vec4(medium.outer, 0.0);

@@ -58,7 +58,7 @@ void main()
     s.origin = vec4((cameraToWorld * vec4(origin, 1.0)).xyz, 0.0);
     s.direction = vec4(normalize(mat3(cameraToWorld) * dir), 1.0);
     s.throughput = vec4(1.0, 1.0, 1.0, 0.0);
-    s.prevNormal = vec4(0.0);
+    s.passed = vec4(0.0);
     s.radiance = vec4(0.0);
     s.albedo = vec4(0.0);
     s.emission = vec4(0.0);

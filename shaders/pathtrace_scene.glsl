@@ -268,7 +268,7 @@ vec3 environmentRadiance(vec3 dir)
 }
 
 // As PathTraceScene::environmentPdf: a constant environment is never light sampled.
-float environmentPdf(vec3 n, vec3 dir)
+float environmentPdf(vec3 dir)
 {
     if (!(maxComponent(environment) > 0.0) || environmentBase < 0)
         return 0.0;
@@ -347,7 +347,7 @@ bool samplePunctualLight(int k, float u, vec3 p, out LightSample ls)
 }
 
 // PathTraceScene::sampleAreaLight.
-bool sampleAreaLight(vec3 p, vec3 n, vec3 u, out LightSample ls)
+bool sampleAreaLight(vec3 p, vec3 u, out LightSample ls)
 {
     const float inf = uintBitsToFloat(0x7f800000u);
     clearLightSample(ls);

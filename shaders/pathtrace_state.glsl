@@ -8,7 +8,7 @@ struct PathState
     vec4 origin;     // w: the previous BSDF sample's pdf
     vec4 direction;  // w: 1 while the previous vertex was a delta (the camera ray)
     vec4 throughput; // w: depth (bounces so far)
-    vec4 prevNormal; // w: transparent surfaces passed
+    vec4 passed;     // x: transparent surfaces passed (yzw unused)
     vec4 radiance;   // this pass's sum; w: 1 once the path has ended
     vec4 albedo;     // first hit; w: its distance
     vec4 normal;     // first hit's shading normal

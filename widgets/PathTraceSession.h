@@ -69,14 +69,12 @@ public:
     void setTargetSamples(int samples)
     {
         m_targetSamples.store(samples);
-        m_limitsChanged.store(true);
-        wake();
+        limitsChanged();
     }
     void setTimeLimit(double seconds)
     {
         m_timeLimit.store(seconds);
-        m_limitsChanged.store(true);
-        wake();
+        limitsChanged();
     }
     /// Stops the worker (the last frame stays available).
     void stop();
@@ -101,6 +99,12 @@ private:
     struct Job;
     void run();
     void wake();
+    /// The worker looks at the limits again (a finished trace may say so again).
+    void limitsChanged()
+    {
+        m_limitsChanged.store(true);
+        wake();
+    }
 
     std::thread m_worker;
     mutable std::mutex m_mutex;

@@ -79,8 +79,8 @@ DenoiseResult Denoiser::denoise(const DenoiseImage& colourIn, const DenoiseImage
         note(m_oidn->description() + "; used the " + kEdgeAvoiding);
     }
     try {
-        const bool varianceFits = luminanceVariance.size() == colourIn.pixelCount();
-        result.image = m_edgeAvoiding.denoise(colourIn, albedo, normal, varianceFits ? &luminanceVariance : nullptr);
+        // The filter ignores a variance that has not one value a pixel.
+        result.image = m_edgeAvoiding.denoise(colourIn, albedo, normal, &luminanceVariance);
         result.method = kEdgeAvoiding;
     } catch (const std::exception& e) {
         note(std::string("denoising failed: ") + e.what() + "; image left as it was");

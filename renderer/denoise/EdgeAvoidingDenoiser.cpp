@@ -138,7 +138,8 @@ DenoiseImage EdgeAvoidingDenoiser::denoise(const DenoiseImage& colourIn, const D
     // 7x7 window, weighted by geometric similarity so that a neighbouring surface's different
     // brightness does not read as noise.
     p.variance.assign(n, 0.0f);
-    if (s.varianceGuided && luminanceVariance && luminanceVariance->size() == n) {
+    const bool measured = s.varianceGuided && luminanceVariance && luminanceVariance->size() == n;
+    if (measured) {
         // The pixels' own sample variance, brought to the demodulated irradiance the filter
         // works on (its luminance is the colour's over the factor's, near enough).
         for (std::size_t i = 0; i < n; ++i) {
@@ -172,7 +173,6 @@ DenoiseImage EdgeAvoidingDenoiser::denoise(const DenoiseImage& colourIn, const D
         });
     }
 
-    const bool measured = s.varianceGuided && luminanceVariance && luminanceVariance->size() == n;
     const float sigmaLuminance = measured ? s.sigmaLuminanceMeasured : s.sigmaLuminance;
     std::vector<Sample> nextSample(n);
     std::vector<float> nextVariance(n), blurredVariance(n);

@@ -145,8 +145,7 @@ void CullPass::dispatch(const gl::Program& program, const glm::mat4& viewProj, i
     glDispatchCompute(GLuint((m_recordCount + kGroupSize - 1) / kGroupSize), 1, 1);
     // Indirect draws read the commands; visibleCount() reads the counter back.
     glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-    // A program deleted while current (a renderer gone before this one) has no name to go back to.
-    glUseProgram(previous != 0 && glIsProgram(GLuint(previous)) ? GLuint(previous) : 0u);
+    glUseProgram(GLuint(previous));
 }
 
 void CullPass::cull(const GpuScene& gpu, const glm::mat4& viewProj, int instances)

@@ -40,8 +40,7 @@ void HiZPass::build(const gl::Texture& depth)
         // The next level reads this one.
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     }
-    // A program deleted while current (a renderer gone before this one) has no name to go back to.
-    glUseProgram(previous != 0 && glIsProgram(GLuint(previous)) ? GLuint(previous) : 0u);
+    glUseProgram(GLuint(previous));
 }
 
 } // namespace lucent

@@ -20,7 +20,6 @@ constexpr int kMaxTransparentHits = 64;
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-
 } // namespace
 
 CpuPathTracer::CpuPathTracer(const PathTraceScene& scene, const RenderCamera& camera, int width, int height,
@@ -191,7 +190,6 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
     glm::vec3 L(0.0f), throughput(1.0f);
     float prevPdf = 0.0f;
     bool prevDelta = true; // the camera ray: emission it hits is not light sampled
-    glm::vec3 prevNormal(0.0f); // the normal light sampling used at the previous vertex
     Medium medium = airMedium(); // KHR_materials_volume: where the ray travels (shared/Medium.h)
     int transparentHits = 0;
     auto contribute = [&](const glm::vec3& c, bool indirect) {
@@ -219,7 +217,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             throughput *= mediumTransmittance(medium.current, INFINITY);
             const glm::vec3& env = scene_.environment();
             if (maxComponent(env) > 0.0f) {
-                float w = prevDelta ? 1.0f : powerHeuristic(prevPdf, scene_.environmentPdf(prevNormal, ray.direction));
+                float w = prevDelta ? 1.0f : powerHeuristic(prevPdf, scene_.environmentPdf(ray.direction));
                 contribute(throughput * scene_.environmentRadiance(ray.direction) * w, depth >= 2);
             }
             break;
@@ -263,16 +261,14 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
             if (depth == 0 && finite(throughput * s.emission))
                 out.emission += throughput * s.emission * coverage;
         }
-        if (s.unlit) {
-            // KHR_materials_unlit: the base colour is what the surface shows, whatever lights it.
-            contribute(throughput * s.baseColor * coverage, depth >= 2);
-            if (depth == 0)
-                out.emission += throughput * s.baseColor * coverage;
-            if (passThrough && goThrough())
-                continue;
-            break;
-        }
-        if (depth > settings_.maxBounces) {
+        if (s.unlit || depth > settings_.maxBounces) {
+            if (s.unlit) {
+                // KHR_materials_unlit: the base colour is what the surface shows, whatever lights it.
+                contribute(throughput * s.baseColor * coverage, depth >= 2);
+                if (depth == 0)
+                    out.emission += throughput * s.baseColor * coverage;
+            }
+            // Not shaded further: a passed surface still lets the path on.
             if (passThrough && goThrough())
                 continue;
             break;
@@ -343,7 +339,7 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         for (int k = 0, n = scene_.punctualSampleCount(); k < n; ++k)
             if (scene_.samplePunctualLight(k, punctualU, hit.position, ls))
                 shadeLight(ls);
-        if (scene_.sampleAreaLight(hit.position, ns, glm::vec3(select.x, lightPoint.x, lightPoint.y), ls))
+        if (scene_.sampleAreaLight(hit.position, glm::vec3(select.x, lightPoint.x, lightPoint.y), ls))
             shadeLight(ls);
 
         if (passThrough) {
@@ -366,7 +362,6 @@ CpuPathTracer::PixelSample CpuPathTracer::tracePixel(int x, int y, std::uint32_t
         throughput *= weight;
         prevPdf = pdf;
         prevDelta = false;
-        prevNormal = ns;
         medium = mediumAfter(medium, cosGeo < 0.0f, front, s.thinWalled, s.attenuation);
         ray.origin = offsetRay(hit.position, cosGeo > 0.0f ? ng : -ng, hit.positionScale);
         ray.direction = wi;

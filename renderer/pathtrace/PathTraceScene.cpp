@@ -130,7 +130,7 @@ PathTraceScene::PathTraceScene(const RenderScene& scene, const SceneBvh& bvh, co
     // bias. A constant sky is not light sampled at all: its light sample would be drawn by the
     // cosine about the normal, as the BSDF's own continuation ray already is for a diffuse
     // surface (and better for a glossy one), so its shadow ray paid for a second look in the
-    // same directions. Left to BSDF sampling, FlightHelmet (sun and sky 0.2) traces 26-32% more
+    // same directions. Left to BSDF sampling, FlightHelmet (sun and sky 0.2) traces 23-32% more
     // samples in the same time, at 12-22% lower relMSE at 2, 6 and 18 s.
     const bool sky = environmentMap_ && shared::maxComponent(environment_) > 0.0f;
     if (!emissive_.empty() && sky) {
@@ -348,7 +348,7 @@ bool PathTraceScene::samplePunctualLight(int k, float u, const glm::vec3& p, Pat
     return atten > 0.0f;
 }
 
-bool PathTraceScene::sampleAreaLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& u, PathTraceLightSample& out) const
+bool PathTraceScene::sampleAreaLight(const glm::vec3& p, const glm::vec3& u, PathTraceLightSample& out) const
 {
     out.delta = false;
     if (u.x < emissiveSelect_) {
@@ -397,9 +397,8 @@ float PathTraceScene::emissivePdf(int material, float distance, float cosLight) 
     return emissiveSelect_ * w / emissiveTotal_ * distance * distance / c;
 }
 
-float PathTraceScene::environmentPdf(const glm::vec3& n, const glm::vec3& dir) const
+float PathTraceScene::environmentPdf(const glm::vec3& dir) const
 {
-    (void)n;
     if (!environmentMap_ || !(shared::maxComponent(environment_) > 0.0f))
         return 0.0f; // a constant sky is never light sampled
     return (1.0f - emissiveSelect_) * environmentMap_->pdf(dir);

@@ -111,10 +111,10 @@ public:
     /// Punctual sample `k` (< punctualSampleCount()) at p; u picks the light when there are more
     /// than kAllPunctualLights.
     bool samplePunctualLight(int k, float u, const glm::vec3& p, PathTraceLightSample& out) const;
-    /// One area-light sample from the point p with unit normal n (on the side the path
-    /// continues): u.x chooses emission or an image environment and the triangle, (u.y, u.z)
-    /// the point. A constant environment is left to BSDF sampling: false where u.x would pick it.
-    bool sampleAreaLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& u, PathTraceLightSample& out) const;
+    /// One area-light sample from the point p: u.x chooses emission or an image environment and
+    /// the triangle, (u.y, u.z) the point. A constant environment is left to BSDF sampling:
+    /// false where u.x would pick it.
+    bool sampleAreaLight(const glm::vec3& p, const glm::vec3& u, PathTraceLightSample& out) const;
     /// The probability that sampleAreaLight picks the emissive triangles (else the environment).
     float emissiveSelectProbability() const { return emissiveSelect_; }
     /// The solid-angle pdf with which sampleAreaLight would have chosen the emissive hit point
@@ -122,8 +122,8 @@ public:
     float emissivePdf(int material, float distance, float cosLight) const;
     /// The pdf with which sampleAreaLight would have chosen the environment direction dir: an
     /// image environment's by its own distribution (EnvironmentMap::pdf); 0 for a constant one,
-    /// which it never samples (so BSDF rays that reach it count in full). n is unused.
-    float environmentPdf(const glm::vec3& n, const glm::vec3& dir) const;
+    /// which it never samples (so BSDF rays that reach it count in full).
+    float environmentPdf(const glm::vec3& dir) const;
 
 private:
     struct InstanceFrame
