@@ -23,6 +23,9 @@ layout(binding = 0, rgba16f) uniform writeonly image2D uResolved;
 uniform ivec2 uSize;
 uniform int uHasHistory;
 uniform float uMaxFrames;
+// What the history may count this frame: uMaxFrames, or 1 on a view's first still frame after
+// motion (TaaPass::resolve), so the motion's frames fade out of the still average.
+uniform float uHistoryFrames;
 // Last frame's clip position of this frame's (unjittered) NDC point, for what has no velocity
 // of its own: the sky (depth 1, a direction), which only the camera's turn moves.
 uniform mat4 uReproject;
@@ -78,7 +81,7 @@ void main()
     if (outside > 1.0 && uStill == 0)
         h = mean + offset / outside;
     vec3 clipped = fromYCoCg(h);
-    float frames = clamp(history.a, 1.0, uMaxFrames);
+    float frames = clamp(history.a, 1.0, uHistoryFrames);
     float alpha = 1.0 / (frames + 1.0);
     // Above luma 1 only: an edge between displayable colours averages without bias.
     float wc = alpha, wh = 1.0 - alpha;

@@ -24,6 +24,7 @@ uniform ivec2 uInputSize;  // rendered
 uniform vec2 uJitter;      // this frame's offset, in rendered pixels
 uniform int uHasHistory;
 uniform float uMaxWeight;
+uniform float uHeldLimit; // uMaxWeight, or a frame's worth on a view's first still frame (TaaPass)
 uniform int uStill; // as taa_resolve.comp: a still view's history is kept as it is, unweighted
 uniform mat4 uReproject;   // see taa_resolve.comp
 
@@ -38,8 +39,12 @@ void main()
     vec2 at = uv * vec2(uInputSize) - 0.5 + uJitter;
     ivec2 nearestSample = clamp(ivec2(round(at)), ivec2(0), uInputSize - 1);
     vec2 offset = (at - vec2(nearestSample)) * vec2(uSize) / vec2(uInputSize); // output pixels
-    // sigma of half an output pixel: a sample at the pixel's centre counts 1, one a pixel away 0.14.
-    float weight = exp(-2.0 * dot(offset, offset));
+    // Moving: sigma of half an output pixel, a sample at the pixel's centre counts 1, one a pixel
+    // away 0.14, so each frame fills most pixels. Still: the cycle's 16 / scale^2 offsets put
+    // samples near every centre, and sigma a quarter pixel keeps the detail (bench quality,
+    // built-in scene at 320x180: RMSE 0.125 at sigma 0.5, 0.116 at 0.35, 0.113 at 0.25 and
+    // 0.2; native TAA 0.111).
+    float weight = uStill != 0 ? exp(-8.0 * dot(offset, offset)) : exp(-2.0 * dot(offset, offset));
     vec3 current = finite(texelFetch(uColor, nearestSample, 0).rgb);
 
     vec3 m1 = vec3(0.0), m2 = vec3(0.0);
@@ -81,7 +86,7 @@ void main()
     float outside = max(units.x, max(units.y, units.z));
     if (outside > 1.0 && uStill == 0)
         h = mean + (h - mean) / outside;
-    float held = clamp(history.a, 0.0, uMaxWeight);
+    float held = clamp(history.a, 0.0, uHeldLimit);
     // As TAA's resolve: luma above 1 weighs less, so a bright sample does not flicker.
     float wc = weight, wh = held;
     if (uStill == 0) {

@@ -54,6 +54,7 @@ glm::vec2 TaaPass::jitterNdc(int width, int height) const
 void TaaPass::restart()
 {
     m_hasHistory = false;
+    m_lastStill = false;
     m_index = 0;
 }
 
@@ -92,15 +93,23 @@ void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, con
     fb.depth().bind(3);
     fb.color(GbufferPass::VelocityNormal).bind(4);
     glBindImageTexture(0, m_history[next].id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    // A view that has just stopped: its history is the motion's (clipped, luma-weighted, and
+    // for the upscaler blurred by the wide kernel), capped at a whole cycle's weight. Left so,
+    // it would hold 40% of the still average after the cycle (test_taa: RMSE 0.0174 against
+    // 0.0114 for a view still from the start). It counts as one frame instead.
+    const bool stillStarts = still && !m_lastStill;
+    m_lastStill = still;
     if (upscale) {
         m_upscale.use();
         glUniform2i(m_upscale.location("uSize"), w, h);
         glUniform2i(m_upscale.location("uInputSize"), fb.width(), fb.height());
         m_upscale.set("uJitter", jitterPixels());
         m_upscale.set("uHasHistory", m_hasHistory ? 1 : 0);
-        // About 0.36 of a centred sample's weight reaches a pixel per frame at scale 1/2: the
-        // cap holds most of a cycle's samples.
+        // About 0.36 of a centred sample's weight reaches a pixel per frame at scale 1/2 (the
+        // moving view's kernel): the cap holds most of a cycle's samples. A still frame's
+        // narrower kernel gives about 0.1 a frame.
         m_upscale.set("uMaxWeight", 0.4f * float(m_length));
+        m_upscale.set("uHeldLimit", stillStarts ? 0.1f : 0.4f * float(m_length));
         m_upscale.set("uReproject", reproject);
         m_upscale.set("uStill", still ? 1 : 0);
         dispatch();
@@ -113,6 +122,7 @@ void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, con
     glUniform2i(m_resolve.location("uSize"), w, h);
     m_resolve.set("uHasHistory", m_hasHistory ? 1 : 0);
     m_resolve.set("uMaxFrames", float(kSequenceLength));
+    m_resolve.set("uHistoryFrames", stillStarts ? 1.0f : float(kSequenceLength));
     m_resolve.set("uReproject", reproject);
     m_resolve.set("uStill", still ? 1 : 0);
     dispatch();

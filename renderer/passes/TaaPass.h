@@ -44,7 +44,9 @@ public:
     /// moved since the last frame (camera, scene, size), so the history is exact where it lies:
     /// it is averaged with the new frame as it is, neither clipped nor weighted by luma, and a
     /// still view converges to the box-filtered supersampled image (small bright lights keep
-    /// their energy). Moves on to the next offset.
+    /// their energy). On the first still frame after frames that were not, the history counts
+    /// as one frame's worth only, so what the motion left (clipped, blurred) fades out of the
+    /// still view's average instead of holding most of it. Moves on to the next offset.
     void resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, const glm::mat4& prevViewProj, int outWidth,
                  int outHeight, bool still = false);
     /// The last resolve at the output's size (after an upscaling resolve: the image).
@@ -62,6 +64,7 @@ private:
     int m_index = 0; ///< the sequence position of the next frame
     int m_length = kSequenceLength;
     bool m_hasHistory = false;
+    bool m_lastStill = false; ///< the last resolve was a still one
 };
 
 } // namespace lucent

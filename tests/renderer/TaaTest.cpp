@@ -2,7 +2,8 @@
 // 30 degrees against a white sky: a still view converges, over the 16 offsets of the jitter
 // cycle, to within a third of the error of the plain image against a 4x4 supersampled reference (22% measured), and
 // only the edges change; at render scale 1/2 the upscaler, over its 64-offset cycle, beats both
-// the stretched half-size image and the native one; a first frame after a restart is the plain
+// the stretched half-size image and the native one and comes within a quarter of native TAA;
+// a view that stops after moving converges as one that never moved; a first frame after a restart is the plain
 // image; a bright square moving over black leaves no ghost behind, native or upscaled; no NaN;
 // the history is given back when off. A still view's history is averaged exactly: a light a pixel
 // and a half wide keeps its energy (the clipped, luma-weighted average kept a fifth of it), while
@@ -66,6 +67,14 @@ class TaaTest : public QObject
         if (taa)
             qInfo("TAA converged after %d frames", frames);
         return green(m_renderer->readLinear());
+    }
+
+    /// Rows for a test run at render scale 1 and as the upscaler from 1/2.
+    static void scaleRows()
+    {
+        QTest::addColumn<float>("scale");
+        QTest::newRow("native") << 1.0f;
+        QTest::newRow("upscaled from half") << 0.5f;
     }
 
     static double rmse(const std::vector<float>& a, const std::vector<float>& b)
@@ -181,21 +190,56 @@ private slots:
     void upscalerReconstructsFromAQuarterOfThePixels()
     {
         const std::vector<float> reference = supersampled();
-        const std::vector<float> plain = converged(false);
+        const std::vector<float> plain = converged(false), native = converged(true);
         m_renderer->settings().renderScale = 0.5f;
         const std::vector<float> stretched = converged(false);
         QCOMPARE(stretched.size(), plain.size()); // the output keeps its size
         const std::vector<float> upscaled = converged(true);
         m_renderer->settings().renderScale = 1.0f;
-        const double ePlain = rmse(plain, reference), eStretched = rmse(stretched, reference), eUp = rmse(upscaled, reference);
-        qInfo("RMSE against 4x4 supersampling at 64x64: native %.4f, 32x32 stretched %.4f, 32x32 upscaled over the "
-              "64-offset cycle %.4f", ePlain, eStretched, eUp);
+        const double ePlain = rmse(plain, reference), eNative = rmse(native, reference),
+                     eStretched = rmse(stretched, reference), eUp = rmse(upscaled, reference);
+        qInfo("RMSE against 4x4 supersampling at 64x64: native %.4f, native TAA %.4f, 32x32 stretched %.4f, 32x32 "
+              "upscaled over the 64-offset cycle %.4f", ePlain, eNative, eStretched, eUp);
         QVERIFY2(eUp < 0.6 * eStretched, "the upscaler recovers detail the stretched image lacks");
         QVERIFY2(eUp < ePlain, "and beats the native image's aliasing");
+        // A still view's narrow kernel (sigma a quarter pixel) keeps the edges native TAA has
+        // (measured 1.04x; 1.63x with the moving view's kernel of half a pixel).
+        QVERIFY2(eUp < 1.25 * eNative, "as sharp as native TAA, nearly");
         int nonFinite = 0;
         for (float v : upscaled)
             nonFinite += !std::isfinite(v);
         QCOMPARE(nonFinite, 0);
+    }
+
+    void aViewThatStopsConvergesAsOneThatNeverMoved_data() { scaleRows(); }
+
+    void aViewThatStopsConvergesAsOneThatNeverMoved()
+    {
+        // What a user does: orbit, stop, wait. The frames drawn while the camera moved are
+        // clipped and luma weighted; once it stops, the still view's exact average must not
+        // keep them, or the image stays as blurred as the motion made it.
+        QFETCH(float, scale);
+        const std::vector<float> reference = supersampled();
+        m_renderer->settings().renderScale = scale;
+        const std::vector<float> fresh = converged(true);
+        m_renderer->restartAccumulation();
+        for (int f = 0; f < 24; ++f) {
+            const float x = 0.01f * float(24 - f);
+            m_renderer->render(shapes::lookAt({x, 0.0f, 2.0f}, {x, 0, 0}, {0, 1, 0}, 0.8f), kSize, kSize);
+        }
+        int frames = 0;
+        do {
+            m_renderer->render(m_camera, kSize, kSize);
+            ++frames;
+        } while (m_renderer->needsMoreFrames() && frames < 200);
+        const std::vector<float> stopped = green(m_renderer->readLinear());
+        m_renderer->settings().renderScale = 1.0f;
+        const double eFresh = rmse(fresh, reference), eStopped = rmse(stopped, reference);
+        qInfo("render scale %.2f, RMSE against 4x4 supersampling: still from the start %.4f, still after moving %.4f "
+              "(%d still frames), between the two %.4f", scale, eFresh, eStopped, frames, rmse(fresh, stopped));
+        // The motion's history counts as one frame of the 17 the native average ends with
+        // (measured 1.11x; 1.53x when it kept its whole weight), one of the upscaler's ~64.
+        QVERIFY2(eStopped < 1.15 * eFresh, "the motion's frames do not stay in the still view's average");
     }
 
     void firstFrameAfterARestartIsThePlainImage()
@@ -211,12 +255,7 @@ private slots:
         QCOMPARE(rmse(first, plain), 0.0);
     }
 
-    void movingSquareLeavesNoGhost_data()
-    {
-        QTest::addColumn<float>("scale");
-        QTest::newRow("native") << 1.0f;
-        QTest::newRow("upscaled from half") << 0.5f;
-    }
+    void movingSquareLeavesNoGhost_data() { scaleRows(); }
 
     void movingSquareLeavesNoGhost()
     {
