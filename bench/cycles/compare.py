@@ -12,6 +12,9 @@ diff reports, over RGB:
   mean_ratio  mean(x) / mean(r) per channel: 1 when both images hold the same energy; a
             systematic difference between renderers shows here, not in noise
   mean_abs_rel  mean(|x - r|) / mean(r), the mean relative difference of the images
+  relmse_trimmed  relmse with the 0.1% of pixels of highest relative error left out: one rare
+            path of a delta light's caustic (a glint) found by the reference and missed by the
+            image, or the other way round, can hold a quarter of relmse on its own
 --mask-black leaves out pixels where the reference is exactly black (rays that hit nothing
 under a black world), so they neither dilute nor inflate the averages. --mask-emitters V leaves out
 pixels within 2 pixels of a reference pixel brighter than V (a light seen directly): its edge
@@ -57,6 +60,9 @@ def dilate(mask, r):
     return out
 
 
+TRIMMED_SHARE = 0.001
+
+
 def diff(image, reference, mask_black, emitters_above=None):
     x, r = read_rgb(image), read_rgb(reference)
     if x.shape != r.shape:
@@ -71,12 +77,17 @@ def diff(image, reference, mask_black, emitters_above=None):
     xs, rs = x[keep], r[keep]
     err = xs - rs
     mean_r = rs.mean(axis=0)
+    per_pixel = np.mean(err ** 2 / (rs ** 2 + 0.01), axis=1)
+    worst = int(len(per_pixel) * TRIMMED_SHARE)
+    trimmed = np.sort(per_pixel)[:len(per_pixel) - worst] if worst else per_pixel
     return {
         "image": image,
         "reference": reference,
         "pixels": int(keep.sum()),
         "rmse": float(np.sqrt(np.mean(err ** 2))),
         "relmse": float(np.mean(err ** 2 / (rs ** 2 + 0.01))),
+        # Averaged over all kept pixels, so that it compares with relmse (the left-out ones count 0).
+        "relmse_trimmed": float(trimmed.sum() / max(len(per_pixel), 1)),
         "mean_ratio": [float(v) for v in xs.mean(axis=0) / np.maximum(mean_r, 1e-12)],
         "mean_abs_rel": float(np.abs(err).mean() / max(rs.mean(), 1e-12)),
         "nonfinite_or_negative": bad,

@@ -98,7 +98,7 @@ class Bench:
 
 def diff(image, ref, scene):
     d = compare.diff(image, ref, True)
-    out = {k: d[k] for k in ("rmse", "relmse", "mean_ratio", "mean_abs_rel", "nonfinite_or_negative")}
+    out = {k: d[k] for k in ("rmse", "relmse", "relmse_trimmed", "mean_ratio", "mean_abs_rel", "nonfinite_or_negative")}
     if scene["emitters_above"] is not None:
         m = compare.diff(image, ref, True, scene["emitters_above"])
         out["no_emitters"] = {k: m[k] for k in ("pixels", "relmse", "mean_ratio", "mean_abs_rel")}
@@ -163,8 +163,12 @@ def main():
                 out = os.path.join(a.work, f"{name}-{r}-{s:g}s.exr")
                 if r == "cycles":
                     t = b.cycles(scene, out, 1 << 20, 0, time_limit=s)
+                    # Cycles' time limit leaves its sync out and ends after the sample it is in:
+                    # it traces past the budget (18.8 s of 18 on FlightHelmet). Lucent gets the
+                    # time Cycles traced, so the two are compared at equal time.
+                    traced = max(t["seconds"] - res["cycles_1spp_seconds"], 0.1)
                 else:
-                    t = b.lucent(scene, out, 0, 0, time_limit=s)
+                    t = b.lucent(scene, out, 0, 0, time_limit=traced)
                 row = {"renderer": r, "budget": s, "seconds": t["seconds"], "spp": t["spp"],
                        "vs_own_ref": diff(out, refs[r], scene), "vs_cycles_ref": diff(out, refs["cycles"], scene)}
                 res["equal_time"].append(row)
@@ -196,13 +200,17 @@ def print_tables(report):
             lt = l["seconds"] + l["bvh_seconds"]
             print(f"| {spp} | {c['seconds']:.2f} | {l['seconds']:.2f} + {l['bvh_seconds']:.2f} | {c['seconds'] / max(lt, 1e-9):.2f} | "
                   f"{c['vs_own_ref']['relmse']:.4g} | {l['vs_own_ref']['relmse']:.4g} |")
-        print("\n| budget s | Cycles s | Lucent s (spp) | Cycles relMSE | Lucent relMSE | Lucent/Cycles relMSE | Lucent relMSE vs Cycles ref |")
-        print("|---:|---:|---:|---:|---:|---:|---:|")
+        print("\n| budget s | Cycles render() s | Lucent trace s (spp) | Cycles relMSE | Lucent relMSE | Lucent/Cycles relMSE "
+              "| the same, worst 0.1% of pixels left out | Lucent relMSE vs Cycles ref |")
+        print("|---:|---:|---:|---:|---:|---:|---:|---:|")
         by = {(r["renderer"], r["budget"]): r for r in res["equal_time"]}
         for t in s["seconds"]:
             c, l = by[("cycles", t)], by[("lucent", t)]
-            print(f"| {t:g} | {c['seconds']:.2f} | {l['seconds']:.2f} ({l['spp']}) | {c['vs_own_ref']['relmse']:.4g} | "
-                  f"{l['vs_own_ref']['relmse']:.4g} | {l['vs_own_ref']['relmse'] / max(c['vs_own_ref']['relmse'], 1e-30):.2f} | "
+            cr, lr = c["vs_own_ref"], l["vs_own_ref"]
+            trimmed = (f"{lr['relmse_trimmed'] / max(cr['relmse_trimmed'], 1e-30):.2f}"
+                       if "relmse_trimmed" in lr and "relmse_trimmed" in cr else "-")
+            print(f"| {t:g} | {c['seconds']:.2f} | {l['seconds']:.2f} ({l['spp']}) | {cr['relmse']:.4g} | "
+                  f"{lr['relmse']:.4g} | {lr['relmse'] / max(cr['relmse'], 1e-30):.2f} | {trimmed} | "
                   f"{l['vs_cycles_ref']['relmse']:.4g} |")
 
 
