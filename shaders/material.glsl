@@ -24,11 +24,40 @@ GpuMaterial currentMaterial()
     return materials[uMaterial];
 }
 
-/// The UV a texture slot samples: its UV set, then its KHR_texture_transform.
-vec2 slotUv(GpuMaterial m, int slot)
+/// The UV a texture slot samples (its UV set, then its KHR_texture_transform) and its screen
+/// derivatives. The derivatives are taken of the vertex stage's UV sets and carried through the
+/// slot's transform, not taken of the transformed UV: on Mesa 22's llvmpipe the helper
+/// invocations of a 2x2 pixel quad read zeros from storage buffers (the material table), so the
+/// derivatives of anything computed from the material were garbage wherever a quad straddles a
+/// triangle edge. Textures there took a far too coarse mip, and every edge of a textured surface
+/// showed as a row of blurred dashes (the built-in scene's floor along its diagonal;
+/// test_renderer triangleEdgesDoNotShowOnTexturedSurfaces).
+struct SlotCoords
 {
-    vec3 uv = vec3(((m.uvSets >> slot) & 1) != 0 ? vUv1 : vUv, 1.0);
-    return vec2(dot(m.uvTransform[slot * 2].xyz, uv), dot(m.uvTransform[slot * 2 + 1].xyz, uv));
+    vec2 uv;
+    vec2 dx, dy;
+};
+
+SlotCoords slotCoords(GpuMaterial m, int slot)
+{
+    bool second = ((m.uvSets >> slot) & 1) != 0;
+    vec2 dx = second ? dFdx(vUv1) : dFdx(vUv), dy = second ? dFdy(vUv1) : dFdy(vUv);
+    vec3 uv = vec3(second ? vUv1 : vUv, 1.0);
+    vec3 rowU = m.uvTransform[slot * 2].xyz, rowV = m.uvTransform[slot * 2 + 1].xyz;
+    SlotCoords c;
+    c.uv = vec2(dot(rowU, uv), dot(rowV, uv));
+    c.dx = vec2(dot(rowU.xy, dx), dot(rowV.xy, dx));
+    c.dy = vec2(dot(rowU.xy, dy), dot(rowV.xy, dy));
+    return c;
+}
+
+/// A material texture at this fragment: trilinear by the slot's own derivatives, biased by
+/// uTextureLodBias (scaling the derivatives by 2^bias moves the mip level by bias).
+vec4 sampleSlot(sampler2D tex, GpuMaterial m, int slot)
+{
+    SlotCoords c = slotCoords(m, slot);
+    float scale = exp2(uTextureLodBias);
+    return textureGrad(tex, c.uv, c.dx * scale, c.dy * scale);
 }
 
 /// Base colour: factor x texture (sRGB, sampled as linear) x COLOR_0.
@@ -36,6 +65,6 @@ vec4 baseColor(GpuMaterial m)
 {
     vec4 c = m.baseColorFactor * vColor;
     if (m.baseColorTexture >= 0)
-        c *= texture(uBaseColorTex, slotUv(m, TEXTURE_SLOT_BASE_COLOR), uTextureLodBias);
+        c *= sampleSlot(uBaseColorTex, m, TEXTURE_SLOT_BASE_COLOR);
     return c;
 }

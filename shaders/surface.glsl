@@ -26,8 +26,8 @@ vec3 shadingNormal(GpuMaterial m, vec3 geomN)
 {
     if (m.normalTexture < 0)
         return geomN;
-    vec2 uv = slotUv(m, TEXTURE_SLOT_NORMAL);
-    vec3 t = texture(uNormalTex, uv, uTextureLodBias).xyz * 2.0 - 1.0;
+    SlotCoords uv = slotCoords(m, TEXTURE_SLOT_NORMAL);
+    vec3 t = sampleSlot(uNormalTex, m, TEXTURE_SLOT_NORMAL).xyz * 2.0 - 1.0;
     t.xy *= m.normalScale;
     vec3 T, B;
     if (dot(vTangent.xyz, vTangent.xyz) > 1e-12) {
@@ -36,7 +36,7 @@ vec3 shadingNormal(GpuMaterial m, vec3 geomN)
     } else {
         // No tangents in the file: derive the frame from screen-space derivatives.
         vec3 dp1 = dFdx(vWorldPos), dp2 = dFdy(vWorldPos);
-        vec2 du1 = dFdx(uv), du2 = dFdy(uv);
+        vec2 du1 = uv.dx, du2 = uv.dy;
         vec3 dp2perp = cross(dp2, geomN), dp1perp = cross(geomN, dp1);
         T = dp2perp * du1.x + dp1perp * du2.x;
         B = dp2perp * du1.y + dp1perp * du2.y;
@@ -60,7 +60,7 @@ SurfaceParams surfaceParams(GpuMaterial m)
 
     float metallic = m.metallic, roughness = m.roughness;
     if (m.metallicRoughnessTexture >= 0) {
-        vec4 mr = texture(uMetallicRoughnessTex, slotUv(m, TEXTURE_SLOT_METALLIC_ROUGHNESS), uTextureLodBias);
+        vec4 mr = sampleSlot(uMetallicRoughnessTex, m, TEXTURE_SLOT_METALLIC_ROUGHNESS);
         roughness *= mr.g;
         metallic *= mr.b;
     }
@@ -68,7 +68,7 @@ SurfaceParams surfaceParams(GpuMaterial m)
     metallic = clamp(metallic, 0.0, 1.0);
     s.ao = 1.0;
     if (m.occlusionTexture >= 0)
-        s.ao = 1.0 + m.occlusionStrength * (texture(uOcclusionTex, slotUv(m, TEXTURE_SLOT_OCCLUSION), uTextureLodBias).r - 1.0);
+        s.ao = 1.0 + m.occlusionStrength * (sampleSlot(uOcclusionTex, m, TEXTURE_SLOT_OCCLUSION).r - 1.0);
 
     // Dielectric reflectance at normal incidence from the IOR, tinted and scaled by
     // KHR_materials_specular (1.5 and white give glTF's default 0.04).
@@ -80,6 +80,6 @@ SurfaceParams surfaceParams(GpuMaterial m)
 
     s.emissive = m.emissive.rgb;
     if (m.emissiveTexture >= 0)
-        s.emissive *= texture(uEmissiveTex, slotUv(m, TEXTURE_SLOT_EMISSIVE), uTextureLodBias).rgb;
+        s.emissive *= sampleSlot(uEmissiveTex, m, TEXTURE_SLOT_EMISSIVE).rgb;
     return s;
 }

@@ -69,7 +69,7 @@ void main()
             radiance += albedo.rgb * (1.0 - clamp(m.metallic, 0.0, 1.0)) * diffuseCones(vWorldPos + N * uVoxelSize, N);
         vec3 emissive = m.emissive.rgb;
         if (m.emissiveTexture >= 0)
-            emissive *= texture(uEmissiveTex, slotUv(m, TEXTURE_SLOT_EMISSIVE)).rgb;
+            emissive *= sampleSlot(uEmissiveTex, m, TEXTURE_SLOT_EMISSIVE).rgb;
         radiance += emissive;
     }
     // Finite and within half-float range, so the merged grid holds no infinity or NaN.

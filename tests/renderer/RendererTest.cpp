@@ -302,6 +302,77 @@ private slots:
         QVERIFY(img[c + 2] < 0.05f * img[c]);
     }
 
+    void triangleEdgesDoNotShowOnTexturedSurfaces()
+    {
+        // A mipmapped checker floor seen at a slant, as one quad of two triangles and as the same
+        // quad cut into 8 x 8 of them: the triangles' edges must not show. The texture lookups'
+        // derivatives come from each 2x2 pixel quad; where a quad straddles an edge, a lookup in a
+        // branch (if the material has the texture) took its level of detail from the helper
+        // pixels' unset coordinates on llvmpipe, and every edge showed as a row of blurred dashes
+        // (the built-in scene's floor, along its diagonal).
+        auto checker = std::make_shared<ImagePixels>();
+        checker->width = checker->height = 64;
+        checker->rgba.resize(64 * 64 * 4);
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                const std::uint8_t v = ((x / 8) + (y / 8)) % 2 ? 40 : 230;
+                std::uint8_t* t = &checker->rgba[std::size_t(y * 64 + x) * 4];
+                t[0] = t[1] = t[2] = v;
+                t[3] = 255;
+            }
+        auto floorOf = [&](int cuts) {
+            // Lit by the sky alone (a black light keeps the default sun out): no shadow map,
+            // whose acne on a floor drawn as other triangles would differ by a pixel or two.
+            Scene s = floorScene();
+            addBlackLight(s);
+            Image img;
+            img.pixels = checker;
+            s.images.push_back(img);
+            s.samplers.push_back(Sampler{9729, 9987, 10497, 10497}); // linear, trilinear, repeat
+            s.textures.push_back(Texture{"checker", 0, 0});
+            s.materials[0].baseColorFactor = glm::vec4(1.0f);
+            s.materials[0].baseColorTexture = TextureRef{0, 0};
+            s.materials[0].emissiveFactor = glm::vec3(0.3f);
+            s.materials[0].emissiveTexture = TextureRef{0, 0};
+            Primitive grid;
+            for (int j = 0; j < cuts; ++j)
+                for (int i = 0; i < cuts; ++i) {
+                    const auto base = std::uint32_t(grid.positions.size());
+                    for (glm::vec2 c : {glm::vec2(i, j), glm::vec2(i + 1, j), glm::vec2(i + 1, j + 1), glm::vec2(i, j + 1)}) {
+                        c /= float(cuts);
+                        grid.positions.push_back({4.0f * c.x - 2.0f, 0.0f, 2.0f - 4.0f * c.y});
+                        grid.normals.push_back({0.0f, 1.0f, 0.0f});
+                        grid.texcoords0.push_back(glm::vec2(c.x, 1.0f - c.y) * 6.0f);
+                    }
+                    grid.indices.insert(grid.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+                }
+            grid.material = 0;
+            s.meshes[0].primitives[0] = grid;
+            RenderScene rs = RenderSceneBuilder::build(s);
+            rs.skyAmbient = rs.groundAmbient = glm::vec3(0.6f);
+            m_renderer->updateScene(rs, RenderChangeAll);
+            RenderCamera c;
+            c.yfov = 0.8f;
+            c.view = glm::lookAt(glm::vec3(0.3f, 0.6f, 2.4f), glm::vec3(0.0f, 0.0f, -0.6f), glm::vec3(0, 1, 0));
+            m_renderer->render(c, 160, 120);
+            return m_renderer->readLinear();
+        };
+        const std::vector<float> one = floorOf(1), cut = floorOf(8);
+        float worst = 0.0f;
+        int differing = 0;
+        for (std::size_t i = 0; i < one.size(); i += 4) {
+            const float d = std::abs(one[i + 1] - cut[i + 1]);
+            worst = std::max(worst, d);
+            differing += d > 0.01f;
+        }
+        qInfo("one quad against 8 x 8: %d of %zu pixels differ by more than 0.01, at most %.4f", differing, one.size() / 4,
+              worst);
+        // The two triangulations round a pixel's UV apart by an ulp or so, which moves a texel
+        // boundary across a pixel centre here and there (1 pixel measured); the edges' dashes
+        // were 2164 pixels.
+        QVERIFY2(differing <= 5, "the triangles' edges show");
+    }
+
     void textureTransformMovesTheLookup()
     {
         // A 2x1 texture, black | white, as emission across the floor (u = 0 at x = -2, 1 at x = 2).
