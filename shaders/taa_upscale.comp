@@ -43,7 +43,8 @@ void main()
     // away 0.14, so each frame fills most pixels. Still: the cycle's 16 / scale^2 offsets put
     // samples near every centre, and sigma a quarter pixel keeps the detail (bench quality,
     // built-in scene at 320x180: RMSE 0.125 at sigma 0.5, 0.116 at 0.35, 0.113 at 0.25 and
-    // 0.2; native TAA 0.111).
+    // 0.2; native TAA 0.111. Since material textures take explicit gradients: 0.108, native TAA
+    // 0.109, direct light 0.109).
     float weight = uStill != 0 ? exp(-8.0 * dot(offset, offset)) : exp(-2.0 * dot(offset, offset));
     vec3 current = finite(texelFetch(uColor, nearestSample, 0).rgb);
 
