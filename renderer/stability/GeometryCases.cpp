@@ -350,4 +350,49 @@ StabilityCaseResult cameraInsideGeometry(MethodRenderer& r)
     return c;
 }
 
+StabilityCaseResult invertedHullOutline(MethodRenderer& r)
+{
+    StabilityCaseResult c;
+    c.id = "inverted-hull-outline";
+    c.title = "An inverted-hull outline";
+    c.scene = "A sunlit box on a floor, wrapped in a slightly larger dark box whose one-sided faces point inwards: "
+              "the cartoon-outline trick of real assets (the shared Littlest Tokyo has three such hulls). A glTF "
+              "viewer culls the hull's back faces, so only a dark rim at the silhouette shows.";
+    c.quantities = {{"visible", "mean brightness of the view's centre with the hull over without it (as a glTF "
+                                "viewer draws it: about 1)"}};
+    RenderScene bare = daylight();
+    bare.skyAmbient = bare.groundAmbient = glm::vec3(0.3f);
+    bare.materials.push_back(shapes::lambert(glm::vec3(0.6f)));
+    bare.materials.push_back(shapes::lambert(glm::vec3(0.7f)));
+    bare.materials.push_back(shapes::lambert(glm::vec3(0.01f)));
+    shapes::addSquare(bare, glm::vec3(0.0f), {0, 1, 0}, 2.0f, 0);
+    shapes::addBox(bare, {-0.3f, 0.0f, -0.3f}, {0.3f, 0.6f, 0.3f}, 1, false);
+    RenderScene hull = bare;
+    shapes::addBox(hull, {-0.32f, -0.02f, -0.32f}, {0.32f, 0.62f, 0.32f}, 2, true);
+    const RenderCamera camera = shapes::lookAt({0.9f, 0.8f, 1.2f}, {0.0f, 0.3f, 0.0f}, {0, 1, 0}, 0.6f);
+    std::string summary;
+    double rasterVisible = 0.0, ptVisible = 0.0;
+    for (const MethodSpec& m : geometryMethods()) {
+        const MethodImage with = renderAt(r, hull, camera, m), without = renderAt(r, bare, camera, m);
+        const int q = with.width / 4;
+        const double visible = with.meanLuminance(q, q, 3 * q, 3 * q) / std::max(without.meanLuminance(q, q, 3 * q, 3 * q), 1e-9);
+        c.add(m.label(), "visible", visible);
+        if (m.kind == MethodSpec::Kind::Raster)
+            rasterVisible = visible;
+        else if (m.label() == "pt 16 spp")
+            ptVisible = visible;
+        summary += format("%s%s %.3f", summary.empty() ? "" : "; ", m.label().c_str(), visible);
+    }
+    c.finding = format("With the hull over without it: %s. The raster path culls the hull's back faces and shows the "
+                       "box (%.2f). The path tracer treats one-sided faces as solid from both sides. The hull hides "
+                       "the box from the camera and from the sun (%.2f), and Littlest Tokyo path traces black. "
+                       "glTF's doubleSided false means back-face culling. A path tracer that follows it would drop "
+                       "camera and bounce rays' hits on faces turned away from the ray's origin, and shadow rays' "
+                       "hits on faces turned away from the light (what a shadow map drawn with culling keeps). "
+                       "Transmissive materials would be exempt, so that refraction still leaves a closed solid. "
+                       "Not built yet.",
+                       summary.c_str(), rasterVisible, ptVisible);
+    return c;
+}
+
 } // namespace lucent::stability

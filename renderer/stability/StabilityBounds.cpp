@@ -56,7 +56,7 @@ const std::vector<StabilityBound>& stabilityBounds()
         upTo("tiny-bright-light", "pt 256 spp", "relmse", 0.4, measured(0.263));
         upTo("tiny-bright-light", "pt 16 spp clamp 4", "relmse", 0.16, measured(0.106));
         within("tiny-bright-light", "pt 16 spp clamp 4", "bias", -0.07, 0.0, "the clamp's price: darker (measured -0.021)");
-        upTo("tiny-bright-light", "pt 16 spp denoised", "relmse", 0.17, measured(0.114));
+        upTo("tiny-bright-light", "pt 16 spp denoised", "relmse", 0.02, measured(0.0127));
         upTo("tiny-bright-light", "vxgi 64", "bias", -0.9,
              "the failure without conservative rasterization: a light smaller than a voxel is lost (measured -1)");
         atLeast("tiny-bright-light", "vxgi 64 conservative", "bias", -0.9,
@@ -69,7 +69,7 @@ const std::vector<StabilityBound>& stabilityBounds()
         upTo("emissive-only", "vxgi 128", "relmse", 0.4, measured(0.268));
         within("emissive-only", "pt 16 spp", "bias", -0.03, 0.03, "unbiased: 0 within its noise (measured 0.003)");
         upTo("emissive-only", "pt 16 spp", "relmse", 0.06, measured(0.0383));
-        within("emissive-only", "pt 16 spp denoised", "bias", -0.04, 0.03, measured(-0.0098));
+        within("emissive-only", "pt 16 spp denoised", "bias", -0.04, 0.03, measured(-0.0252));
         upTo("emissive-only", "pt 16 spp denoised", "relmse", 0.004, measured(0.0025));
 
         for (const std::string& m : geometryMethods) {
@@ -120,6 +120,11 @@ const std::vector<StabilityBound>& stabilityBounds()
         within("camera-inside-geometry", "vxgi 64", "brightness", 0.15, 0.4, "back faces culled: sees out (measured 0.267)");
         upTo("camera-inside-geometry", "pt 16 spp", "brightness", 1e-3, "no light gets into a closed box (measured 0)");
         upTo("camera-inside-geometry", "pt gpu 16 spp", "brightness", 1e-3, "no light gets into a closed box (measured 0)");
+
+        atLeast("inverted-hull-outline", "raster", "visible", 0.9, "back faces culled: the box and a rim (measured 1.00)");
+        atLeast("inverted-hull-outline", "vxgi 64", "visible", 0.9, "back faces culled: the box and a rim (measured 1.00)");
+        for (const char* m : {"pt 16 spp", "pt gpu 16 spp"})
+            upTo("inverted-hull-outline", m, "visible", 0.1, "the failure the case exists for: one-sided faces solid (measured 0.014)");
         return b;
     }();
     return bounds;

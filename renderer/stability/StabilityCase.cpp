@@ -60,6 +60,7 @@ const std::vector<StabilityCase>& stabilityCases()
         {"nan-inputs", stability::nanInputs},
         {"empty-scene", stability::emptyScene},
         {"camera-inside-geometry", stability::cameraInsideGeometry},
+        {"inverted-hull-outline", stability::invertedHullOutline},
     };
     return cases;
 }

@@ -20,6 +20,7 @@ StabilityCaseResult coplanarFaces(MethodRenderer& r);
 StabilityCaseResult nanInputs(MethodRenderer& r);
 StabilityCaseResult emptyScene(MethodRenderer& r);
 StabilityCaseResult cameraInsideGeometry(MethodRenderer& r);
+StabilityCaseResult invertedHullOutline(MethodRenderer& r);
 
 /// A converged path-traced image: CPU, `spp` passes, a seed none of the judged renders uses.
 MethodImage reference(MethodRenderer& r, const RenderScene& scene, const RenderCamera& camera, int spp);

@@ -239,7 +239,8 @@ private slots:
         // JSON, Markdown and images, and refusals.
         Run list = lucent({"bench", "stability", "--list"});
         QCOMPARE(list.code, 0);
-        QCOMPARE(list.out.trimmed().split('\n').size(), 10);
+        QCOMPARE(list.out.trimmed().split('\n').size(), 11);
+        QVERIFY(list.out.contains("inverted-hull-outline\n"));
         QVERIFY(list.out.contains("thin-wall-leak\n"));
         QTemporaryDir dir;
         const QString json = dir.filePath("s.json"), md = dir.filePath("s.md"), images = dir.filePath("images");
