@@ -51,13 +51,17 @@ SlotCoords slotCoords(GpuMaterial m, int slot)
     return c;
 }
 
-/// A material texture at this fragment: trilinear by the slot's own derivatives, biased by
+/// A material texture at `c`: trilinear by the slot's own derivatives, biased by
 /// uTextureLodBias (scaling the derivatives by 2^bias moves the mip level by bias).
-vec4 sampleSlot(sampler2D tex, GpuMaterial m, int slot)
+vec4 sampleSlot(sampler2D tex, SlotCoords c)
 {
-    SlotCoords c = slotCoords(m, slot);
     float scale = exp2(uTextureLodBias);
     return textureGrad(tex, c.uv, c.dx * scale, c.dy * scale);
+}
+
+vec4 sampleSlot(sampler2D tex, GpuMaterial m, int slot)
+{
+    return sampleSlot(tex, slotCoords(m, slot));
 }
 
 /// Base colour: factor x texture (sRGB, sampled as linear) x COLOR_0.

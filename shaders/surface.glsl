@@ -26,8 +26,8 @@ vec3 shadingNormal(GpuMaterial m, vec3 geomN)
 {
     if (m.normalTexture < 0)
         return geomN;
-    SlotCoords uv = slotCoords(m, TEXTURE_SLOT_NORMAL);
-    vec3 t = sampleSlot(uNormalTex, m, TEXTURE_SLOT_NORMAL).xyz * 2.0 - 1.0;
+    SlotCoords coords = slotCoords(m, TEXTURE_SLOT_NORMAL);
+    vec3 t = sampleSlot(uNormalTex, coords).xyz * 2.0 - 1.0;
     t.xy *= m.normalScale;
     vec3 T, B;
     if (dot(vTangent.xyz, vTangent.xyz) > 1e-12) {
@@ -36,7 +36,7 @@ vec3 shadingNormal(GpuMaterial m, vec3 geomN)
     } else {
         // No tangents in the file: derive the frame from screen-space derivatives.
         vec3 dp1 = dFdx(vWorldPos), dp2 = dFdy(vWorldPos);
-        vec2 du1 = uv.dx, du2 = uv.dy;
+        vec2 du1 = coords.dx, du2 = coords.dy;
         vec3 dp2perp = cross(dp2, geomN), dp1perp = cross(geomN, dp1);
         T = dp2perp * du1.x + dp1perp * du2.x;
         B = dp2perp * du1.y + dp1perp * du2.y;
