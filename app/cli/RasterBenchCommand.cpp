@@ -121,7 +121,7 @@ int runRasterBenchCommand(const std::vector<std::string>& args)
         for (const Variant& v : variants) {
             renderer.settings() = RenderSettings{};
             v.configure(renderer.settings());
-            renderer.cameraCull().setDrawCounts(v.drawCounts && renderer.capabilities().indirectParameters);
+            renderer.cameraCull().setDrawCounts(v.drawCounts); // off where the GL lacks them
             // Two frames first: programs warm, the BVH or voxels built, the shadow maps drawn.
             for (int f = 0; f < 2; ++f)
                 renderer.render(insideCamera(renderer.scene(), 0.0f), width, height);

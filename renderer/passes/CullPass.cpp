@@ -30,12 +30,11 @@ bool usableBox(const RenderPrimitive& p)
 CullPass::CullPass(const std::filesystem::path& shaderRoot, bool drawCountsSupported)
     : m_frustum(gl::Program::compute(shaderRoot, "frustum_cull.comp")),
       m_firstPhase(gl::Program::compute(shaderRoot, "frustum_cull.comp", "#define FIRST_PHASE 1")),
-      m_secondPhase(gl::Program::compute(shaderRoot, "frustum_cull.comp", "#define SECOND_PHASE 1"))
+      m_secondPhase(gl::Program::compute(shaderRoot, "frustum_cull.comp", "#define SECOND_PHASE 1")),
+      m_drawCountsSupported(drawCountsSupported), m_drawCounts(drawCountsSupported)
 {
     const GLuint zero[2] = {0, 0};
     m_visible.upload(zero, sizeof(zero));
-    m_drawCountsSupported = drawCountsSupported;
-    m_drawCounts = drawCountsSupported;
 }
 
 void CullPass::rebuild(const RenderScene& scene)

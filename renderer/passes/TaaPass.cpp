@@ -107,9 +107,10 @@ void TaaPass::resolve(const GbufferPass& gbuffer, const glm::mat4& viewProj, con
         m_upscale.set("uHasHistory", m_hasHistory ? 1 : 0);
         // About 0.36 of a centred sample's weight reaches a pixel per frame at scale 1/2 (the
         // moving view's kernel): the cap holds most of a cycle's samples. A still frame's
-        // narrower kernel gives about 0.1 a frame.
-        m_upscale.set("uMaxWeight", 0.4f * float(m_length));
-        m_upscale.set("uHeldLimit", stillStarts ? 0.1f : 0.4f * float(m_length));
+        // narrower kernel gives about 0.1 a frame: one frame's worth.
+        const float cap = 0.4f * float(m_length), oneStillFrame = 0.1f;
+        m_upscale.set("uMaxWeight", cap);
+        m_upscale.set("uHeldLimit", stillStarts ? oneStillFrame : cap);
         m_upscale.set("uReproject", reproject);
         m_upscale.set("uStill", still ? 1 : 0);
         dispatch();

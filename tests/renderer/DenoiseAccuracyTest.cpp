@@ -113,9 +113,10 @@ private slots:
         // 0.033, 0.026 and 0.027 at 16, 64 and 256 spp. RMSE, which the light's anti-aliased
         // edge and the ceiling beside it dominate, still grows at 64 spp (0.129 -> 0.133) and
         // at 256 (0.055 -> 0.074; spatial: 0.083): there the filter's bias on the bright ceiling
-        // exceeds the noise left. Which ceiling: at 256 spp 9 pixels of the row along the light's
-        // far edge hold 68% of the denoised image's squared error (the worst: reference 2.77,
-        // noisy 2.93, denoised 0.82). They see the ceiling inside the slit above the light, lit
+        // exceeds the noise left. Which ceiling: at 256 spp 7 pixels of the row along the light's
+        // far edge hold 51% of the denoised image's squared error, and with 2 of the light's own
+        // edge pixels the 9 worst hold 75% (the worst: reference 2.77, noisy 2.93, denoised
+        // 0.82). The 7 see the ceiling inside the slit above the light, lit
         // about 40x the rest; its albedo and normal are the ceiling's, and the slit's
         // fireflies inflate their variance, so no guide keeps the filter from averaging them
         // with the dim ceiling beside. Filtering the light with the rest instead gave RMSE 0.36
